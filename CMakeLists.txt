@@ -9,11 +9,24 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(TIPOVER_BUILD_TESTS "Build the test suite" ON)
-option(TIPOVER_BUILD_BENCH "Build tipover-bench" ON)
-
 include(GNUInstallDirs)
+include(cmake/TipoverWarnings.cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+option(TIPOVER_BUILD_TESTS "Build the test suite" ON)
+# The benchmark compares our Newton–Euler with orocos KDL's: on by default where both
+# Google Benchmark and KDL are found.
+find_package(benchmark QUIET)
+find_package(orocos_kdl QUIET)
+if(benchmark_FOUND AND orocos_kdl_FOUND)
+  set(tipover_bench_default ON)
+else()
+  set(tipover_bench_default OFF)
+endif()
+option(TIPOVER_BENCH "Build tipover-bench (needs Google Benchmark and orocos KDL)" ${tipover_bench_default})
+if(NOT tipover_bench_default AND NOT TIPOVER_BENCH)
+  message(STATUS "tipover-bench is not built: it needs libbenchmark-dev and liborocos-kdl-dev")
+endif()
 
 # Where the built-in models live: the source tree for the build, the share folder once installed.
 set(TIPOVER_MODELS_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
@@ -23,11 +36,14 @@ add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)
 
+if(TIPOVER_BUILD_TESTS OR TIPOVER_BENCH)
+  add_subdirectory(tests/support)
+endif()
 if(TIPOVER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(TIPOVER_BUILD_BENCH)
+if(TIPOVER_BENCH)
   add_subdirectory(bench)
 endif()
 

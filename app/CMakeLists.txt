@@ -1,4 +1,3 @@
-add_subdirectory(io)
 add_subdirectory(cli)
 if(TARGET tipover_widgets)
   add_subdirectory(studio)

@@ -5,14 +5,14 @@
 
 #include <numbers>
 
-#include "tipover/avoidance.hpp"
-#include "paper_robot.hpp"
-#include "tipover/state.hpp"
+#include "tipover/core/avoidance.hpp"
+#include "support/paper_robot.hpp"
+#include "tipover/core/state.hpp"
 
 namespace {
 
 void BM_AvoidanceStep(benchmark::State& bench) {
-  const tipover::Model& model = tipover::bench::paperRobot();
+  const tipover::Model& model = tipover::test_support::paperRobot();
 
   constexpr double pi = std::numbers::pi;
   tipover::State state = tipover::makeState(model);

@@ -8,23 +8,21 @@
 #include <string>
 #include <vector>
 
-#include "paper_robot.hpp"
-#include "tipover/evaluate.hpp"
-#include "tipover/loader.hpp"
-#include "tipover/state.hpp"
+#include "support/paper_robot.hpp"
+#include "tipover/core/evaluate.hpp"
+#include "tipover/loader/loader.hpp"
+#include "tipover/core/state.hpp"
 
-#ifdef TIPOVER_BENCH_WITH_KDL
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/jntarray.hpp>
 
-#include "kdl_arm.hpp"
-#endif
+#include "support/kdl_arm.hpp"
 
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-using tipover::bench::paperRobot;
+using tipover::test_support::paperRobot;
 
 // Driving forward while turning on a 10° slope, every joint moving and accelerating.
 tipover::State movingState(const tipover::Model& model) {
@@ -80,7 +78,6 @@ void BM_ArmBaseWrenchStaticBase(benchmark::State& bench) {
 }
 BENCHMARK(BM_ArmBaseWrenchStaticBase);
 
-#ifdef TIPOVER_BENCH_WITH_KDL
 // KDL's RNE on the same arm, platform static, gravity as our kinematics puts it in frame R.
 // With the virtual base the joint arrays start with six zeros and the torques of those
 // joints are the base wrench; without it KDL returns the arm's joint torques only.
@@ -114,7 +111,6 @@ BENCHMARK(BM_KdlBaseWrench);
 
 void BM_KdlJointTorques(benchmark::State& bench) { kdlRne(bench, false); }
 BENCHMARK(BM_KdlJointTorques);
-#endif
 
 }  // namespace
 

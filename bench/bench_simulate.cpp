@@ -2,14 +2,14 @@
 // the avoidance adjusting the arm (scheme 2) and with arm and platform (scheme 3, case 4).
 #include <benchmark/benchmark.h>
 
-#include "paper_robot.hpp"
-#include "tipover/paper_cases.hpp"
-#include "tipover/simulate.hpp"
+#include "support/paper_robot.hpp"
+#include "tipover/core/paper_cases.hpp"
+#include "tipover/core/simulate.hpp"
 
 namespace {
 
 void simulateCase(benchmark::State& bench, int caseNumber, tipover::AvoidanceScheme scheme) {
-  const tipover::Model& model = tipover::bench::paperRobot();
+  const tipover::Model& model = tipover::test_support::paperRobot();
   const tipover::Scenario scenario = tipover::paperCase(model, caseNumber, scheme);
   for (auto _ : bench) {
     const tipover::Simulation simulation = tipover::simulate(model, scenario);

@@ -1,5 +1,5 @@
 # tipover_core: the physics, Eigen only.
-add_library(tipover_core
+add_library(tipover_core STATIC
   src/model.cpp
   src/state.cpp
   src/evaluate.cpp
@@ -8,8 +8,7 @@ add_library(tipover_core
   src/paper_cases.cpp
 )
 target_include_directories(tipover_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tipover_core PUBLIC Eigen3::Eigen)
-target_compile_options(tipover_core PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(tipover_core PUBLIC Eigen3::Eigen PRIVATE tipover_warnings)
 
-# tipover_loader: URDF (urdfdom), robot profiles and states (JSON), reports out.
 add_subdirectory(loader)
+add_subdirectory(io)

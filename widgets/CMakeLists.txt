@@ -1,18 +1,10 @@
-# tipover_scene: what the 3D view draws (plain data from the core's results), meshes through
-# assimp, and an OpenGL 2.1 renderer that needs only a current context. No Qt.
-find_package(assimp REQUIRED)
+# The parts of Tipover Studio's window, each its own target, arrows one way:
+#   scene/   tipover_scene    what the 3D view draws, built from a report (no Qt, no GL)
+#   render/  tipover_render   the OpenGL renderer and the meshes it draws (assimp)
+#   .        tipover_widgets  the Qt panels, views and the main window
+add_subdirectory(scene)
+add_subdirectory(render)
 
-add_library(tipover_scene STATIC
-  src/camera.cpp
-  src/mesh_library.cpp
-  src/scene.cpp
-  src/scene_renderer.cpp
-)
-target_include_directories(tipover_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tipover_scene PUBLIC tipover_core tipover_loader PRIVATE assimp::assimp)
-target_compile_options(tipover_scene PRIVATE -Wall -Wextra -Wpedantic)
-
-# tipover_widgets: the Qt panels, charts and the main window of Tipover Studio.
 find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Charts OpenGL OpenGLWidgets Svg)
 
 add_library(tipover_widgets STATIC
@@ -37,7 +29,7 @@ add_library(tipover_widgets STATIC
   src/timeline.cpp
 )
 set_target_properties(tipover_widgets PROPERTIES AUTOMOC ON)
+target_include_directories(tipover_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tipover_widgets
-  PUBLIC tipover_scene tipover_io Qt6::Widgets Qt6::Charts Qt6::OpenGL Qt6::OpenGLWidgets
-  PRIVATE Qt6::Svg)
-target_compile_options(tipover_widgets PRIVATE -Wall -Wextra -Wpedantic)
+  PUBLIC tipover_scene tipover_render tipover_io Qt6::Widgets Qt6::Charts Qt6::OpenGL Qt6::OpenGLWidgets
+  PRIVATE Qt6::Svg tipover_warnings)

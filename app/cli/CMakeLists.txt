@@ -4,5 +4,5 @@ add_executable(tipover
   model_text.cpp
 )
 target_link_libraries(tipover PRIVATE tipover_io)
-target_compile_options(tipover PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(tipover PRIVATE tipover_warnings)
 install(TARGETS tipover RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -19,12 +19,12 @@
 #include <vector>
 
 #include "model_text.hpp"
-#include "tipover/evaluate.hpp"
-#include "tipover/json_io.hpp"
-#include "tipover/loader.hpp"
-#include "tipover/paper_cases.hpp"
-#include "tipover/scenario_json.hpp"
-#include "tipover/simulate.hpp"
+#include "tipover/core/evaluate.hpp"
+#include "tipover/io/json_io.hpp"
+#include "tipover/loader/loader.hpp"
+#include "tipover/core/paper_cases.hpp"
+#include "tipover/io/scenario_json.hpp"
+#include "tipover/core/simulate.hpp"
 
 namespace {
 

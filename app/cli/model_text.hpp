@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "tipover/json_io.hpp"
-#include "tipover/loader.hpp"
+#include "tipover/io/json_io.hpp"
+#include "tipover/loader/loader.hpp"
 
 namespace tipover {
 

@@ -1,6 +1,6 @@
 # tipover-studio: the desktop application.
 add_executable(tipover-studio main.cpp)
 target_link_libraries(tipover-studio PRIVATE tipover_widgets)
-target_compile_options(tipover-studio PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(tipover-studio PRIVATE tipover_warnings)
 install(TARGETS tipover-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_subdirectory(${PROJECT_SOURCE_DIR}/packaging ${CMAKE_CURRENT_BINARY_DIR}/packaging)

@@ -23,4 +23,4 @@ target_compile_definitions(tipover_loader PRIVATE
   TIXML_USE_STL
   TIPOVER_MODELS_SOURCE_DIR="${TIPOVER_MODELS_SOURCE_DIR}"
   TIPOVER_MODELS_INSTALL_DIR="${TIPOVER_MODELS_INSTALL_DIR}")
-target_compile_options(tipover_loader PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(tipover_loader PRIVATE tipover_warnings)

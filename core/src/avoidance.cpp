@@ -1,4 +1,4 @@
-#include "tipover/avoidance.hpp"
+#include "tipover/core/avoidance.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>

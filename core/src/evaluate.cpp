@@ -1,4 +1,4 @@
-#include "tipover/evaluate.hpp"
+#include "tipover/core/evaluate.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>

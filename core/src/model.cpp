@@ -1,4 +1,4 @@
-#include "tipover/model.hpp"
+#include "tipover/core/model.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>

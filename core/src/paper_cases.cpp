@@ -1,4 +1,4 @@
-#include "tipover/paper_cases.hpp"
+#include "tipover/core/paper_cases.hpp"
 
 #include <numbers>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "tipover/simulate.hpp"
+#include "tipover/core/simulate.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>

@@ -1,4 +1,4 @@
-#include "tipover/state.hpp"
+#include "tipover/core/state.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,10 @@
-// The built-in paper robot (models/paper-wmm), loaded once per test program.
+// The built-in paper robot (models/paper-wmm), loaded once per program. It is part of the
+// repository: a test that needs it fails, never skips, when it is missing.
 #pragma once
 
-#include "tipover/loader.hpp"
+#include <stdexcept>
+
+#include "tipover/loader/loader.hpp"
 
 namespace tipover::test_support {
 
@@ -9,6 +12,7 @@ inline const LoadedRobot& loadedPaperRobot() {
   static const LoadedRobot robot = [] {
     LoadOptions options;
     options.urdfPath = builtinModelUrdf("paper-wmm");
+    if (options.urdfPath.empty()) throw std::runtime_error("the in-repo model models/paper-wmm is missing");
     return loadRobot(options);
   }();
   return robot;

@@ -3,8 +3,8 @@
 // them and finalized with finalizeModel.
 #pragma once
 
-#include "tipover/model.hpp"
-#include "tipover/state.hpp"
+#include "tipover/core/model.hpp"
+#include "tipover/core/state.hpp"
 
 #include <random>
 #include <vector>

@@ -4,8 +4,8 @@
 // that compares the two compares two implementations.
 #pragma once
 
-#include "tipover/model.hpp"
-#include "tipover/state.hpp"
+#include "tipover/core/model.hpp"
+#include "tipover/core/state.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products for the tests

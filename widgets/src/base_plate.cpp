@@ -1,6 +1,6 @@
 #include "tipover/widgets/base_plate.hpp"
 
-#include "tipover/widgets/mesh_library.hpp"
+#include "tipover/render/mesh_library.hpp"
 
 #include <QDialogButtonBox>
 #include <QDir>

@@ -1,9 +1,9 @@
 #include "tipover/widgets/main_window.hpp"
 
-#include "tipover/json_io.hpp"
-#include "tipover/scenario_json.hpp"
+#include "tipover/io/json_io.hpp"
+#include "tipover/io/scenario_json.hpp"
 #include "tipover/widgets/base_plate.hpp"
-#include "tipover/widgets/mesh_library.hpp"
+#include "tipover/render/mesh_library.hpp"
 #include "tipover/widgets/panels.hpp"
 #include "tipover/widgets/result_views.hpp"
 #include "tipover/widgets/robot_view.hpp"

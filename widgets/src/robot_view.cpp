@@ -1,6 +1,6 @@
 #include "tipover/widgets/robot_view.hpp"
 
-#include "tipover/widgets/scene_renderer.hpp"
+#include "tipover/render/scene_renderer.hpp"
 #include "tipover/widgets/studio_document.hpp"
 
 #include <QElapsedTimer>

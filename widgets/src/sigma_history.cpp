@@ -1,6 +1,6 @@
 #include "tipover/widgets/sigma_history.hpp"
 
-#include "tipover/simulate.hpp"
+#include "tipover/core/simulate.hpp"
 #include "tipover/widgets/playback.hpp"
 #include "tipover/widgets/studio_document.hpp"
 

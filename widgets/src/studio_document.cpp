@@ -1,8 +1,8 @@
 #include "tipover/widgets/studio_document.hpp"
 
-#include "tipover/json_io.hpp"
-#include "tipover/paper_cases.hpp"
-#include "tipover/simulate.hpp"
+#include "tipover/io/json_io.hpp"
+#include "tipover/core/paper_cases.hpp"
+#include "tipover/core/simulate.hpp"
 
 #include <QElapsedTimer>
 
@@ -279,7 +279,7 @@ void StudioDocument::reevaluate() {
   computeBodyPoses(model(), state_, workspace_);
   evaluateOnlyMicroseconds_ = static_cast<double>(timer.nsecsElapsed()) / 1000.0;
   suggestAvoidance(model(), state_, avoidanceOptions_, avoidance_);
-  scene_ = buildScene(robot(), state_, workspace_, meshes_, sceneOptions_);
+  scene_ = buildScene(robot(), state_, workspace_, sceneOptions_);
   evaluationMicroseconds_ = static_cast<double>(timer.nsecsElapsed()) / 1000.0;
 }
 

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "tipover/loader.hpp"
+#include "tipover/loader/loader.hpp"
 
 namespace tipover {
 namespace {

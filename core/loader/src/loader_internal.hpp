@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "tipover/loader.hpp"
+#include "tipover/loader/loader.hpp"
 
 namespace tipover::detail {
 

@@ -7,7 +7,7 @@
 // the mesh library reads their meshes), in the root link's frame.
 #pragma once
 
-#include "tipover/loader.hpp"
+#include "tipover/loader/loader.hpp"
 
 #include <QByteArray>
 #include <QDialog>

@@ -4,7 +4,7 @@
 // It wires the panels to one StudioDocument and does little else.
 #pragma once
 
-#include "tipover/loader.hpp"
+#include "tipover/loader/loader.hpp"
 
 #include <QMainWindow>
 #include <QString>

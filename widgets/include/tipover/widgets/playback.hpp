@@ -4,10 +4,10 @@
 // core like any edited state.
 #pragma once
 
-#include "tipover/avoidance.hpp"
-#include "tipover/paper_cases.hpp"
-#include "tipover/simulate.hpp"
-#include "tipover/state.hpp"
+#include "tipover/core/avoidance.hpp"
+#include "tipover/core/paper_cases.hpp"
+#include "tipover/core/simulate.hpp"
+#include "tipover/core/state.hpp"
 
 #include <QString>
 

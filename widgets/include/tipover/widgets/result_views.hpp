@@ -4,8 +4,8 @@
 // (a single-shot QTimer gathers the evaluations of one frame).
 #pragma once
 
-#include "tipover/model.hpp"
-#include "tipover/widgets/scene.hpp"
+#include "tipover/core/model.hpp"
+#include "tipover/scene/scene.hpp"
 
 #include <QPointF>
 #include <array>

@@ -3,7 +3,7 @@
 // from the top, side and front. Axis margins are written over the picture with QPainter.
 #pragma once
 
-#include "tipover/widgets/camera.hpp"
+#include "tipover/scene/camera.hpp"
 
 #include <QImage>
 #include <QOpenGLWidget>

@@ -13,10 +13,10 @@
 // folder.
 #pragma once
 
-#include "tipover/avoidance.hpp"
-#include "tipover/loader.hpp"
-#include "tipover/state.hpp"
-#include "tipover/widgets/camera.hpp"
+#include "tipover/core/avoidance.hpp"
+#include "tipover/loader/loader.hpp"
+#include "tipover/core/state.hpp"
+#include "tipover/scene/camera.hpp"
 #include "tipover/widgets/playback.hpp"
 
 #include <QByteArray>

@@ -8,13 +8,13 @@
 // scenario runs it) until leaveScenario() or any setter, which return to live editing.
 #pragma once
 
-#include "tipover/avoidance.hpp"
-#include "tipover/evaluate.hpp"
-#include "tipover/loader.hpp"
-#include "tipover/scenario_json.hpp"
-#include "tipover/widgets/mesh_library.hpp"
+#include "tipover/core/avoidance.hpp"
+#include "tipover/core/evaluate.hpp"
+#include "tipover/loader/loader.hpp"
+#include "tipover/io/scenario_json.hpp"
+#include "tipover/render/mesh_library.hpp"
 #include "tipover/widgets/playback.hpp"
-#include "tipover/widgets/scene.hpp"
+#include "tipover/scene/scene.hpp"
 
 #include <QObject>
 #include <QString>

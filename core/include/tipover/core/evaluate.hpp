@@ -1,0 +1,137 @@
+// Evaluating one instant: arm kinematics, the arm's Newton–Euler wrench on the platform,
+// the platform's own loads, the tip-over moment about every axis of the support polygon
+// (ITOMSC, Eqs. 29–35) and the criteria the paper compares itself with.
+//
+// Every function takes (model, state, workspace), writes named workspace fields and
+// allocates nothing once the workspace is made by makeWorkspace(model).
+#pragma once
+
+#include "tipover/core/model.hpp"
+#include "tipover/core/state.hpp"
+
+#include <string>
+#include <vector>
+
+namespace tipover {
+
+// Algorithm 1's verdict.
+enum class TipOverStatus { Safe, Avoiding, Stop };
+[[nodiscard]] const char* toString(TipOverStatus status);
+
+// Why the status is what it is.
+enum class StatusReason {
+  MarginAboveTom2,     // TOM_max < TOM_2: far from tipping, nothing to do
+  InsideTriggerBand,   // TOM_2 <= TOM_max <= TOM_1: avoidance runs
+  PastTom1,            // TOM_max > TOM_1: stop requested
+  TractionLacking,     // the ground cannot supply the traction needed (Algorithm 1, step 3)
+};
+[[nodiscard]] const char* toString(StatusReason reason);
+
+struct Report {
+  // Whole robot with the state's payload, frame M.
+  double mass = 0.0;         // kg
+  Vec3 com = Vec3::Zero();   // m
+
+  // What the arm subtree (arm root link on, payload and tool wrench included) exerts on the
+  // platform, about O_R, in frame R (Eq. 29: [F_R, M_R] = -w_1).
+  Vec3 baseForce = Vec3::Zero();   // N
+  Vec3 baseMoment = Vec3::Zero();  // N·m
+
+  // The platform's own gravity and d'Alembert loads, about O_M, frame M (Eq. 33).
+  Vec3 platformForce = Vec3::Zero();
+  Vec3 platformMoment = Vec3::Zero();
+
+  // All loads but the ground's: gravity, d'Alembert forces and moments of every body and the
+  // tool wrench, about O_M, frame M. The ground reaction balances exactly this.
+  Vec3 appliedForce = Vec3::Zero();
+  Vec3 appliedMoment = Vec3::Zero();
+
+  // Tip-over moment about axis i, from polygon vertex i to i+1 (Eqs. 30–31), N·m;
+  // positive means tipping about that axis, negative is the margin.
+  std::vector<double> tom;
+  double tomMax = 0.0;
+  int tomMaxAxis = 0;
+  // TOM_opt,i: the same normal load acting at the polygon centroid (Eq. 34); ΔTOM = TOM − TOM_opt.
+  std::vector<double> tomOpt;
+  std::vector<double> deltaTom;
+  double sigma = 0.0;  // σ = ½ Σ ΔTOM_i² (Eq. 35), N²·m²
+  TipOverStatus status = TipOverStatus::Safe;
+  StatusReason reason = StatusReason::MarginAboveTom2;
+
+  // Zero moment point on the ground, frame M, and its signed distance to each axis
+  // (positive inside the polygon), m.
+  Vec2 zmp = Vec2::Zero();
+  std::vector<double> zmpDistance;
+  double zmpMargin = 0.0;  // smallest zmpDistance
+
+  // Papadopoulos–Rey force-angle: θ_i (rad, negative past axis i) and the measure
+  // β = min_i θ_i · |f_r| (N·rad).
+  std::vector<double> forceAngle;
+  double forceAngleMeasure = 0.0;
+
+  // Moosavian–Alipour moment-height: α_i = I_i · (−TOM_i) with I_i the platform's moment of
+  // inertia about axis i (kg·m² · N·m); the measure is the smallest.
+  std::vector<double> momentHeight;
+  double momentHeightMeasure = 0.0;
+
+  // Normal force at each contact (N): the least-norm distribution that balances the applied
+  // loads, i.e. a rigid chassis on equal springs. Negative means that contact would lift.
+  std::vector<double> supportForces;
+
+  // Wheel–terrain interaction (Eqs. 15–23, Algorithm 1 step 3).
+  Vec2 tractionForce = Vec2::Zero();  // in-plane force the wheels must transmit, frame M, N
+  double normalForce = 0.0;           // total normal force the ground supplies, N
+  bool tractionOk = true;
+  bool icrDefined = false;            // false when ω_z = 0
+  double icrOffsetX = 0.0;            // d_0: ICR x offset from O_R, frame M (Eq. 16), m
+  double icrOffsetY = 0.0;            // b_0: ICR y offset from O_R (Eq. 17), m
+};
+
+// Buffers of one evaluation, sized once for a model. Body 0 is the arm root link, body i
+// (1..n) moves with arm joint i. The recursions work in each body's axis-aligned frame B_i
+// (Model::axisAlignedJoints; B_0 is the arm root's link frame).
+struct Workspace {
+  // Filled by computeArmKinematics (Eqs. 7–10), in frame B_i.
+  std::vector<Mat3> jointRotation;  // B_i's axes in B_{i-1}
+  std::vector<Vec3> jointOffset;    // B_i's origin in B_{i-1}, m
+  std::vector<Vec3> omega;          // angular velocity, rad/s
+  std::vector<Vec3> omegaDot;       // angular acceleration, rad/s²
+  std::vector<Vec3> accelMinusG;    // origin's inertial acceleration minus gravity, m/s²
+  Vec3 gravity = Vec3::Zero();      // g in frame M (Eq. 14), m/s²
+
+  // Filled by computeArmBaseWrench (Eqs. 24–28), in frame B_i.
+  std::vector<Vec3> jointForce;     // force body i-1 exerts on body i (gravity folded in), N
+  std::vector<Vec3> jointMoment;    // its moment about B_i's origin, N·m
+  std::vector<double> subtreeMass;  // mass of bodies i..n and the payload, kg
+  std::vector<Vec3> subtreeMassMoment;  // Σ m c of those bodies about B_i's origin, kg·m
+
+  // Filled by computeBodyPoses only (drawing, tests): link frames in frame M.
+  std::vector<Pose> linkPose;       // body i's link frame (the URDF child link of joint i)
+  Pose toolPose;                    // the tool link frame
+
+  Report report;
+};
+
+[[nodiscard]] Workspace makeWorkspace(const Model& model);
+
+// Velocities and accelerations of the platform and every arm body (Eqs. 1, 7–10, 14–18).
+void computeArmKinematics(const Model& model, const State& state, Workspace& ws);
+// Link poses in frame M at the state's q (Eqs. 2–6); not needed by evaluate().
+void computeBodyPoses(const Model& model, const State& state, Workspace& ws);
+// Recursive Newton–Euler from the payload to the arm root: the wrench the arm exerts on the
+// platform (Eqs. 24–29). Needs computeArmKinematics.
+void computeArmBaseWrench(const Model& model, const State& state, Workspace& ws);
+// The platform's gravity and d'Alembert loads, and the whole robot's mass and COM (Eq. 33).
+void computePlatformLoads(const Model& model, const State& state, Workspace& ws);
+// TOM about every axis, TOM_max, ΔTOM, σ and Algorithm 1's status (Eqs. 30–35). Needs the
+// three functions above and computeWheelTerrain.
+void computeTipOverMoments(const Model& model, const State& state, Workspace& ws);
+// Traction needed against what the ground supplies, and the ICR offsets (Eqs. 15–23).
+void computeWheelTerrain(const Model& model, const State& state, Workspace& ws);
+// ZMP, force-angle, moment-height and support forces from the same applied loads.
+void computeStabilityCriteria(const Model& model, const State& state, Workspace& ws);
+
+// All of the above in order; returns ws.report.
+const Report& evaluate(const Model& model, const State& state, Workspace& ws);
+
+}  // namespace tipover

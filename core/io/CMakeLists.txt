@@ -1,0 +1,14 @@
+# tipover_io: states, scenarios and reports as JSON, simulation results as CSV, shared by the
+# CLI and the GUI. nlohmann_json is a private detail of the .cpp files.
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(tipover_io STATIC
+  src/output_json.cpp
+  src/state_json.cpp
+  src/strict_json.cpp
+  src/scenario_json.cpp
+)
+target_include_directories(tipover_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(tipover_io
+  PUBLIC tipover_core tipover_loader
+  PRIVATE nlohmann_json::nlohmann_json tipover_warnings)

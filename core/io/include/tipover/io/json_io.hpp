@@ -1,0 +1,72 @@
+// The JSON shared by the CLI and the GUI: states in, the robot and the evaluation report out.
+// nlohmann::json stays inside the .cpp files.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "tipover/core/evaluate.hpp"
+#include "tipover/loader/loader.hpp"
+#include "tipover/core/model.hpp"
+#include "tipover/core/state.hpp"
+
+namespace tipover {
+
+// An input file that cannot be used. what() is one line: "<file>: <key>: <problem>", or
+// "<file>: <problem>" when no single key is at fault (an unreadable file).
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, std::string key, const std::string& problem);
+  const std::string& file() const { return file_; }
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string file_;
+  std::string key_;
+};
+
+// A state file is one JSON object; every key is optional and an unknown key is an error:
+//   "q", "qd", "qdd"   one number per arm joint, in the model's joint order
+//                      (rad, rad/s, rad/s²; m, m/s, m/s² for a prismatic joint)
+//   "platform"         {"velocity": [v_x, v_y, ω_z], "acceleration": [...]}: the motion of
+//                      O_M, components in frame M (m/s, rad/s; m/s², rad/s²)
+//   "slope_deg"        θ_m, degrees
+//   "heading_deg"      φ_m, degrees; 0 with a positive slope faces uphill
+//   "payload"          {"mass": kg, "com": [x, y, z]}, com in the tool link's frame (m)
+//   "tool_wrench"      [f_x, f_y, f_z, n_x, n_y, n_z]: the environment on the tool, tool link
+//                      frame, about its origin (N, N·m)
+// A key left out is zero, except a payload key, which takes the model's default payload.
+// Throws InputError naming `fileName` and the key (q[3], platform.velocity[2], ...) for
+// malformed JSON, an unknown or repeated key, a wrong type or length, a number that is not
+// finite, a joint past its limits or a negative mass.
+[[nodiscard]] State parseStateJson(const Model& model, const std::string& text,
+                                   const std::string& fileName);
+// The text of a file ("-": standard input, named "<stdin>"); throws InputError when it cannot
+// be read.
+[[nodiscard]] std::string readInputFile(const std::string& path);
+
+// Reads the file at `path` ("-": standard input, named "<stdin>" in messages) and parses it.
+[[nodiscard]] State readStateFile(const Model& model, const std::string& path);
+
+// The robot without payload, at q = 0, at rest on flat ground: whole mass (kg) and COM
+// (frame M, m), as the core's evaluate computes them.
+struct MassProperties {
+  double mass = 0.0;
+  Vec3 com = Vec3::Zero();
+};
+[[nodiscard]] MassProperties massWithoutPayload(const Model& model);
+
+// Roll, pitch, yaw (rad) of a rotation as URDF writes it: rotation = Rz(yaw) Ry(pitch) Rx(roll).
+[[nodiscard]] Vec3 rollPitchYaw(const Mat3& rotation);
+
+// `tipover model --json`: mass, com, platform_link, arm_root_link, joints, tool_link, frame_M,
+// frame_R, wheels, polygon, detected, warnings. Poses are {"xyz": [...], "rpy": [...]};
+// an unbounded limit is null. Indented JSON text ending in a newline.
+[[nodiscard]] std::string modelJson(const LoadedRobot& robot);
+
+// `tipover eval`: the report of one evaluation, with each axis of the support polygon as its
+// two contact points (axis i runs from polygon[i] to polygon[(i + 1) % n]). Indented JSON
+// text ending in a newline.
+[[nodiscard]] std::string reportJson(const Model& model, const Report& report);
+
+}  // namespace tipover

@@ -1,0 +1,386 @@
+#include "tipover/io/scenario_json.hpp"
+
+#include "strict_json.hpp"
+
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <iostream>
+#include <iterator>
+#include <numbers>
+#include <set>
+#include <stdexcept>
+#include <utility>
+
+#include <unistd.h>
+
+namespace tipover {
+namespace {
+
+namespace fs = std::filesystem;
+using strict_json::describe;
+using strict_json::Json;
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+// Reads the scenario object, naming the file and the key in every complaint.
+class ScenarioReader : strict_json::Reader {
+ public:
+  ScenarioReader(const Model& model, std::string fileName)
+      : Reader(std::move(fileName)), model_(model) {}
+
+  Scenario read(const Json& root) const {
+    requireObject(root, "");
+    rejectUnknownKeys(root, "",
+                      {"robot", "name", "duration", "time_step", "initial", "platform", "arm",
+                       "scheme", "avoidance", "gains", "margins", "rolling_friction"});
+    Scenario scenario;
+    scenario.name = find(root, "name") ? string(*find(root, "name"), "name") : fileName_;
+    if (const Json* v = find(root, "duration")) scenario.duration = number(*v, "duration");
+    if (const Json* v = find(root, "time_step")) scenario.timeStep = number(*v, "time_step");
+    scenario.initial = initialState(root);
+    if (const Json* v = find(root, "platform")) scenario.platform = platform(*v);
+    if (const Json* v = find(root, "arm")) scenario.arm = arm(*v, scenario.initial.q);
+    if (const Json* v = find(root, "scheme")) scenario.scheme = scheme(*v);
+    if (const Json* v = find(root, "avoidance")) {
+      requireObject(*v, "avoidance");
+      rejectUnknownKeys(*v, "avoidance.", {"acceleration_limit", "arm_optimal_rate"});
+      if (const Json* a = find(*v, "acceleration_limit"))
+        scenario.avoidanceAccelerationLimit = number(*a, "avoidance.acceleration_limit");
+      if (const Json* a = find(*v, "arm_optimal_rate"))
+        scenario.armOptimalRate = number(*a, "avoidance.arm_optimal_rate");
+    }
+    if (const Json* v = find(root, "gains")) {
+      requireObject(*v, "gains");
+      rejectUnknownKeys(*v, "gains.", {"joints", "platform"});
+      if (const Json* g = find(*v, "joints")) scenario.overrides.jointGains = jointGains(*g);
+      if (const Json* g = find(*v, "platform")) scenario.overrides.platformGains = vec3(*g, "gains.platform");
+    }
+    if (const Json* v = find(root, "margins")) {
+      requireObject(*v, "margins");
+      rejectUnknownKeys(*v, "margins.", {"tom1", "tom2"});
+      TipOverMargins margins = model_.margins;
+      if (const Json* m = find(*v, "tom1")) margins.tom1 = number(*m, "margins.tom1");
+      if (const Json* m = find(*v, "tom2")) margins.tom2 = number(*m, "margins.tom2");
+      scenario.overrides.margins = margins;
+    }
+    if (const Json* v = find(root, "rolling_friction"))
+      scenario.overrides.rollingFriction = number(*v, "rolling_friction");
+    return scenario;
+  }
+
+ private:
+  int jointIndex(const std::string& name, const std::string& key) const {
+    for (int i = 0; i < model_.jointCount(); ++i)
+      if (model_.joints[static_cast<std::size_t>(i)].name == name) return i;
+    std::string joints;
+    for (const ArmJoint& joint : model_.joints) joints += (joints.empty() ? "" : ", ") + joint.name;
+    fail(key + "." + name, "no arm joint of that name (the arm's joints: " + joints + ")");
+  }
+
+  // One value per joint: an array in the model's joint order, or an object keyed by joint
+  // name in which a joint left out keeps its value in `values`.
+  void perJoint(const Json& value, const std::string& key, Eigen::VectorXd& values) const {
+    if (value.is_object()) {
+      for (const auto& [name, entry] : value.items())
+        values[jointIndex(name, key)] = number(entry, key + "." + name);
+    } else {
+      values = numbers(value, key, static_cast<std::size_t>(model_.jointCount()), "one per arm joint");
+    }
+  }
+
+  State initialState(const Json& root) const {
+    State state = makeState(model_);
+    const Json* initial = find(root, "initial");
+    if (initial == nullptr) return state;
+    requireObject(*initial, "initial");
+    rejectUnknownKeys(*initial, "initial.", {"q", "slope_deg", "heading_deg", "payload", "tool_wrench"});
+    if (const Json* q = find(*initial, "q")) {
+      state.q.setZero();
+      perJoint(*q, "initial.q", state.q);
+    }
+    if (const Json* v = find(*initial, "slope_deg")) state.slope = number(*v, "initial.slope_deg") * kDegree;
+    if (const Json* v = find(*initial, "heading_deg"))
+      state.heading = number(*v, "initial.heading_deg") * kDegree;
+    if (const Json* payload = find(*initial, "payload")) {
+      requireObject(*payload, "initial.payload");
+      rejectUnknownKeys(*payload, "initial.payload.", {"mass", "com"});
+      if (const Json* v = find(*payload, "mass")) state.payload.mass = number(*v, "initial.payload.mass");
+      if (const Json* v = find(*payload, "com")) state.payload.com = vec3(*v, "initial.payload.com");
+    }
+    if (const Json* v = find(*initial, "tool_wrench")) state.toolWrench = numbers(*v, "initial.tool_wrench", 6);
+    return state;
+  }
+
+  PlatformProfile platform(const Json& value) const {
+    if (!value.is_array()) fail("platform", "expected an array of pieces, got " + describe(value));
+    PlatformProfile profile;
+    for (std::size_t s = 0; s < value.size(); ++s) {
+      const std::string key = "platform[" + std::to_string(s) + "]";
+      const Json& piece = value[s];
+      requireObject(piece, key);
+      rejectUnknownKeys(piece, key + ".", {"start", "velocity", "acceleration"});
+      VelocitySegment segment;
+      if (const Json* v = find(piece, "start")) segment.start = number(*v, key + ".start");
+      if (const Json* v = find(piece, "velocity")) segment.velocity = vec3(*v, key + ".velocity");
+      if (const Json* v = find(piece, "acceleration")) segment.acceleration = vec3(*v, key + ".acceleration");
+      profile.segments.push_back(segment);
+    }
+    return profile;
+  }
+
+  ArmTask arm(const Json& value, const Eigen::VectorXd& initialQ) const {
+    requireObject(value, "arm");
+    const Json* type = find(value, "type");
+    if (type == nullptr) fail("arm.type", "missing (one of: hold, joint_trajectory, tool_path)");
+    const std::string kind = string(*type, "arm.type");
+    ArmTask task;
+    if (kind == "hold") {
+      rejectUnknownKeys(value, "arm.", {"type"});
+    } else if (kind == "joint_trajectory") {
+      rejectUnknownKeys(value, "arm.", {"type", "interpolation", "waypoints"});
+      task.kind = ArmTaskKind::JointTrajectory;
+      if (const Json* v = find(value, "interpolation")) {
+        const std::string interpolation = string(*v, "arm.interpolation");
+        if (interpolation == "smooth") {
+          task.interpolation = JointInterpolation::Smooth;
+        } else if (interpolation != "linear") {
+          fail("arm.interpolation", "'" + interpolation + "' is not one of: linear, smooth");
+        }
+      }
+      const Json* waypoints = find(value, "waypoints");
+      if (waypoints == nullptr || !waypoints->is_array())
+        fail("arm.waypoints", "expected an array of {\"time\": s, \"q\": ...}");
+      Eigen::VectorXd previous = initialQ;
+      for (std::size_t w = 0; w < waypoints->size(); ++w) {
+        const std::string key = "arm.waypoints[" + std::to_string(w) + "]";
+        const Json& entry = (*waypoints)[w];
+        requireObject(entry, key);
+        rejectUnknownKeys(entry, key + ".", {"time", "q"});
+        const Json* time = find(entry, "time");
+        const Json* q = find(entry, "q");
+        if (time == nullptr) fail(key + ".time", "missing");
+        if (q == nullptr) fail(key + ".q", "missing");
+        JointWaypoint waypoint;
+        waypoint.time = number(*time, key + ".time");
+        waypoint.q = previous;  // joints left out of an object keep the previous waypoint's q
+        perJoint(*q, key + ".q", waypoint.q);
+        previous = waypoint.q;
+        task.waypoints.push_back(waypoint);
+      }
+    } else if (kind == "tool_path") {
+      rejectUnknownKeys(value, "arm.", {"type", "center", "amplitude", "angular_frequency", "phase",
+                                        "start_at_tool", "gain", "damping"});
+      task.kind = ArmTaskKind::ToolPath;
+      ToolPath& path = task.toolPath;
+      if (const Json* v = find(value, "center")) path.center = vec3(*v, "arm.center");
+      if (const Json* v = find(value, "amplitude")) path.amplitude = vec3(*v, "arm.amplitude");
+      if (const Json* v = find(value, "angular_frequency"))
+        path.angularFrequency = vec3(*v, "arm.angular_frequency");
+      if (const Json* v = find(value, "phase")) path.phase = vec3(*v, "arm.phase");
+      if (const Json* v = find(value, "start_at_tool")) {
+        if (!v->is_boolean()) fail("arm.start_at_tool", "expected true or false, got " + describe(*v));
+        path.startAtTool = v->get<bool>();
+      }
+      if (const Json* v = find(value, "gain")) task.inverseKinematics.gain = number(*v, "arm.gain");
+      if (const Json* v = find(value, "damping")) task.inverseKinematics.damping = number(*v, "arm.damping");
+    } else {
+      fail("arm.type", "'" + kind + "' is not one of: hold, joint_trajectory, tool_path");
+    }
+    return task;
+  }
+
+  AvoidanceScheme scheme(const Json& value) const {
+    if (!value.is_number_integer() || value.get<long>() < 1 || value.get<long>() > 3) {
+      fail("scheme", "expected 1 (arm held), 2 (arm adjustment) or 3 (arm and platform), got " +
+                         describe(value));
+    }
+    return static_cast<AvoidanceScheme>(value.get<int>());
+  }
+
+  std::vector<double> jointGains(const Json& value) const {
+    Eigen::VectorXd gains = Eigen::Map<const Eigen::VectorXd>(
+        model_.avoidance.jointGains.data(), static_cast<Eigen::Index>(model_.avoidance.jointGains.size()));
+    if (value.is_number()) {
+      gains.setConstant(number(value, "gains.joints"));
+    } else {
+      perJoint(value, "gains.joints", gains);
+    }
+    return {gains.data(), gains.data() + gains.size()};
+  }
+
+  const Model& model_;
+};
+
+}  // namespace
+
+ScenarioRobot parseScenarioRobot(const std::string& text, const std::string& fileName) {
+  const Json root = strict_json::parse(text, fileName);
+  ScenarioRobot robot;
+  if (!root.is_object()) return robot;  // parseScenarioJson names the problem
+  const auto it = root.find("robot");
+  if (it == root.end()) return robot;
+  const Json& value = *it;
+  const fs::path folder = fs::path(fileName).parent_path();
+  const auto relative = [&](const std::string& path) {
+    std::error_code ignored;
+    const fs::path candidate = folder / path;
+    return fs::path(path).is_relative() && fs::exists(candidate, ignored) ? candidate.string() : path;
+  };
+  const auto stringAt = [&](const Json& v, const std::string& key) {
+    if (!v.is_string() || v.get<std::string>().empty())
+      throw InputError(fileName, key, "expected a non-empty string, got " + describe(v));
+    return v.get<std::string>();
+  };
+  if (!value.is_object()) throw InputError(fileName, "robot", "expected an object, got " + describe(value));
+  for (const auto& [key, entry] : value.items()) {
+    if (key == "model") {
+      robot.model = relative(stringAt(entry, "robot.model"));
+    } else if (key == "profile") {
+      robot.profile = relative(stringAt(entry, "robot.profile"));
+    } else if (key == "package_paths") {
+      if (!entry.is_array())
+        throw InputError(fileName, "robot.package_paths", "expected an array of strings, got " + describe(entry));
+      for (std::size_t i = 0; i < entry.size(); ++i)
+        robot.packagePaths.push_back(relative(stringAt(entry[i], "robot.package_paths[" + std::to_string(i) + "]")));
+    } else {
+      throw InputError(fileName, "robot." + key, "unknown key (expected one of: model, profile, package_paths)");
+    }
+  }
+  if (robot.model.empty()) throw InputError(fileName, "robot.model", "missing");
+  return robot;
+}
+
+Scenario parseScenarioJson(const Model& model, const std::string& text, const std::string& fileName) {
+  const Json root = strict_json::parse(text, fileName);
+  Scenario scenario = ScenarioReader(model, fileName).read(root);
+  try {
+    validateScenario(applyOverrides(model, scenario.overrides), scenario);
+  } catch (const std::invalid_argument& error) {
+    throw InputError(fileName, "", error.what());
+  }
+  return scenario;
+}
+
+std::string shortestNumber(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return {buffer, result.ptr};
+}
+
+std::string simulationCsv(const Model& model, const SimulationHistory& history) {
+  const int n = model.jointCount();
+  const int axes = model.axisCount();
+  std::string csv = "t";
+  const auto header = [&](const char* prefix, int count) {
+    for (int i = 1; i <= count; ++i) {
+      csv += ',';
+      csv += prefix;
+      csv += std::to_string(i);
+    }
+  };
+  header("q", n);
+  header("qd", n);
+  csv += ",v_x,v_y,w_z";
+  header("tom_", axes);
+  header("dtom_", axes);
+  csv += ",sigma,sqrt_sigma";
+  header("support_", axes);
+  csv += ",status\n";
+  const auto add = [&csv](double value) {
+    csv += shortestNumber(value);
+    csv += ',';
+  };
+  for (int k = 0; k < history.samples(); ++k) {
+    const auto s = static_cast<std::size_t>(k);
+    add(history.time[s]);
+    for (int i = 0; i < n; ++i) add(history.q(i, k));
+    for (int i = 0; i < n; ++i) add(history.qd(i, k));
+    for (int i = 0; i < 3; ++i) add(history.platformVelocity(i, k));
+    for (int i = 0; i < axes; ++i) add(history.tom(i, k));
+    for (int i = 0; i < axes; ++i) add(history.deltaTom(i, k));
+    add(history.sigma[s]);
+    add(history.sqrtSigma[s]);
+    for (int i = 0; i < axes; ++i) add(history.supportForces(i, k));
+    csv += toString(history.status[s]);
+    csv += '\n';
+  }
+  return csv;
+}
+
+std::string simulationSummaryJson(const Scenario& scenario, const SimulationSummary& summary,
+                                  double secondsPerStep) {
+  nlohmann::ordered_json json;
+  json["scenario"] = scenario.name;
+  json["duration"] = summary.duration;
+  json["steps"] = summary.steps;
+  json["samples"] = summary.steps + 1;
+  json["max_abs_delta_tom"] = summary.maxAbsDeltaTom;
+  json["tom_max"] = summary.tomMax;
+  json["rms_sqrt_sigma"] = summary.rmsSqrtSigma;
+  json["mean_sqrt_sigma"] = summary.meanSqrtSigma;
+  json["stable"] = summary.stable;
+  json["stop_requested"] = summary.stopRequested;
+  if (scenario.arm.kind == ArmTaskKind::ToolPath) json["max_tool_error"] = summary.maxToolError;
+  if (secondsPerStep >= 0.0) json["seconds_per_step"] = secondsPerStep;
+  return json.dump(2) + "\n";
+}
+
+std::string table3Json(const std::vector<Table3Comparison>& rows) {
+  const auto columns = [](double maxAbsDeltaTom, double tomMax, double rmsSqrtSigma, bool stable) {
+    nlohmann::ordered_json side;
+    side["max_abs_delta_tom"] = maxAbsDeltaTom;
+    side["tom_max"] = tomMax;
+    side["rms_sqrt_sigma"] = rmsSqrtSigma;
+    side["stable"] = stable;
+    return side;
+  };
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const Table3Comparison& row : rows) {
+    nlohmann::ordered_json entry;
+    entry["case"] = row.paper.caseNumber;
+    entry["scheme"] = static_cast<int>(row.paper.scheme);
+    entry["ours"] = columns(row.ours.maxAbsDeltaTom, row.ours.tomMax, row.ours.rmsSqrtSigma,
+                            row.ours.stable);
+    entry["paper"] = columns(row.paper.maxAbsDeltaTom, row.paper.tomMax, row.paper.rmsSqrtSigma,
+                             row.paper.stable);
+    list.push_back(entry);
+  }
+  nlohmann::ordered_json result;
+  result["rows"] = list;
+  return result.dump(2) + "\n";
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const fs::path target(path);
+  std::string temporaryName = ".";
+  temporaryName += target.filename().string();
+  temporaryName += ".";
+  temporaryName += std::to_string(getpid());
+  temporaryName += ".tmp";
+  const fs::path temporary = target.parent_path() / temporaryName;
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path, "", std::string("cannot write: ") + std::strerror(errno));
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(temporary, ignored);
+      throw InputError(path, "", "cannot write the file");
+    }
+  }
+  std::error_code error;
+  fs::rename(temporary, target, error);
+  if (error) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw InputError(path, "", "cannot write: " + error.message());
+  }
+}
+
+}  // namespace tipover

@@ -1,0 +1,4 @@
+# The `tipover` program, run as a user runs it; the paper's cases through it.
+find_package(nlohmann_json 3 REQUIRED)
+tipover_add_cli_test(test_cli SOURCES test_cli.cpp LIBS tipover_io nlohmann_json::nlohmann_json)
+tipover_add_cli_test(test_paper_cases SOURCES test_paper_cases.cpp LIBS tipover_io)

@@ -1,0 +1,109 @@
+// Our Newton–Euler recursion against orocos KDL's ChainIdSolver_RNE (a second, independent
+// implementation, Featherstone's formulation) on a static platform: the arm's joint torques
+// and the wrench it exerts on the platform, for random states of the paper robot and of
+// random arms (revolute and prismatic joints, rotated joint frames, payload, tool wrench).
+//
+// KDL's base cannot move, so the platform is at rest; the slope still turns gravity in M.
+// KDL returns joint torques only: six massless virtual joints at the chain's root (see
+// bench/kdl_arm.hpp) turn the base wrench into torques KDL reports.
+#include <gtest/gtest.h>
+
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/jntarray.hpp>
+#include <string>
+#include <vector>
+
+#include "support/kdl_arm.hpp"
+#include "support/random_model.hpp"
+#include "tipover/core/evaluate.hpp"
+#include "tipover/loader/loader.hpp"
+
+namespace tipover {
+namespace {
+
+constexpr double kRelativeTolerance = 1e-9;
+
+struct KdlResult {
+  Vec3 platformForceOnArm;   // frame R
+  Vec3 platformMomentOnArm;  // about O_R, frame R
+  Eigen::VectorXd jointTorques;
+};
+
+KdlResult kdlInverseDynamics(const Model& model, const State& state, const Vec3& gravity) {
+  const KDL::Chain chain = kdlArmChain(model, state.payload, true);
+  const unsigned joints = chain.getNrOfJoints();
+  KDL::JntArray q(joints), qd(joints), qdd(joints), torques(joints);
+  for (int i = 0; i < model.jointCount(); ++i) {
+    q(kKdlVirtualBaseJoints + i) = state.q[i];
+    qd(kKdlVirtualBaseJoints + i) = state.qd[i];
+    qdd(kKdlVirtualBaseJoints + i) = state.qdd[i];
+  }
+  KDL::ChainIdSolver_RNE solver(chain, kdlVector(gravity));
+  const int status =
+      solver.CartToJnt(q, qd, qdd, kdlExternalWrenches(chain, model, state.toolWrench), torques);
+  EXPECT_GE(status, 0) << "KDL's RNE failed";
+  KdlResult result;
+  result.platformForceOnArm = torques.data.segment<3>(0);
+  result.platformMomentOnArm = torques.data.segment<3>(3);
+  result.jointTorques = torques.data.tail(model.jointCount());
+  return result;
+}
+
+// Ours: the joint torque is the transmitted wrench projected on the joint axis (moment for
+// a revolute joint, force for a prismatic one), both in the body's axis-aligned frame B_i.
+Eigen::VectorXd ourJointTorques(const Model& model, const Workspace& ws) {
+  Eigen::VectorXd torques(model.jointCount());
+  for (int i = 0; i < model.jointCount(); ++i) {
+    const ArmJoint& joint = model.joints[i];
+    const Vec3 axisInB =
+        model.axisAlignedJoints[i].axisFrameInLink.transpose() * joint.axis.normalized();
+    const Vec3& transmitted =
+        joint.type == JointType::Revolute ? ws.jointMoment[i + 1] : ws.jointForce[i + 1];
+    torques[i] = axisInB.dot(transmitted);
+  }
+  return torques;
+}
+
+void expectRelativelyClose(const Eigen::VectorXd& kdl, const Eigen::VectorXd& ours,
+                           const std::string& what) {
+  EXPECT_LE((kdl - ours).norm(), kRelativeTolerance * ours.norm())
+      << what << "\n  KDL:  " << kdl.transpose() << "\n  ours: " << ours.transpose();
+}
+
+void expectAgreement(const Model& model, State state, const std::string& label) {
+  state.platform = PlatformMotion{};
+  Workspace ws = makeWorkspace(model);
+  computeArmKinematics(model, state, ws);
+  computeArmBaseWrench(model, state, ws);
+  const KdlResult kdl = kdlInverseDynamics(model, state, ws.gravity);
+
+  // KDL gives what the platform exerts on the arm; the report holds the arm on the platform.
+  expectRelativelyClose(kdl.platformForceOnArm, -ws.report.baseForce, label + ": base force");
+  expectRelativelyClose(kdl.platformMomentOnArm, -ws.report.baseMoment, label + ": base moment");
+  expectRelativelyClose(kdl.jointTorques, ourJointTorques(model, ws), label + ": joint torques");
+}
+
+TEST(KdlAgreement, PaperRobotOnAStaticPlatform) {
+  const std::string urdf = builtinModelUrdf("paper-wmm");
+  ASSERT_FALSE(urdf.empty()) << "the built-in model paper-wmm was not found";
+  LoadOptions options;
+  options.urdfPath = urdf;
+  const Model model = loadRobot(options).model;
+  test::Rng rng(2019);
+  for (int trial = 0; trial < 200; ++trial) {
+    expectAgreement(model, test::randomMovingState(model, rng),
+                    "paper-wmm, trial " + std::to_string(trial));
+  }
+}
+
+TEST(KdlAgreement, RandomArmsOnAStaticPlatform) {
+  test::Rng rng(1905);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Model model = test::randomModel(rng);
+    expectAgreement(model, test::randomMovingState(model, rng),
+                    "random arm, trial " + std::to_string(trial));
+  }
+}
+
+}  // namespace
+}  // namespace tipover

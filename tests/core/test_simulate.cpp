@@ -1,0 +1,256 @@
+// The closed-loop simulator: its Jacobian against finite differences of the forward
+// kinematics, the recorded rates and accelerations against finite differences of the
+// recorded motion, trajectories and profiles against their closed forms, limits, and the
+// scenario checks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "tipover/core/evaluate.hpp"
+#include "support/allocation_counter.hpp"
+#include "support/paper_robot.hpp"
+#include "tipover/loader/loader.hpp"
+#include "tipover/core/paper_cases.hpp"
+#include "tipover/core/simulate.hpp"
+
+namespace tipover {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+using test_support::paperRobot;
+
+Eigen::VectorXd q0() {
+  Eigen::VectorXd q(6);
+  q << kPi / 12, kPi / 2, -2 * kPi / 3, 0.0, kPi / 6, 0.0;
+  return q;
+}
+
+// At rest on flat ground at q0, arm held, v_x = 0.1 m/s, no avoidance, 0.2 s.
+Scenario cruise() {
+  Scenario scenario;
+  scenario.initial = makeState(paperRobot());
+  scenario.initial.q = q0();
+  scenario.platform.segments = {{0.0, Vec3(0.1, 0.0, 0.0), Vec3::Zero()}};
+  scenario.duration = 0.2;
+  return scenario;
+}
+
+Vec3 toolPosition(const Model& model, const Eigen::VectorXd& q) {
+  State state = makeState(model);
+  state.q = q;
+  Workspace ws = makeWorkspace(model);
+  computeBodyPoses(model, state, ws);
+  return ws.toolPose.translation;
+}
+
+std::string invalidMessage(const Scenario& scenario) {
+  try {
+    validateScenario(paperRobot(), scenario);
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(ToolJacobian, MatchesCentralDifferencesOfTheForwardKinematics) {
+  const Model& model = paperRobot();
+  Eigen::VectorXd q = q0();
+  for (const Eigen::VectorXd& offset :
+       {Eigen::VectorXd::Zero(6).eval(),
+        (Eigen::VectorXd(6) << 0.4, -0.7, 0.9, 1.1, -0.6, 0.3).finished()}) {
+    q = q0() + offset;
+    State state = makeState(model);
+    state.q = q;
+    Workspace ws = makeWorkspace(model);
+    computeBodyPoses(model, state, ws);
+    Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian(3, 6);
+    toolPositionJacobian(model, ws, jacobian);
+    constexpr double h = 1e-6;
+    for (int j = 0; j < 6; ++j) {
+      Eigen::VectorXd plus = q, minus = q;
+      plus[j] += h;
+      minus[j] -= h;
+      const Vec3 difference = (toolPosition(model, plus) - toolPosition(model, minus)) / (2 * h);
+      EXPECT_LT((jacobian.col(j) - difference).norm(), 1e-8) << "joint " << j;
+    }
+  }
+}
+
+TEST(Simulate, ConstantVelocityWithTheArmHeldKeepsTomConstant) {
+  const Simulation run = simulate(paperRobot(), cruise());
+  const SimulationHistory& h = run.history;
+  ASSERT_EQ(h.samples(), 201);
+  for (int k = 0; k < h.samples(); ++k) {
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(h.tom(i, k), h.tom(i, 0)) << "sample " << k;
+    EXPECT_EQ(h.qd.col(k).norm(), 0.0);
+    EXPECT_EQ(h.platformAcceleration.col(k).norm(), 0.0);
+  }
+  // docs/theory.md, hand computation at q0 on flat ground: TOA12 −412.99, TOA24 −441.23,
+  // TOA43 −616.35, TOA31 −517.47 N·m (a constant velocity adds no load).
+  EXPECT_NEAR(h.tom(0, 0), -412.99, 0.01);
+  EXPECT_NEAR(h.tom(1, 0), -441.23, 0.01);
+  EXPECT_NEAR(h.tom(2, 0), -616.35, 0.01);
+  EXPECT_NEAR(h.tom(3, 0), -517.47, 0.01);
+  EXPECT_TRUE(run.summary.stable);
+  EXPECT_EQ(run.summary.steps, 200);
+}
+
+// qd_k = (q_{k+1} − q_k)/Δt, qdd_k = (qd_k − qd_{k−1})/Δt, ξ̇_k = (ξ_{k+1} − ξ_k)/Δt, and the
+// recorded loads are those of the recorded state.
+void expectConsistentHistory(const Model& model, const Scenario& scenario, const Simulation& run) {
+  const SimulationHistory& h = run.history;
+  const double dt = scenario.timeStep;
+  for (int k = 0; k + 1 < h.samples(); ++k) {
+    const Eigen::VectorXd rate = (h.q.col(k + 1) - h.q.col(k)) / dt;
+    EXPECT_LT((rate - h.qd.col(k)).cwiseAbs().maxCoeff(), 1e-9) << "sample " << k;
+    if (k > 0) {
+      const Eigen::VectorXd acceleration = (h.qd.col(k) - h.qd.col(k - 1)) / dt;
+      EXPECT_LT((acceleration - h.qdd.col(k)).cwiseAbs().maxCoeff(), 1e-6) << "sample " << k;
+    }
+    const Vec3 platformAcceleration = (h.platformVelocity.col(k + 1) - h.platformVelocity.col(k)) / dt;
+    EXPECT_LT((platformAcceleration - h.platformAcceleration.col(k)).cwiseAbs().maxCoeff(), 1e-9);
+  }
+  Workspace ws = makeWorkspace(model);
+  for (int k : {0, h.samples() / 3, h.samples() - 1}) {
+    const State state = recordedState(scenario, h, k);
+    const Report& report = evaluate(run.model, state, ws);
+    for (int i = 0; i < model.axisCount(); ++i) EXPECT_NEAR(report.tom[i], h.tom(i, k), 1e-9);
+    EXPECT_NEAR(report.sigma, h.sigma[static_cast<std::size_t>(k)], 1e-6);
+  }
+}
+
+TEST(Simulate, RecordedRatesAndAccelerationsAreThoseOfTheIntegratedMotion) {
+  const Model& model = paperRobot();
+  for (const Scenario& scenario : {paperCase(model, 3, AvoidanceScheme::ArmAdjustment),
+                                   paperCase(model, 2, AvoidanceScheme::ArmAdjustment)}) {
+    Scenario shorter = scenario;
+    shorter.duration = 0.3;
+    SCOPED_TRACE(shorter.name);
+    expectConsistentHistory(model, shorter, simulate(model, shorter));
+  }
+}
+
+TEST(Simulate, TurningOnASlopeIntegratesTheHeading) {
+  Scenario scenario = cruise();
+  scenario.initial.slope = 5.0 * kPi / 180;
+  scenario.platform.segments = {{0.0, Vec3(0.1, 0.0, 0.2), Vec3(0.0, 0.0, 0.5)}};
+  const Simulation run = simulate(paperRobot(), scenario);
+  const SimulationHistory& h = run.history;
+  for (int k = 0; k < h.samples(); ++k) {
+    const double t = h.time[static_cast<std::size_t>(k)];
+    EXPECT_NEAR(h.platformVelocity(2, k), 0.2 + 0.5 * t, 1e-12);
+    EXPECT_NEAR(h.heading[static_cast<std::size_t>(k)], 0.2 * t + 0.25 * t * t, 1e-12);  // ∫ω dt
+  }
+  expectConsistentHistory(paperRobot(), scenario, run);
+}
+
+TEST(Simulate, JointWaypointsArePassedOnTime) {
+  Scenario scenario = cruise();
+  scenario.duration = 1.0;
+  scenario.arm.kind = ArmTaskKind::JointTrajectory;
+  Eigen::VectorXd first = q0(), second = q0();
+  first[0] += 0.2;
+  first[4] -= 0.1;
+  second[1] -= 0.3;
+  scenario.arm.waypoints = {{0.4, first}, {0.8, second}};
+  for (JointInterpolation interpolation : {JointInterpolation::Linear, JointInterpolation::Smooth}) {
+    scenario.arm.interpolation = interpolation;
+    const SimulationHistory h = simulate(paperRobot(), scenario).history;
+    EXPECT_LT((h.q.col(400) - first).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((h.q.col(800) - second).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((h.q.col(1000) - second).cwiseAbs().maxCoeff(), 1e-12);
+    // Halfway between the waypoints both interpolations are at the mean.
+    EXPECT_LT((h.q.col(600) - 0.5 * (first + second)).cwiseAbs().maxCoeff(), 1e-12);
+    if (interpolation == JointInterpolation::Linear) {
+      EXPECT_NEAR(h.qd(0, 100), 0.2 / 0.4, 1e-9);
+    } else {
+      // 3s² − 2s³ has zero slope at the waypoints: over the first period after one the
+      // largest joint change (0.3 rad) moves by 0.3 · 3s² with s = Δt / 0.4 s.
+      const double s = 1e-3 / 0.4;
+      EXPECT_NEAR(h.qd.col(400).cwiseAbs().maxCoeff(), 0.3 * (3 * s * s - 2 * s * s * s) / 1e-3, 1e-9);
+    }
+  }
+}
+
+TEST(Simulate, RatesAndPositionsStayWithinTheLimits) {
+  const Model& model = paperRobot();
+  Scenario scenario = cruise();
+  scenario.duration = 1.0;
+  scenario.arm.kind = ArmTaskKind::JointTrajectory;
+  Eigen::VectorXd target = q0();
+  target[1] = model.joints[1].upperLimit;  // 0.52 rad in 0.1 s: 5.2 rad/s asked, 2 allowed
+  scenario.arm.waypoints = {{0.1, target}};
+  const SimulationHistory h = simulate(model, scenario).history;
+  double fastest = 0.0;
+  for (int k = 0; k < h.samples(); ++k) {
+    for (int i = 0; i < 6; ++i) {
+      EXPECT_LE(std::abs(h.qd(i, k)), model.joints[i].velocityLimit);
+      EXPECT_GE(h.q(i, k), model.joints[i].lowerLimit);
+      EXPECT_LE(h.q(i, k), model.joints[i].upperLimit);
+    }
+    fastest = std::max(fastest, h.qd(1, k));
+  }
+  EXPECT_EQ(fastest, model.joints[1].velocityLimit);
+  EXPECT_EQ(h.q(1, h.samples() - 1), model.joints[1].upperLimit);  // reached, not passed
+}
+
+TEST(Simulate, PlatformVelocityIsClampedToItsLimits) {
+  Scenario scenario = cruise();
+  scenario.duration = 1.0;
+  scenario.platform.segments = {{0.0, Vec3(0.3, 0.0, 0.0), Vec3(0.5, 0.0, 0.0)}};
+  const Model& model = paperRobot();
+  const SimulationHistory h = simulate(model, scenario).history;
+  EXPECT_NEAR(h.platformVelocity(0, 100), 0.35, 1e-12);
+  EXPECT_EQ(h.platformVelocity(0, 1000), model.avoidance.platformVelocityMax.x());
+}
+
+TEST(Simulate, AllocatesNothingPerStep) {
+  if (!test_support::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting needs glibc and no AddressSanitizer";
+  const Model& model = paperRobot();
+  for (const Scenario& preset : {paperCase(model, 2, AvoidanceScheme::ArmAdjustment),
+                                 paperCase(model, 4, AvoidanceScheme::ArmAndPlatform)}) {
+    long counts[2] = {0, 0};
+    const double durations[2] = {0.25, 1.0};
+    for (int run = 0; run < 2; ++run) {
+      Scenario scenario = preset;
+      scenario.duration = durations[run];
+      const test_support::AllocationCount allocations;
+      const Simulation simulation = simulate(model, scenario);
+      counts[run] = allocations.count();
+      EXPECT_EQ(simulation.history.samples(), static_cast<int>(durations[run] * 1000) + 1);
+    }
+    EXPECT_EQ(counts[0], counts[1]) << preset.name;
+  }
+}
+
+TEST(ValidateScenario, NamesTheOffendingValue) {
+  Scenario scenario = cruise();
+  scenario.timeStep = 0.0;
+  EXPECT_NE(invalidMessage(scenario).find("time_step"), std::string::npos);
+
+  scenario = cruise();
+  scenario.initial.q[2] = -2.5;
+  EXPECT_NE(invalidMessage(scenario).find("joint_3"), std::string::npos) << invalidMessage(scenario);
+
+  scenario = cruise();
+  scenario.arm.kind = ArmTaskKind::JointTrajectory;
+  scenario.arm.waypoints = {{0.5, q0()}, {0.4, q0()}};
+  EXPECT_NE(invalidMessage(scenario).find("arm.waypoints[1].time"), std::string::npos);
+
+  scenario = cruise();
+  scenario.platform.segments = {{0.0, Vec3(0.5, 0.0, 0.0), Vec3::Zero()}};
+  EXPECT_NE(invalidMessage(scenario).find("platform[0].velocity[0]"), std::string::npos);
+
+  ScenarioOverrides overrides;
+  overrides.jointGains = std::vector<double>(5, 1e-4);
+  EXPECT_THROW((void)applyOverrides(paperRobot(), overrides), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tipover

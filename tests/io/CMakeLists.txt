@@ -1,0 +1,2 @@
+find_package(nlohmann_json 3 REQUIRED)
+tipover_add_test(test_state_json SOURCES test_state_json.cpp LIBS tipover_io nlohmann_json::nlohmann_json)

@@ -1,0 +1,4 @@
+# URDF and profile loading; the shared models' truths are computed with urdfdom directly.
+find_package(urdfdom REQUIRED)
+tipover_add_test(test_loader SOURCES test_loader.cpp LIBS tipover_loader)
+tipover_add_test(test_shared_models SOURCES test_shared_models.cpp LIBS tipover_loader urdfdom::urdfdom_model)

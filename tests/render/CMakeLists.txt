@@ -1,0 +1,7 @@
+# The renderer drawn through OSMesa (no display, no Qt).
+find_library(OSMESA_LIBRARY OSMesa)
+if(OSMESA_LIBRARY)
+  tipover_add_test(test_renderer SOURCES test_renderer.cpp LIBS tipover_render tipover_io ${OSMESA_LIBRARY})
+else()
+  message(STATUS "OSMesa not found (libosmesa6-dev): test_renderer is not built")
+endif()

@@ -1,0 +1,27 @@
+// Counting heap allocations, to show a hot path makes none. The counter interposes glibc's
+// malloc family, so Eigen's buffers (std::malloc) and operator new (which calls malloc) are
+// both seen. Under AddressSanitizer, which owns malloc, counting is not available.
+#pragma once
+
+namespace tipover::test_support {
+
+// False where counting is not possible (not glibc, or under a sanitizer that owns malloc);
+// tests then skip, saying why.
+[[nodiscard]] bool allocationCountingAvailable();
+
+// Counts the allocations this thread makes while it is alive.
+class AllocationCount {
+ public:
+  AllocationCount();
+  ~AllocationCount();
+  AllocationCount(const AllocationCount&) = delete;
+  AllocationCount& operator=(const AllocationCount&) = delete;
+
+  [[nodiscard]] long count() const;
+
+ private:
+  long start_;
+  bool wasCounting_;
+};
+
+}  // namespace tipover::test_support

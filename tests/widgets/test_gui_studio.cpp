@@ -1,0 +1,225 @@
+// Tipover Studio's window on the offscreen platform: what the panels show is what the core
+// returns for the same state, computed here independently with a workspace of our own.
+#include "tipover/core/avoidance.hpp"
+#include "tipover/core/evaluate.hpp"
+#include "tipover/io/json_io.hpp"
+#include "tipover/loader/loader.hpp"
+#include "tipover/widgets/main_window.hpp"
+#include "tipover/widgets/panels.hpp"
+#include "tipover/widgets/result_views.hpp"
+#include "tipover/widgets/robot_view.hpp"
+#include "tipover/widgets/sigma_history.hpp"
+#include "tipover/widgets/studio_document.hpp"
+
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLabel>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+using namespace tipover;
+using namespace tipover::studio;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// The paper robot's q0 with joint `joint` moved to `degrees`, evaluated by the core.
+struct CoreTruth {
+  LoadedRobot robot;
+  State state;
+  Workspace ws;
+  AvoidanceWorkspace avoidance;
+};
+
+CoreTruth truthFor(const State& state) {
+  CoreTruth t{loadRobot({builtinModelUrdf("paper-wmm"), "", {}}), state, {}, {}};
+  t.ws = makeWorkspace(t.robot.model);
+  t.avoidance = makeAvoidanceWorkspace(t.robot.model);
+  evaluate(t.robot.model, t.state, t.ws);
+  return t;
+}
+}  // namespace
+
+class StudioWindowTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+  void movingAJointSliderUpdatesBarsPolygonAndSuggestions() {
+    MainWindow window;
+    QVERIFY2(window.openModel("paper-wmm", {}, true), qPrintable(window.lastError()));
+    window.resize(1400, 900);
+    StudioDocument* document = window.document();
+
+    // Joint 2 from 90° to 60° through its slider (0.1° steps).
+    QSlider* slider = window.jointPanel()->slider(1);
+    QCOMPARE(slider->value(), 900);
+    slider->setValue(600);
+    QCOMPARE(window.jointPanel()->positionBox(1)->value(), 60.0);
+
+    State expected = readStateFile(document->model(), std::string(TIPOVER_SOURCE_MODELS_DIR) + "/paper-wmm/states/q0-rest.json");
+    expected.q[1] = 60.0 * kPi / 180.0;
+    CoreTruth truth = truthFor(expected);
+    QVERIFY(std::abs(document->state().q[1] - expected.q[1]) < 1e-12);
+    const Report& report = truth.ws.report;
+    const TipOverMargins& margins = truth.robot.model.margins;
+
+    // TOM bars: one per axis, the core's value, in the set of its state.
+    window.tomBars()->refreshNow();
+    QCOMPARE(static_cast<int>(report.tom.size()), 4);
+    for (int i = 0; i < 4; ++i) {
+      QVERIFY2(std::abs(window.tomBars()->barValue(i) - report.tom[i]) < 1e-9, qPrintable(QString::number(i)));
+      QCOMPARE(window.tomBars()->barState(i), axisState(report.tom[i], margins));
+    }
+
+    // Polygon view: each axis labelled with the core's TOM; the ZMP drawn where the core puts it.
+    const QStringList labels = window.polygonView()->axisLabels();
+    QCOMPARE(labels.size(), 4);
+    for (int i = 0; i < 4; ++i) QCOMPARE(labels[i], QString("%1 N·m").arg(report.tom[i], 0, 'f', 1));
+    const QImage polygon = window.polygonView()->grab().toImage();
+    const QPointF zmp = window.polygonView()->toWidget(report.zmp) * polygon.devicePixelRatio();
+    const QColor atZmp = polygon.pixelColor(zmp.toPoint());
+    QVERIFY2(atZmp.red() > 180 && atZmp.green() < 80 && atZmp.blue() > 150, qPrintable(atZmp.name()));
+
+    // Suggestions: Algorithm 1's answer for the same state.
+    const Suggestion& suggestion = suggestAvoidance(truth.robot.model, expected, document->avoidanceOptions(), truth.avoidance);
+    QCOMPARE(window.avoidancePanel()->actionLabel()->text(), QString::fromUtf8(toString(suggestion.action)));
+    QTableWidget* table = window.avoidancePanel()->table();
+    QCOMPARE(table->item(0, 1)->text(), QString::number(suggestion.sigma, 'f', 0));
+    QCOMPARE(table->item(0, 2)->text(), QString::number(suggestion.expectedSigma, 'f', 0));
+    QCOMPARE(table->item(2, 1)->text(), QString::number(report.tomMax, 'f', 2));
+
+    // Criteria: TOM_max and the ZMP margin as the core gives them.
+    QTableWidget* criteria = window.criteriaPanel()->table();
+    QVERIFY(criteria->item(0, 1)->text().startsWith(QString::number(report.tomMax, 'f', 1)));
+    QCOMPARE(criteria->item(2, 1)->text(), QString("%1 m").arg(report.zmpMargin, 0, 'f', 3));
+  }
+
+  void applyingAvoidanceLowersSigma() {
+    MainWindow window;
+    QVERIFY(window.openModel("paper-wmm", {}, true));
+    StudioDocument* document = window.document();
+    const double before = document->report().sigma;
+    QVERIFY(document->suggestion().action == AvoidanceAction::AdjustArm);
+    document->applyAvoidance(50);
+    QVERIFY2(document->report().sigma < before, qPrintable(QString("%1 -> %2").arg(before).arg(document->report().sigma)));
+  }
+
+  void sessionSaveAndOpenRoundTrip() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("session.json");
+    State saved;
+    Camera camera;
+    {
+      MainWindow window;
+      QVERIFY(window.openModel("paper-wmm", {}, true));
+      StudioDocument* document = window.document();
+      document->setJointPosition(0, 0.4);
+      document->setJointRate(2, -0.3);
+      document->setSlope(3.0 * kPi / 180.0);
+      document->setHeading(30.0 * kPi / 180.0);
+      document->setPlatformVelocity(Vec3(0.2, 0.0, 0.1));
+      document->setPayload({2.5, Vec3(0.0, 0.01, 0.07)});
+      QVERIFY(document->isModified());
+      camera = Camera::framing(Eigen::Vector3f(0.1f, 0.2f, 0.3f), 0.8f, Camera::Preset::Side);
+      window.robotView()->setCamera(camera);
+      QVERIFY(window.saveSession(path));
+      QVERIFY(!document->isModified());
+      saved = document->state();
+    }
+    MainWindow reopened;
+    QVERIFY2(reopened.openSession(path, true), qPrintable(reopened.lastError()));
+    const State& s = reopened.document()->state();
+    for (int i = 0; i < s.q.size(); ++i) {
+      QVERIFY(std::abs(s.q[i] - saved.q[i]) < 1e-12);
+      QVERIFY(std::abs(s.qd[i] - saved.qd[i]) < 1e-12);
+    }
+    QVERIFY(std::abs(s.slope - saved.slope) < 1e-12);
+    QVERIFY(std::abs(s.heading - saved.heading) < 1e-12);
+    QVERIFY((s.platform.velocity - saved.platform.velocity).norm() < 1e-12);
+    QCOMPARE(s.payload.mass, saved.payload.mass);
+    QVERIFY((s.payload.com - saved.payload.com).norm() < 1e-12);
+    QVERIFY((reopened.robotView()->camera().target - camera.target).norm() < 1e-6f);
+    QCOMPARE(reopened.robotView()->camera().yaw, camera.yaw);
+    QVERIFY(!reopened.document()->isModified());
+  }
+
+  void shippedNearTippingSessionOpens() {
+    MainWindow window;
+    QVERIFY2(window.openSession(TIPOVER_SESSIONS_DIR "/paper-wmm-near-tipping.json", true), qPrintable(window.lastError()));
+    const State& s = window.document()->state();
+    QCOMPARE(s.q[2], -0.2);
+    QCOMPARE(s.platform.acceleration.x(), -3.0);
+    QCOMPARE(s.payload.mass, 20.0);
+    const CoreTruth truth = truthFor(s);
+    QCOMPARE(window.document()->report().tomMax, truth.ws.report.tomMax);
+    QVERIFY(truth.ws.report.tomMax > truth.robot.model.margins.tom2);
+  }
+
+  void historyCsvReadsBackAsRecorded() {
+    QTemporaryDir dir;
+    MainWindow window;
+    QVERIFY(window.openModel("paper-wmm", {}, true));
+    StudioDocument* document = window.document();
+    for (int k = 1; k <= 5; ++k) document->setJointPosition(1, (90.0 - 6.0 * k) * kPi / 180.0);
+    const std::vector<HistorySample>& samples = window.sigmaHistory()->samples();
+    QCOMPARE(static_cast<int>(samples.size()), 6);  // the opening evaluation and five moves
+
+    const QString path = dir.filePath("history.csv");
+    QVERIFY(window.exportHistoryCsv(path));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QStringList lines = QString::fromUtf8(file.readAll()).split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 7);
+    QCOMPARE(lines[0], QString("time_s,sqrt_sigma_Nm,tom_max_Nm,tom_axis_1_Nm,tom_axis_2_Nm,tom_axis_3_Nm,tom_axis_4_Nm"));
+    // The last row is the core's answer for the last state.
+    const CoreTruth truth = truthFor(document->state());
+    const QStringList last = lines.last().split(',');
+    QCOMPARE(last.size(), 7);
+    QVERIFY(std::abs(last[1].toDouble() - std::sqrt(truth.ws.report.sigma)) < 1e-9 * std::sqrt(truth.ws.report.sigma));
+    QVERIFY(std::abs(last[2].toDouble() - truth.ws.report.tomMax) < 1e-9 * std::abs(truth.ws.report.tomMax));
+    for (int i = 0; i < 4; ++i) QVERIFY(std::abs(last[3 + i].toDouble() - truth.ws.report.tom[i]) < 1e-8);
+    double previous = -1.0;
+    for (int row = 1; row < lines.size(); ++row) {
+      const double time = lines[row].split(',')[0].toDouble();
+      QVERIFY(time >= previous);
+      previous = time;
+    }
+  }
+
+  void malformedUrdfGivesAnErrorNotACrash() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("broken.urdf");
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("<robot name=\"broken\"><link name=\"base\"><visual><geometry><box size=\"1 1\"/></geometry></visual></link>");
+    file.close();
+
+    MainWindow window;
+    QVERIFY(window.openModel("paper-wmm", {}, true));
+    QVERIFY(!window.openModel(path, {}, true));
+    QVERIFY2(window.lastError().contains("broken.urdf"), qPrintable(window.lastError()));
+    // The paper robot stays open and usable.
+    QCOMPARE(QString::fromStdString(window.document()->model().name), QString("paper-wmm"));
+    // With the dialog: it opens without blocking and names the file.
+    QVERIFY(!window.openModel(path));
+    QVERIFY(window.lastError().contains("broken.urdf"));
+
+    const QString session = dir.filePath("bad-session.json");
+    QFile sessionFile(session);
+    QVERIFY(sessionFile.open(QIODevice::WriteOnly));
+    sessionFile.write("{\"format\": \"tipover-studio-session\", \"model\": {\"urdf\": 3}}");
+    sessionFile.close();
+    QVERIFY(!window.openSession(session, true));
+    QVERIFY2(window.lastError().contains("model.urdf"), qPrintable(window.lastError()));
+  }
+};
+
+QTEST_MAIN(StudioWindowTest)
+#include "test_gui_studio.moc"

@@ -1,0 +1,8 @@
+# tipover_scene: what the 3D view draws, as plain data built from the loader's description
+# and the core's report, and the orbit camera. No Qt, no OpenGL, no mesh files.
+add_library(tipover_scene STATIC
+  src/camera.cpp
+  src/scene.cpp
+)
+target_include_directories(tipover_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(tipover_scene PUBLIC tipover_core tipover_loader PRIVATE tipover_warnings)

@@ -1,0 +1,93 @@
+// What the 3D view draws, as plain data built from the loader's description and the core's
+// results (MuJoCo's mjv_updateScene idea): shapes with world poses and colours, the tilted
+// ground, the support polygon with each axis coloured by its TOM margin, the COM with its
+// plumb line, the ZMP and the arm's base wrench. No OpenGL and no Qt here; the renderer only
+// uploads and draws a Scene.
+//
+// The scene's frame is W (z up, gravity along −z): the ground is frame S, tilted by the
+// slope θ_m about y (Eq. 1, W_S T = R_y(−θ_m)), and the vehicle frame M yaws by the heading
+// φ_m on it (S_M T). Lengths in metres.
+#pragma once
+
+#include "tipover/core/evaluate.hpp"
+#include "tipover/loader/loader.hpp"
+#include "tipover/core/model.hpp"
+#include "tipover/core/state.hpp"
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace tipover::studio {
+
+using Color = Eigen::Vector4f;  // r, g, b, a in [0, 1]
+
+// Algorithm 1's reading of one axis's TOM against the profile's margins.
+enum class AxisState {
+  Safe,         // TOM_i < TOM_2: far from tipping about this axis
+  TriggerBand,  // TOM_2 <= TOM_i <= TOM_1: avoidance would act on it
+  PastTom1,     // TOM_i > TOM_1: a stop is requested
+};
+[[nodiscard]] AxisState axisState(double tom, const TipOverMargins& margins);
+[[nodiscard]] Color axisColor(AxisState state);  // green, amber, red
+[[nodiscard]] const char* toString(AxisState state);
+
+struct SceneShape {
+  enum class Kind { Box, Cylinder, Sphere, Mesh };
+  Kind kind = Kind::Box;
+  // Unit shape (box: edge 1 centred; cylinder: radius 1, length 1 along z, centred;
+  // sphere: radius 1; mesh: as its file has it) to frame W, sizes and mesh scale included.
+  Eigen::Matrix4f transform = Eigen::Matrix4f::Identity();
+  Color color = Color(0.7f, 0.7f, 0.7f, 1.0f);
+  // Kind::Mesh: the resolved file (empty when not found) and the URI as the URDF writes it.
+  // The renderer reads the file; one it cannot read is drawn as a placeholder.
+  std::string meshPath;
+  std::string meshUri;
+  std::string link;
+};
+
+struct SceneLine {
+  Eigen::Vector3f from = Eigen::Vector3f::Zero();
+  Eigen::Vector3f to = Eigen::Vector3f::Zero();
+  Color color = Color(1, 1, 1, 1);
+  float width = 2.0f;  // pixels
+};
+
+// A text the view writes next to a point (the renderer draws no text; the widget does).
+struct SceneLabel {
+  Eigen::Vector3f position = Eigen::Vector3f::Zero();
+  std::string text;
+  Color color = Color(1, 1, 1, 1);
+};
+
+struct Scene {
+  std::vector<SceneShape> shapes;     // robot visuals; a missing mesh is a placeholder box
+  Eigen::Matrix4f ground = Eigen::Matrix4f::Identity();  // frame S in W
+  float groundHalfSize = 2.0f;        // m, the square drawn around O_M
+  std::vector<Eigen::Vector3f> polygon;  // support polygon vertices in W, polygon order
+  std::vector<Color> axisColors;         // axis i from vertex i to i+1
+  std::vector<AxisState> axisStates;
+  Eigen::Vector3f com = Eigen::Vector3f::Zero();       // system COM, W
+  Eigen::Vector3f comOnGround = Eigen::Vector3f::Zero();  // its plumb line's foot (along −z_W)
+  Eigen::Vector3f zmp = Eigen::Vector3f::Zero();       // on the ground, W
+  std::vector<SceneLine> lines;     // plumb line, wrench arrows
+  std::vector<SceneLabel> labels;   // axis margins
+  Eigen::Vector3f boundsCenter = Eigen::Vector3f::Zero();
+  float boundsRadius = 1.0f;        // m, a sphere holding the robot
+};
+
+struct SceneOptions {
+  bool showWrench = false;  // the arm's base force and moment on the platform as arrows
+  double forceScale = 1.0 / 2000.0;   // m per N
+  double momentScale = 1.0 / 400.0;   // m per N·m
+};
+
+// Frame M in frame W for the state's slope and heading (Eq. 1: R_y(−θ_m) R_z(φ_m)).
+[[nodiscard]] Pose vehicleInWorld(const State& state);
+
+// The scene for one evaluated instant. `ws` must hold computeBodyPoses and evaluate() results
+// for `state`.
+[[nodiscard]] Scene buildScene(const LoadedRobot& robot, const State& state, const Workspace& ws,
+                               const SceneOptions& options = {});
+
+}  // namespace tipover::studio
