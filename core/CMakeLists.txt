@@ -12,3 +12,4 @@ target_link_libraries(tipover_core PUBLIC Eigen3::Eigen PRIVATE tipover_warnings
 
 add_subdirectory(loader)
 add_subdirectory(io)
+add_subdirectory(app)

@@ -1,6 +1,6 @@
 # The parts of Tipover Studio's window, each its own target, arrows one way:
 #   scene/   tipover_scene    what the 3D view draws, built from a report (no Qt, no GL)
-#   render/  tipover_render   the OpenGL renderer and the meshes it draws (assimp)
+#   render/  tipover_render   the OpenGL renderer and the meshes it draws (read by the loader)
 #   .        tipover_widgets  the Qt panels, views and the main window
 add_subdirectory(scene)
 add_subdirectory(render)
@@ -31,5 +31,5 @@ add_library(tipover_widgets STATIC
 set_target_properties(tipover_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(tipover_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tipover_widgets
-  PUBLIC tipover_scene tipover_render tipover_io Qt6::Widgets Qt6::Charts Qt6::OpenGL Qt6::OpenGLWidgets
+  PUBLIC tipover_scene tipover_render tipover_app Qt6::Widgets Qt6::Charts Qt6::OpenGL Qt6::OpenGLWidgets
   PRIVATE Qt6::Svg tipover_warnings)

@@ -1,8 +1,8 @@
-# tipover: the command-line front end (model, eval) over the core, the loader and tipover_io.
+# tipover: the command-line front end (model, eval) over the app layer (tipover_app).
 add_executable(tipover
   main.cpp
   model_text.cpp
 )
-target_link_libraries(tipover PRIVATE tipover_io)
+target_link_libraries(tipover PRIVATE tipover_app)
 target_link_libraries(tipover PRIVATE tipover_warnings)
 install(TARGETS tipover RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,7 +1,8 @@
 // tipover: prints a robot model, evaluates one state of it, or simulates it, from the command
 // line.
-//   tipover model    --model PATH|NAME [--profile PATH] [--package-path DIR]... [--json]
-//   tipover eval     --model PATH|NAME [--profile PATH] [--package-path DIR]... --state FILE|-
+//   tipover model    --model PATH|NAME [--profile PATH] [--package-path DIR]... [--base-plate]
+//                    [--json]
+//   tipover eval     --model PATH|NAME [...] --state FILE|-|initial
 //   tipover simulate (--case N --scheme K [--lambda L] | --scenario FILE|-) [--model ...]
 //                    [--csv PATH] [--json]
 //   tipover paper    table3 [--json] | fig5a [--csv PATH] | fig6 [--csv PATH]  [--model ...]
@@ -19,12 +20,15 @@
 #include <vector>
 
 #include "model_text.hpp"
+#include "tipover/app/robot.hpp"
+#include "tipover/app/verdicts.hpp"
 #include "tipover/core/evaluate.hpp"
-#include "tipover/io/json_io.hpp"
-#include "tipover/loader/loader.hpp"
 #include "tipover/core/paper_cases.hpp"
-#include "tipover/io/scenario_json.hpp"
 #include "tipover/core/simulate.hpp"
+#include "tipover/io/csv.hpp"
+#include "tipover/io/json_io.hpp"
+#include "tipover/io/scenario_json.hpp"
+#include "tipover/loader/loader.hpp"
 
 namespace {
 
@@ -46,21 +50,15 @@ constexpr std::string_view kMainUsage =
     "\n"
     "Run 'tipover <command> --help' for its options.\n";
 
-constexpr std::string_view kModelOptions =
-    "  --model PATH|NAME    a URDF file, or the name of a built-in model (paper-wmm)\n"
-    "  --profile PATH       the robot profile (default: <urdf stem>.profile.json beside\n"
-    "                       the URDF, if present)\n"
-    "  --package-path DIR   a folder searched for package://PKG/... (as DIR/PKG/...);\n"
-    "                       may be repeated\n";
-
 constexpr std::string_view kModelUsage =
-    "Usage: tipover model --model PATH|NAME [--profile PATH] [--package-path DIR]... [--json]\n";
+    "Usage: tipover model --model PATH|NAME [--profile PATH] [--package-path DIR]...\n"
+    "                     [--base-plate[=WxD]] [--json]\n";
 constexpr std::string_view kModelHelp =
     "\n"
     "Prints the robot without payload: mass and COM (frame M, q = 0), platform, arm root\n"
     "and tool links, the arm joints in state order with their limits, frames M and R,\n"
     "wheels, the support polygon (frame M, counterclockwise), what was detected without a\n"
-    "profile, and warnings.\n"
+    "profile, warnings, and the initial state file ('eval --state initial') if there is one.\n"
     "\n"
     "Options:\n";
 constexpr std::string_view kModelJsonOption =
@@ -68,14 +66,14 @@ constexpr std::string_view kModelJsonOption =
     "  -h, --help           show this help\n";
 
 constexpr std::string_view kEvalUsage =
-    "Usage: tipover eval --model PATH|NAME [--profile PATH] [--package-path DIR]... --state "
-    "FILE|-\n";
+    "Usage: tipover eval --model PATH|NAME [--profile PATH] [--package-path DIR]...\n"
+    "                    [--base-plate[=WxD]] --state FILE|-|initial\n";
 constexpr std::string_view kEvalHelp =
     "\n"
     "Evaluates the state in FILE ('-': standard input) and prints one JSON object: mass,\n"
     "COM, the arm's wrench on the platform, the tip-over moment of every support-polygon\n"
     "axis (TOM, TOM_max, delta TOM, sigma), Algorithm 1's status, ZMP, force-angle,\n"
-    "moment-height, support forces and traction.\n"
+    "moment-height, support forces and traction, and each criterion's verdict.\n"
     "\n"
     "The state file is a JSON object; every key is optional (left out: zero, except the\n"
     "payload, which defaults to the profile's):\n"
@@ -91,13 +89,15 @@ constexpr std::string_view kEvalHelp =
     "\n"
     "Options:\n";
 constexpr std::string_view kEvalStateOption =
-    "  --state FILE|-       the state file, or '-' for standard input\n"
+    "  --state FILE|-|initial  the state file, '-' for standard input, or 'initial': the\n"
+    "                       model's initial state (states/q0-rest.json beside the URDF,\n"
+    "                       else every joint at 0, at rest)\n"
     "  -h, --help           show this help\n";
 
 constexpr std::string_view kSimulateUsage =
     "Usage: tipover simulate (--case N --scheme K [--lambda L] | --scenario FILE|-)\n"
     "                        [--model PATH|NAME] [--profile PATH] [--package-path DIR]...\n"
-    "                        [--csv PATH] [--json]\n";
+    "                        [--base-plate[=WxD]] [--csv PATH] [--json]\n";
 constexpr std::string_view kSimulateHelp =
     "\n"
     "Runs a closed-loop simulation at a fixed step (1 ms for the paper's cases): the arm\n"
@@ -118,11 +118,7 @@ constexpr std::string_view kSimulateHelp =
     "  --csv PATH           write one row per step: t, q1.., qd1.., v_x, v_y, w_z, tom_1..,\n"
     "                       dtom_1.., sigma, sqrt_sigma, support_1.., status\n"
     "  --json               print the summary as one JSON object\n";
-constexpr std::string_view kSimulateModelOptions =
-    "  --model PATH|NAME    a URDF file, or the name of a built-in model (paper-wmm)\n"
-    "  --profile PATH       the robot profile\n"
-    "  --package-path DIR   a folder searched for package://PKG/...; may be repeated\n"
-    "  -h, --help           show this help\n";
+constexpr std::string_view kHelpOption = "  -h, --help           show this help\n";
 
 constexpr std::string_view kPaperUsage =
     "Usage: tipover paper table3 [--json] | fig5a [--csv PATH] | fig6 [--csv PATH]\n"
@@ -154,9 +150,7 @@ class UsageError : public std::runtime_error {
 
 struct Options {
   std::string command;
-  std::string model;
-  std::string profile;
-  std::vector<std::string> packagePaths;
+  tipover::RobotRequest robot;
   std::string state;
   bool json = false;
   bool help = false;
@@ -196,6 +190,25 @@ Number numberValue(const std::string& text, const std::string& name, std::string
   return value;
 }
 
+// --base-plate (sized from the geometry) or --base-plate=WxD (metres); nothing for another
+// argument.
+std::optional<tipover::BasePlateRequest> basePlateOption(const std::string& arg,
+                                                         std::string_view usage) {
+  const std::string name = "--base-plate";
+  if (arg == name) return tipover::BasePlateRequest{};
+  if (arg.rfind(name + "=", 0) != 0) return std::nullopt;
+  const std::string sizes = arg.substr(name.size() + 1);
+  const std::size_t x = sizes.find('x');
+  if (x == std::string::npos) throw UsageError(name + ": expected WxD in metres (0.4x0.3)", usage);
+  tipover::BasePlateRequest request;
+  request.width = numberValue<double>(sizes.substr(0, x), name, usage);
+  request.depth = numberValue<double>(sizes.substr(x + 1), name, usage);
+  if (!(*request.width > 0.0 && *request.depth > 0.0 && std::isfinite(*request.width) &&
+        std::isfinite(*request.depth)))
+    throw UsageError(name + ": the sides must be positive", usage);
+  return request;
+}
+
 std::string_view usageOf(const std::string& command) {
   if (command == "model") return kModelUsage;
   if (command == "eval") return kEvalUsage;
@@ -228,11 +241,13 @@ Options parseOptions(const std::vector<std::string>& args) {
     } else if (isPaper && options.figure.empty() && arg.rfind("-", 0) != 0) {
       options.figure = arg;
     } else if (auto model = optionValue(args, i, "--model", usage)) {
-      options.model = *model;
+      options.robot.model = *model;
     } else if (auto profile = optionValue(args, i, "--profile", usage)) {
-      options.profile = *profile;
+      options.robot.profile = *profile;
     } else if (auto packagePath = optionValue(args, i, "--package-path", usage)) {
-      options.packagePaths.push_back(*packagePath);
+      options.robot.packagePaths.push_back(*packagePath);
+    } else if (auto plate = basePlateOption(arg, usage)) {
+      options.robot.basePlate = plate;
     } else if (auto state = isEval ? optionValue(args, i, "--state", usage) : std::nullopt) {
       options.state = *state;
     } else if (auto number = isSimulate ? optionValue(args, i, "--case", usage) : std::nullopt) {
@@ -251,7 +266,7 @@ Options parseOptions(const std::vector<std::string>& args) {
     }
   }
   if (options.help) return options;
-  if ((isModel || isEval) && options.model.empty()) throw UsageError("--model is required", usage);
+  if ((isModel || isEval) && options.robot.model.empty()) throw UsageError("--model is required", usage);
   if (isEval && options.state.empty()) throw UsageError("--state is required", usage);
   if (isSimulate) {
     const bool byCase = options.caseNumber || options.scheme || options.lambda;
@@ -280,32 +295,15 @@ Options parseOptions(const std::vector<std::string>& args) {
   return options;
 }
 
-// --model names a URDF file or, when no such file exists, a built-in model.
-std::string resolveModel(const std::string& model) {
-  std::error_code ignored;
-  if (std::filesystem::exists(model, ignored)) return model;
-  std::string builtin = tipover::builtinModelUrdf(model);
-  if (!builtin.empty()) return builtin;
-  throw tipover::ModelError(model, "--model", "no such file, and no built-in model of that name");
-}
-
-tipover::LoadedRobot load(const Options& options) {
-  tipover::LoadOptions loadOptions;
-  loadOptions.urdfPath = resolveModel(options.model);
-  loadOptions.profilePath = options.profile;
-  loadOptions.packagePaths = options.packagePaths;
-  return tipover::loadRobot(loadOptions);
-}
-
 void printHelp(const Options& options) {
   if (options.command == "model") {
-    std::cout << kModelUsage << kModelHelp << kModelOptions << kModelJsonOption;
+    std::cout << kModelUsage << kModelHelp << tipover::robotOptionsHelp() << kModelJsonOption;
   } else if (options.command == "eval") {
-    std::cout << kEvalUsage << kEvalHelp << kModelOptions << kEvalStateOption;
+    std::cout << kEvalUsage << kEvalHelp << tipover::robotOptionsHelp() << kEvalStateOption;
   } else if (options.command == "simulate") {
-    std::cout << kSimulateUsage << kSimulateHelp << kSimulateModelOptions;
+    std::cout << kSimulateUsage << kSimulateHelp << tipover::robotOptionsHelp() << kHelpOption;
   } else if (options.command == "paper") {
-    std::cout << kPaperUsage << kPaperHelp << kSimulateModelOptions;
+    std::cout << kPaperUsage << kPaperHelp << tipover::robotOptionsHelp() << kHelpOption;
   } else {
     std::cout << kMainUsage;
   }
@@ -321,14 +319,8 @@ void printWarnings(const tipover::LoadedRobot& robot) {
 // The model of simulate and paper: --model, else the scenario's robot, else paper-wmm.
 tipover::LoadedRobot loadForSimulation(const Options& options,
                                        const tipover::ScenarioRobot& scenarioRobot) {
-  Options withModel = options;
-  if (withModel.model.empty()) {
-    withModel.model = scenarioRobot.model.empty() ? "paper-wmm" : scenarioRobot.model;
-    if (withModel.profile.empty()) withModel.profile = scenarioRobot.profile;
-    withModel.packagePaths.insert(withModel.packagePaths.end(), scenarioRobot.packagePaths.begin(),
-                                  scenarioRobot.packagePaths.end());
-  }
-  tipover::LoadedRobot robot = load(withModel);
+  tipover::LoadedRobot robot =
+      tipover::openRobot(tipover::simulationRobot(options.robot, scenarioRobot));
   printWarnings(robot);
   return robot;
 }
@@ -434,50 +426,23 @@ struct FigureRun {
 };
 
 std::string figureCsv(const std::vector<FigureRun>& runs, bool allColumns) {
-  std::string csv = "t";
   const tipover::Model& model = runs.front().simulation.model;
   const int n = model.jointCount(), axes = model.axisCount();
-  const auto column = [&csv](const std::string& prefix, const char* name, int index) {
-    csv += ',';
-    csv += prefix;
-    csv += name;
-    if (index > 0) csv += std::to_string(index);
-  };
+  std::vector<tipover::CsvColumn> columns{{"t", runs.front().simulation.history.time, {}}};
   for (const FigureRun& run : runs) {
+    const tipover::SimulationHistory& h = run.simulation.history;
     if (!allColumns) {
-      column(run.prefix, "", 0);
+      columns.push_back({run.prefix, {h.tom.row(0).begin(), h.tom.row(0).end()}, {}});
       continue;
     }
-    for (const char* name : {"tom_", "dtom_", "support_"})
-      for (int i = 1; i <= axes; ++i) column(run.prefix, name, i);
-    for (const char* name : {"q", "qd"})
-      for (int i = 1; i <= n; ++i) column(run.prefix, name, i);
-    column(run.prefix, "sqrt_sigma", 0);
+    tipover::appendRowColumns(columns, run.prefix + "tom_", h.tom.topRows(axes));
+    tipover::appendRowColumns(columns, run.prefix + "dtom_", h.deltaTom.topRows(axes));
+    tipover::appendRowColumns(columns, run.prefix + "support_", h.supportForces.topRows(axes));
+    tipover::appendRowColumns(columns, run.prefix + "q", h.q.topRows(n));
+    tipover::appendRowColumns(columns, run.prefix + "qd", h.qd.topRows(n));
+    columns.push_back({run.prefix + "sqrt_sigma", h.sqrtSigma, {}});
   }
-  csv += "\n";
-  const int samples = runs.front().simulation.history.samples();
-  for (int k = 0; k < samples; ++k) {
-    csv += tipover::shortestNumber(runs.front().simulation.history.time[static_cast<std::size_t>(k)]);
-    for (const FigureRun& run : runs) {
-      const tipover::SimulationHistory& h = run.simulation.history;
-      const auto add = [&csv](double value) {
-        csv += ',';
-        csv += tipover::shortestNumber(value);
-      };
-      if (!allColumns) {
-        add(h.tom(0, k));
-        continue;
-      }
-      for (int i = 0; i < axes; ++i) add(h.tom(i, k));
-      for (int i = 0; i < axes; ++i) add(h.deltaTom(i, k));
-      for (int i = 0; i < axes; ++i) add(h.supportForces(i, k));
-      for (int i = 0; i < n; ++i) add(h.q(i, k));
-      for (int i = 0; i < n; ++i) add(h.qd(i, k));
-      add(h.sqrtSigma[static_cast<std::size_t>(k)]);
-    }
-    csv += "\n";
-  }
-  return csv;
+  return tipover::csvText(columns);
 }
 
 int runFigure(const tipover::LoadedRobot& robot, const Options& options) {
@@ -509,22 +474,27 @@ int runPaper(const Options& options) {
 }
 
 int runModel(const Options& options) {
-  const tipover::LoadedRobot robot = load(options);
+  const tipover::LoadedRobot robot = tipover::openRobot(options.robot);
+  const std::string initial = tipover::initialStateFile(robot);
   if (options.json) {
-    std::cout << tipover::modelJson(robot);
+    std::cout << tipover::modelJson(robot, initial);
   } else {
     std::cout << tipover::modelText(robot, tipover::massWithoutPayload(robot.model));
+    if (!initial.empty()) std::cout << "initial state: " << initial << " (eval --state initial)\n";
   }
   return 0;
 }
 
 int runEval(const Options& options) {
-  const tipover::LoadedRobot robot = load(options);
+  const tipover::LoadedRobot robot = tipover::openRobot(options.robot);
   printWarnings(robot);
-  const tipover::State state = tipover::readStateFile(robot.model, options.state);
+  const tipover::State state = options.state == "initial"
+                                   ? tipover::initialState(robot)
+                                   : tipover::readStateFile(robot.model, options.state);
   tipover::Workspace workspace = tipover::makeWorkspace(robot.model);
   const tipover::Report& report = tipover::evaluate(robot.model, state, workspace);
-  std::cout << tipover::reportJson(robot.model, report);
+  std::cout << tipover::reportJson(robot.model, report,
+                                   tipover::criteriaVerdicts(robot.model, report));
   return 0;
 }
 

@@ -7,6 +7,8 @@ add_library(tipover_io STATIC
   src/state_json.cpp
   src/strict_json.cpp
   src/scenario_json.cpp
+  src/file_io.cpp
+  src/csv.cpp
 )
 target_include_directories(tipover_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tipover_io

@@ -211,5 +211,69 @@ TEST_F(Cli, LoadsAThirdPartyMobileManipulator) {
   EXPECT_EQ(Json::parse(eval.out)["tom"].size(), 4u);
 }
 
+// ---- Fixed-base arms on a base plate, the initial state, verdicts ----
+
+std::string sharedUrdf(const std::string& relative) {
+  return std::string(TIPOVER_SHARED_MODELS_DIR) + "/" + relative;
+}
+
+class FixedArmCli : public test_support::CliFixture, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(FixedArmCli, EvalStandsTheArmOnABasePlate) {
+  const std::string urdf = sharedUrdf(GetParam());
+  if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "../shared/models is absent: no " << urdf;
+  // No state file: the initial state (every joint at 0, clamped into its limits).
+  const CliRun refused = run("eval --model '" + urdf + "' --state initial");
+  EXPECT_EQ(refused.exitCode, 2);
+  EXPECT_EQ(refused.err.rfind("tipover: " + urdf + ": wheels: ", 0), 0u) << refused.err;
+
+  const CliRun onPlate = run("eval --model '" + urdf + "' --base-plate --state initial");
+  ASSERT_EQ(onPlate.exitCode, 0) << onPlate.err;
+  const nlohmann::json report = nlohmann::json::parse(onPlate.out);
+  EXPECT_EQ(report["axes"].size(), 4u);
+  EXPECT_EQ(report["verdicts"].size(), 6u);
+
+  // Given sides: the plate's corners are ±W/2, ±D/2 about the root link's origin, frame M
+  // on the plate's centre.
+  const CliRun sized = run("eval --model '" + urdf + "' --base-plate=0.6x0.5 --state initial");
+  ASSERT_EQ(sized.exitCode, 0) << sized.err;
+  const nlohmann::json axes = nlohmann::json::parse(sized.out)["axes"];
+  EXPECT_EQ(axes[0], nlohmann::json::parse("[[0.3, -0.25], [0.3, 0.25]]"));
+  EXPECT_EQ(axes[2], nlohmann::json::parse("[[-0.3, 0.25], [-0.3, -0.25]]"));
+
+  const CliRun model = run("model --model '" + urdf + "' --base-plate --json");
+  ASSERT_EQ(model.exitCode, 0) << model.err;
+  bool said = false;
+  const nlohmann::json description = nlohmann::json::parse(model.out);
+  for (const auto& sentence : description["detected"])
+    said = said || sentence.get<std::string>().rfind("base plate: ", 0) == 0;
+  EXPECT_TRUE(said) << model.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedArms, FixedArmCli,
+                         ::testing::Values("ur5_ur10/ur_description/urdf/ur5.urdf",
+                                           "staubli_tx60/staubli_tx60_support/urdf/tx60.urdf",
+                                           "panda/example-robot-data/robots/panda_description/urdf/panda.urdf"));
+
+TEST_F(Cli, ABadBasePlateSizeIsAUsageError) {
+  const CliRun result = run("eval --model paper-wmm --base-plate=0.6 --state -", "{}");
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_NE(result.err.find("--base-plate: expected WxD"), std::string::npos) << result.err;
+}
+
+TEST_F(Cli, TheInitialStateIsTheQ0FileBesideTheUrdf) {
+  const CliRun model = run("model --model paper-wmm --json");
+  ASSERT_EQ(model.exitCode, 0) << model.err;
+  const std::string file = nlohmann::json::parse(model.out)["initial_state"].get<std::string>();
+  EXPECT_EQ(std::filesystem::path(file).filename(), "q0-rest.json");
+  const CliRun initial = run("eval --model paper-wmm --state initial");
+  const CliRun fromFile = run("eval --model paper-wmm --state '" + file + "'");
+  ASSERT_EQ(initial.exitCode, 0) << initial.err;
+  EXPECT_EQ(initial.out, fromFile.out);
+  const nlohmann::json verdicts = nlohmann::json::parse(initial.out)["verdicts"];
+  EXPECT_EQ(verdicts[0], nlohmann::json::parse(
+                             R"({"criterion": "tom_max", "verdict": "avoiding", "level": "caution"})"));
+}
+
 }  // namespace
 }  // namespace tipover

@@ -1,2 +1,3 @@
 find_package(nlohmann_json 3 REQUIRED)
 tipover_add_test(test_state_json SOURCES test_state_json.cpp LIBS tipover_io nlohmann_json::nlohmann_json)
+tipover_add_test(test_file_io SOURCES test_file_io.cpp LIBS tipover_io)

@@ -545,7 +545,7 @@ TEST(MeshPaths, FileUris) {
 // The paper's wheels are numbered 1, 2 (front), 3, 4 (rear) and its tip-over axes go
 // 1 → 2 → 4 → 3 counterclockwise: the profile's contact names make the axes read as its.
 TEST(BuiltinModels, PaperRobotNamesItsAxesAsThePaper) {
-  const LoadedRobot robot = loadRobot({builtinModelUrdf("paper-wmm"), "", {}});
+  const LoadedRobot robot = loadRobot({builtinModelUrdf("paper-wmm"), "", {}, {}});
   const Model& model = robot.model;
   ASSERT_EQ(model.axisCount(), 4);
   EXPECT_EQ(model.axisName(0), "TOA12");

@@ -72,7 +72,7 @@ class RendererTest : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!context_.valid()) GTEST_SKIP() << "OSMesa could not create an OpenGL 2.1 context";
-    robot_ = loadRobot({builtinModelUrdf("paper-wmm"), "", {}});
+    robot_ = loadRobot({builtinModelUrdf("paper-wmm"), "", {}, {}});
     state_ = readStateFile(robot_.model, std::string(TIPOVER_SOURCE_MODELS_DIR) + "/paper-wmm/states/q0-rest.json");
     ws_ = makeWorkspace(robot_.model);
     renderer_ = std::make_unique<SceneRenderer>(&OffscreenContext::resolve);
@@ -178,7 +178,7 @@ TEST(SharedModelRendering, HuskyUr5DrawsItsColladaMeshes) {
   OffscreenContext context;
   if (!context.valid()) GTEST_SKIP() << "OSMesa could not create an OpenGL 2.1 context";
 
-  const LoadedRobot robot = loadRobot({urdf.string(), "", {root.string()}});
+  const LoadedRobot robot = loadRobot({urdf.string(), "", {root.string()}, {}});
   const State state = makeState(robot.model);
   Workspace ws = makeWorkspace(robot.model);
   evaluate(robot.model, state, ws);

@@ -94,11 +94,11 @@ class BasePlateTest : public QObject {
       QFAIL("a URDF without wheels and profile should not load");
     } catch (const ModelError& error) {
       QCOMPARE(error.element(), std::string("wheels"));
-      QVERIFY(platePossible(options, error.element()));
+      QVERIFY(dynamic_cast<const NoGroundContactError*>(&error) != nullptr);
+      QVERIFY(platePossible(options));
     }
 
-    MeshLibrary meshes;
-    const BasePlate plate = suggestBasePlate(options, meshes);
+    const BasePlate plate = suggestBasePlate(options);
     // Centred under the origin, the plate reaches x = ±0.20 (the box's far end) and y = ±0.12;
     // it lies at the box's bottom, z = −0.05.
     verifyCorners(plateCorners(plate), {{0.20, -0.12, -0.05}, {0.20, 0.12, -0.05}, {-0.20, 0.12, -0.05}, {-0.20, -0.12, -0.05}});
@@ -108,16 +108,14 @@ class BasePlateTest : public QObject {
     QTemporaryDir dir;
     LoadOptions options;
     options.urdfPath = writeFile(dir, "bare_arm.urdf", withoutBaseGeometry()).toStdString();
-    MeshLibrary meshes;
-    verifyCorners(plateCorners(suggestBasePlate(options, meshes)), {{0.2, -0.2, 0}, {0.2, 0.2, 0}, {-0.2, 0.2, 0}, {-0.2, -0.2, 0}});
+    verifyCorners(plateCorners(suggestBasePlate(options)), {{0.2, -0.2, 0}, {0.2, 0.2, 0}, {-0.2, 0.2, 0}, {-0.2, -0.2, 0}});
   }
 
   void robotLoadsOnThePlateProfile() {
     QTemporaryDir dir;
     LoadOptions options;
     options.urdfPath = writeFile(dir, "box_arm.urdf", kArmOnBox).toStdString();
-    MeshLibrary meshes;
-    const BasePlate plate = suggestBasePlate(options, meshes);
+    const BasePlate plate = suggestBasePlate(options);
     const QString profile = dir.filePath("box_arm.plate.profile.json");
     QVERIFY(!writePlateProfile(plate, profile));
     options.profilePath = profile.toStdString();
@@ -129,7 +127,7 @@ class BasePlateTest : public QObject {
     QCOMPARE(robot.model.polygon.size(), expected.size());
     for (std::size_t i = 0; i < expected.size(); ++i) QVERIFY((robot.model.polygon[i] - expected[i]).norm() < kTolerance);
     // Read back from the loaded robot (frame M no longer on the root), the plate is the same.
-    const BasePlate again = basePlateFor(robot, meshes);
+    const BasePlate again = basePlateFor(robot);
     verifyCorners(plateCorners(again), plateCorners(plate));
   }
 

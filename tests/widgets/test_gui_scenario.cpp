@@ -38,7 +38,7 @@ struct CoreRun {
 };
 
 CoreRun simulateHere(int caseNumber, AvoidanceScheme scheme, double lambda = kPaperCase1DefaultLambda) {
-  CoreRun run{loadRobot({builtinModelUrdf("paper-wmm"), "", {}}), {}, {}};
+  CoreRun run{loadRobot({builtinModelUrdf("paper-wmm"), "", {}, {}}), {}, {}};
   run.scenario = paperCase(run.robot.model, caseNumber, scheme, lambda);
   run.simulation = simulate(run.robot.model, run.scenario);
   return run;

@@ -37,7 +37,7 @@ struct CoreTruth {
 };
 
 CoreTruth truthFor(const State& state) {
-  CoreTruth t{loadRobot({builtinModelUrdf("paper-wmm"), "", {}}), state, {}, {}};
+  CoreTruth t{loadRobot({builtinModelUrdf("paper-wmm"), "", {}, {}}), state, {}, {}};
   t.ws = makeWorkspace(t.robot.model);
   t.avoidance = makeAvoidanceWorkspace(t.robot.model);
   evaluate(t.robot.model, t.state, t.ws);

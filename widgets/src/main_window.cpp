@@ -1,5 +1,8 @@
 #include "tipover/widgets/main_window.hpp"
 
+#include "tipover/app/robot.hpp"
+#include "tipover/app/verdicts.hpp"
+#include "tipover/io/file_io.hpp"
 #include "tipover/io/json_io.hpp"
 #include "tipover/io/scenario_json.hpp"
 #include "tipover/widgets/base_plate.hpp"
@@ -13,6 +16,7 @@
 #include "tipover/widgets/timeline.hpp"
 
 #include <QAction>
+#include <QBuffer>
 #include <QApplication>
 #include <QChart>
 #include <QChartView>
@@ -26,7 +30,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPainter>
-#include <QSaveFile>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
@@ -203,13 +206,18 @@ void MainWindow::fail(const QString& title, const QString& message, bool quiet) 
 }
 
 bool MainWindow::openModel(const QString& model, const QString& profile, bool quiet) {
+  RobotRequest request{model.toStdString(), profile.toStdString(), {}, {}};
+  for (const QString& path : extraPackagePaths_) request.packagePaths.push_back(path.toStdString());
+  for (const QString& path : QSettings().value(packagePathsKey()).toStringList()) request.packagePaths.push_back(path.toStdString());
   LoadOptions options;
-  const std::string builtin = builtinModelUrdf(model.toStdString());
-  options.urdfPath = builtin.empty() ? model.toStdString() : builtin;
-  options.profilePath = profile.toStdString();
-  for (const QString& path : QSettings().value(packagePathsKey()).toStringList()) options.packagePaths.push_back(path.toStdString());
+  try {
+    options = loadOptionsFor(request);
+  } catch (const ModelError& error) {
+    fail(tr("Cannot open the robot"), QString::fromStdString(error.what()), quiet);
+    return false;
+  }
   std::optional<QString> problem = document_->open(options);
-  if (problem && platePossible(options, document_->lastFailedElement())) {
+  if (problem && document_->lastOpenNeedsBasePlate() && platePossible(options)) {
     const std::optional<QString> plateProfile = chooseBasePlate(options, *problem, quiet);
     if (!plateProfile) return false;
     options.profilePath = plateProfile->toStdString();
@@ -221,7 +229,7 @@ bool MainWindow::openModel(const QString& model, const QString& profile, bool qu
   }
   sessionPath_.clear();
   lastError_.clear();
-  if (builtin.empty()) rememberRecent(QFileInfo(model).absoluteFilePath());
+  if (QFileInfo::exists(model)) rememberRecent(QFileInfo(model).absoluteFilePath());
   const QStringList warnings = document_->warnings();
   if (!warnings.isEmpty()) statusBar()->showMessage(warnings.join("  •  "), 15000);
   updateTitle();
@@ -231,8 +239,7 @@ bool MainWindow::openModel(const QString& model, const QString& profile, bool qu
 std::optional<QString> MainWindow::chooseBasePlate(const LoadOptions& options, const QString& loadProblem, bool quiet) {
   BasePlate plate;
   try {
-    MeshLibrary meshes;
-    plate = suggestBasePlate(options, meshes);
+    plate = suggestBasePlate(options);
   } catch (const std::exception&) {
     // The URDF fails for another reason too: the first problem is the one to fix.
     fail(tr("Cannot open the robot"), loadProblem, quiet);
@@ -272,9 +279,7 @@ bool MainWindow::openSession(const QString& path, bool quiet) {
   try {
     Session session = sessionFromJson(file.readAll(), path);
     // A built-in model may be named instead of a path ("urdf": "paper-wmm").
-    if (const std::string builtin = builtinModelUrdf(session.model.urdfPath); !builtin.empty()) {
-      session.model.urdfPath = builtin;
-    }
+    session.model.urdfPath = resolveModel(session.model.urdfPath, path.toStdString(), "model.urdf");
     if (const auto problem = document_->open(session.model)) {
       fail(tr("Cannot open the session's robot"), *problem, quiet);
       return false;
@@ -302,9 +307,10 @@ bool MainWindow::openSession(const QString& path, bool quiet) {
 
 bool MainWindow::saveFile(const QString& path, const QByteArray& data) {
   // Atomic: the old file stays whole until the new one is complete.
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly) || file.write(data) != data.size() || !file.commit()) {
-    fail(tr("Cannot save"), tr("%1: %2").arg(path, file.errorString()), false);
+  try {
+    writeFileAtomically(path.toStdString(), data.toStdString());
+  } catch (const InputError& error) {
+    fail(tr("Cannot save"), QString::fromStdString(error.what()), false);
     return false;
   }
   return true;
@@ -368,42 +374,49 @@ bool MainWindow::exportHistoryCsv(const QString& path) { return saveFile(path, s
 
 bool MainWindow::exportReportJson(const QString& path) {
   if (!document_->hasRobot()) return false;
-  return saveFile(path, QByteArray::fromStdString(reportJson(document_->model(), document_->report())));
+  const Report& report = document_->report();
+  return saveFile(path, QByteArray::fromStdString(reportJson(document_->model(), report,
+                                                              criteriaVerdicts(document_->model(), report))));
 }
 
 bool MainWindow::exportChart(const QString& which, const QString& path) {
   QChartView* view = which == "tom" ? tomBars_->chartView() : sigmaHistory_->chartView();
   if (which == "tom") tomBars_->refreshNow();
   else sigmaHistory_->refreshNow();
+  QBuffer image;
+  image.open(QIODevice::WriteOnly);
   if (path.endsWith(".svg", Qt::CaseInsensitive)) {
     QSvgGenerator generator;
-    generator.setFileName(path);
+    generator.setOutputDevice(&image);
     generator.setSize(view->size());
     generator.setViewBox(view->rect());
     generator.setTitle(which == "tom" ? tr("Tip-over moment per axis") : tr("σ history"));
     QPainter painter(&generator);
     view->render(&painter);
-    return painter.end();
+    if (!painter.end()) return false;
+    return saveFile(path, image.data());
   }
-  if (!view->grab().save(path, "PNG")) {
-    fail(tr("Cannot export"), tr("%1: cannot write the image").arg(path), false);
+  return savePng(view->grab().toImage(), path);
+}
+
+bool MainWindow::savePng(const QImage& picture, const QString& path) {
+  QBuffer image;
+  image.open(QIODevice::WriteOnly);
+  if (!picture.save(&image, "PNG")) {
+    fail(tr("Cannot export"), tr("%1: cannot encode the image").arg(path), false);
     return false;
   }
-  return true;
+  return saveFile(path, image.data());
 }
 
 bool MainWindow::exportView(const QString& path) {
-  if (!robotView_->renderImage().save(path, "PNG")) {
-    fail(tr("Cannot export"), tr("%1: cannot write the image").arg(path), false);
-    return false;
-  }
-  return true;
+  return savePng(robotView_->renderImage(), path);
 }
 
 bool MainWindow::saveScreenshot(const QString& path) {
   tomBars_->refreshNow();
   sigmaHistory_->refreshNow();
-  return grab().save(path, "PNG");
+  return savePng(grab().toImage(), path);
 }
 
 void MainWindow::rememberRecent(const QString& path) {

@@ -1,5 +1,6 @@
 #include "tipover/widgets/result_views.hpp"
 
+#include "tipover/app/verdicts.hpp"
 #include "tipover/widgets/studio_document.hpp"
 
 #include <QBarCategoryAxis>
@@ -46,6 +47,14 @@ QString number(double value, int decimals) { return QString::number(value, 'f', 
 const QColor kGood(20, 130, 50);
 const QColor kWarn(190, 120, 0);
 const QColor kBad(200, 30, 30);
+
+// A verdict's level ("good", "caution", "bad", "undefined") as the table colours it.
+QColor levelColor(const std::string& level) {
+  if (level == "good") return kGood;
+  if (level == "caution") return kWarn;
+  if (level == "bad") return kBad;
+  return QColor(60, 60, 70);
+}
 
 QColor statusColor(TipOverStatus status) {
   switch (status) {
@@ -319,42 +328,37 @@ void CriteriaPanel::refresh() {
     QColor color;
   };
   const auto minForce = std::min_element(r.supportForces.begin(), r.supportForces.end());
-  const int lifting = static_cast<int>(std::count_if(r.supportForces.begin(), r.supportForces.end(), [](double f) { return f < 0; }));
-  const auto& platformInertia = document_->model().platformInertiaAboutAxes;
-  const bool vehicleHasInertia =
-      std::any_of(platformInertia.begin(), platformInertia.end(), [](double i) { return i > 0; });
+  // The verdicts come from the app layer, in its order: TOM_max, ZMP, force-angle,
+  // moment-height, support forces, traction.
+  const std::vector<CriterionVerdict> verdicts = criteriaVerdicts(document_->model(), r);
+  const auto verdict = [&verdicts](std::size_t i) { return QString::fromStdString(verdicts[i].verdict); };
+  const auto color = [&verdicts](std::size_t i) { return levelColor(verdicts[i].level); };
   const std::vector<Row> rows{
       {tr("TOM_max (ITOMSC)"), tr("%1 N·m on %2").arg(number(r.tomMax, 1), QString::fromStdString(document_->model().axisName(r.tomMaxAxis))),
-       QString::fromUtf8(toString(r.status)),
+       verdict(0),
        tr("Largest tip-over moment over the axes (Eqs. 30–31) and Algorithm 1's status: %1.").arg(QString::fromUtf8(toString(r.reason))),
-       statusColor(r.status)},
+       color(0)},
       {tr("√σ (TOM transfer)"), tr("%1 N·m").arg(number(std::sqrt(r.sigma), 1)), tr("0 when balanced"),
        tr("Square root of σ = ½ Σ ΔTOM_i² (Eq. 35): how far the loads are shifted from the balanced configuration."),
        QColor(60, 60, 70)},
-      {tr("ZMP margin"), tr("%1 m").arg(number(r.zmpMargin, 3)),
-       r.zmpMargin > 0 ? tr("inside the polygon") : tr("outside: tipping"),
+      {tr("ZMP margin"), tr("%1 m").arg(number(r.zmpMargin, 3)), verdict(1),
        tr("Smallest distance of the zero moment point from an axis, positive inside the support polygon."),
-       r.zmpMargin > 0 ? kGood : kBad},
-      {tr("Force-angle β"), tr("%1 N·rad").arg(number(r.forceAngleMeasure, 1)),
-       r.forceAngleMeasure > 0 ? tr("stable") : tr("unstable"),
+       color(1)},
+      {tr("Force-angle β"), tr("%1 N·rad").arg(number(r.forceAngleMeasure, 1)), verdict(2),
        tr("Papadopoulos–Rey force-angle measure: smallest angle between the net force and an axis's lever, times |f|."),
-       r.forceAngleMeasure > 0 ? kGood : kBad},
-      {tr("Moment-height α"), tr("%1 kg·m²·N·m").arg(number(r.momentHeightMeasure, 1)),
-       !vehicleHasInertia        ? tr("undefined: massless platform")
-       : r.momentHeightMeasure > 0 ? tr("stable")
-                                   : tr("unstable"),
+       color(2)},
+      {tr("Moment-height α"), tr("%1 kg·m²·N·m").arg(number(r.momentHeightMeasure, 1)), verdict(3),
        tr("Moosavian–Alipour moment-height measure: restoring moment about each axis weighted by the vehicle's inertia about it."),
-       !vehicleHasInertia ? QColor(60, 60, 70) : r.momentHeightMeasure > 0 ? kGood : kBad},
+       color(3)},
       {tr("Support forces (min)"),
-       minForce == r.supportForces.end() ? QString("–") : tr("%1 N").arg(number(*minForce, 1)),
-       lifting == 0 ? tr("all loaded") : tr("%1 lift(s)").arg(lifting),
+       minForce == r.supportForces.end() ? QString("–") : tr("%1 N").arg(number(*minForce, 1)), verdict(4),
        tr("Smallest normal force at a contact (least-norm distribution: a rigid chassis on equal springs)."),
-       lifting == 0 ? kGood : kBad},
+       color(4)},
       {tr("Traction"), tr("%1 N of %2 N normal").arg(number(std::hypot(r.tractionForce.x(), r.tractionForce.y()), 1),
                                                       number(r.normalForce, 1)),
-       r.tractionOk ? tr("enough grip") : tr("lacking: stop"),
+       verdict(5),
        tr("In-plane force the wheels must transmit against what the ground's adhesion supplies (Algorithm 1, step 3)."),
-       r.tractionOk ? kGood : kBad},
+       color(5)},
   };
   table_->setRowCount(static_cast<int>(rows.size()));
   for (int i = 0; i < static_cast<int>(rows.size()); ++i) {

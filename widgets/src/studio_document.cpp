@@ -1,5 +1,6 @@
 #include "tipover/widgets/studio_document.hpp"
 
+#include "tipover/app/robot.hpp"
 #include "tipover/io/json_io.hpp"
 #include "tipover/core/paper_cases.hpp"
 #include "tipover/core/simulate.hpp"
@@ -13,15 +14,13 @@ namespace tipover::studio {
 
 namespace {
 
-// The paper robot ships its q0 as states/q0-rest.json; other models start from makeState.
-State initialStateFor(const LoadedRobot& robot) {
-  const std::filesystem::path q0 = std::filesystem::path(robot.urdfPath).parent_path() / "states" / "q0-rest.json";
-  if (std::filesystem::is_regular_file(q0)) {
-    try {
-      return readStateFile(robot.model, q0.string());
-    } catch (const InputError&) {
-      // A q0 file that does not fit this model is ignored: the model's rest state is used.
-    }
+// The app layer's initial state; a q0 file that does not fit this model is ignored (the
+// model's rest state is used) and named in the warnings.
+State initialStateFor(const LoadedRobot& robot, QStringList& problems) {
+  try {
+    return initialState(robot);
+  } catch (const InputError& error) {
+    problems << QString::fromStdString(error.what());
   }
   return makeState(robot.model);
 }
@@ -40,10 +39,12 @@ StudioDocument::~StudioDocument() = default;
 
 std::optional<QString> StudioDocument::open(const LoadOptions& options) {
   const bool wasPlaying = playback_ != nullptr;
-  lastFailedElement_.clear();
+  lastOpenNeedsBasePlate_ = false;
   try {
     auto loaded = std::make_unique<LoadedRobot>(loadRobot(options));
-    State initial = initialStateFor(*loaded);
+    QStringList problems;
+    State initial = initialStateFor(*loaded, problems);
+    initialStateProblems_ = problems;
     playback_.reset();
     scenarioRobot_.reset();
     robot_ = std::move(loaded);
@@ -54,8 +55,10 @@ std::optional<QString> StudioDocument::open(const LoadOptions& options) {
     workspace_ = makeWorkspace(robot_->model);
     avoidance_ = makeAvoidanceWorkspace(robot_->model);
     meshes_ = MeshLibrary();
+  } catch (const NoGroundContactError& error) {
+    lastOpenNeedsBasePlate_ = true;
+    return QString::fromStdString(error.what());
   } catch (const ModelError& error) {
-    lastFailedElement_ = error.element();
     return QString::fromStdString(error.what());
   } catch (const std::exception& error) {
     return QString::fromStdString(options.urdfPath) + ": " + QString::fromStdString(error.what());
@@ -75,6 +78,7 @@ QStringList StudioDocument::warnings() const {
     lines << QString::fromStdString(warning.file + ": " + warning.element + ": " + warning.message);
   }
   for (const std::string& problem : meshes_.problems()) lines << QString::fromStdString(problem);
+  lines << initialStateProblems_;
   return lines;
 }
 
@@ -190,15 +194,15 @@ void StudioDocument::applyAvoidance(int periods) {
 
 std::optional<QString> StudioDocument::openRobotNamedBy(const ScenarioRobot& named, const std::string& file) {
   if (named.model.empty()) return std::nullopt;
-  std::error_code ignored;
   LoadOptions options;
-  options.urdfPath = std::filesystem::is_regular_file(named.model, ignored) ? named.model : builtinModelUrdf(named.model);
-  if (options.urdfPath.empty()) {
-    return QString::fromStdString(file + ": robot.model: \"" + named.model + "\" is no file and no built-in model");
+  try {
+    (void)resolveModel(named.model, file, "robot.model");
+    options = loadOptionsFor(simulationRobot({}, named));
+  } catch (const ModelError& error) {
+    return QString::fromStdString(error.what());
   }
+  std::error_code ignored;
   if (std::filesystem::equivalent(options.urdfPath, loadOptions_.urdfPath, ignored)) return std::nullopt;
-  options.profilePath = named.profile;
-  options.packagePaths = named.packagePaths;
   return open(options);
 }
 

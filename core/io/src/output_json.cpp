@@ -117,7 +117,7 @@ Vec3 rollPitchYaw(const Mat3& rotation) {
   return {std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))};
 }
 
-std::string modelJson(const LoadedRobot& robot) {
+std::string modelJson(const LoadedRobot& robot, const std::string& initialState) {
   const Model& model = robot.model;
   const MassProperties unloaded = massWithoutPayload(model);
 
@@ -153,11 +153,13 @@ std::string modelJson(const LoadedRobot& robot) {
       {"contact_names", contactNames},
       {"detected", robot.detected},
       {"warnings", warnings},
+      {"initial_state", initialState.empty() ? Json(nullptr) : Json(initialState)},
   };
   return readable(result);
 }
 
-std::string reportJson(const Model& model, const Report& report) {
+std::string reportJson(const Model& model, const Report& report,
+                       const std::vector<CriterionVerdict>& verdicts) {
   Json axes = Json::array();
   Json axisNames = Json::array();
   const std::size_t n = model.polygon.size();
@@ -166,7 +168,7 @@ std::string reportJson(const Model& model, const Report& report) {
     axisNames.push_back(model.axisName(static_cast<int>(i)));
   }
 
-  const Json result = {
+  Json result = {
       {"mass", report.mass},
       {"com", array(report.com)},
       {"base_wrench", {{"force", array(report.baseForce)}, {"moment", array(report.baseMoment)}}},
@@ -189,6 +191,13 @@ std::string reportJson(const Model& model, const Report& report) {
       {"normal_force", report.normalForce},
       {"tom_opt", array(report.tomOpt)},
   };
+  if (!verdicts.empty()) {
+    Json list = Json::array();
+    for (const CriterionVerdict& v : verdicts) {
+      list.push_back({{"criterion", v.criterion}, {"verdict", v.verdict}, {"level", v.level}});
+    }
+    result["verdicts"] = list;
+  }
   return readable(result);
 }
 

@@ -266,50 +266,28 @@ Scenario parseScenarioJson(const Model& model, const std::string& text, const st
   return scenario;
 }
 
-std::string shortestNumber(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return {buffer, result.ptr};
-}
-
 std::string simulationCsv(const Model& model, const SimulationHistory& history) {
   const int n = model.jointCount();
   const int axes = model.axisCount();
-  std::string csv = "t";
-  const auto header = [&](const char* prefix, int count) {
-    for (int i = 1; i <= count; ++i) {
-      csv += ',';
-      csv += prefix;
-      csv += std::to_string(i);
-    }
-  };
-  header("q", n);
-  header("qd", n);
-  csv += ",v_x,v_y,w_z";
-  header("tom_", axes);
-  header("dtom_", axes);
-  csv += ",sigma,sqrt_sigma";
-  header("support_", axes);
-  csv += ",status\n";
-  const auto add = [&csv](double value) {
-    csv += shortestNumber(value);
-    csv += ',';
-  };
-  for (int k = 0; k < history.samples(); ++k) {
-    const auto s = static_cast<std::size_t>(k);
-    add(history.time[s]);
-    for (int i = 0; i < n; ++i) add(history.q(i, k));
-    for (int i = 0; i < n; ++i) add(history.qd(i, k));
-    for (int i = 0; i < 3; ++i) add(history.platformVelocity(i, k));
-    for (int i = 0; i < axes; ++i) add(history.tom(i, k));
-    for (int i = 0; i < axes; ++i) add(history.deltaTom(i, k));
-    add(history.sigma[s]);
-    add(history.sqrtSigma[s]);
-    for (int i = 0; i < axes; ++i) add(history.supportForces(i, k));
-    csv += toString(history.status[s]);
-    csv += '\n';
+  std::vector<CsvColumn> columns{{"t", history.time, {}}};
+  appendRowColumns(columns, "q", history.q.topRows(n));
+  appendRowColumns(columns, "qd", history.qd.topRows(n));
+  const char* const velocity[] = {"v_x", "v_y", "w_z"};
+  for (int i = 0; i < 3; ++i) {
+    CsvColumn column{velocity[i], {}, {}};
+    column.numbers.assign(history.platformVelocity.row(i).begin(),
+                          history.platformVelocity.row(i).end());
+    columns.push_back(std::move(column));
   }
-  return csv;
+  appendRowColumns(columns, "tom_", history.tom.topRows(axes));
+  appendRowColumns(columns, "dtom_", history.deltaTom.topRows(axes));
+  columns.push_back({"sigma", history.sigma, {}});
+  columns.push_back({"sqrt_sigma", history.sqrtSigma, {}});
+  appendRowColumns(columns, "support_", history.supportForces.topRows(axes));
+  CsvColumn status{"status", {}, {}};
+  for (TipOverStatus s : history.status) status.text.emplace_back(toString(s));
+  columns.push_back(std::move(status));
+  return csvText(columns);
 }
 
 std::string simulationSummaryJson(const Scenario& scenario, const SimulationSummary& summary,
@@ -353,34 +331,6 @@ std::string table3Json(const std::vector<Table3Comparison>& rows) {
   nlohmann::ordered_json result;
   result["rows"] = list;
   return result.dump(2) + "\n";
-}
-
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  const fs::path target(path);
-  std::string temporaryName = ".";
-  temporaryName += target.filename().string();
-  temporaryName += ".";
-  temporaryName += std::to_string(getpid());
-  temporaryName += ".tmp";
-  const fs::path temporary = target.parent_path() / temporaryName;
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, "", std::string("cannot write: ") + std::strerror(errno));
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      throw InputError(path, "", "cannot write the file");
-    }
-  }
-  std::error_code error;
-  fs::rename(temporary, target, error);
-  if (error) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw InputError(path, "", "cannot write: " + error.message());
-  }
 }
 
 }  // namespace tipover

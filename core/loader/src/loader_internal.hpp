@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "tipover/loader/base_plate.hpp"
 #include "tipover/loader/loader.hpp"
 
 namespace tipover::detail {
@@ -86,10 +87,15 @@ struct Profile {
   std::optional<PerJointValues> jointRateLimits;
   std::optional<std::pair<Vec3, Vec3>> platformVelocityLimits;  // min, max
   std::optional<TerrainParameters> terrain;
+  std::optional<BasePlateRequest> basePlate;  // "base_plate"
 };
 
 // Reads a profile; link and joint names are checked against `robot`. Throws ModelError.
 Profile readProfile(const std::string& path, const UrdfRobot& robot);
+
+// Builds the model and the description of `robot` with `profile` into `result`. Throws
+// ModelError.
+void buildRobot(UrdfRobot robot, std::optional<Profile> profile, LoadedRobot& result);
 
 // The file name without its folder, for messages that name a second file.
 std::string fileName(const std::string& path);

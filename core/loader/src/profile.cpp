@@ -238,6 +238,23 @@ class ProfileReader {
   const UrdfRobot& robot_;
 };
 
+// "base_plate": true (sized from the geometry) or {"width": m, "depth": m}, either side left
+// out to be sized; not beside wheels or support_polygon.
+BasePlateRequest readBasePlate(const ProfileReader& read, const Json& root) {
+  if (root.contains("wheels") || root.contains("support_polygon"))
+    read.fail("base_plate", "give either base_plate or wheels/support_polygon, not both");
+  const Json& plate = root["base_plate"];
+  BasePlateRequest request;
+  if (plate.is_boolean()) {
+    if (!plate.get<bool>()) read.fail("base_plate", "false asks for nothing: leave the key out");
+    return request;
+  }
+  read.requireKeys(plate, "base_plate", {"width", "depth"});
+  if (plate.contains("width")) request.width = read.positive(plate["width"], "base_plate.width");
+  if (plate.contains("depth")) request.depth = read.positive(plate["depth"], "base_plate.depth");
+  return request;
+}
+
 }  // namespace
 
 std::string fileName(const std::string& path) {
@@ -250,7 +267,8 @@ Profile readProfile(const std::string& path, const UrdfRobot& robot) {
   read.requireKeys(root, "",
                    {"platform_link", "arm_joints", "tool_link", "wheels", "support_polygon",
                     "contact_names", "frame_M", "payload", "margins", "joint_gains", "platform_gains",
-                    "joint_limits", "joint_rate_limits", "platform_velocity_limits", "terrain"});
+                    "joint_limits", "joint_rate_limits", "platform_velocity_limits", "terrain",
+                    "base_plate"});
   Profile profile;
   profile.file = path;
 
@@ -301,11 +319,13 @@ Profile readProfile(const std::string& path, const UrdfRobot& robot) {
       profile.supportPolygon->push_back(read.vec3(points[i], indexed("support_polygon", i)));
     }
   }
+  if (root.contains("base_plate")) profile.basePlate = readBasePlate(read, root);
   if (root.contains("contact_names")) {
     const Json& names = root["contact_names"];
     read.requireArray(names, "contact_names");
     const std::size_t contacts = profile.wheels          ? profile.wheels->links.size()
                                  : profile.supportPolygon ? profile.supportPolygon->size()
+                                 : profile.basePlate      ? 4
                                                           : 0;
     if (contacts == 0) read.fail("contact_names", "names the contacts of wheels or support_polygon, and there are none");
     if (names.size() != contacts) {

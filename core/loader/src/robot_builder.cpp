@@ -179,7 +179,7 @@ class RobotBuilder {
     const std::string profileHint =
         "; name them (wheels) or give a support_polygon in " + profileForHints();
     if (candidates.empty()) {
-      throw ModelError(
+      throw NoGroundContactError(
           urdfFile(), "wheels",
           "no continuous joint carries a link with a cylinder or sphere to roll on" + profileHint);
     }
@@ -192,7 +192,7 @@ class RobotBuilder {
       }
     }
     if (contacts_.size() < 3) {
-      throw ModelError(urdfFile(), "wheels",
+      throw NoGroundContactError(urdfFile(), "wheels",
                        std::to_string(contacts_.size()) +
                            " wheel(s) reach the ground, a support polygon needs 3" + profileHint);
     }
@@ -604,28 +604,12 @@ class RobotBuilder {
   Pose platformToM_;
 };
 
-// The profile to use: the one asked for, else <stem>.profile.json beside the URDF if present.
-std::string profilePathFor(const LoadOptions& options) {
-  if (!options.profilePath.empty()) return options.profilePath;
-  const std::filesystem::path urdf(options.urdfPath);
-  const std::filesystem::path beside =
-      urdf.parent_path() / (urdf.stem().string() + ".profile.json");
-  std::error_code error;
-  return std::filesystem::is_regular_file(beside, error) ? beside.string() : std::string();
-}
-
 }  // namespace
-}  // namespace detail
 
-LoadedRobot loadRobot(const LoadOptions& options) {
-  LoadedRobot result;
-  result.urdfPath = options.urdfPath;
-  detail::UrdfRobot robot = detail::readUrdf(options, result.warnings);
-  result.profilePath = detail::profilePathFor(options);
-  std::optional<detail::Profile> profile;
-  if (!result.profilePath.empty()) profile = detail::readProfile(result.profilePath, robot);
-  detail::RobotBuilder(std::move(robot), std::move(profile), result).build();
-  return result;
+void buildRobot(UrdfRobot robot, std::optional<Profile> profile, LoadedRobot& result) {
+  RobotBuilder(std::move(robot), std::move(profile), result).build();
 }
+
+}  // namespace detail
 
 }  // namespace tipover

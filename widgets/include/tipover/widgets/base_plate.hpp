@@ -1,48 +1,20 @@
-// A fixed-base arm (no wheels, no profile) stood on a rectangular base plate: the plate is
-// the support polygon the tip-over criteria need, written as a real robot profile
-// ({"support_polygon": [...]}) so the robot then loads through the ordinary profile path.
-//
-// The plate is geometry of the model's visuals, nothing physical: its footprint is the x–y
-// bounding box of what is fixed to the root link (the platform and the arm's root link, as
-// the mesh library reads their meshes), in the root link's frame.
+// A fixed-base arm (no wheels, no profile) stood on a rectangular base plate: the loader sizes
+// the plate (tipover/loader/base_plate.hpp); here the user confirms or edits its sides, and
+// the choice is written as a robot profile ({"base_plate": {"width": w, "depth": d}}) in the
+// user's data folder, so the robot then loads through the ordinary profile path.
 #pragma once
 
+#include "tipover/loader/base_plate.hpp"
 #include "tipover/loader/loader.hpp"
 
-#include <QByteArray>
 #include <QDialog>
 #include <QString>
 
 #include <optional>
-#include <string>
-#include <vector>
 
 class QDoubleSpinBox;
 
 namespace tipover::studio {
-
-class MeshLibrary;
-
-// A rectangle centred under the root link's origin, edges along its x and y, in the plane
-// z = height of the root link frame. Metres.
-struct BasePlate {
-  double width = 0.4;   // along x
-  double depth = 0.4;   // along y
-  double height = 0.0;  // the lowest point of the root's geometry; 0 when it has none
-};
-
-// The plate under `robot`'s root: wide and deep enough, centred under the root link's origin,
-// to hold the x–y bounding box of the visuals of the links no arm joint moves, at least
-// 0.2 m a side and rounded up to 1 cm, on the plane of their lowest point. A robot whose
-// root has no geometry (or only meshes that cannot be read) gets 0.4 × 0.4 m at z = 0.
-[[nodiscard]] BasePlate basePlateFor(const LoadedRobot& robot, MeshLibrary& meshes);
-
-// The four corners in the root link frame, counterclockwise seen from above, starting at
-// (+width/2, −depth/2).
-[[nodiscard]] std::vector<Vec3> plateCorners(const BasePlate& plate);
-
-// The robot profile that stands the robot on `plate`: {"support_polygon": [corners]}.
-[[nodiscard]] QByteArray plateProfileJson(const BasePlate& plate);
 
 // Where the plate profile for `urdfPath` is kept: the per-user application data folder,
 // profiles/<urdf stem>.profile.json.
@@ -52,14 +24,9 @@ struct BasePlate {
 // the file, or nothing on success.
 [[nodiscard]] std::optional<QString> writePlateProfile(const BasePlate& plate, const QString& path);
 
-// A failed load a plate would fix: the URDF has no wheels reaching the ground (ModelError
-// element "wheels") and no profile was given or lies beside it.
-[[nodiscard]] bool platePossible(const LoadOptions& options, const std::string& failedElement);
-
-// The plate suggested for the URDF of `options`: the robot is read with a stand-in support
-// polygon (and frame M on the root link frame) to get its description, then basePlateFor().
-// Throws ModelError when the URDF fails for another reason too.
-[[nodiscard]] BasePlate suggestBasePlate(const LoadOptions& options, MeshLibrary& meshes);
+// A load that failed with NoGroundContactError would be fixed by a plate: no profile was
+// given or lies beside the URDF.
+[[nodiscard]] bool platePossible(const LoadOptions& options);
 
 // Asks to stand a robot without wheels on a base plate: one sentence saying why, the plate's
 // width and depth (pre-filled with the suggestion), its height, and where the profile goes.

@@ -6,8 +6,10 @@
 
 #include "tipover/loader/loader.hpp"
 
+#include <QImage>
 #include <QMainWindow>
 #include <QString>
+#include <QStringList>
 
 #include <optional>
 
@@ -41,6 +43,8 @@ class MainWindow : public QMainWindow {
   // suggested plate is taken and basePlateAssumed() says so), written as a per-user profile
   // the robot is then opened with. Cancelling the offer leaves the open robot.
   bool openModel(const QString& model, const QString& profile = {}, bool quiet = false);
+  // Folders searched for package://PKG/... before the saved search paths (--package-path).
+  void setPackagePaths(const QStringList& paths) { extraPackagePaths_ = paths; }
   bool openSession(const QString& path, bool quiet = false);
   bool saveSession(const QString& path);
   // Simulates a paper case or a scenario file and plays it; on failure a dialog (unless
@@ -86,6 +90,7 @@ class MainWindow : public QMainWindow {
   // when cancelled or failed (lastError() says why).
   std::optional<QString> chooseBasePlate(const LoadOptions& options, const QString& loadProblem, bool quiet);
   bool saveFile(const QString& path, const QByteArray& data);
+  bool savePng(const QImage& picture, const QString& path);
 
   void chooseModel();
   void chooseSession();
@@ -111,6 +116,7 @@ class MainWindow : public QMainWindow {
   QLabel* warningsLabel_ = nullptr;
   QByteArray defaultLayout_;
   QString sessionPath_;
+  QStringList extraPackagePaths_;
   QString lastError_;
 };
 

@@ -36,9 +36,9 @@ class StudioDocument : public QObject {
   // Loads a URDF (with its profile or the detected one). On failure the open robot stays
   // and the problem is returned as one line naming the file and the element.
   [[nodiscard]] std::optional<QString> open(const LoadOptions& options);
-  // The element (ModelError::element()) the last open() failed on; empty after a success or
-  // when the failure named none.
-  [[nodiscard]] const std::string& lastFailedElement() const { return lastFailedElement_; }
+  // The last open() failed because the robot touches no ground (NoGroundContactError): a
+  // base plate would stand it up.
+  [[nodiscard]] bool lastOpenNeedsBasePlate() const { return lastOpenNeedsBasePlate_; }
   [[nodiscard]] bool hasRobot() const { return robot_ != nullptr; }
 
   // While a scenario plays: the robot with the scenario's overrides in its model.
@@ -49,8 +49,8 @@ class StudioDocument : public QObject {
   // The state live editing returns to: state() in live editing, the state edited before the
   // scenario while one plays.
   [[nodiscard]] const State& editedState() const { return playback_ ? editedState_ : state_; }
-  // The state "Reset to q0" returns to: states/q0-rest.json beside the URDF when present
-  // (the paper robot's q0), else makeState(model).
+  // The state "Reset to q0" returns to: the app layer's initialState() (states/q0-rest.json
+  // beside the URDF when present, the paper robot's q0), else makeState(model).
   [[nodiscard]] const State& initialState() const { return initialState_; }
   [[nodiscard]] const Report& report() const { return workspace_.report; }
   [[nodiscard]] const Suggestion& suggestion() const { return avoidance_.suggestion; }
@@ -120,7 +120,8 @@ class StudioDocument : public QObject {
   std::unique_ptr<Playback> playback_;
   State editedState_;
   LoadOptions loadOptions_;
-  std::string lastFailedElement_;
+  bool lastOpenNeedsBasePlate_ = false;
+  QStringList initialStateProblems_;
   State state_;
   State initialState_;
   State next_;

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "tipover/core/evaluate.hpp"
 #include "tipover/loader/loader.hpp"
@@ -60,13 +61,25 @@ struct MassProperties {
 [[nodiscard]] Vec3 rollPitchYaw(const Mat3& rotation);
 
 // `tipover model --json`: mass, com, platform_link, arm_root_link, joints, tool_link, frame_M,
-// frame_R, wheels, polygon, detected, warnings. Poses are {"xyz": [...], "rpy": [...]};
-// an unbounded limit is null. Indented JSON text ending in a newline.
-[[nodiscard]] std::string modelJson(const LoadedRobot& robot);
+// frame_R, wheels, polygon, detected, warnings and initial_state (`initialState`, null when
+// empty). Poses are {"xyz": [...], "rpy": [...]}; an unbounded limit is null. Indented JSON
+// text ending in a newline.
+[[nodiscard]] std::string modelJson(const LoadedRobot& robot, const std::string& initialState = "");
+
+// What one criterion says of a report (decided by the app layer, tipover/app/verdicts.hpp):
+// criterion "tom_max", "zmp", ...; verdict a few words ("inside the polygon"); level "good",
+// "caution", "bad" or "undefined".
+struct CriterionVerdict {
+  std::string criterion;
+  std::string verdict;
+  std::string level;
+};
 
 // `tipover eval`: the report of one evaluation, with each axis of the support polygon as its
-// two contact points (axis i runs from polygon[i] to polygon[(i + 1) % n]). Indented JSON
+// two contact points (axis i runs from polygon[i] to polygon[(i + 1) % n]), and, when given,
+// the criteria's verdicts as "verdicts": [{"criterion", "verdict", "level"}]. Indented JSON
 // text ending in a newline.
-[[nodiscard]] std::string reportJson(const Model& model, const Report& report);
+[[nodiscard]] std::string reportJson(const Model& model, const Report& report,
+                                     const std::vector<CriterionVerdict>& verdicts = {});
 
 }  // namespace tipover

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "tipover/io/csv.hpp"
+#include "tipover/io/file_io.hpp"
 #include "tipover/io/json_io.hpp"
 #include "tipover/core/model.hpp"
 #include "tipover/core/paper_cases.hpp"
@@ -57,12 +59,5 @@ struct Table3Comparison {
 // {"rows": [{"case", "scheme", "ours": {...}, "paper": {...}}]}, each side with
 // max_abs_delta_tom, tom_max, rms_sqrt_sigma (N·m) and stable. Indented, ending in a newline.
 [[nodiscard]] std::string table3Json(const std::vector<Table3Comparison>& rows);
-
-// Writes `text` to a temporary file beside `path` and renames it over `path`, so a reader
-// never sees a half-written file. Throws InputError naming `path` when it cannot.
-void writeFileAtomically(const std::string& path, const std::string& text);
-
-// A number as CSV and the JSON writer print it: the shortest text that reads back exactly.
-[[nodiscard]] std::string shortestNumber(double value);
 
 }  // namespace tipover

@@ -5,6 +5,7 @@
 #include "tipover/core/model.hpp"
 
 #include <Eigen/Core>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,6 +22,13 @@ class ModelError : public std::runtime_error {
  private:
   std::string file_;
   std::string element_;
+};
+
+// The robot touches no ground: no wheels were found (or fewer than three) and no profile gives
+// a support polygon. A base plate (LoadOptions::basePlate) would stand it up.
+class NoGroundContactError : public ModelError {
+ public:
+  using ModelError::ModelError;
 };
 
 // Something that loads but deserves the user's attention (inertia breaking the triangle
@@ -57,10 +65,20 @@ struct RobotDescription {
   std::vector<LinkDescription> links;
 };
 
+// A fixed-base arm stood on a rectangular plate under its platform (root) link: each side
+// given in metres, or left out to be sized from the geometry (base_plate.hpp).
+struct BasePlateRequest {
+  std::optional<double> width;  // along the platform link's x
+  std::optional<double> depth;  // along its y
+};
+
 struct LoadOptions {
   std::string urdfPath;
   std::string profilePath;                // empty: <urdf stem>.profile.json beside the URDF if present
   std::vector<std::string> packagePaths;  // roots searched for package://PKG/... (PKG/ under a root)
+  // Stand the robot on a base plate (as the profile key "base_plate" does); the profile then
+  // gives no wheels or support_polygon.
+  std::optional<BasePlateRequest> basePlate;
 };
 
 struct LoadedRobot {

@@ -1,7 +1,9 @@
-// Triangle meshes for drawing, read through assimp (STL, COLLADA, OBJ, ...) and kept once per
-// file. assimp stays inside the .cpp. A file that cannot be read yields no mesh and one entry
+// Triangle meshes for drawing, read with the loader's readMesh (STL, COLLADA, OBJ, ...) and
+// kept once per file. A file that cannot be read yields no mesh and one entry
 // in problems(), however often it is asked for: the scene then draws a placeholder box.
 #pragma once
+
+#include "tipover/loader/mesh.hpp"
 
 #include <Eigen/Core>
 #include <map>
@@ -9,18 +11,6 @@
 #include <vector>
 
 namespace tipover::studio {
-
-struct MeshData {
-  // Interleaved triangles, 10 floats a vertex: position (m, the file's frame with its unit
-  // scale applied), normal, colour (the file's material diffuse colour; see hasMaterialColor).
-  std::vector<float> vertices;
-  bool hasMaterialColor = false;  // false: the file names no material, the URDF's colour is used
-  Eigen::Vector3f boundsMin = Eigen::Vector3f::Zero();
-  Eigen::Vector3f boundsMax = Eigen::Vector3f::Zero();
-
-  static constexpr int kFloatsPerVertex = 10;
-  [[nodiscard]] int vertexCount() const { return static_cast<int>(vertices.size()) / kFloatsPerVertex; }
-};
 
 class MeshLibrary {
  public:

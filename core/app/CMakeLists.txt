@@ -1,0 +1,11 @@
+# tipover_app: what both front ends do (the CLI and Tipover Studio): resolve a model name,
+# open a robot with its profile or a base plate, its initial state, the robot a scenario
+# names, and the criteria's verdicts on a report. No Qt.
+add_library(tipover_app STATIC
+  src/robot.cpp
+  src/verdicts.cpp
+)
+target_include_directories(tipover_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(tipover_app
+  PUBLIC tipover_core tipover_loader tipover_io
+  PRIVATE tipover_warnings)

@@ -1,0 +1,24 @@
+// The criteria side by side: what each says of one report, decided once for the CLI report
+// (`tipover eval`'s "verdicts") and the GUI's criteria table.
+#pragma once
+
+#include <vector>
+
+#include "tipover/core/evaluate.hpp"
+#include "tipover/core/model.hpp"
+#include "tipover/io/json_io.hpp"
+
+namespace tipover {
+
+// In this order:
+//   tom_max         Algorithm 1's status: safe (good), avoiding (caution), stop (bad)
+//   zmp             inside the polygon (good) / outside: tipping (bad)
+//   force_angle     stable / unstable
+//   moment_height   stable / unstable, or undefined: massless platform (no platform inertia
+//                   about any axis makes the measure meaningless)
+//   support_forces  all loaded / N lift(s) (a contact whose normal force is negative)
+//   traction        enough grip / lacking: stop
+[[nodiscard]] std::vector<CriterionVerdict> criteriaVerdicts(const Model& model,
+                                                             const Report& report);
+
+}  // namespace tipover

@@ -1,0 +1,2 @@
+# The app layer: model names, opening robots (base plates), initial states, verdicts.
+tipover_add_test(test_app SOURCES test_app.cpp LIBS tipover_app)
