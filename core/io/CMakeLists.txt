@@ -9,6 +9,7 @@ add_library(tipover_io STATIC
   src/scenario_json.cpp
   src/file_io.cpp
   src/csv.cpp
+  src/session_json.cpp
 )
 target_include_directories(tipover_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tipover_io

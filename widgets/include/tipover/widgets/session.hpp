@@ -1,16 +1,6 @@
-// A session file: the model (URDF, profile, package paths), the state, the avoidance options,
-// the camera and the scenario being played, as JSON. The state is written in the state format
-// of tipover_io (read back with parseStateJson, so a session and a state file share one
-// reader); while a scenario plays it is the state edited before the scenario:
-//   {"format": "tipover-studio-session", "version": 1,
-//    "model": {"urdf": path, "profile": path or "", "package_paths": [...]},
-//    "state": {…state file keys…},
-//    "avoidance": {"scheme": 1|2|3, "period_s": Δt},
-//    "view": {"target": [x, y, z], "yaw": rad, "pitch": rad, "distance": m},
-//    "scenario": {"paper_case": 1…4, "scheme": 1|2|3, "lambda": λ, "time_s": t}
-//             or {"file": path, "time_s": t}}
-// "view" and "scenario" are optional; a relative scenario file is read from the session's
-// folder.
+// A session as Tipover Studio holds it: the io layer's session file
+// (tipover/io/session_json.hpp, read with the strict reader) with the camera as a Camera and
+// the scenario as a ScenarioSource.
 #pragma once
 
 #include "tipover/core/avoidance.hpp"
@@ -38,7 +28,7 @@ struct Session {
 // The state in the state-file format (degrees for slope and heading, as the format says).
 [[nodiscard]] QByteArray stateToJson(const State& state);
 [[nodiscard]] QByteArray sessionToJson(const Session& session);
-// Throws std::runtime_error "<fileName>: <key>: <problem>" for a file that is no session.
+// Throws InputError "<fileName>: <key>: <problem>" for a file that is no session.
 [[nodiscard]] Session sessionFromJson(const QByteArray& text, const QString& fileName);
 
 }  // namespace tipover::studio
