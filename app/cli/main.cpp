@@ -197,16 +197,11 @@ std::optional<tipover::BasePlateRequest> basePlateOption(const std::string& arg,
   const std::string name = "--base-plate";
   if (arg == name) return tipover::BasePlateRequest{};
   if (arg.rfind(name + "=", 0) != 0) return std::nullopt;
-  const std::string sizes = arg.substr(name.size() + 1);
-  const std::size_t x = sizes.find('x');
-  if (x == std::string::npos) throw UsageError(name + ": expected WxD in metres (0.4x0.3)", usage);
-  tipover::BasePlateRequest request;
-  request.width = numberValue<double>(sizes.substr(0, x), name, usage);
-  request.depth = numberValue<double>(sizes.substr(x + 1), name, usage);
-  if (!(*request.width > 0.0 && *request.depth > 0.0 && std::isfinite(*request.width) &&
-        std::isfinite(*request.depth)))
-    throw UsageError(name + ": the sides must be positive", usage);
-  return request;
+  try {
+    return tipover::parseBasePlateSize(arg.substr(name.size() + 1));
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(name + ": " + error.what(), usage);
+  }
 }
 
 std::string_view usageOf(const std::string& command) {

@@ -1,6 +1,7 @@
-// tipover-studio [--model M] [--profile P] [--session S] [--screenshot FILE]
-// Opens the main window on a model (a URDF or a built-in name; paper-wmm by default) or a
-// session. With --screenshot it renders the window once, writes it as PNG and exits; a URDF
+// tipover-studio [--model M] [--profile P] [--package-path DIR]... [--base-plate[=WxD]]
+//                [--session S] [--screenshot FILE]
+// Opens the main window on a model (the model options as `tipover` takes them,
+// tipover/app/robot.hpp; paper-wmm by default) or a session. With --screenshot it renders the window once, writes it as PNG and exits; a URDF
 // without wheels or profile then stands on the suggested base plate without asking (one line
 // on stderr says so).
 #include "tipover/widgets/main_window.hpp"
@@ -11,6 +12,23 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <optional>
+#include <stdexcept>
+
+namespace {
+
+// --base-plate=WxD is split off before the parser, which knows only the flag.
+std::optional<QString> takeBasePlateSize(QStringList& arguments) {
+  for (QString& argument : arguments) {
+    if (!argument.startsWith("--base-plate=")) continue;
+    const QString sizes = argument.mid(QString("--base-plate=").size());
+    argument = "--base-plate";
+    return sizes;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // OpenGL 2.1 compatibility: what the renderer's GLSL 1.20 needs, and what Mesa's llvmpipe
@@ -36,12 +54,27 @@ int main(int argc, char** argv) {
   parser.setApplicationDescription("Live tip-over stability of a wheeled mobile manipulator.");
   parser.addHelpOption();
   parser.addVersionOption();
-  const QCommandLineOption model("model", "URDF path or built-in model name (default paper-wmm).", "M");
-  const QCommandLineOption profile("profile", "Robot profile for the URDF (default: beside it, or detected).", "P");
+  // The model options, with the meaning and help text `tipover` gives them.
+  for (const tipover::RobotOption& option : tipover::robotOptions()) {
+    parser.addOption(QCommandLineOption(option.name, option.help, option.valueName));
+  }
   const QCommandLineOption session("session", "Session file to open (model, state, view).", "S");
   const QCommandLineOption screenshot("screenshot", "Render the window once, write it as PNG and exit.", "FILE");
-  parser.addOptions({model, profile, session, screenshot});
+  parser.addOptions({session, screenshot});
+  const std::optional<QString> plateSize = takeBasePlateSize(arguments);
   parser.process(arguments);
+
+  tipover::RobotRequest request{parser.isSet("model") ? parser.value("model").toStdString() : "paper-wmm",
+                                parser.value("profile").toStdString(), {}, {}};
+  for (const QString& path : parser.values("package-path")) request.packagePaths.push_back(path.toStdString());
+  if (parser.isSet("base-plate")) {
+    try {
+      request.basePlate = plateSize ? tipover::parseBasePlateSize(plateSize->toStdString()) : tipover::BasePlateRequest{};
+    } catch (const std::invalid_argument& error) {
+      std::fprintf(stderr, "tipover-studio: --base-plate: %s\n", error.what());
+      return 2;
+    }
+  }
 
   tipover::studio::MainWindow window;
   QObject::connect(&window, &tipover::studio::MainWindow::basePlateAssumed, &window,
@@ -51,7 +84,7 @@ int main(int argc, char** argv) {
   if (parser.isSet(session)) {
     ok = window.openSession(parser.value(session), quiet);
   } else {
-    ok = window.openModel(parser.isSet(model) ? parser.value(model) : QStringLiteral("paper-wmm"), parser.value(profile), quiet);
+    ok = window.openRobot(request, quiet);
   }
   window.show();
 

@@ -94,7 +94,13 @@ TEST(SessionJson, WhatTheQtWriterWroteLoads) {
 TEST(SessionJson, ReadsBackWhatItWrites) {
   Session s = parseSessionJson(kWrittenByQt, "s.json");
   s.scenario = SessionScenario{1, AvoidanceScheme::None, 0.15, "", 2.25};
+  s.basePlate = BasePlateRequest{0.6, std::nullopt};
   const Session again = parseSessionJson(sessionJson(s), "s.json");
+  ASSERT_TRUE(again.basePlate);
+  EXPECT_EQ(again.basePlate->width, 0.6);
+  EXPECT_FALSE(again.basePlate->depth);
+  s.basePlate = BasePlateRequest{};
+  EXPECT_TRUE(parseSessionJson(sessionJson(s), "s.json").basePlate);
   EXPECT_EQ(again.urdf, s.urdf);
   EXPECT_EQ(again.stateJson, s.stateJson);
   EXPECT_EQ(again.avoidance.scheme, s.avoidance.scheme);

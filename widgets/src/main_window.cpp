@@ -206,9 +206,13 @@ void MainWindow::fail(const QString& title, const QString& message, bool quiet) 
 }
 
 bool MainWindow::openModel(const QString& model, const QString& profile, bool quiet) {
-  RobotRequest request{model.toStdString(), profile.toStdString(), {}, {}};
-  for (const QString& path : extraPackagePaths_) request.packagePaths.push_back(path.toStdString());
+  return openRobot({model.toStdString(), profile.toStdString(), {}, {}}, quiet);
+}
+
+bool MainWindow::openRobot(const RobotRequest& given, bool quiet) {
+  RobotRequest request = given;
   for (const QString& path : QSettings().value(packagePathsKey()).toStringList()) request.packagePaths.push_back(path.toStdString());
+  const QString model = QString::fromStdString(request.model);
   LoadOptions options;
   try {
     options = loadOptionsFor(request);
@@ -217,7 +221,7 @@ bool MainWindow::openModel(const QString& model, const QString& profile, bool qu
     return false;
   }
   std::optional<QString> problem = document_->open(options);
-  if (problem && document_->lastOpenNeedsBasePlate() && platePossible(options)) {
+  if (problem && document_->lastOpenNeedsBasePlate() && !options.basePlate && platePossible(options)) {
     const std::optional<QString> plateProfile = chooseBasePlate(options, *problem, quiet);
     if (!plateProfile) return false;
     options.profilePath = plateProfile->toStdString();

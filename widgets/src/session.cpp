@@ -11,6 +11,7 @@ QByteArray sessionToJson(const Session& session) {
   file.urdf = session.model.urdfPath;
   file.profile = session.model.profilePath;
   file.packagePaths = session.model.packagePaths;
+  file.basePlate = session.model.basePlate;
   file.stateJson = session.stateJson.toStdString();
   file.avoidance = session.avoidance;
   if (session.camera) {
@@ -31,6 +32,7 @@ Session sessionFromJson(const QByteArray& text, const QString& fileName) {
   session.model.urdfPath = file.urdf;
   session.model.profilePath = file.profile;
   session.model.packagePaths = file.packagePaths;
+  session.model.basePlate = file.basePlate;
   session.stateJson = QByteArray::fromStdString(file.stateJson);
   session.avoidance = file.avoidance;
   if (file.view) {

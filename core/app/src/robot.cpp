@@ -1,6 +1,10 @@
 #include "tipover/app/robot.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <filesystem>
+#include <sstream>
+#include <stdexcept>
 #include <system_error>
 
 #include "tipover/io/json_io.hpp"
@@ -12,15 +16,62 @@ constexpr const char* kDefaultModel = "paper-wmm";
 
 }  // namespace
 
-const char* robotOptionsHelp() {
-  return "  --model PATH|NAME    a URDF file or, when no such file exists, the name of a built-in\n"
-         "                       model (paper-wmm)\n"
-         "  --profile PATH       the robot profile (default: <urdf stem>.profile.json beside\n"
-         "                       the URDF, if present)\n"
-         "  --package-path DIR   a folder searched for package://PKG/... (as DIR/PKG/...);\n"
-         "                       may be repeated\n"
-         "  --base-plate[=WxD]   stand a fixed-base arm (no wheels) on a base plate under its\n"
-         "                       root link, sized from its geometry, or W x D metres\n";
+const std::vector<RobotOption>& robotOptions() {
+  static const std::vector<RobotOption> options{
+      {"model", "PATH|NAME",
+       "a URDF file or, when no such file exists, the name of a built-in model (paper-wmm)"},
+      {"profile", "PATH",
+       "the robot profile (default: <urdf stem>.profile.json beside the URDF, if present)"},
+      {"package-path", "DIR",
+       "a folder searched for package://PKG/... (as DIR/PKG/...); may be repeated"},
+      {"base-plate", "",
+       "stand a fixed-base arm (no wheels) on a base plate under its root link, sized from its "
+       "geometry; --base-plate=WxD gives its sides in metres"},
+  };
+  return options;
+}
+
+std::string robotOptionsHelp() {
+  constexpr std::size_t kColumn = 23, kWidth = 90;
+  std::string text;
+  for (const RobotOption& option : robotOptions()) {
+    std::string line = std::string("  --") + option.name;
+    if (*option.valueName != '\0') line += std::string(" ") + option.valueName;
+    if (line.size() + 1 > kColumn) {
+      text += line + "\n";
+      line.clear();
+    }
+    line.resize(kColumn, ' ');
+    std::istringstream words(option.help);
+    std::string word;
+    bool first = true;
+    while (words >> word) {
+      if (!first && line.size() + 1 + word.size() > kWidth) {
+        text += line + "\n";
+        line = std::string(kColumn, ' ');
+        first = true;
+      }
+      line += (first ? "" : " ") + word;
+      first = false;
+    }
+    text += line + "\n";
+  }
+  return text;
+}
+
+BasePlateRequest parseBasePlateSize(const std::string& text) {
+  const char* const problem = "expected WxD, two positive sides in metres (0.6x0.5)";
+  const std::size_t x = text.find('x');
+  if (x == std::string::npos) throw std::invalid_argument(problem);
+  const auto side = [problem](const std::string& number) {
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), value);
+    if (error != std::errc() || end != number.data() + number.size() || !std::isfinite(value) ||
+        !(value > 0.0))
+      throw std::invalid_argument(problem);
+    return value;
+  };
+  return {side(text.substr(0, x)), side(text.substr(x + 1))};
 }
 
 std::string resolveModel(const std::string& model, const std::string& file,

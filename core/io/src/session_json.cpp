@@ -54,7 +54,8 @@ class SessionReader : strict_json::Reader {
 
   void readModel(const Json& model, Session& session) const {
     requireObject(model, "model");
-    rejectUnknownKeys(model, "model.", {"urdf", "profile", "package_paths"});
+    rejectUnknownKeys(model, "model.", {"urdf", "profile", "package_paths", "base_plate"});
+    if (const Json* plate = find(model, "base_plate")) session.basePlate = readBasePlate(*plate);
     session.urdf = string(required(model, "urdf"), "model.urdf");
     if (session.urdf.empty()) fail("model.urdf", "expected the URDF's path");
     if (const Json* profile = find(model, "profile")) session.profile = string(*profile, "model.profile");
@@ -63,6 +64,22 @@ class SessionReader : strict_json::Reader {
       for (std::size_t i = 0; i < paths->size(); ++i)
         session.packagePaths.push_back(string((*paths)[i], "model.package_paths[" + std::to_string(i) + "]"));
     }
+  }
+
+  BasePlateRequest readBasePlate(const Json& plate) const {
+    if (plate.is_boolean() && plate.get<bool>()) return {};
+    requireObject(plate, "model.base_plate");
+    rejectUnknownKeys(plate, "model.base_plate.", {"width", "depth"});
+    BasePlateRequest request;
+    if (const Json* width = find(plate, "width")) request.width = side(*width, "model.base_plate.width");
+    if (const Json* depth = find(plate, "depth")) request.depth = side(*depth, "model.base_plate.depth");
+    return request;
+  }
+
+  double side(const Json& value, const std::string& key) const {
+    const double metres = number(value, key);
+    if (!(metres > 0.0)) fail(key, "expected a positive side in metres");
+    return metres;
   }
 
   AvoidanceScheme scheme(const Json& value, const std::string& key) const {
@@ -129,6 +146,12 @@ std::string sessionJson(const Session& session) {
   root["format"] = kFormat;
   root["version"] = kVersion;
   root["model"] = {{"urdf", session.urdf}, {"profile", session.profile}, {"package_paths", session.packagePaths}};
+  if (session.basePlate) {
+    nlohmann::ordered_json plate = nlohmann::ordered_json::object();
+    if (session.basePlate->width) plate["width"] = *session.basePlate->width;
+    if (session.basePlate->depth) plate["depth"] = *session.basePlate->depth;
+    root["model"]["base_plate"] = plate.empty() ? nlohmann::ordered_json(true) : plate;
+  }
   root["state"] = nlohmann::ordered_json::parse(session.stateJson);
   root["avoidance"] = {{"scheme", static_cast<int>(session.avoidance.scheme)}, {"period_s", session.avoidance.period}};
   if (session.view) {

@@ -4,6 +4,7 @@
 // It wires the panels to one StudioDocument and does little else.
 #pragma once
 
+#include "tipover/app/robot.hpp"
 #include "tipover/loader/loader.hpp"
 
 #include <QImage>
@@ -43,8 +44,9 @@ class MainWindow : public QMainWindow {
   // suggested plate is taken and basePlateAssumed() says so), written as a per-user profile
   // the robot is then opened with. Cancelling the offer leaves the open robot.
   bool openModel(const QString& model, const QString& profile = {}, bool quiet = false);
-  // Folders searched for package://PKG/... before the saved search paths (--package-path).
-  void setPackagePaths(const QStringList& paths) { extraPackagePaths_ = paths; }
+  // The same with the model options of the command line (tipover/app/robot.hpp): its package
+  // paths are searched before the saved ones, and a base plate asked for is used as is.
+  bool openRobot(const RobotRequest& request, bool quiet = false);
   bool openSession(const QString& path, bool quiet = false);
   bool saveSession(const QString& path);
   // Simulates a paper case or a scenario file and plays it; on failure a dialog (unless
@@ -116,7 +118,6 @@ class MainWindow : public QMainWindow {
   QLabel* warningsLabel_ = nullptr;
   QByteArray defaultLayout_;
   QString sessionPath_;
-  QStringList extraPackagePaths_;
   QString lastError_;
 };
 

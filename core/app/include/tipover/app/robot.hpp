@@ -21,8 +21,20 @@ struct RobotRequest {
   std::optional<BasePlateRequest> basePlate;  // stand a fixed-base arm on a plate
 };
 
-// The help text of those options, one per line, as both programs print it.
-[[nodiscard]] const char* robotOptionsHelp();
+// One of those options as both programs document it: --NAME VALUE, and what it means.
+struct RobotOption {
+  const char* name;       // "model", "profile", "package-path", "base-plate"
+  const char* valueName;  // "PATH|NAME", ...; empty for a flag
+  const char* help;       // one sentence, no line breaks
+};
+// --model, --profile, --package-path (repeatable), --base-plate[=WxD].
+[[nodiscard]] const std::vector<RobotOption>& robotOptions();
+// Those options as `tipover --help` prints them: aligned, wrapped at 90 columns.
+[[nodiscard]] std::string robotOptionsHelp();
+
+// The sides of --base-plate=WxD ("0.6x0.5", metres). Throws std::invalid_argument saying
+// what is wrong.
+[[nodiscard]] BasePlateRequest parseBasePlateSize(const std::string& text);
 
 // The URDF a model name means: an existing file first, then a built-in model of that name
 // (models/NAME/NAME.urdf). Throws ModelError naming `file` and `key` (the model itself and

@@ -2,7 +2,8 @@
 // GUI makes, the camera as plain numbers and the scenario being played. Qt-free; the GUI
 // converts the camera and the scenario to its own types.
 //   {"format": "tipover-studio-session", "version": 1,
-//    "model": {"urdf": path or built-in name, "profile": path or "", "package_paths": [...]},
+//    "model": {"urdf": path or built-in name, "profile": path or "", "package_paths": [...],
+//              "base_plate": true or {"width": m, "depth": m}},
 //    "state": {…state file keys, json_io.hpp…},
 //    "avoidance": {"scheme": 1|2|3, "period_s": Δt},
 //    "view": {"target": [x, y, z], "yaw": rad, "pitch": rad, "distance": m},
@@ -21,6 +22,7 @@
 #include "tipover/core/model.hpp"
 #include "tipover/core/paper_cases.hpp"
 #include "tipover/core/state.hpp"
+#include "tipover/loader/loader.hpp"
 
 namespace tipover {
 
@@ -45,6 +47,7 @@ struct Session {
   std::string urdf;  // a URDF path or a built-in model's name
   std::string profile;
   std::vector<std::string> packagePaths;
+  std::optional<BasePlateRequest> basePlate;  // as LoadOptions::basePlate
   std::string stateJson = "{}";  // the "state" object as JSON text, for parseStateJson
   AvoidanceOptions avoidance;    // scheme and period from the file, the rest default
   std::optional<SessionView> view;
