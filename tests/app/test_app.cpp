@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "tipover/app/robot.hpp"
 #include "tipover/app/verdicts.hpp"
@@ -17,29 +18,11 @@ namespace {
 constexpr double kTolerance = 1e-12;
 
 // A 2-joint arm on a box base and no wheels: the box spans x ∈ [−0.10, 0.20],
-// y ∈ [−0.12, 0.12], z ∈ [−0.05, 0.05] in the base link frame (as in the GUI's plate test).
-const char* const kArmOnBox = R"(<?xml version="1.0"?>
-<robot name="box_arm">
-  <link name="base">
-    <inertial><mass value="5"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial>
-    <visual><origin xyz="0.05 0 0" rpy="0 0 1.5707963267948966"/><geometry><box size="0.24 0.30 0.10"/></geometry></visual>
-  </link>
-  <link name="upper">
-    <inertial><mass value="2"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>
-  </link>
-  <link name="fore">
-    <inertial><origin xyz="0.2 0 0"/><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>
-  </link>
-  <joint name="shoulder" type="revolute">
-    <parent link="base"/><child link="upper"/><origin xyz="0 0 0.05"/><axis xyz="0 0 1"/>
-    <limit lower="-3" upper="3" velocity="1" effort="10"/>
-  </joint>
-  <joint name="elbow" type="revolute">
-    <parent link="upper"/><child link="fore"/><origin xyz="0 0 0.3"/><axis xyz="0 1 0"/>
-    <limit lower="-2" upper="2" velocity="1" effort="10"/>
-  </joint>
-</robot>
-)";
+// y ∈ [−0.12, 0.12], z ∈ [−0.05, 0.05] in the base link frame.
+std::string armOnBox() {
+  std::ifstream in(TIPOVER_TEST_MODELS_DIR "/box_arm/box_arm.urdf", std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
 
 class AppTest : public ::testing::Test {
  protected:
@@ -112,7 +95,7 @@ TEST(InitialState, ThePaperRobotStartsAtItsQ0File) {
 }
 
 TEST_F(AppTest, AModelWithoutAStatesFolderStartsAtRest) {
-  const std::string urdf = write("box_arm.urdf", kArmOnBox);
+  const std::string urdf = write("box_arm.urdf", armOnBox());
   RobotRequest request{urdf, "", {}, BasePlateRequest{}};
   const LoadedRobot robot = openRobot(request);
   EXPECT_EQ(initialStateFile(robot), "");
@@ -120,7 +103,7 @@ TEST_F(AppTest, AModelWithoutAStatesFolderStartsAtRest) {
 }
 
 TEST_F(AppTest, ABasePlateIsSizedFromTheRootsGeometryOrGiven) {
-  const std::string urdf = write("box_arm.urdf", kArmOnBox);
+  const std::string urdf = write("box_arm.urdf", armOnBox());
   EXPECT_THROW((void)openRobot({urdf, "", {}, {}}), NoGroundContactError);
   // Centred under the origin the plate reaches x = ±0.20 and y = ±0.12, at z = −0.05.
   const LoadedRobot automatic = openRobot({urdf, "", {}, BasePlateRequest{}});
@@ -131,7 +114,7 @@ TEST_F(AppTest, ABasePlateIsSizedFromTheRootsGeometryOrGiven) {
 }
 
 TEST_F(AppTest, AProfileAsksForABasePlate) {
-  const std::string urdf = write("box_arm.urdf", kArmOnBox);
+  const std::string urdf = write("box_arm.urdf", armOnBox());
   BasePlate plate = suggestBasePlate({urdf, "", {}, {}});
   plate.width = 0.5;
   write("box_arm.profile.json", plateProfileJson(plate));

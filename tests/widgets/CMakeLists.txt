@@ -8,6 +8,7 @@ function(tipover_add_qt_test name)
   target_link_libraries(${name} PRIVATE tipover_widgets tipover_warnings Qt6::Test)
   target_compile_definitions(${name} PRIVATE
     TIPOVER_SOURCE_MODELS_DIR="${TIPOVER_MODELS_SOURCE_DIR}"
+    TIPOVER_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/tests/models"
     TIPOVER_SHARED_MODELS_DIR="${TIPOVER_SHARED_MODELS_DIR}"
     TIPOVER_SESSIONS_DIR="${PROJECT_SOURCE_DIR}/resources/sessions")
   add_test(NAME ${name} COMMAND ${name})

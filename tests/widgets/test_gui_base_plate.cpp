@@ -25,32 +25,14 @@ namespace {
 
 constexpr double kTolerance = 1e-12;
 
-// A 2-joint arm on a box base and no wheels. The base box is 0.24 × 0.30 × 0.10 m, yawed by
-// 90° and centred at (0.05, 0, 0): it spans x ∈ [−0.10, 0.20], y ∈ [−0.12, 0.12],
-// z ∈ [−0.05, 0.05] in the base link frame. A big sphere on the moving arm must not count.
-const char* const kArmOnBox = R"(<?xml version="1.0"?>
-<robot name="box_arm">
-  <link name="base">
-    <inertial><mass value="5"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial>
-    <visual><origin xyz="0.05 0 0" rpy="0 0 1.5707963267948966"/><geometry><box size="0.24 0.30 0.10"/></geometry></visual>
-  </link>
-  <link name="upper">
-    <inertial><mass value="2"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>
-    <visual><geometry><sphere radius="1.5"/></geometry></visual>
-  </link>
-  <link name="fore">
-    <inertial><origin xyz="0.2 0 0"/><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>
-  </link>
-  <joint name="shoulder" type="revolute">
-    <parent link="base"/><child link="upper"/><origin xyz="0 0 0.05"/><axis xyz="0 0 1"/>
-    <limit lower="-3" upper="3" velocity="1" effort="10"/>
-  </joint>
-  <joint name="elbow" type="revolute">
-    <parent link="upper"/><child link="fore"/><origin xyz="0 0 0.3"/><axis xyz="0 1 0"/>
-    <limit lower="-2" upper="2" velocity="1" effort="10"/>
-  </joint>
-</robot>
-)";
+// A 2-joint arm on a box base and no wheels (tests/models/box_arm/box_arm.urdf). The base box
+// is 0.24 × 0.30 × 0.10 m, yawed by 90° and centred at (0.05, 0, 0): it spans x ∈ [−0.10, 0.20],
+// y ∈ [−0.12, 0.12], z ∈ [−0.05, 0.05] in the base link frame. A big sphere on the moving arm
+// must not count.
+QByteArray armOnBox() {
+  QFile file(TIPOVER_TEST_MODELS_DIR "/box_arm/box_arm.urdf");
+  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
 
 QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& text) {
   const QString path = dir.filePath(name);
@@ -61,7 +43,7 @@ QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArra
 
 // The URDF with its box base and no visual at all on the base.
 QByteArray withoutBaseGeometry() {
-  QByteArray text(kArmOnBox);
+  QByteArray text = armOnBox();
   const qsizetype from = text.indexOf("<visual><origin xyz=\"0.05");
   const qsizetype to = text.indexOf("</visual>", from) + qsizetype(std::strlen("</visual>"));
   return text.remove(from, to - from);
@@ -85,7 +67,7 @@ class BasePlateTest : public QObject {
 
   void plateHoldsTheBaseBoxCentredUnderItsOrigin() {
     QTemporaryDir dir;
-    const QString urdf = writeFile(dir, "box_arm.urdf", kArmOnBox);
+    const QString urdf = writeFile(dir, "box_arm.urdf", armOnBox());
     QVERIFY(!urdf.isEmpty());
     LoadOptions options;
     options.urdfPath = urdf.toStdString();
@@ -114,7 +96,7 @@ class BasePlateTest : public QObject {
   void robotLoadsOnThePlateProfile() {
     QTemporaryDir dir;
     LoadOptions options;
-    options.urdfPath = writeFile(dir, "box_arm.urdf", kArmOnBox).toStdString();
+    options.urdfPath = writeFile(dir, "box_arm.urdf", armOnBox()).toStdString();
     const BasePlate plate = suggestBasePlate(options);
     const QString profile = dir.filePath("box_arm.plate.profile.json");
     QVERIFY(!writePlateProfile(plate, profile));
@@ -133,7 +115,7 @@ class BasePlateTest : public QObject {
 
   void quietOpenStandsTheArmOnThePlateAndSaysSo() {
     QTemporaryDir dir;
-    const QString urdf = writeFile(dir, "box_arm.urdf", kArmOnBox);
+    const QString urdf = writeFile(dir, "box_arm.urdf", armOnBox());
     MainWindow window;
     QVERIFY(window.openModel("paper-wmm", {}, true));
     QSignalSpy assumed(&window, &MainWindow::basePlateAssumed);

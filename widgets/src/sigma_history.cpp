@@ -1,6 +1,7 @@
 #include "tipover/widgets/sigma_history.hpp"
 
 #include "tipover/core/simulate.hpp"
+#include "tipover/io/csv.hpp"
 #include "tipover/widgets/playback.hpp"
 #include "tipover/widgets/studio_document.hpp"
 
@@ -11,12 +12,12 @@
 #include <QLabel>
 #include <QLineSeries>
 #include <QPushButton>
-#include <QTextStream>
 #include <QValueAxis>
 #include <QVBoxLayout>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tipover::studio {
 
@@ -165,20 +166,19 @@ void SigmaHistory::refreshNow() {
 }
 
 QString SigmaHistory::csv() const {
-  QString text;
-  QTextStream out(&text);
   std::size_t axes = 0;
   for (const HistorySample& s : samples_) axes = std::max(axes, s.tom.size());
-  out << "time_s,sqrt_sigma_Nm,tom_max_Nm";
-  for (std::size_t i = 0; i < axes; ++i) out << ",tom_axis_" << (i + 1) << "_Nm";
-  out << "\n";
+  std::vector<CsvColumn> columns{{"time_s", {}, {}}, {"sqrt_sigma_Nm", {}, {}}, {"tom_max_Nm", {}, {}}};
+  for (std::size_t i = 0; i < axes; ++i) columns.push_back({"tom_axis_" + std::to_string(i + 1) + "_Nm", {}, {}});
   for (const HistorySample& s : samples_) {
-    out << QString::number(s.time, 'g', 10) << ',' << QString::number(s.sqrtSigma, 'g', 12) << ','
-        << QString::number(s.tomMax, 'g', 12);
-    for (std::size_t i = 0; i < axes; ++i) out << ',' << (i < s.tom.size() ? QString::number(s.tom[i], 'g', 12) : QString());
-    out << "\n";
+    columns[0].numbers.push_back(s.time);
+    columns[1].numbers.push_back(s.sqrtSigma);
+    columns[2].numbers.push_back(s.tomMax);
+    // An axis the robot of that instant did not have is an empty field.
+    for (std::size_t i = 0; i < axes; ++i)
+      columns[3 + i].numbers.push_back(i < s.tom.size() ? s.tom[i] : std::numeric_limits<double>::quiet_NaN());
   }
-  return text;
+  return QString::fromStdString(csvText(columns));
 }
 
 }  // namespace tipover::studio
