@@ -177,7 +177,8 @@ class RobotBuilder {
       candidateLinks.push_back(j.child);
     }
     const std::string profileHint =
-        "; name them (wheels) or give a support_polygon in " + profileForHints();
+        "; name them (wheels), give a support_polygon in " + profileForHints() +
+        ", or stand the robot on a base plate (--base-plate)";
     if (candidates.empty()) {
       throw NoGroundContactError(
           urdfFile(), "wheels",
