@@ -14,9 +14,12 @@ TIPOVER_PACKAGES=(
   libgl-dev libosmesa6-dev xvfb xauth
 )
 
+# tipover_install_missing_packages [PACKAGE...]: the project's packages (or the ones named)
+# that are not installed yet.
 tipover_install_missing_packages() {
-  local missing=() pkg
-  for pkg in "${TIPOVER_PACKAGES[@]}"; do
+  local missing=() pkg wanted=("$@")
+  [ ${#wanted[@]} -eq 0 ] && wanted=("${TIPOVER_PACKAGES[@]}")
+  for pkg in "${wanted[@]}"; do
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed' || missing+=("$pkg")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -31,7 +34,9 @@ tipover_install_missing_packages() {
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
 }
 
+# TIPOVER_CMAKE_ARGS: extra configure arguments (CI sets -DTIPOVER_WERROR=ON).
 tipover_build() {
-  cmake -S "$TIPOVER_ROOT" -B "$TIPOVER_BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
+  # shellcheck disable=SC2086
+  cmake -S "$TIPOVER_ROOT" -B "$TIPOVER_BUILD_DIR" -DCMAKE_BUILD_TYPE=Release ${TIPOVER_CMAKE_ARGS:-}
   cmake --build "$TIPOVER_BUILD_DIR" -j "$(nproc 2>/dev/null || echo 2)"
 }

@@ -6,6 +6,7 @@ tipover_add_test(test_criteria SOURCES test_criteria.cpp LIBS tipover_core)
 tipover_add_test(test_no_allocation SOURCES test_no_allocation.cpp LIBS tipover_core tipover_allocation_counter)
 tipover_add_test(test_avoidance SOURCES test_avoidance.cpp LIBS tipover_core tipover_allocation_counter)
 tipover_add_test(test_simulate SOURCES test_simulate.cpp LIBS tipover_core tipover_allocation_counter)
+tipover_add_test(test_table3_pinned SOURCES test_table3_pinned.cpp LIBS tipover_core)
 
 # Our Newton–Euler against orocos KDL's, where KDL is installed.
 if(TARGET tipover_kdl_arm)

@@ -1,0 +1,48 @@
+// Our own Table 3 (Section V.A, paper-wmm), pinned. This is a regression pin, not a proof:
+// the physics behind these numbers is checked against independent truths elsewhere (statics,
+// momentum balance, the d'Alembert reference, KDL). A change that moves one of these numbers
+// must be deliberate: update the value here, say why in the commit, and update
+// docs/theory.md's comparison with the paper.
+#include <gtest/gtest.h>
+
+#include "support/paper_robot.hpp"
+#include "tipover/core/paper_cases.hpp"
+#include "tipover/core/simulate.hpp"
+
+namespace tipover {
+namespace {
+
+struct PinnedRow {
+  int caseNumber;
+  AvoidanceScheme scheme;
+  double maxAbsDeltaTom;  // N·m
+  double tomMax;          // N·m
+  double rmsSqrtSigma;    // N·m
+};
+
+// `tipover paper table3 --json`, December 2026.
+constexpr PinnedRow kPinned[] = {
+    {3, AvoidanceScheme::None, 101.67749638313967, -412.99140061686046, 108.58769531614145},
+    {3, AvoidanceScheme::ArmAdjustment, 114.38794465395586, -402.9607598214669, 89.22074279457149},
+    {4, AvoidanceScheme::ArmAndPlatform, 114.38794465395586, -402.9607598214669, 89.22074279457149},
+};
+
+// The runs integrate 2000 steps; a rounding-level change in the arithmetic may move the last
+// digits, not the fourth significant one.
+constexpr double kTolerance = 1e-6;  // N·m
+
+TEST(Table3Pinned, OurNumbersAreTheOnesDocumented) {
+  const Model& model = test_support::paperRobot();
+  for (const PinnedRow& row : kPinned) {
+    SCOPED_TRACE("case " + std::to_string(row.caseNumber) + " scheme " +
+                 std::to_string(static_cast<int>(row.scheme)));
+    const SimulationSummary ours = simulate(model, paperCase(model, row.caseNumber, row.scheme)).summary;
+    EXPECT_NEAR(ours.maxAbsDeltaTom, row.maxAbsDeltaTom, kTolerance);
+    EXPECT_NEAR(ours.tomMax, row.tomMax, kTolerance);
+    EXPECT_NEAR(ours.rmsSqrtSigma, row.rmsSqrtSigma, kTolerance);
+    EXPECT_TRUE(ours.stable);
+  }
+}
+
+}  // namespace
+}  // namespace tipover
