@@ -313,9 +313,10 @@ void printWarnings(const tipover::LoadedRobot& robot) {
 
 // The model of simulate and paper: --model, else the scenario's robot, else paper-wmm.
 tipover::LoadedRobot loadForSimulation(const Options& options,
-                                       const tipover::ScenarioRobot& scenarioRobot) {
-  tipover::LoadedRobot robot =
-      tipover::openRobot(tipover::simulationRobot(options.robot, scenarioRobot));
+                                       const tipover::ScenarioRobot& scenarioRobot,
+                                       const std::string& scenarioFile) {
+  tipover::LoadedRobot robot = tipover::loadRobot(
+      tipover::simulationLoadOptions(options.robot, scenarioRobot, scenarioFile));
   printWarnings(robot);
   return robot;
 }
@@ -375,7 +376,7 @@ int runSimulate(const Options& options) {
     text = tipover::readInputFile(options.scenario);
     scenarioRobot = tipover::parseScenarioRobot(text, fileName);
   }
-  const tipover::LoadedRobot robot = loadForSimulation(options, scenarioRobot);
+  const tipover::LoadedRobot robot = loadForSimulation(options, scenarioRobot, fileName);
   const tipover::Scenario scenario =
       options.scenario.empty()
           ? paperScenario(robot, *options.caseNumber,
@@ -464,7 +465,7 @@ int runFigure(const tipover::LoadedRobot& robot, const Options& options) {
 }
 
 int runPaper(const Options& options) {
-  const tipover::LoadedRobot robot = loadForSimulation(options, {});
+  const tipover::LoadedRobot robot = loadForSimulation(options, {}, "");
   return options.figure == "table3" ? runTable3(robot, options.json) : runFigure(robot, options);
 }
 

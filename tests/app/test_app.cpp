@@ -83,6 +83,17 @@ TEST(SimulationRobot, GivenModelThenTheScenariosThenThePaperRobot) {
   EXPECT_EQ(simulationRobot(given, named).profile, "");
 }
 
+TEST(SimulationRobot, AnUnknownModelTheScenarioNamesIsNamedInTheScenario) {
+  try {
+    (void)simulationLoadOptions({}, {"no-such-robot", "", {}}, "run.json");
+    FAIL() << "no such model";
+  } catch (const ModelError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "run.json: robot.model: 'no-such-robot': no such file, and no built-in model of that name");
+  }
+  EXPECT_EQ(simulationLoadOptions({}, {}, "run.json").urdfPath, builtinModelUrdf("paper-wmm"));
+}
+
 TEST(InitialState, ThePaperRobotStartsAtItsQ0File) {
   const LoadedRobot robot = openRobot({"paper-wmm", "", {}, {}});
   EXPECT_EQ(fs::path(initialStateFile(robot)).filename(), "q0-rest.json");

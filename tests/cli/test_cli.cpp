@@ -266,6 +266,8 @@ TEST_F(Cli, TheInitialStateIsTheQ0FileBesideTheUrdf) {
   ASSERT_EQ(model.exitCode, 0) << model.err;
   const std::string file = nlohmann::json::parse(model.out)["initial_state"].get<std::string>();
   EXPECT_EQ(std::filesystem::path(file).filename(), "q0-rest.json");
+  const CliRun text = run("model --model paper-wmm");
+  EXPECT_NE(text.out.find("initial state: " + file + " (eval --state initial)\n"), std::string::npos);
   const CliRun initial = run("eval --model paper-wmm --state initial");
   const CliRun fromFile = run("eval --model paper-wmm --state '" + file + "'");
   ASSERT_EQ(initial.exitCode, 0) << initial.err;

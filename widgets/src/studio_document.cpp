@@ -196,8 +196,7 @@ std::optional<QString> StudioDocument::openRobotNamedBy(const ScenarioRobot& nam
   if (named.model.empty()) return std::nullopt;
   LoadOptions options;
   try {
-    (void)resolveModel(named.model, file, "robot.model");
-    options = loadOptionsFor(simulationRobot({}, named));
+    options = simulationLoadOptions({}, named, file);
   } catch (const ModelError& error) {
     return QString::fromStdString(error.what());
   }

@@ -105,6 +105,13 @@ RobotRequest simulationRobot(const RobotRequest& given, const ScenarioRobot& nam
   return request;
 }
 
+LoadOptions simulationLoadOptions(const RobotRequest& given, const ScenarioRobot& named,
+                                  const std::string& scenarioFile) {
+  if (given.model.empty() && !named.model.empty())
+    (void)resolveModel(named.model, scenarioFile, "robot.model");
+  return loadOptionsFor(simulationRobot(given, named));
+}
+
 std::string initialStateFile(const LoadedRobot& robot) {
   const std::filesystem::path file =
       std::filesystem::path(robot.urdfPath).parent_path() / "states" / "q0-rest.json";

@@ -51,6 +51,10 @@ struct RobotOption {
 // The robot a simulation runs: `given` when it names a model, else the scenario file's
 // "robot" (its profile and package paths added to the given ones), else paper-wmm.
 [[nodiscard]] RobotRequest simulationRobot(const RobotRequest& given, const ScenarioRobot& named);
+// The loader's options for that robot. A model the scenario file names that is neither a file
+// nor a built-in model is refused with ModelError naming `scenarioFile` and "robot.model".
+[[nodiscard]] LoadOptions simulationLoadOptions(const RobotRequest& given, const ScenarioRobot& named,
+                                                const std::string& scenarioFile);
 
 // The robot's initial state file: states/q0-rest.json beside the URDF, or empty when there is
 // none (the paper robot ships its q0 there).
