@@ -152,9 +152,9 @@ TEST(Verdicts, ThePaperRobotAtRestStandsByEveryOtherCriterion) {
   ASSERT_EQ(verdicts.size(), 6u);
   EXPECT_EQ(verdicts[0].criterion, "tom_max");
   EXPECT_EQ(verdicts[0].verdict, "avoiding");
-  EXPECT_EQ(verdicts[0].level, "caution");
+  EXPECT_EQ(verdicts[0].level, VerdictLevel::Caution);
   for (std::size_t i = 1; i < verdicts.size(); ++i)
-    EXPECT_EQ(verdicts[i].level, "good") << verdicts[i].criterion << ": " << verdicts[i].verdict;
+    EXPECT_EQ(verdicts[i].level, VerdictLevel::Good) << verdicts[i].criterion << ": " << verdicts[i].verdict;
 }
 
 TEST(Verdicts, ALiftedWheelAMasslessPlatformAndLostGrip) {
@@ -168,14 +168,14 @@ TEST(Verdicts, ALiftedWheelAMasslessPlatformAndLostGrip) {
   report.tractionOk = false;
   const std::vector<CriterionVerdict> v = criteriaVerdicts(model, report);
   ASSERT_EQ(v.size(), 6u);
-  EXPECT_EQ(v[0].level, "bad");
+  EXPECT_EQ(v[0].level, VerdictLevel::Bad);
   EXPECT_EQ(v[1].verdict, "outside: tipping");
   EXPECT_EQ(v[2].verdict, "unstable");
   EXPECT_EQ(v[3].criterion, "moment_height");
   EXPECT_EQ(v[3].verdict, "undefined: massless platform");
-  EXPECT_EQ(v[3].level, "undefined");
+  EXPECT_EQ(v[3].level, VerdictLevel::Undefined);
   EXPECT_EQ(v[4].verdict, "1 lift(s)");
   EXPECT_EQ(v[5].verdict, "lacking: stop");
   report.status = TipOverStatus::Avoiding;
-  EXPECT_EQ(criteriaVerdicts(model, report)[0].level, "caution");
+  EXPECT_EQ(criteriaVerdicts(model, report)[0].level, VerdictLevel::Caution);
 }

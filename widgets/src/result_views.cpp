@@ -48,11 +48,14 @@ const QColor kGood(20, 130, 50);
 const QColor kWarn(190, 120, 0);
 const QColor kBad(200, 30, 30);
 
-// A verdict's level ("good", "caution", "bad", "undefined") as the table colours it.
-QColor levelColor(const std::string& level) {
-  if (level == "good") return kGood;
-  if (level == "caution") return kWarn;
-  if (level == "bad") return kBad;
+// A verdict's level as the table colours it.
+QColor levelColor(VerdictLevel level) {
+  switch (level) {
+    case VerdictLevel::Good: return kGood;
+    case VerdictLevel::Caution: return kWarn;
+    case VerdictLevel::Bad: return kBad;
+    case VerdictLevel::Undefined: break;
+  }
   return QColor(60, 60, 70);
 }
 

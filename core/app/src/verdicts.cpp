@@ -6,15 +6,15 @@
 namespace tipover {
 namespace {
 
-const char* level(bool good) { return good ? "good" : "bad"; }
+VerdictLevel level(bool good) { return good ? VerdictLevel::Good : VerdictLevel::Bad; }
 
-const char* statusLevel(TipOverStatus status) {
+VerdictLevel statusLevel(TipOverStatus status) {
   switch (status) {
-    case TipOverStatus::Safe: return "good";
-    case TipOverStatus::Avoiding: return "caution";
-    case TipOverStatus::Stop: return "bad";
+    case TipOverStatus::Safe: return VerdictLevel::Good;
+    case TipOverStatus::Avoiding: return VerdictLevel::Caution;
+    case TipOverStatus::Stop: return VerdictLevel::Bad;
   }
-  return "bad";
+  return VerdictLevel::Bad;
 }
 
 }  // namespace
@@ -32,7 +32,7 @@ std::vector<CriterionVerdict> criteriaVerdicts(const Model& model, const Report&
   verdicts.push_back({"force_angle", report.forceAngleMeasure > 0 ? "stable" : "unstable",
                       level(report.forceAngleMeasure > 0)});
   if (!platformHasInertia) {
-    verdicts.push_back({"moment_height", "undefined: massless platform", "undefined"});
+    verdicts.push_back({"moment_height", "undefined: massless platform", VerdictLevel::Undefined});
   } else {
     verdicts.push_back({"moment_height", report.momentHeightMeasure > 0 ? "stable" : "unstable",
                         level(report.momentHeightMeasure > 0)});

@@ -158,6 +158,16 @@ std::string modelJson(const LoadedRobot& robot, const std::string& initialState)
   return readable(result);
 }
 
+const char* toString(VerdictLevel level) {
+  switch (level) {
+    case VerdictLevel::Good: return "good";
+    case VerdictLevel::Caution: return "caution";
+    case VerdictLevel::Bad: return "bad";
+    case VerdictLevel::Undefined: return "undefined";
+  }
+  return "undefined";
+}
+
 std::string reportJson(const Model& model, const Report& report,
                        const std::vector<CriterionVerdict>& verdicts) {
   Json axes = Json::array();
@@ -194,7 +204,7 @@ std::string reportJson(const Model& model, const Report& report,
   if (!verdicts.empty()) {
     Json list = Json::array();
     for (const CriterionVerdict& v : verdicts) {
-      list.push_back({{"criterion", v.criterion}, {"verdict", v.verdict}, {"level", v.level}});
+      list.push_back({{"criterion", v.criterion}, {"verdict", v.verdict}, {"level", toString(v.level)}});
     }
     result["verdicts"] = list;
   }

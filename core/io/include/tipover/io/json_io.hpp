@@ -66,13 +66,18 @@ struct MassProperties {
 // text ending in a newline.
 [[nodiscard]] std::string modelJson(const LoadedRobot& robot, const std::string& initialState = "");
 
+// How a verdict reads: good, caution (Algorithm 1 avoiding), bad, or undefined (the
+// criterion does not apply).
+enum class VerdictLevel { Good, Caution, Bad, Undefined };
+// "good", "caution", "bad", "undefined".
+[[nodiscard]] const char* toString(VerdictLevel level);
+
 // What one criterion says of a report (decided by the app layer, tipover/app/verdicts.hpp):
-// criterion "tom_max", "zmp", ...; verdict a few words ("inside the polygon"); level "good",
-// "caution", "bad" or "undefined".
+// criterion "tom_max", "zmp", ...; verdict a few words ("inside the polygon").
 struct CriterionVerdict {
   std::string criterion;
   std::string verdict;
-  std::string level;
+  VerdictLevel level = VerdictLevel::Undefined;
 };
 
 // `tipover eval`: the report of one evaluation, with each axis of the support polygon as its
