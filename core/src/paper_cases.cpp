@@ -86,6 +86,23 @@ Scenario paperCase(const Model& model, int caseNumber, AvoidanceScheme scheme, d
   return scenario;
 }
 
+Scenario avoidanceScenario(const Model& model, const State& from, const AvoidanceOptions& options,
+                           double duration) {
+  Scenario scenario;
+  scenario.name = std::string("auto-avoid, ") + toString(options.scheme);
+  scenario.initial = from;
+  scenario.initial.qd.setZero(model.jointCount());
+  scenario.initial.qdd.setZero(model.jointCount());
+  scenario.initial.platform = PlatformMotion{};
+  scenario.platform.segments = {{0.0, from.platform.velocity, Vec3::Zero()}};
+  scenario.scheme = options.scheme;
+  scenario.timeStep = options.period;
+  scenario.armOptimalRate = options.armOptimalRate;
+  scenario.duration = duration;
+  scenario.avoidanceAccelerationLimit = kAvoidanceAccelerationLimit;
+  return scenario;
+}
+
 const std::array<PaperTable3Row, 3>& paperTable3() {
   static const std::array<PaperTable3Row, 3> rows = {{
       {3, AvoidanceScheme::None, 14.29, -412.98, 14.29, true},

@@ -152,7 +152,8 @@ class Simulator {
     sizeHistory();
   }
 
-  void run() {
+  // False when `control` asked to cancel.
+  bool run(SimulationControl* control) {
     q_ = scenario_.initial.q;
     heading_ = scenario_.initial.heading;
     velocity_ = clampPlatform(scenario_.platform.velocity(0.0));
@@ -162,7 +163,14 @@ class Simulator {
       const ToolPath& path = scenario_.arm.toolPath;
       pathOffset_ = path.startAtTool ? Vec3(toolInR() - path.position(0.0)) : Vec3::Zero();
     }
-    for (long k = 0; k <= steps_; ++k) step(k);
+    for (long k = 0; k <= steps_; ++k) {
+      step(k);
+      if (control == nullptr || (k + 1) % control->progressInterval != 0) continue;
+      if (control->cancelRequested.load(std::memory_order_relaxed)) return false;
+      if (control->progress) control->progress(k + 1, steps_ + 1);
+    }
+    if (control != nullptr && control->progress) control->progress(steps_ + 1, steps_ + 1);
+    return true;
   }
 
  private:
@@ -521,13 +529,29 @@ void validateScenario(const Model& model, const Scenario& scenario) {
   }
 }
 
-Simulation simulate(const Model& model, const Scenario& scenario) {
+namespace {
+
+std::optional<Simulation> simulateWith(const Model& model, const Scenario& scenario,
+                                       SimulationControl* control) {
   Simulation simulation;
   simulation.model = applyOverrides(model, scenario.overrides);
   validateScenario(simulation.model, scenario);
-  Simulator(simulation.model, scenario, simulation.history).run();
+  if (control != nullptr && control->progressInterval <= 0)
+    throw std::invalid_argument("progress interval: must be positive");
+  if (!Simulator(simulation.model, scenario, simulation.history).run(control)) return std::nullopt;
   simulation.summary = summarize(scenario, simulation.history);
   return simulation;
+}
+
+}  // namespace
+
+Simulation simulate(const Model& model, const Scenario& scenario) {
+  return *simulateWith(model, scenario, nullptr);
+}
+
+std::optional<Simulation> simulate(const Model& model, const Scenario& scenario,
+                                   SimulationControl& control) {
+  return simulateWith(model, scenario, &control);
 }
 
 State recordedState(const Scenario& scenario, const SimulationHistory& history, int sample) {

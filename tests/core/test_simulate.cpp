@@ -10,6 +10,8 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "tipover/core/evaluate.hpp"
 #include "support/allocation_counter.hpp"
@@ -227,6 +229,85 @@ TEST(Simulate, AllocatesNothingPerStep) {
     }
     EXPECT_EQ(counts[0], counts[1]) << preset.name;
   }
+}
+
+TEST(SimulationControl, ReportsProgressAndRecordsWhatThePlainRunRecords) {
+  const Model& model = paperRobot();
+  const Scenario scenario = paperCase(model, 4, AvoidanceScheme::ArmAndPlatform);
+  SimulationControl control;
+  control.progressInterval = 250;
+  std::vector<std::pair<long, long>> reports;
+  control.progress = [&](long done, long total) { reports.emplace_back(done, total); };
+  const std::optional<Simulation> controlled = simulate(model, scenario, control);
+  ASSERT_TRUE(controlled.has_value());
+  // 2 s at 1 ms: 2001 samples, a report after every 250 periods and one at the end.
+  ASSERT_EQ(reports.size(), 9u);
+  for (std::size_t i = 0; i + 1 < reports.size(); ++i) {
+    EXPECT_EQ(reports[i].first, 250 * static_cast<long>(i + 1));
+    EXPECT_EQ(reports[i].second, 2001);
+  }
+  EXPECT_EQ(reports.back(), std::make_pair(2001L, 2001L));
+  const Simulation plain = simulate(model, scenario);
+  EXPECT_EQ(controlled->history.tom, plain.history.tom);
+  EXPECT_EQ(controlled->history.q, plain.history.q);
+  EXPECT_EQ(controlled->summary.rmsSqrtSigma, plain.summary.rmsSqrtSigma);
+}
+
+TEST(SimulationControl, CancellingStopsTheRunAtTheNextPoll) {
+  const Model& model = paperRobot();
+  Scenario scenario = paperCase(model, 3, AvoidanceScheme::ArmAdjustment);
+  scenario.duration = 100.0;  // 100 001 samples: cancelled long before the end
+  SimulationControl control;
+  control.progressInterval = 10;
+  long lastDone = 0;
+  control.progress = [&](long done, long) {
+    lastDone = done;
+    if (done == 30) control.cancelRequested = true;
+  };
+  EXPECT_FALSE(simulate(model, scenario, control).has_value());
+  EXPECT_EQ(lastDone, 30);  // polled again after ten more periods, then stopped
+
+  SimulationControl zero;
+  zero.progressInterval = 0;
+  EXPECT_THROW((void)simulate(model, cruise(), zero), std::invalid_argument);
+}
+
+TEST(AvoidanceScenario, HoldsTheArmAndKeepsTheVelocityOfTheState) {
+  const Model& model = paperRobot();
+  State from = makeState(model);
+  from.q = q0();
+  from.qd.setConstant(0.3);  // not part of the task
+  from.platform.velocity = Vec3(0.1, 0.0, 0.05);
+  from.platform.acceleration = Vec3(-2.0, 0.0, 0.0);  // not part of the task either
+  from.slope = 3.0 * kPi / 180.0;
+  from.payload.mass = 4.0;
+  AvoidanceOptions options;
+  options.scheme = AvoidanceScheme::None;
+  options.period = 2e-3;
+  const Simulation run = simulate(model, avoidanceScenario(model, from, options, 0.5));
+  const SimulationHistory& h = run.history;
+  ASSERT_EQ(h.samples(), 251);
+
+  // Without avoidance the arm is held and ξ constant: every instant is the state at rest
+  // relative to the platform, with only the heading turning at ω_z.
+  State still = from;
+  still.qd.setZero();
+  still.platform.acceleration.setZero();
+  Workspace ws = makeWorkspace(model);
+  for (int k : {0, 125, 250}) {
+    EXPECT_EQ(h.q.col(k), from.q);
+    EXPECT_EQ(Vec3(h.platformVelocity.col(k)), from.platform.velocity);
+    EXPECT_NEAR(h.heading[static_cast<std::size_t>(k)], 0.05 * 2e-3 * k, 1e-12);
+    still.heading = h.heading[static_cast<std::size_t>(k)];
+    const Report& report = evaluate(model, still, ws);
+    for (int i = 0; i < model.axisCount(); ++i) EXPECT_NEAR(h.tom(i, k), report.tom[static_cast<std::size_t>(i)], 1e-9);
+  }
+
+  // With Algorithm 1 the arm moves and the TOM transfer falls.
+  options.scheme = AvoidanceScheme::ArmAndPlatform;
+  const SimulationHistory avoided = simulate(model, avoidanceScenario(model, from, options, 0.5)).history;
+  EXPECT_GT((avoided.q.col(250) - from.q).norm(), 1e-3);
+  EXPECT_LT(avoided.sigma.back(), 0.9 * avoided.sigma.front());
 }
 
 TEST(ValidateScenario, NamesTheOffendingValue) {

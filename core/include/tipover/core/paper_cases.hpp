@@ -30,6 +30,15 @@ inline constexpr double kPaperCase1DefaultLambda = 0.2;
 [[nodiscard]] Scenario paperCase(const Model& model, int caseNumber, AvoidanceScheme scheme,
                                  double lambda = kPaperCase1DefaultLambda);
 
+// Not the paper's: the avoidance run from one state (Tipover Studio's "auto-avoid"). The arm
+// holds the state's q, the platform keeps the state's velocity (no acceleration), on the
+// state's slope and heading with its payload and tool wrench; `options` gives the scheme, the
+// time step (its period) and the arm-optimal rate; the model's own margins and gains; the
+// avoidance's joint rates ramp at 2 rad/s² as in the paper's cases. The state's joint rates
+// and accelerations are not part of the task.
+[[nodiscard]] Scenario avoidanceScenario(const Model& model, const State& from,
+                                         const AvoidanceOptions& options, double duration);
+
 // One row of Table 3 as printed.
 struct PaperTable3Row {
   int caseNumber = 0;

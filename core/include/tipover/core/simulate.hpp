@@ -9,6 +9,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -168,6 +170,21 @@ struct Simulation {
 // steps = round(duration / timeStep) periods with no allocation per period.
 // Throws std::invalid_argument for an invalid scenario.
 [[nodiscard]] Simulation simulate(const Model& model, const Scenario& scenario);
+
+// Hooks for a run on another thread (Tipover Studio's worker): another thread may set
+// `cancelRequested` at any time; the simulator polls it and calls `progress` (on its own
+// thread, with the periods done and the periods in all) every `progressInterval` periods and
+// once at the end. Neither allocates.
+struct SimulationControl {
+  std::atomic<bool> cancelRequested{false};
+  long progressInterval = 100;  // periods, > 0
+  std::function<void(long done, long total)> progress;  // may be empty
+};
+
+// As simulate(model, scenario), with `control`'s hooks: nothing when cancelled (what was
+// simulated is dropped).
+[[nodiscard]] std::optional<Simulation> simulate(const Model& model, const Scenario& scenario,
+                                                 SimulationControl& control);
 
 // The state the simulator evaluated at `sample`: the scenario's initial state (slope, payload,
 // tool wrench) with the history's q, q̇, q̈, ξ, dξ/dt and heading at that instant.
