@@ -15,6 +15,7 @@ add_library(tipover_widgets STATIC
   include/tipover/widgets/result_views.hpp
   include/tipover/widgets/robot_view.hpp
   include/tipover/widgets/sigma_history.hpp
+  include/tipover/widgets/simulation_runner.hpp
   include/tipover/widgets/studio_document.hpp
   include/tipover/widgets/timeline.hpp
   src/base_plate.cpp
@@ -25,6 +26,7 @@ add_library(tipover_widgets STATIC
   src/robot_view.cpp
   src/session.cpp
   src/sigma_history.cpp
+  src/simulation_runner.cpp
   src/studio_document.cpp
   src/timeline.cpp
 )

@@ -4,6 +4,7 @@
 // without wheels or profile then stands on the suggested base plate without asking (one line
 // on stderr says so).
 #include "tipover/widgets/main_window.hpp"
+#include "tipover/widgets/studio_document.hpp"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -11,6 +12,7 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <functional>
 
 int main(int argc, char** argv) {
   // OpenGL 2.1 compatibility: what the renderer's GLSL 1.20 needs, and what Mesa's llvmpipe
@@ -60,15 +62,26 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "tipover-studio: %s\n", qPrintable(window.lastError()));
       return 1;
     }
-    // Let the window lay out, the 3D view draw and the charts redraw once, then write it.
+    // Let the window lay out, a session's scenario finish simulating, the 3D view draw and the
+    // charts redraw once, then write it.
     int status = 0;
-    QTimer::singleShot(700, &window, [&] {
+    std::function<void()> shoot = [&] {
+      if (window.document()->isSimulating()) {
+        QTimer::singleShot(100, &window, shoot);
+        return;
+      }
+      if (!window.lastError().isEmpty()) {
+        std::fprintf(stderr, "tipover-studio: %s\n", qPrintable(window.lastError()));
+        QApplication::exit(1);
+        return;
+      }
       if (!window.saveScreenshot(parser.value(screenshot))) {
         std::fprintf(stderr, "tipover-studio: cannot write %s\n", qPrintable(parser.value(screenshot)));
         status = 1;
       }
       QApplication::exit(status);
-    });
+    };
+    QTimer::singleShot(700, &window, shoot);
   }
   return QApplication::exec();
 }

@@ -11,10 +11,12 @@
 #include "tipover/widgets/sigma_history.hpp"
 #include "tipover/widgets/studio_document.hpp"
 #include "tipover/widgets/timeline.hpp"
+#include "finish_run.hpp"
 
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
+#include <QPushButton>
 #include <QSlider>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -73,6 +75,7 @@ class StudioScenarioTest : public QObject {
     const State live = document->state();
 
     QVERIFY2(window.runScenario({3, AvoidanceScheme::ArmAdjustment, 0.0, {}}, true), qPrintable(window.lastError()));
+    QVERIFY2(finishRun(window), qPrintable(window.lastError()));
     const CoreRun run = simulateHere(3, AvoidanceScheme::ArmAdjustment);
     const SimulationHistory& h = run.simulation.history;
     QVERIFY(document->playback() != nullptr);
@@ -135,6 +138,7 @@ class StudioScenarioTest : public QObject {
 
     // An edit while a scenario shows goes live from the instant shown.
     QVERIFY(window.runScenario({3, AvoidanceScheme::ArmAdjustment, 0.0, {}}, true));
+    QVERIFY(finishRun(window));
     window.timeline()->slider()->setValue(k);
     window.jointPanel()->slider(0)->setValue(200);
     QVERIFY(document->playback() == nullptr);
@@ -142,11 +146,46 @@ class StudioScenarioTest : public QObject {
     QCOMPARE(document->state().q[1], h.q(1, k));
   }
 
+  void autoAvoidSimulatesTheEditedStateAndPlaysIt() {
+    MainWindow window;
+    QVERIFY(window.openModel("paper-wmm", {}, true));
+    StudioDocument* document = window.document();
+    document->setPlatformVelocity(Vec3(0.1, 0.0, 0.0));
+    document->setSlope(2.0 / kDegreesPerRadian);
+    const State edited = document->state();
+    window.avoidancePanel()->autoAvoidDuration()->setValue(1.0);
+    window.avoidancePanel()->autoAvoidButton()->click();
+    QVERIFY(document->isSimulating());
+    QVERIFY2(finishRun(window), qPrintable(window.lastError()));
+    QVERIFY(document->playback()->source.isAutoAvoid());
+    QVERIFY(window.timeline()->isPlaying());
+    window.timeline()->pause();
+
+    // The same run by hand: the arm holds the edited q, ξ stays, scheme 3 at the 1 ms period.
+    const LoadedRobot robot = loadRobot({builtinModelUrdf("paper-wmm"), "", {}});
+    Scenario scenario;
+    scenario.initial = edited;
+    scenario.platform.segments = {{0.0, Vec3(0.1, 0.0, 0.0), Vec3::Zero()}};
+    scenario.scheme = AvoidanceScheme::ArmAndPlatform;
+    scenario.duration = 1.0;
+    scenario.avoidanceAccelerationLimit = 2.0;
+    const Simulation expected = simulate(robot.model, scenario);
+    const SimulationHistory& h = document->playback()->simulation.history;
+    QCOMPARE(h.samples(), 1001);
+    QCOMPARE(h.q, expected.history.q);
+    QCOMPARE(h.tom, expected.history.tom);
+    QVERIFY(h.sigma.back() < h.sigma.front());
+    // Back to live: the state edited before the run.
+    document->leaveScenario();
+    QVERIFY(sameState(document->state(), edited));
+  }
+
   void scenarioCsvReadsBackAsTheHistory() {
     QTemporaryDir dir;
     MainWindow window;
     QVERIFY(window.openModel("paper-wmm", {}, true));
     QVERIFY(window.runScenario({1, AvoidanceScheme::None, 0.1, {}}, true));
+    QVERIFY(finishRun(window));
     const QString path = dir.filePath("case1.csv");
     QVERIFY(window.exportScenarioCsv(path));
 
@@ -194,6 +233,7 @@ class StudioScenarioTest : public QObject {
       "avoidance": {"acceleration_limit": 2.0}, "gains": {"joints": 1e-4, "platform": [0.2, 0.2, 0.6]},
       "margins": {"tom1": -10, "tom2": -600}, "rolling_friction": 0.02})");
     QVERIFY2(window.openScenario(good, true), qPrintable(window.lastError()));
+    QVERIFY2(finishRun(window), qPrintable(window.lastError()));
     window.document()->showScenarioTime(1.0);
     const CoreRun run = simulateHere(3, AvoidanceScheme::ArmAdjustment);
     for (int i = 0; i < 4; ++i) QVERIFY(std::abs(window.document()->report().tom[i] - run.simulation.history.tom(i, 1000)) < 1e-9);
@@ -228,11 +268,13 @@ class StudioScenarioTest : public QObject {
       window.document()->setJointPosition(0, 0.3);
       edited = window.document()->state();
       QVERIFY(window.runScenario({1, AvoidanceScheme::ArmAndPlatform, 0.15, {}}, true));
+      QVERIFY(finishRun(window));
       window.document()->showScenarioTime(1.25);
       QVERIFY(window.saveSession(path));
     }
     MainWindow reopened;
     QVERIFY2(reopened.openSession(path, true), qPrintable(reopened.lastError()));
+    QVERIFY2(finishRun(reopened), qPrintable(reopened.lastError()));
     const Playback* playback = reopened.document()->playback();
     QVERIFY(playback != nullptr);
     QCOMPARE(playback->source.paperCase, 1);
@@ -248,6 +290,7 @@ class StudioScenarioTest : public QObject {
 
     // The shipped example: case 3 under scheme 2 at t = 1 s.
     QVERIFY2(reopened.openSession(TIPOVER_SESSIONS_DIR "/paper-case3-scheme2.json", true), qPrintable(reopened.lastError()));
+    QVERIFY2(finishRun(reopened), qPrintable(reopened.lastError()));
     QCOMPARE(reopened.document()->playback()->source.paperCase, 3);
     QCOMPARE(reopened.document()->playback()->sample, 1000);
     QVERIFY(!reopened.document()->isModified());

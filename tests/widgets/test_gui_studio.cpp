@@ -101,14 +101,26 @@ class StudioWindowTest : public QObject {
     QCOMPARE(criteria->item(2, 1)->text(), QString("%1 m").arg(report.zmpMargin, 0, 'f', 3));
   }
 
-  void applyingAvoidanceLowersSigma() {
+  void applyingOneStepFollowsTheSuggestionForOnePeriod() {
     MainWindow window;
     QVERIFY(window.openModel("paper-wmm", {}, true));
     StudioDocument* document = window.document();
-    const double before = document->report().sigma;
-    QVERIFY(document->suggestion().action == AvoidanceAction::AdjustArm);
-    document->applyAvoidance(50);
-    QVERIFY2(document->report().sigma < before, qPrintable(QString("%1 -> %2").arg(before).arg(document->report().sigma)));
+    document->setJointRate(1, 0.1);
+    const State before = document->state();
+    CoreTruth truth = truthFor(before);
+    const Suggestion& suggestion =
+        suggestAvoidance(truth.robot.model, before, document->avoidanceOptions(), truth.avoidance);
+    QVERIFY(suggestion.action == AvoidanceAction::AdjustArm);
+    const double period = document->avoidanceOptions().period;
+    document->applySuggestion();
+    // q moves by the task's rate plus the suggestion's over one period; the rates set stay.
+    const State& after = document->state();
+    for (int i = 0; i < 6; ++i) {
+      QVERIFY(std::abs(after.q[i] - (before.q[i] + (before.qd[i] + suggestion.jointRates[i]) * period)) < 1e-15);
+    }
+    QCOMPARE(after.qd, before.qd);
+    QVERIFY(after.platform.velocity == before.platform.velocity);
+    QCOMPARE(document->report().sigma, truthFor(after).ws.report.sigma);
   }
 
   void sessionSaveAndOpenRoundTrip() {

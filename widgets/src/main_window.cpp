@@ -71,12 +71,16 @@ MainWindow::MainWindow(QWidget* parent)
   timing_->setToolTip(tr("Core evaluation time (evaluate + avoidance suggestion + scene) for the last change, "
                          "and the time the 3D view took to draw its last frame."));
   warningsLabel_ = new QLabel;
+  statusBar()->addPermanentWidget(new SimulationProgress(document_));
   statusBar()->addPermanentWidget(warningsLabel_);
   statusBar()->addPermanentWidget(timing_);
   connect(document_, &StudioDocument::evaluated, this, &MainWindow::updateStatus);
   connect(robotView_, &RobotView::frameRendered, this, &MainWindow::updateStatus);
   connect(document_, &StudioDocument::modifiedChanged, this, &MainWindow::updateTitle);
   connect(document_, &StudioDocument::robotChanged, this, &MainWindow::updateTitle);
+  connect(document_, &StudioDocument::simulationFinished, this, &MainWindow::onSimulationFinished);
+  connect(document_, &StudioDocument::simulationFailed, this,
+          [this](const QString& problem) { fail(tr("Cannot run the scenario"), problem, quietRun_); });
 
   resize(1500, 950);
   defaultLayout_ = saveState(kLayoutVersion);
@@ -99,6 +103,7 @@ void MainWindow::buildDocks() {
   timeline_ = new TimelinePanel(document_);
   connect(timeline_, &TimelinePanel::runRequested, this, [this](const ScenarioSource& source) { runScenario(source); });
   connect(timeline_, &TimelinePanel::openFileRequested, this, &MainWindow::chooseScenario);
+  connect(avoidancePanel_, &AvoidancePanel::runRequested, this, [this](const ScenarioSource& source) { runScenario(source); });
 
   QDockWidget* joints = dock(this, tr("Arm joints"), "joints", jointPanel_, Qt::LeftDockWidgetArea, true);
   QDockWidget* motion = dock(this, tr("Motion and environment"), "motion", motionPanel_, Qt::LeftDockWidgetArea, true);
@@ -283,11 +288,11 @@ bool MainWindow::openSession(const QString& path, bool quiet) {
     document_->setState(parseStateJson(document_->model(), session.stateJson.toStdString(), path.toStdString() + " (state)"));
     if (session.camera) robotView_->setCamera(*session.camera);
     if (session.scenario) {
-      if (const auto problem = document_->runScenario(*session.scenario)) {
+      quietRun_ = quiet;
+      if (const auto problem = document_->runScenario(*session.scenario, session.scenarioTime)) {
         fail(tr("Cannot run the session's scenario"), *problem, quiet);
         return false;
       }
-      document_->showScenarioTime(session.scenarioTime);
     }
   } catch (const std::exception& error) {
     fail(tr("Cannot open the session"), QString::fromStdString(error.what()), quiet);
@@ -317,7 +322,7 @@ bool MainWindow::saveSession(const QString& path) {
   session.stateJson = stateToJson(document_->editedState());
   session.avoidance = document_->avoidanceOptions();
   session.camera = robotView_->camera();
-  if (const Playback* playback = document_->playback()) {
+  if (const Playback* playback = document_->playback(); playback && !playback->source.isAutoAvoid()) {
     session.scenario = playback->source;
     session.scenarioTime = playback->time();
   }
@@ -331,22 +336,25 @@ bool MainWindow::saveSession(const QString& path) {
 
 bool MainWindow::runScenario(const ScenarioSource& source, bool quiet) {
   timeline_->pause();
-  QApplication::setOverrideCursor(Qt::WaitCursor);
-  const auto problem = document_->runScenario(source);
-  QApplication::restoreOverrideCursor();
-  if (problem) {
+  if (const auto problem = document_->runScenario(source)) {
     fail(tr("Cannot run the scenario"), *problem, quiet);
     return false;
   }
   lastError_.clear();
+  quietRun_ = quiet;
+  return true;
+}
+
+void MainWindow::onSimulationFinished() {
   const Playback* playback = document_->playback();
   statusBar()->showMessage(tr("%1: %2 samples simulated in %3 ms")
-                               .arg(source.title())
+                               .arg(playback->source.title())
                                .arg(playback->samples())
                                .arg(playback->simulationMilliseconds, 0, 'f', 0),
                            10000);
+  // Auto-avoid shows what the avoidance does: it plays at once.
+  if (playback->source.isAutoAvoid()) timeline_->play();
   updateTitle();
-  return true;
 }
 
 bool MainWindow::openScenario(const QString& path, bool quiet) {

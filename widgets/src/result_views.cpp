@@ -380,7 +380,8 @@ AvoidancePanel::AvoidancePanel(StudioDocument* document, QWidget* parent)
       action_(new QLabel),
       reason_(new QLabel),
       table_(makeTable({tr("quantity"), tr("now"), tr("suggested / expected")})),
-      autoAvoid_(new QPushButton(tr("Auto-avoid"))) {
+      autoAvoid_(new QPushButton(tr("Auto-avoid"))),
+      duration_(new QDoubleSpinBox) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   auto* form = new QFormLayout;
@@ -408,26 +409,30 @@ AvoidancePanel::AvoidancePanel(StudioDocument* document, QWidget* parent)
   auto* buttons = new QHBoxLayout;
   auto* step = new QPushButton(tr("Apply one step"));
   step->setToolTip(tr("Follow the suggestion for one control period: the arm (or the platform) moves once."));
-  autoAvoid_->setCheckable(true);
-  autoAvoid_->setToolTip(tr("Run the avoidance live, in real time: every frame follows the suggestions for that frame's periods."));
+  autoAvoid_->setToolTip(tr("Simulate the avoidance from the edited state (the arm holds its joints, the platform "
+                            "keeps its velocity, the scheme and period above) and play it on the timeline."));
+  duration_->setRange(0.1, 60.0);
+  duration_->setDecimals(1);
+  duration_->setValue(2.0);
+  duration_->setPrefix(tr("for "));
+  duration_->setSuffix(" s");
+  duration_->setToolTip(tr("How long the auto-avoid run lasts (simulated time)."));
   buttons->addWidget(step);
   buttons->addWidget(autoAvoid_);
+  buttons->addWidget(duration_);
   layout->addLayout(buttons);
 
-  autoTimer_.setInterval(33);
-  connect(&autoTimer_, &QTimer::timeout, this, [this] {
-    const int periods = std::max(1, static_cast<int>(std::lround(autoTimer_.interval() / period_->value())));
-    document_->applyAvoidance(periods);
+  connect(autoAvoid_, &QPushButton::clicked, this, [this] {
+    ScenarioSource source;
+    source.autoAvoidSeconds = duration_->value();
+    emit runRequested(source);
   });
-  connect(autoAvoid_, &QPushButton::toggled, this, [this](bool on) { on ? autoTimer_.start() : autoTimer_.stop(); });
-  connect(step, &QPushButton::clicked, this, &AvoidancePanel::stepOnce);
+  connect(step, &QPushButton::clicked, document_, &StudioDocument::applySuggestion);
   connect(scheme_, &QComboBox::currentIndexChanged, this, &AvoidancePanel::writeOptions);
   connect(period_, &QDoubleSpinBox::valueChanged, this, &AvoidancePanel::writeOptions);
   connect(document_, &StudioDocument::evaluated, this, &AvoidancePanel::refresh);
   writeOptions();
 }
-
-void AvoidancePanel::stepOnce() { document_->applyAvoidance(1); }
 
 void AvoidancePanel::writeOptions() {
   AvoidanceOptions options = document_->avoidanceOptions();

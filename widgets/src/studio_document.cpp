@@ -34,7 +34,19 @@ bool sameState(const State& a, const State& b) {
          a.payload.mass == b.payload.mass && a.payload.com == b.payload.com && a.toolWrench == b.toolWrench;
 }
 
-StudioDocument::StudioDocument(QObject* parent) : QObject(parent) {}
+std::string StudioDocument::scenarioWhere(const ScenarioSource& source) const {
+  return source.file.isEmpty() ? robot_->urdfPath : source.file.toStdString();
+}
+
+StudioDocument::StudioDocument(QObject* parent) : QObject(parent), runner_(new SimulationRunner(this)) {
+  connect(runner_, &SimulationRunner::progressed, this, &StudioDocument::simulationProgressed);
+  connect(runner_, &SimulationRunner::finished, this, &StudioDocument::showSimulation);
+  connect(runner_, &SimulationRunner::failed, this, [this](const QString& problem) {
+    const std::string where = scenarioWhere(pending_->source);
+    pending_.reset();
+    emit simulationFailed(QString::fromStdString(where) + ": " + problem);
+  });
+}
 
 StudioDocument::~StudioDocument() = default;
 
@@ -44,6 +56,7 @@ std::optional<QString> StudioDocument::open(const LoadOptions& options) {
   try {
     auto loaded = std::make_unique<LoadedRobot>(loadRobot(options));
     State initial = initialStateFor(*loaded);
+    cancelSimulation();
     playback_.reset();
     scenarioRobot_.reset();
     robot_ = std::move(loaded);
@@ -172,20 +185,16 @@ void StudioDocument::setSceneOptions(const SceneOptions& options) {
   emit evaluated();
 }
 
-void StudioDocument::applyAvoidance(int periods) {
+void StudioDocument::applySuggestion() {
   if (!robot_) return;
-  State s = state_;
-  for (int k = 0; k < periods; ++k) {
-    const Suggestion& suggestion = suggestAvoidance(model(), s, avoidanceOptions_, avoidance_);
-    if (suggestion.action == AvoidanceAction::Continue || suggestion.action == AvoidanceAction::Stop) break;
-    advanceState(model(), s, suggestion, avoidanceOptions_.period, next_);
-    // The task's rates and accelerations stay what the user set; q, ξ and φ_m move.
-    next_.qd = state_.qd;
-    next_.qdd = state_.qdd;
-    next_.platform.acceleration = state_.platform.acceleration;
-    s = next_;
-  }
-  changeState(s);
+  const Suggestion& suggestion = avoidance_.suggestion;
+  if (suggestion.action == AvoidanceAction::Continue || suggestion.action == AvoidanceAction::Stop) return;
+  advanceState(model(), state_, suggestion, avoidanceOptions_.period, next_);
+  // The task's rates and accelerations stay what the user set; q, ξ and φ_m move.
+  next_.qd = state_.qd;
+  next_.qdd = state_.qdd;
+  next_.platform.acceleration = state_.platform.acceleration;
+  changeState(next_);
 }
 
 std::optional<QString> StudioDocument::openRobotNamedBy(const ScenarioRobot& named, const std::string& file) {
@@ -202,43 +211,61 @@ std::optional<QString> StudioDocument::openRobotNamedBy(const ScenarioRobot& nam
   return open(options);
 }
 
-std::optional<QString> StudioDocument::runScenario(const ScenarioSource& source) {
+std::optional<QString> StudioDocument::runScenario(const ScenarioSource& source, double showTime) {
   if (!robot_) return tr("No robot is open.");
-  const std::string file = source.file.toStdString();
-  auto playback = std::make_unique<Playback>();
-  playback->source = source;
+  auto pending = std::make_unique<Playback>();
+  pending->source = source;
   try {
-    if (source.isPaperCase()) {
-      playback->scenario = paperCase(robot_->model, source.paperCase, source.scheme, source.lambda);
+    if (source.isAutoAvoid()) {
+      pending->scenario = avoidanceScenario(robot_->model, editedState(), avoidanceOptions_, source.autoAvoidSeconds);
+    } else if (source.isPaperCase()) {
+      pending->scenario = paperCase(robot_->model, source.paperCase, source.scheme, source.lambda);
     } else {
+      const std::string file = source.file.toStdString();
       const std::string text = readInputFile(file);
       if (auto problem = openRobotNamedBy(parseScenarioRobot(text, file), file)) return problem;
-      playback->scenario = parseScenarioJson(robot_->model, text, file);
+      pending->scenario = parseScenarioJson(robot_->model, text, file);
     }
-    QElapsedTimer timer;
-    timer.start();
-    playback->simulation = simulate(robot_->model, playback->scenario);
-    playback->simulationMilliseconds = static_cast<double>(timer.nsecsElapsed()) / 1e6;
   } catch (const InputError& error) {
     return QString::fromStdString(error.what());
   } catch (const ModelError& error) {
     return QString::fromStdString(error.what());
   } catch (const std::exception& error) {
-    const std::string where = source.isPaperCase() ? robot_->urdfPath : file;
-    return QString::fromStdString(where + ": " + error.what());
+    return QString::fromStdString(scenarioWhere(source) + ": " + error.what());
   }
+  pending_ = std::move(pending);
+  pendingShowTime_ = showTime;
+  runner_->start(robot_->model, pending_->scenario);
+  setModified(true);
+  emit simulationStarted(source.title());
+  return std::nullopt;
+}
+
+void StudioDocument::cancelSimulation() {
+  if (!pending_) return;
+  runner_->cancel();
+  pending_.reset();
+  emit simulationCancelled();
+}
+
+bool StudioDocument::isSimulating() const { return pending_ != nullptr; }
+
+void StudioDocument::showSimulation(std::shared_ptr<Simulation> simulation, double milliseconds) {
+  std::unique_ptr<Playback> playback = std::move(pending_);
+  playback->simulation = std::move(*simulation);
+  playback->simulationMilliseconds = milliseconds;
   if (!playback_) editedState_ = state_;
   scenarioRobot_ = std::make_unique<LoadedRobot>(*robot_);
   scenarioRobot_->model = playback->simulation.model;
+  playback->sample = playback->sampleAt(pendingShowTime_);
   playback_ = std::move(playback);
   workspace_ = makeWorkspace(model());
   avoidance_ = makeAvoidanceWorkspace(model());
-  state_ = recordedState(playback_->scenario, playback_->simulation.history, 0);
+  state_ = recordedState(playback_->scenario, playback_->simulation.history, playback_->sample);
   reevaluate();
-  setModified(true);
   emit scenarioChanged();
   emit evaluated();
-  return std::nullopt;
+  emit simulationFinished();
 }
 
 void StudioDocument::showScenarioSample(int sample) {

@@ -6,6 +6,7 @@
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSlider>
@@ -209,6 +210,35 @@ void TimelinePanel::showInstant() {
   const QSignalBlocker blocker(slider_);
   slider_->setValue(playback->sample);
   time_->setText(tr("t = %1 s / %2 s").arg(playback->time(), 0, 'f', 3).arg(playback->duration(), 0, 'f', 3));
+}
+
+SimulationProgress::SimulationProgress(StudioDocument* document, QWidget* parent)
+    : QWidget(parent), title_(new QLabel), bar_(new QProgressBar), cancel_(new QPushButton(tr("Cancel"))) {
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(title_);
+  layout->addWidget(bar_);
+  layout->addWidget(cancel_);
+  bar_->setRange(0, 1000);
+  bar_->setTextVisible(true);
+  bar_->setFormat("%p %");
+  bar_->setFixedWidth(160);
+  cancel_->setToolTip(tr("Stop the simulation; what was shown stays."));
+  hide();
+  connect(cancel_, &QPushButton::clicked, document, &StudioDocument::cancelSimulation);
+  connect(document, &StudioDocument::simulationStarted, this, &SimulationProgress::onStarted);
+  connect(document, &StudioDocument::simulationProgressed, this,
+          [this](double fraction) { bar_->setValue(static_cast<int>(std::lround(fraction * 1000))); });
+  for (auto done : {&StudioDocument::simulationFinished, &StudioDocument::simulationCancelled}) {
+    connect(document, done, this, &QWidget::hide);
+  }
+  connect(document, &StudioDocument::simulationFailed, this, &QWidget::hide);
+}
+
+void SimulationProgress::onStarted(const QString& title) {
+  title_->setText(tr("Simulating %1").arg(title));
+  bar_->setValue(0);
+  show();
 }
 
 }  // namespace tipover::studio

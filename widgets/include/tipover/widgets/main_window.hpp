@@ -43,8 +43,10 @@ class MainWindow : public QMainWindow {
   bool openModel(const QString& model, const QString& profile = {}, bool quiet = false);
   bool openSession(const QString& path, bool quiet = false);
   bool saveSession(const QString& path);
-  // Simulates a paper case or a scenario file and plays it; on failure a dialog (unless
-  // quiet) and lastError() name the file and the problem, and what was shown stays.
+  // Starts simulating a paper case, a scenario file or an auto-avoid run (on the document's
+  // worker thread) and plays it when done; on failure, now or when simulate() finds it, a
+  // dialog (unless quiet) and lastError() name the file and the problem, and what was shown
+  // stays. True when the run started.
   bool runScenario(const ScenarioSource& source, bool quiet = false);
   bool openScenario(const QString& path, bool quiet = false);
   // The played scenario's whole history, as `tipover simulate --csv` writes it.
@@ -77,6 +79,7 @@ class MainWindow : public QMainWindow {
   void buildMenus();
   void buildDocks();
   void updateStatus();
+  void onSimulationFinished();
   void updateTitle();
   void rememberRecent(const QString& path);
   void refreshRecentMenu();
@@ -112,6 +115,7 @@ class MainWindow : public QMainWindow {
   QByteArray defaultLayout_;
   QString sessionPath_;
   QString lastError_;
+  bool quietRun_ = false;  // the run going on reports its failure without a dialog
 };
 
 }  // namespace tipover::studio

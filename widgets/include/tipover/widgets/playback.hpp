@@ -14,13 +14,18 @@
 namespace tipover::studio {
 
 struct ScenarioSource {
-  int paperCase = 0;  // 1 … 4 (Section V.A); 0: the scenario file `file`
+  int paperCase = 0;  // 1 … 4 (Section V.A); 0: the scenario file `file`, or auto-avoid
   AvoidanceScheme scheme = AvoidanceScheme::ArmAdjustment;
   double lambda = kPaperCase1DefaultLambda;  // case 1's ramp only
   QString file;                              // docs/scenario-format.md
+  // > 0: "auto-avoid", avoidanceScenario() from the edited state for this long (s), under the
+  // document's avoidance options; sessions do not keep it.
+  double autoAvoidSeconds = 0.0;
 
   [[nodiscard]] bool isPaperCase() const { return paperCase != 0; }
-  // "paper case 3, scheme 2", "paper case 1 (λ = 0.2), scheme 1" or the file's name.
+  [[nodiscard]] bool isAutoAvoid() const { return autoAvoidSeconds > 0.0; }
+  // "paper case 3, scheme 2", "paper case 1 (λ = 0.2), scheme 1", "auto-avoid for 2 s" or the
+  // file's name.
   [[nodiscard]] QString title() const;
 };
 
@@ -29,7 +34,7 @@ struct Playback {
   Scenario scenario;
   Simulation simulation;  // its model carries the scenario's overrides
   int sample = 0;         // the instant shown, 0 … samples − 1
-  double simulationMilliseconds = 0.0;  // wall time simulate() took
+  double simulationMilliseconds = 0.0;  // wall time simulate() took on the worker
 
   [[nodiscard]] int samples() const { return simulation.history.samples(); }
   [[nodiscard]] double time() const { return simulation.history.time[static_cast<std::size_t>(sample)]; }

@@ -6,6 +6,7 @@
 
 #include "tipover/core/model.hpp"
 #include "tipover/scene/scene.hpp"
+#include "tipover/widgets/playback.hpp"
 
 #include <QPointF>
 #include <array>
@@ -95,7 +96,8 @@ class CriteriaPanel : public QWidget {
 };
 
 // Algorithm 1's answer for the instant: state, action and reason, the suggested joint rates
-// and platform velocity change, σ now and one period later; apply one step or run live.
+// and platform velocity change, σ now and one period later; apply one step, or auto-avoid:
+// a scenario (run on the document's worker) from the edited state for a chosen time.
 class AvoidancePanel : public QWidget {
   Q_OBJECT
 
@@ -104,7 +106,10 @@ class AvoidancePanel : public QWidget {
   [[nodiscard]] QTableWidget* table() const { return table_; }
   [[nodiscard]] QLabel* actionLabel() const { return action_; }
   [[nodiscard]] QPushButton* autoAvoidButton() const { return autoAvoid_; }
-  void stepOnce();
+  [[nodiscard]] QDoubleSpinBox* autoAvoidDuration() const { return duration_; }
+
+ signals:
+  void runRequested(const tipover::studio::ScenarioSource& source);  // an auto-avoid run
 
  private:
   void refresh();
@@ -118,7 +123,7 @@ class AvoidancePanel : public QWidget {
   QLabel* reason_;
   QTableWidget* table_;
   QPushButton* autoAvoid_;
-  QTimer autoTimer_;
+  QDoubleSpinBox* duration_;
 };
 
 }  // namespace tipover::studio

@@ -3,7 +3,8 @@
 // them. Every view reads from here; no view computes physics. Each setter changes the state,
 // re-evaluates once and emits evaluated(); a setter that changes nothing emits nothing.
 //
-// It also plays scenarios: runScenario() has the core simulate one, then the document shows
+// It also plays scenarios: runScenario() has the core simulate one on a worker thread
+// (SimulationRunner), then the document shows
 // the state recorded at the chosen instant (evaluated by the core, with the model as the
 // scenario runs it) until leaveScenario() or any setter, which return to live editing.
 #pragma once
@@ -14,6 +15,7 @@
 #include "tipover/io/scenario_json.hpp"
 #include "tipover/render/mesh_library.hpp"
 #include "tipover/widgets/playback.hpp"
+#include "tipover/widgets/simulation_runner.hpp"
 #include "tipover/scene/scene.hpp"
 
 #include <QObject>
@@ -86,11 +88,18 @@ class StudioDocument : public QObject {
   void setAvoidanceOptions(const AvoidanceOptions& options);
   void setSceneOptions(const SceneOptions& options);
 
-  // Simulates the scenario (core simulate(), on the open robot; a scenario file that names
-  // another robot opens that one first) and shows its first instant. On failure the problem
-  // is returned as one line naming the file and the key, and what was shown stays (but a
-  // robot the file names stays open).
-  [[nodiscard]] std::optional<QString> runScenario(const ScenarioSource& source);
+  // Starts simulating the scenario (core simulate(), on the open robot, on the runner's
+  // worker thread; a scenario file that names another robot opens that one first) and returns
+  // at once; while it runs the document stays live. When the run is done, its instant nearest
+  // to `showTime` (s) is shown (simulationFinished()); a run started while one goes on
+  // replaces it. A problem found before the run starts (a file that cannot be read, a paper
+  // case the arm cannot do) is returned as one line naming the file and the key, and what was
+  // shown stays (but a robot the file names stays open); one found by simulate() comes as
+  // simulationFailed().
+  [[nodiscard]] std::optional<QString> runScenario(const ScenarioSource& source, double showTime = 0.0);
+  // Drops the run going on (its result never shows); what is shown stays.
+  void cancelSimulation();
+  [[nodiscard]] bool isSimulating() const;
   [[nodiscard]] const Playback* playback() const { return playback_.get(); }
   // Shows the recorded instant `sample` (clamped), or the one nearest to `seconds`.
   void showScenarioSample(int sample);
@@ -98,26 +107,37 @@ class StudioDocument : public QObject {
   // Back to live editing at editedState().
   void leaveScenario();
 
-  // Follows the suggestion for `periods` control periods (advanceState after each fresh
-  // suggestion): q, the platform velocity and the heading move; the rates and accelerations
-  // the user set are kept as the task's.
-  void applyAvoidance(int periods);
+  // Follows the current suggestion for one control period (advanceState): q, the platform
+  // velocity and the heading move; the rates and accelerations the user set are kept as the
+  // task's. Auto-avoid is a scenario (ScenarioSource::autoAvoidSeconds).
+  void applySuggestion();
 
  signals:
   void robotChanged();  // a new model: panels rebuild their rows
   void evaluated();     // state, report, suggestion and scene are new
   void modifiedChanged(bool modified);
   void scenarioChanged();  // a scenario started or ended (playback() is new)
+  void simulationStarted(const QString& title);
+  void simulationProgressed(double fraction);  // 0 … 1
+  void simulationFinished();                   // the run is shown: playback() is new
+  void simulationFailed(const QString& problem);
+  void simulationCancelled();
 
  private:
   void reevaluate();
   void changeState(const State& state);
   void endPlayback();  // drops the scenario and its model; the caller re-evaluates
   std::optional<QString> openRobotNamedBy(const ScenarioRobot& named, const std::string& file);
+  // The file a scenario's problem is in: the scenario file, or the robot's URDF.
+  [[nodiscard]] std::string scenarioWhere(const ScenarioSource& source) const;
+  void showSimulation(std::shared_ptr<Simulation> simulation, double milliseconds);
 
   std::unique_ptr<LoadedRobot> robot_;
   std::unique_ptr<LoadedRobot> scenarioRobot_;  // robot_ with the playing scenario's model
   std::unique_ptr<Playback> playback_;
+  std::unique_ptr<Playback> pending_;  // the run going on: source and scenario
+  double pendingShowTime_ = 0.0;
+  SimulationRunner* runner_;
   State editedState_;
   LoadOptions loadOptions_;
   std::string lastFailedElement_;

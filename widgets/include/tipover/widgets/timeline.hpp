@@ -14,6 +14,7 @@
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QProgressBar;
 class QPushButton;
 class QSlider;
 class QToolButton;
@@ -68,6 +69,24 @@ class TimelinePanel : public QWidget {
   QTimer frames_;
   QElapsedTimer clock_;   // valid while playing
   double playedFrom_ = 0.0;  // s, the simulated time when the clock started
+};
+
+// The run going on, for the status bar: its title, a progress bar and Cancel; hidden while
+// nothing is simulated.
+class SimulationProgress : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit SimulationProgress(StudioDocument* document, QWidget* parent = nullptr);
+  [[nodiscard]] QProgressBar* bar() const { return bar_; }
+  [[nodiscard]] QPushButton* cancelButton() const { return cancel_; }
+
+ private:
+  void onStarted(const QString& title);
+
+  QLabel* title_;
+  QProgressBar* bar_;
+  QPushButton* cancel_;
 };
 
 }  // namespace tipover::studio

@@ -1,0 +1,126 @@
+// Long work off the UI thread: while a 10 s scenario simulates on the document's worker, the
+// event loop goes on (a 20 ms timer keeps firing, progress shows), and a run can be cancelled:
+// its result never shows, the state shown stays and the window goes on working.
+#include "tipover/widgets/main_window.hpp"
+#include "tipover/widgets/studio_document.hpp"
+#include "tipover/widgets/timeline.hpp"
+#include "finish_run.hpp"
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+#include <algorithm>
+
+using namespace tipover;
+using namespace tipover::studio;
+
+namespace {
+
+// Case 4's task under scheme 3 for 10 s at a 0.1 ms step: 100 001 periods, most of a second
+// of work or more on this machine.
+QString writeLongScenario(const QTemporaryDir& dir) {
+  const QString path = dir.filePath("long.json");
+  QFile file(path);
+  file.open(QIODevice::WriteOnly);
+  file.write(R"({"name": "10 s at 0.1 ms", "duration": 10.0, "time_step": 0.0001,
+    "initial": {"q": {"joint_1": 0.2617993877991494, "joint_2": 1.5707963267948966,
+                      "joint_3": -2.0943951023931953, "joint_5": 0.5235987755982988}},
+    "platform": [{"start": 0, "velocity": [0.1, 0, 0]}], "arm": {"type": "hold"}, "scheme": 3,
+    "avoidance": {"acceleration_limit": 2.0}})");
+  return path;
+}
+
+}  // namespace
+
+class StudioWorkerTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+  void theEventLoopRunsWhileTenSecondsSimulate() {
+    QTemporaryDir dir;
+    MainWindow window;
+    QVERIFY(window.openModel("paper-wmm", {}, true));
+    StudioDocument* document = window.document();
+    QSignalSpy progress(document, &StudioDocument::simulationProgressed);
+    auto* bar = window.findChild<SimulationProgress*>();
+    QVERIFY(bar != nullptr);
+
+    QElapsedTimer clock;
+    clock.start();
+    QVERIFY2(window.openScenario(writeLongScenario(dir), true), qPrintable(window.lastError()));
+    QVERIFY2(clock.elapsed() < 100, qPrintable(QString::number(clock.elapsed())));  // returns at once
+    QVERIFY(document->isSimulating());
+    QVERIFY(!bar->isHidden());
+
+    // A 20 ms timer: the longest wait between its ticks while the run goes on.
+    QTimer ticker;
+    ticker.setInterval(20);
+    int ticks = 0;
+    qint64 last = clock.elapsed(), longestGap = 0;
+    int barValueMidRun = -1;
+    connect(&ticker, &QTimer::timeout, this, [&] {
+      if (!document->isSimulating()) return;
+      ++ticks;
+      longestGap = std::max(longestGap, clock.elapsed() - last);
+      last = clock.elapsed();
+      if (bar->bar()->value() > 0 && bar->bar()->value() < 1000) barValueMidRun = bar->bar()->value();
+    });
+    ticker.start();
+    QVERIFY2(finishRun(window), qPrintable(window.lastError()));
+    ticker.stop();
+
+    QCOMPARE(document->playback()->samples(), 100001);
+    QVERIFY(bar->isHidden());
+    // The run lasted long enough to mean something, and the loop never waited a frame's worth.
+    QVERIFY2(ticks >= 5, qPrintable(QString("%1 ticks in %2 ms").arg(ticks).arg(clock.elapsed())));
+    QVERIFY2(longestGap < 100, qPrintable(QString("a %1 ms gap").arg(longestGap)));
+    QVERIFY(progress.count() >= 2);
+    QVERIFY2(barValueMidRun > 0, "the progress bar moved while the run went on");
+  }
+
+  void aRunningSimulationCanBeCancelled() {
+    QTemporaryDir dir;
+    MainWindow window;
+    QVERIFY(window.openModel("paper-wmm", {}, true));
+    StudioDocument* document = window.document();
+    document->setJointPosition(0, 0.3);
+    const State shown = document->state();
+    const double shownTomMax = document->report().tomMax;
+    QSignalSpy progress(document, &StudioDocument::simulationProgressed);
+    QSignalSpy finished(document, &StudioDocument::simulationFinished);
+
+    QVERIFY(window.openScenario(writeLongScenario(dir), true));
+    QVERIFY(progress.wait(10000));  // it runs
+    auto* bar = window.findChild<SimulationProgress*>();
+    bar->cancelButton()->click();
+    QVERIFY(!document->isSimulating());
+    QVERIFY(bar->isHidden());
+    // However long the worker takes to see the flag, nothing of the run shows.
+    QTest::qWait(1500);
+    QCOMPARE(finished.count(), 0);
+    QVERIFY(document->playback() == nullptr);
+    QVERIFY(sameState(document->state(), shown));
+    QCOMPARE(document->report().tomMax, shownTomMax);
+
+    // The window goes on: an edit evaluates, and a paper case runs and shows.
+    document->setJointPosition(1, 1.2);
+    QCOMPARE(document->state().q[1], 1.2);
+    QVERIFY(document->report().tomMax != shownTomMax);
+    QVERIFY(window.runScenario({3, AvoidanceScheme::ArmAdjustment, 0.0, {}}, true));
+    QVERIFY2(finishRun(window), qPrintable(window.lastError()));
+    QCOMPARE(document->playback()->samples(), 2001);
+    QCOMPARE(finished.count(), 1);
+  }
+};
+
+QTEST_MAIN(StudioWorkerTest)
+#include "test_gui_worker.moc"
