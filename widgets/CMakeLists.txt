@@ -12,6 +12,7 @@ add_library(tipover_widgets STATIC
   include/tipover/widgets/main_window.hpp
   include/tipover/widgets/panels.hpp
   include/tipover/widgets/playback.hpp
+  include/tipover/widgets/report_models.hpp
   include/tipover/widgets/result_views.hpp
   include/tipover/widgets/robot_view.hpp
   include/tipover/widgets/sigma_history.hpp
@@ -22,6 +23,8 @@ add_library(tipover_widgets STATIC
   src/main_window.cpp
   src/panels.cpp
   src/playback.cpp
+  src/criteria_rows.cpp
+  src/report_models.cpp
   src/result_views.cpp
   src/robot_view.cpp
   src/session.cpp

@@ -59,6 +59,16 @@ QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArra
   return path;
 }
 
+// The σ history shows the recorded samples 0 … k.
+void expectHistoryUpTo(const HistoryModel& samples, const SimulationHistory& h, int k) {
+  QCOMPARE(samples.rowCount(), k + 1);
+  QCOMPARE(samples.columnCount(), 3 + 4);
+  QCOMPARE(samples.value(k, HistoryModel::Time), h.time[k]);
+  QCOMPARE(samples.value(k, HistoryModel::SqrtSigma), h.sqrtSigma[k]);
+  QCOMPARE(samples.value(k, HistoryModel::TomMax), h.tomMax[k]);
+  for (int i = 0; i < 4; ++i) QCOMPARE(samples.value(k, HistoryModel::FirstTom + i), h.tom(i, k));
+}
+
 }  // namespace
 
 class StudioScenarioTest : public QObject {
@@ -109,11 +119,7 @@ class StudioScenarioTest : public QObject {
     QVERIFY((document->state().platform.velocity - h.platformVelocity.col(k)).norm() < 1e-15);
     QCOMPARE(document->report().tomMax, report.tomMax);
 
-    // The σ history: the recorded samples up to t = 1 s.
-    const std::vector<HistorySample>& samples = window.sigmaHistory()->samples();
-    QCOMPARE(static_cast<int>(samples.size()), k + 1);
-    QCOMPARE(samples.back().time, h.time[k]);
-    QCOMPARE(samples.back().sqrtSigma, h.sqrtSigma[k]);
+    expectHistoryUpTo(*window.sigmaHistory()->model(), h, k);
 
     // One sample forward and back.
     window.timeline()->stepBy(1);

@@ -6,6 +6,7 @@
 #include "tipover/loader/loader.hpp"
 #include "tipover/widgets/main_window.hpp"
 #include "tipover/widgets/panels.hpp"
+#include "tipover/widgets/report_models.hpp"
 #include "tipover/widgets/result_views.hpp"
 #include "tipover/widgets/robot_view.hpp"
 #include "tipover/widgets/sigma_history.hpp"
@@ -16,7 +17,7 @@
 #include <QLabel>
 #include <QSlider>
 #include <QStandardPaths>
-#include <QTableWidget>
+#include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -90,15 +91,36 @@ class StudioWindowTest : public QObject {
     // Suggestions: Algorithm 1's answer for the same state.
     const Suggestion& suggestion = suggestAvoidance(truth.robot.model, expected, document->avoidanceOptions(), truth.avoidance);
     QCOMPARE(window.avoidancePanel()->actionLabel()->text(), QString::fromUtf8(toString(suggestion.action)));
-    QTableWidget* table = window.avoidancePanel()->table();
-    QCOMPARE(table->item(0, 1)->text(), QString::number(suggestion.sigma, 'f', 0));
-    QCOMPARE(table->item(0, 2)->text(), QString::number(suggestion.expectedSigma, 'f', 0));
-    QCOMPARE(table->item(2, 1)->text(), QString::number(report.tomMax, 'f', 2));
+    const QAbstractItemModel* table = window.avoidancePanel()->table()->model();
+    const auto cell = [](const QAbstractItemModel* model, int row, int column, int role = Qt::DisplayRole) {
+      return model->index(row, column).data(role);
+    };
+    QCOMPARE(cell(table, 0, 1).toString(), QString::number(suggestion.sigma, 'f', 0));
+    QCOMPARE(cell(table, 0, 2).toString(), QString::number(suggestion.expectedSigma, 'f', 0));
+    QCOMPARE(cell(table, 2, 1).toString(), QString::number(report.tomMax, 'f', 2));
+    QCOMPARE(table->rowCount(), 3 + 6 + 3);
+    // Joint 1's suggested change, in °/s with its sign.
+    const double change = suggestion.jointRates[0] * 180.0 / kPi;
+    QCOMPARE(cell(table, 3, 2).toString(), QString("%1%2").arg(change >= 0 ? "+" : "").arg(change, 0, 'f', 3));
 
     // Criteria: TOM_max and the ZMP margin as the core gives them.
-    QTableWidget* criteria = window.criteriaPanel()->table();
-    QVERIFY(criteria->item(0, 1)->text().startsWith(QString::number(report.tomMax, 'f', 1)));
-    QCOMPARE(criteria->item(2, 1)->text(), QString("%1 m").arg(report.zmpMargin, 0, 'f', 3));
+    const QAbstractItemModel* criteria = window.criteriaPanel()->table()->model();
+    QVERIFY(cell(criteria, 0, 1).toString().startsWith(QString::number(report.tomMax, 'f', 1)));
+    QCOMPARE(cell(criteria, 2, 1).toString(), QString("%1 m").arg(report.zmpMargin, 0, 'f', 3));
+
+    // The axes table: one row per axis with the core's TOM, TOM_opt, ΔTOM and support force.
+    const QAbstractItemModel* axes = window.tomBars()->table()->model();
+    QCOMPARE(axes->rowCount(), 4);
+    const QStringList names{"TOA12", "TOA24", "TOA43", "TOA31"};
+    for (int i = 0; i < 4; ++i) {
+      QCOMPARE(cell(axes, i, 0).toString(), names[i]);
+      QCOMPARE(cell(axes, i, 1, kValueRole).toDouble(), report.tom[i]);
+      QCOMPARE(cell(axes, i, 1).toString(), QString::number(report.tom[i], 'f', 1));
+      QCOMPARE(cell(axes, i, 2, kValueRole).toDouble(), report.tomOpt[i]);
+      QCOMPARE(cell(axes, i, 3, kValueRole).toDouble(), report.deltaTom[i]);
+      QCOMPARE(cell(axes, i, 4, kValueRole).toDouble(), report.supportForces[i]);
+      QCOMPARE(cell(axes, i, 5).toString(), QString::fromUtf8(toString(axisState(report.tom[i], margins))));
+    }
   }
 
   void applyingOneStepFollowsTheSuggestionForOnePeriod() {
@@ -180,8 +202,8 @@ class StudioWindowTest : public QObject {
     QVERIFY(window.openModel("paper-wmm", {}, true));
     StudioDocument* document = window.document();
     for (int k = 1; k <= 5; ++k) document->setJointPosition(1, (90.0 - 6.0 * k) * kPi / 180.0);
-    const std::vector<HistorySample>& samples = window.sigmaHistory()->samples();
-    QCOMPARE(static_cast<int>(samples.size()), 6);  // the opening evaluation and five moves
+    const HistoryModel* samples = window.sigmaHistory()->model();
+    QCOMPARE(samples->rowCount(), 6);  // the opening evaluation and five moves
 
     const QString path = dir.filePath("history.csv");
     QVERIFY(window.exportHistoryCsv(path));

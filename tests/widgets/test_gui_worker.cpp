@@ -120,6 +120,25 @@ class StudioWorkerTest : public QObject {
     QCOMPARE(document->playback()->samples(), 2001);
     QCOMPARE(finished.count(), 1);
   }
+
+  void aProblemTheSimulatorFindsComesBackAsAnError() {
+    MainWindow window;
+    QVERIFY(window.openModel("paper-wmm", {}, true));
+    StudioDocument* document = window.document();
+    document->setPlatformVelocity(Vec3(0.5, 0.0, 0.0));  // past the profile's 0.4 m/s
+    const State shown = document->state();
+    QSignalSpy failed(document, &StudioDocument::simulationFailed);
+    ScenarioSource autoAvoid;
+    autoAvoid.autoAvoidSeconds = 1.0;
+    QVERIFY(window.runScenario(autoAvoid, true));  // found on the worker, not before
+    QVERIFY(failed.wait(10000));
+    QVERIFY(!document->isSimulating());
+    QVERIFY2(window.lastError().contains("platform[0].velocity[0]"), qPrintable(window.lastError()));
+    QVERIFY(window.lastError().contains("paper-wmm"));  // the file: the robot's URDF
+    QVERIFY(document->playback() == nullptr);
+    QVERIFY(sameState(document->state(), shown));
+    QVERIFY(window.findChild<SimulationProgress*>()->isHidden());
+  }
 };
 
 QTEST_MAIN(StudioWorkerTest)

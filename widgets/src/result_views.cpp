@@ -1,5 +1,6 @@
 #include "tipover/widgets/result_views.hpp"
 
+#include "tipover/widgets/report_models.hpp"
 #include "tipover/widgets/studio_document.hpp"
 
 #include <QBarCategoryAxis>
@@ -17,7 +18,8 @@
 #include <QPainterPath>
 #include <QPushButton>
 #include <QStackedBarSeries>
-#include <QTableWidget>
+#include <QTableView>
+#include <QVBarModelMapper>
 #include <QValueAxis>
 #include <QVBoxLayout>
 
@@ -28,38 +30,18 @@ namespace tipover::studio {
 
 namespace {
 
-constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
-
 QColor toQColor(const Color& c) { return QColor::fromRgbF(c[0], c[1], c[2], c[3]); }
 
 
 
-QTableWidgetItem* item(const QString& text, const QString& tip = {}) {
-  auto* cell = new QTableWidgetItem(text);
-  cell->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
-  if (!tip.isEmpty()) cell->setToolTip(tip);
-  return cell;
-}
-
 QString number(double value, int decimals) { return QString::number(value, 'f', decimals); }
 
-const QColor kGood(20, 130, 50);
-const QColor kWarn(190, 120, 0);
-const QColor kBad(200, 30, 30);
-
-QColor statusColor(TipOverStatus status) {
-  switch (status) {
-    case TipOverStatus::Safe: return kGood;
-    case TipOverStatus::Avoiding: return kWarn;
-    case TipOverStatus::Stop: return kBad;
-  }
-  return Qt::black;
-}
-
-QTableWidget* makeTable(const QStringList& headers) {
-  auto* table = new QTableWidget(0, static_cast<int>(headers.size()));
-  table->setHorizontalHeaderLabels(headers);
+QTableView* makeTable(QAbstractItemModel* model) {
+  auto* table = new QTableView;
+  table->setModel(model);
   table->verticalHeader()->setVisible(false);
+  table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table->horizontalHeader()->setStretchLastSection(true);
   table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table->setSelectionMode(QAbstractItemView::NoSelection);
@@ -147,7 +129,7 @@ void PolygonView::paintEvent(QPaintEvent*) {
     const QPointF at = outline[i];
     const double force = i < static_cast<int>(report.supportForces.size()) ? report.supportForces[i] : 0.0;
     painter.setPen(QPen(QColor(30, 30, 35), 1.5));
-    painter.setBrush(force < 0 ? kBad : QColor(60, 60, 70));
+    painter.setBrush(force < 0 ? toneColor(Tone::Bad) : QColor(60, 60, 70));
     painter.drawEllipse(at, 5, 5);
     const QPointF away = at - toWidget({0, 0});
     const double length = std::hypot(away.x(), away.y());
@@ -189,25 +171,28 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
       tom2Line_(new QLineSeries),
       categories_(new QBarCategoryAxis),
       lineX_(new QValueAxis),
-      valueAxis_(new QValueAxis) {
+      valueAxis_(new QValueAxis),
+      axes_(new AxesModel(document, this)),
+      table_(makeTable(axes_)) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(view_);
+  layout->addWidget(view_, 1);
+  layout->addWidget(table_);
+  for (int column = AxesModel::TomSafe; column <= AxesModel::TomPastTom1; ++column) table_->hideColumn(column);
+  table_->setMaximumHeight(150);
   view_->setRenderHint(QPainter::Antialiasing);
   view_->setToolTip(tr("Tip-over moment about each axis of the support polygon, N·m. Negative is the margin; "
                        "Algorithm 1 avoids between TOM_2 and TOM_1 (amber) and stops past TOM_1 (red)."));
   auto* chart = new QChart;
   chart->setTitle(tr("Tip-over moment per axis (N·m)"));
   chart->setMargins(QMargins(4, 4, 4, 4));
-  const std::array<AxisState, 3> states{AxisState::Safe, AxisState::TriggerBand, AxisState::PastTom1};
-  const std::array<QString, 3> names{tr("safe"), tr("avoid"), tr("stop")};
-  for (int k = 0; k < 3; ++k) {
-    sets_[k] = new QBarSet(names[k]);
-    sets_[k]->setColor(toQColor(axisColor(states[k])));
-    sets_[k]->setBorderColor(toQColor(axisColor(states[k])).darker(130));
-    sets_[k]->setLabelColor(Qt::black);
-    bars_->append(sets_[k]);
-  }
+  // One bar set per axis state, each a column of the axes model; the mapper makes the sets.
+  connect(bars_, &QAbstractBarSeries::barsetsAdded, this, &TomBarsChart::styleBarSets);
+  auto* mapper = new QVBarModelMapper(this);
+  mapper->setFirstBarSetColumn(AxesModel::TomSafe);
+  mapper->setLastBarSetColumn(AxesModel::TomPastTom1);
+  mapper->setSeries(bars_);
+  mapper->setModel(axes_);
   bars_->setLabelsVisible(true);
   bars_->setLabelsFormat("@value");
   bars_->setLabelsPrecision(4);
@@ -246,41 +231,37 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
 
 QChart* TomBarsChart::chart() const { return view_->chart(); }
 
+void TomBarsChart::styleBarSets() {
+  const QList<QBarSet*> sets = bars_->barSets();
+  for (int k = 0; k < static_cast<int>(sets.size()); ++k) {
+    const QColor color = toQColor(axisColor(static_cast<AxisState>(k)));
+    sets[k]->setColor(color);
+    sets[k]->setBorderColor(color.darker(130));
+    sets[k]->setLabelColor(Qt::black);
+  }
+}
+
 void TomBarsChart::refreshNow() {
   redraw_.stop();
   if (!document_->hasRobot()) return;
-  const Model& model = document_->model();
-  const Report& report = document_->report();
-  const int n = static_cast<int>(report.tom.size());
-
+  const TipOverMargins& margins = document_->model().margins;
+  const int n = axes_->rowCount();
   QStringList names;
-  for (int i = 0; i < n; ++i) names << QString::fromStdString(model.axisName(i));
+  double low = margins.tom2;
+  double high = std::max(0.0, margins.tom1);
+  for (int i = 0; i < n; ++i) {
+    names << axes_->index(i, AxesModel::Axis).data().toString();
+    const double tom = axes_->index(i, AxesModel::Tom).data(kValueRole).toDouble();
+    low = std::min(low, tom);
+    high = std::max(high, tom);
+  }
   if (categories_->categories() != names) {
     categories_->clear();
     categories_->append(names);
   }
-  // One bar per axis in the set of its state; the other sets carry 0 there.
-  for (int k = 0; k < 3; ++k) {
-    QList<qreal> values(n, 0.0);
-    for (int i = 0; i < n; ++i) {
-      if (static_cast<int>(axisState(report.tom[i], model.margins)) == k) values[i] = report.tom[i];
-    }
-    if (sets_[k]->count() != n) {
-      sets_[k]->remove(0, sets_[k]->count());
-      sets_[k]->append(values);
-    } else {
-      for (int i = 0; i < n; ++i) sets_[k]->replace(i, values[i]);
-    }
-  }
   lineX_->setRange(-0.5, n - 0.5);
-  tom1Line_->replace({QPointF(-0.5, model.margins.tom1), QPointF(n - 0.5, model.margins.tom1)});
-  tom2Line_->replace({QPointF(-0.5, model.margins.tom2), QPointF(n - 0.5, model.margins.tom2)});
-  double low = model.margins.tom2;
-  double high = std::max(0.0, model.margins.tom1);
-  for (double tom : report.tom) {
-    low = std::min(low, tom);
-    high = std::max(high, tom);
-  }
+  tom1Line_->replace({QPointF(-0.5, margins.tom1), QPointF(n - 0.5, margins.tom1)});
+  tom2Line_->replace({QPointF(-0.5, margins.tom2), QPointF(n - 0.5, margins.tom2)});
   const double pad = 0.08 * (high - low) + 1.0;
   valueAxis_->setRange(low - pad, high + pad);
   valueAxis_->applyNiceNumbers();
@@ -288,13 +269,14 @@ void TomBarsChart::refreshNow() {
 
 double TomBarsChart::barValue(int axis) const {
   double sum = 0.0;
-  for (QBarSet* set : sets_) sum += set->at(axis);
+  for (QBarSet* set : bars_->barSets()) sum += set->at(axis);
   return sum;
 }
 
 AxisState TomBarsChart::barState(int axis) const {
-  for (int k = 0; k < 3; ++k) {
-    if (sets_[k]->at(axis) != 0.0) return static_cast<AxisState>(k);
+  const QList<QBarSet*> sets = bars_->barSets();
+  for (int k = 0; k < static_cast<int>(sets.size()); ++k) {
+    if (sets[k]->at(axis) != 0.0) return static_cast<AxisState>(k);
   }
   return AxisState::Safe;
 }
@@ -302,71 +284,12 @@ AxisState TomBarsChart::barState(int axis) const {
 // ---- CriteriaPanel ----
 
 CriteriaPanel::CriteriaPanel(StudioDocument* document, QWidget* parent)
-    : QWidget(parent), document_(document), table_(makeTable({tr("criterion"), tr("value"), tr("verdict")})) {
+    : QWidget(parent), table_(makeTable(new CriteriaModel(document, this))) {
   table_->setWordWrap(true);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(table_);
   table_->setToolTip(tr("The same loads judged by five criteria; each verdict is the sign of the core's number."));
-  connect(document_, &StudioDocument::evaluated, this, &CriteriaPanel::refresh);
-}
-
-void CriteriaPanel::refresh() {
-  if (!document_->hasRobot()) return;
-  const Report& r = document_->report();
-  struct Row {
-    QString name, value, verdict, tip;
-    QColor color;
-  };
-  const auto minForce = std::min_element(r.supportForces.begin(), r.supportForces.end());
-  const int lifting = static_cast<int>(std::count_if(r.supportForces.begin(), r.supportForces.end(), [](double f) { return f < 0; }));
-  const auto& platformInertia = document_->model().platformInertiaAboutAxes;
-  const bool vehicleHasInertia =
-      std::any_of(platformInertia.begin(), platformInertia.end(), [](double i) { return i > 0; });
-  const std::vector<Row> rows{
-      {tr("TOM_max (ITOMSC)"), tr("%1 N·m on %2").arg(number(r.tomMax, 1), QString::fromStdString(document_->model().axisName(r.tomMaxAxis))),
-       QString::fromUtf8(toString(r.status)),
-       tr("Largest tip-over moment over the axes (Eqs. 30–31) and Algorithm 1's status: %1.").arg(QString::fromUtf8(toString(r.reason))),
-       statusColor(r.status)},
-      {tr("√σ (TOM transfer)"), tr("%1 N·m").arg(number(std::sqrt(r.sigma), 1)), tr("0 when balanced"),
-       tr("Square root of σ = ½ Σ ΔTOM_i² (Eq. 35): how far the loads are shifted from the balanced configuration."),
-       QColor(60, 60, 70)},
-      {tr("ZMP margin"), tr("%1 m").arg(number(r.zmpMargin, 3)),
-       r.zmpMargin > 0 ? tr("inside the polygon") : tr("outside: tipping"),
-       tr("Smallest distance of the zero moment point from an axis, positive inside the support polygon."),
-       r.zmpMargin > 0 ? kGood : kBad},
-      {tr("Force-angle β"), tr("%1 N·rad").arg(number(r.forceAngleMeasure, 1)),
-       r.forceAngleMeasure > 0 ? tr("stable") : tr("unstable"),
-       tr("Papadopoulos–Rey force-angle measure: smallest angle between the net force and an axis's lever, times |f|."),
-       r.forceAngleMeasure > 0 ? kGood : kBad},
-      {tr("Moment-height α"), tr("%1 kg·m²·N·m").arg(number(r.momentHeightMeasure, 1)),
-       !vehicleHasInertia        ? tr("undefined: massless platform")
-       : r.momentHeightMeasure > 0 ? tr("stable")
-                                   : tr("unstable"),
-       tr("Moosavian–Alipour moment-height measure: restoring moment about each axis weighted by the vehicle's inertia about it."),
-       !vehicleHasInertia ? QColor(60, 60, 70) : r.momentHeightMeasure > 0 ? kGood : kBad},
-      {tr("Support forces (min)"),
-       minForce == r.supportForces.end() ? QString("–") : tr("%1 N").arg(number(*minForce, 1)),
-       lifting == 0 ? tr("all loaded") : tr("%1 lift(s)").arg(lifting),
-       tr("Smallest normal force at a contact (least-norm distribution: a rigid chassis on equal springs)."),
-       lifting == 0 ? kGood : kBad},
-      {tr("Traction"), tr("%1 N of %2 N normal").arg(number(std::hypot(r.tractionForce.x(), r.tractionForce.y()), 1),
-                                                      number(r.normalForce, 1)),
-       r.tractionOk ? tr("enough grip") : tr("lacking: stop"),
-       tr("In-plane force the wheels must transmit against what the ground's adhesion supplies (Algorithm 1, step 3)."),
-       r.tractionOk ? kGood : kBad},
-  };
-  table_->setRowCount(static_cast<int>(rows.size()));
-  for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
-    table_->setItem(i, 0, item(rows[i].name, rows[i].tip));
-    table_->setItem(i, 1, item(rows[i].value, rows[i].tip));
-    QTableWidgetItem* verdict = item(rows[i].verdict, rows[i].tip);
-    verdict->setForeground(rows[i].color);
-    table_->setItem(i, 2, verdict);
-  }
-  table_->resizeColumnToContents(0);
-  table_->resizeColumnToContents(1);
-  table_->resizeRowsToContents();
 }
 
 // ---- AvoidancePanel ----
@@ -379,7 +302,7 @@ AvoidancePanel::AvoidancePanel(StudioDocument* document, QWidget* parent)
       status_(new QLabel),
       action_(new QLabel),
       reason_(new QLabel),
-      table_(makeTable({tr("quantity"), tr("now"), tr("suggested / expected")})),
+      table_(makeTable(new SuggestionModel(document, this))),
       autoAvoid_(new QPushButton(tr("Auto-avoid"))),
       duration_(new QDoubleSpinBox) {
   auto* layout = new QVBoxLayout(this);
@@ -444,45 +367,15 @@ void AvoidancePanel::writeOptions() {
 void AvoidancePanel::refresh() {
   if (!document_->hasRobot()) return;
   const Suggestion& s = document_->suggestion();
-  const Model& model = document_->model();
-  const State& state = document_->state();
   status_->setText(QString::fromUtf8(toString(s.status)));
   QPalette palette = status_->palette();
-  palette.setColor(QPalette::WindowText, statusColor(s.status));
+  palette.setColor(QPalette::WindowText, toneColor(statusTone(s.status)));
   status_->setPalette(palette);
   QFont bold = status_->font();
   bold.setBold(true);
   status_->setFont(bold);
   action_->setText(QString::fromUtf8(toString(s.action)));
   reason_->setText(QString::fromUtf8(toString(s.reason)));
-
-  struct Row {
-    QString name, now, next;
-  };
-  std::vector<Row> rows;
-  rows.push_back({tr("σ (N²·m²)"), number(s.sigma, 0), number(s.expectedSigma, 0)});
-  rows.push_back({tr("√σ (N·m)"), number(std::sqrt(s.sigma), 2), number(std::sqrt(std::max(0.0, s.expectedSigma)), 2)});
-  rows.push_back({tr("TOM_max (N·m)"), number(s.tomMax, 2), number(s.expectedTomMax, 2)});
-  for (int i = 0; i < model.jointCount(); ++i) {
-    const bool revolute = model.joints[i].type == JointType::Revolute;
-    const double scale = revolute ? kDegreesPerRadian : 1000.0;
-    const QString unit = revolute ? QStringLiteral("°/s") : QStringLiteral("mm/s");
-    const double delta = i < s.jointRates.size() ? s.jointRates[i] : 0.0;
-    rows.push_back({tr("q̇ %1 (%2)").arg(QString::fromStdString(model.joints[i].name), unit), number(state.qd[i] * scale, 2),
-                    tr("%1%2").arg(delta >= 0 ? "+" : "").arg(number(delta * scale, 3))});
-  }
-  const std::array<QString, 3> names{tr("v_x (m/s)"), tr("v_y (m/s)"), tr("ω_z (rad/s)")};
-  for (int k = 0; k < 3; ++k) {
-    const double delta = s.platformVelocityChange[k];
-    rows.push_back({names[k], number(state.platform.velocity[k], 4), tr("%1%2").arg(delta >= 0 ? "+" : "").arg(number(delta, 5))});
-  }
-  table_->setRowCount(static_cast<int>(rows.size()));
-  for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
-    table_->setItem(i, 0, item(rows[i].name));
-    table_->setItem(i, 1, item(rows[i].now));
-    table_->setItem(i, 2, item(rows[i].next));
-  }
-  table_->resizeColumnsToContents();
 }
 
 }  // namespace tipover::studio

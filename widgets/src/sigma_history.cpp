@@ -2,6 +2,7 @@
 
 #include "tipover/core/simulate.hpp"
 #include "tipover/widgets/playback.hpp"
+#include "tipover/widgets/report_models.hpp"
 #include "tipover/widgets/studio_document.hpp"
 
 #include <QChart>
@@ -17,11 +18,95 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tipover::studio {
 
 namespace {
 constexpr std::size_t kMaxSamples = 200000;
+}
+
+HistoryModel::HistoryModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void HistoryModel::append(HistorySample sample) {
+  if (simulation_ != nullptr) clear();
+  if (live_.size() >= kMaxSamples) {
+    beginRemoveRows({}, 0, kMaxSamples / 10 - 1);
+    live_.erase(live_.begin(), live_.begin() + kMaxSamples / 10);
+    endRemoveRows();
+  }
+  if (static_cast<int>(sample.tom.size()) > axes_) {
+    beginInsertColumns({}, FirstTom + axes_, FirstTom + static_cast<int>(sample.tom.size()) - 1);
+    axes_ = static_cast<int>(sample.tom.size());
+    endInsertColumns();
+  }
+  const int row = rowCount();
+  beginInsertRows({}, row, row);
+  live_.push_back(std::move(sample));
+  endInsertRows();
+}
+
+void HistoryModel::clear() {
+  beginResetModel();
+  live_.clear();
+  simulation_ = nullptr;
+  simulationRows_ = 0;
+  axes_ = 0;
+  endResetModel();
+}
+
+void HistoryModel::showSimulation(const SimulationHistory& history, int lastSample) {
+  beginResetModel();
+  live_.clear();
+  simulation_ = &history;
+  simulationRows_ = std::clamp(lastSample + 1, 0, history.samples());
+  axes_ = static_cast<int>(history.tom.rows());
+  endResetModel();
+}
+
+double HistoryModel::value(int row, int column) const {
+  if (simulation_ != nullptr) {
+    const auto k = static_cast<std::size_t>(row);
+    switch (column) {
+      case Time: return simulation_->time[k];
+      case SqrtSigma: return simulation_->sqrtSigma[k];
+      case TomMax: return simulation_->tomMax[k];
+      default: return simulation_->tom(column - FirstTom, row);
+    }
+  }
+  const HistorySample& s = live_[static_cast<std::size_t>(row)];
+  switch (column) {
+    case Time: return s.time;
+    case SqrtSigma: return s.sqrtSigma;
+    case TomMax: return s.tomMax;
+    default: {
+      const auto axis = static_cast<std::size_t>(column - FirstTom);
+      return axis < s.tom.size() ? s.tom[axis] : std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+}
+
+int HistoryModel::rowCount(const QModelIndex& parent) const {
+  if (parent.isValid()) return 0;
+  return simulation_ != nullptr ? simulationRows_ : static_cast<int>(live_.size());
+}
+
+int HistoryModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : FirstTom + axes_; }
+
+QVariant HistoryModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || index.row() >= rowCount()) return {};
+  const double v = value(index.row(), index.column());
+  if (role == kValueRole) return v;
+  if (role != Qt::DisplayRole || std::isnan(v)) return {};
+  return QString::number(v, 'f', index.column() == Time ? 3 : 1);
+}
+
+QVariant HistoryModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
+  if (section == Time) return tr("time (s)");
+  if (section == SqrtSigma) return tr("√σ (N·m)");
+  if (section == TomMax) return tr("TOM_max (N·m)");
+  return tr("TOM axis %1 (N·m)").arg(section - FirstTom + 1);
 }
 
 SigmaHistory::SigmaHistory(StudioDocument* document, QWidget* parent)
@@ -34,7 +119,8 @@ SigmaHistory::SigmaHistory(StudioDocument* document, QWidget* parent)
       sigmaAxis_(new QValueAxis),
       tomAxis_(new QValueAxis),
       window_(new QDoubleSpinBox),
-      pause_(new QPushButton(tr("Pause"))) {
+      pause_(new QPushButton(tr("Pause"))),
+      model_(new HistoryModel(this)) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   auto* chart = new QChart;
@@ -98,7 +184,7 @@ SigmaHistory::SigmaHistory(StudioDocument* document, QWidget* parent)
 QChart* SigmaHistory::chart() const { return view_->chart(); }
 
 void SigmaHistory::clear() {
-  samples_.clear();
+  model_->clear();
   timeAxisEnd_ = 0.0;
   clock_.restart();
   refreshNow();
@@ -111,49 +197,39 @@ void SigmaHistory::setPaused(bool paused) {
 
 void SigmaHistory::onEvaluated() {
   if (const Playback* playback = document_->playback()) {
-    showSimulation(playback->simulation.history, playback->time());
+    model_->showSimulation(playback->simulation.history, playback->sample);
+    timeAxisEnd_ = playback->duration();
+  } else if (!paused_ && document_->hasRobot()) {
+    const Report& report = document_->report();
+    model_->append({static_cast<double>(clock_.nsecsElapsed()) / 1e9, std::sqrt(report.sigma), report.tomMax, report.tom});
   } else {
-    addSample();
+    return;
   }
-}
-
-void SigmaHistory::addSample() {
-  if (paused_ || !document_->hasRobot()) return;
-  const Report& report = document_->report();
-  if (samples_.size() >= kMaxSamples) samples_.erase(samples_.begin(), samples_.begin() + kMaxSamples / 10);
-  samples_.push_back({static_cast<double>(clock_.nsecsElapsed()) / 1e9, std::sqrt(report.sigma), report.tomMax, report.tom});
-  if (!redraw_.isActive()) redraw_.start();
-}
-
-void SigmaHistory::showSimulation(const SimulationHistory& history, double untilTime) {
-  samples_.clear();
-  for (int k = 0; k < history.samples() && history.time[k] <= untilTime + 1e-12; ++k) {
-    std::vector<double> tom(history.tom.rows());
-    for (int i = 0; i < history.tom.rows(); ++i) tom[i] = history.tom(i, k);
-    samples_.push_back({history.time[k], history.sqrtSigma[k], history.tomMax[k], std::move(tom)});
-  }
-  timeAxisEnd_ = history.time.empty() ? 0.0 : history.time.back();
   if (!redraw_.isActive()) redraw_.start();
 }
 
 void SigmaHistory::refreshNow() {
   redraw_.stop();
-  const double end = samples_.empty() ? 0.0 : samples_.back().time;
+  const int rows = model_->rowCount();
+  const double end = rows == 0 ? 0.0 : model_->value(rows - 1, HistoryModel::Time);
   const double start = std::max(0.0, end - window_->value());
   QList<QPointF> sigmaPoints, tomPoints;
   double sigmaHigh = 1.0, tomLow = 0.0, tomHigh = 0.0;
   bool first = true;
-  for (const HistorySample& s : samples_) {
-    if (s.time < start) continue;
-    sigmaPoints.append({s.time, s.sqrtSigma});
-    tomPoints.append({s.time, s.tomMax});
-    sigmaHigh = std::max(sigmaHigh, s.sqrtSigma);
-    tomLow = first ? s.tomMax : std::min(tomLow, s.tomMax);
-    tomHigh = first ? s.tomMax : std::max(tomHigh, s.tomMax);
+  for (int row = 0; row < rows; ++row) {
+    const double time = model_->value(row, HistoryModel::Time);
+    if (time < start) continue;
+    const double sqrtSigma = model_->value(row, HistoryModel::SqrtSigma);
+    const double tomMax = model_->value(row, HistoryModel::TomMax);
+    sigmaPoints.append({time, sqrtSigma});
+    tomPoints.append({time, tomMax});
+    sigmaHigh = std::max(sigmaHigh, sqrtSigma);
+    tomLow = first ? tomMax : std::min(tomLow, tomMax);
+    tomHigh = first ? tomMax : std::max(tomHigh, tomMax);
     first = false;
   }
   // Markers for a few live samples; a simulated history is a dense curve.
-  const bool markers = sigmaPoints.size() < 200 && timeAxisEnd_ == 0.0;
+  const bool markers = sigmaPoints.size() < 200 && !model_->showsSimulation();
   sqrtSigma_->setPointsVisible(markers);
   tomMax_->setPointsVisible(markers);
   sqrtSigma_->replace(sigmaPoints);
@@ -167,15 +243,16 @@ void SigmaHistory::refreshNow() {
 QString SigmaHistory::csv() const {
   QString text;
   QTextStream out(&text);
-  std::size_t axes = 0;
-  for (const HistorySample& s : samples_) axes = std::max(axes, s.tom.size());
+  const int axes = model_->columnCount() - HistoryModel::FirstTom;
   out << "time_s,sqrt_sigma_Nm,tom_max_Nm";
-  for (std::size_t i = 0; i < axes; ++i) out << ",tom_axis_" << (i + 1) << "_Nm";
+  for (int i = 0; i < axes; ++i) out << ",tom_axis_" << (i + 1) << "_Nm";
   out << "\n";
-  for (const HistorySample& s : samples_) {
-    out << QString::number(s.time, 'g', 10) << ',' << QString::number(s.sqrtSigma, 'g', 12) << ','
-        << QString::number(s.tomMax, 'g', 12);
-    for (std::size_t i = 0; i < axes; ++i) out << ',' << (i < s.tom.size() ? QString::number(s.tom[i], 'g', 12) : QString());
+  for (int row = 0; row < model_->rowCount(); ++row) {
+    out << QString::number(model_->value(row, HistoryModel::Time), 'g', 10);
+    for (int column = HistoryModel::SqrtSigma; column < model_->columnCount(); ++column) {
+      const double v = model_->value(row, column);
+      out << ',' << (std::isnan(v) ? QString() : QString::number(v, 'g', 12));
+    }
     out << "\n";
   }
   return text;

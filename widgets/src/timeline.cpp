@@ -52,20 +52,7 @@ TimelinePanel::TimelinePanel(StudioDocument* document, QWidget* parent)
   layout->setContentsMargins(6, 4, 6, 4);
 
   auto* source = new QHBoxLayout;
-  case_->addItem(tr("case 1: v_x = 0.04 λ t, arm at q0"), 1);
-  case_->addItem(tr("case 2: 5° slope, tool on a circle"), 2);
-  case_->addItem(tr("case 3: v_x = 0.1 m/s, arm at q0"), 3);
-  case_->addItem(tr("case 4: as case 3 (the paper's scheme 3 run)"), 4);
-  case_->setToolTip(tr("The simulations of the paper's Section V.A: 2 s at the 1 ms planning cycle."));
-  scheme_->addItem(tr("scheme 1: no avoidance"), 1);
-  scheme_->addItem(tr("scheme 2: arm adjustment (Eq. 36)"), 2);
-  scheme_->addItem(tr("scheme 3: arm, then platform (Algorithm 1)"), 3);
-  scheme_->setToolTip(tr("The avoidance layered on the task."));
-  lambda_->setRange(0.0, 1.0);
-  lambda_->setSingleStep(0.05);
-  lambda_->setDecimals(2);
-  lambda_->setPrefix(tr("λ = "));
-  lambda_->setToolTip(tr("Case 1's acceleration factor: v_x = 0.04 λ t (Fig. 5(a) uses 0 … 0.2)."));
+  fillCaseChoices();
   auto* run = new QPushButton(tr("Run paper case"));
   run->setToolTip(tr("Simulate the case with the core's closed-loop simulator and play it here."));
   auto* open = new QPushButton(tr("Open scenario file…"));
@@ -115,6 +102,23 @@ TimelinePanel::TimelinePanel(StudioDocument* document, QWidget* parent)
 
   selectPaperCase({3, AvoidanceScheme::ArmAdjustment, kPaperCase1DefaultLambda, {}});
   onScenarioChanged();
+}
+
+void TimelinePanel::fillCaseChoices() {
+  case_->addItem(tr("case 1: v_x = 0.04 λ t, arm at q0"), 1);
+  case_->addItem(tr("case 2: 5° slope, tool on a circle"), 2);
+  case_->addItem(tr("case 3: v_x = 0.1 m/s, arm at q0"), 3);
+  case_->addItem(tr("case 4: as case 3 (the paper's scheme 3 run)"), 4);
+  case_->setToolTip(tr("The simulations of the paper's Section V.A: 2 s at the 1 ms planning cycle."));
+  scheme_->addItem(tr("scheme 1: no avoidance"), 1);
+  scheme_->addItem(tr("scheme 2: arm adjustment (Eq. 36)"), 2);
+  scheme_->addItem(tr("scheme 3: arm, then platform (Algorithm 1)"), 3);
+  scheme_->setToolTip(tr("The avoidance layered on the task."));
+  lambda_->setRange(0.0, 1.0);
+  lambda_->setSingleStep(0.05);
+  lambda_->setDecimals(2);
+  lambda_->setPrefix(tr("λ = "));
+  lambda_->setToolTip(tr("Case 1's acceleration factor: v_x = 0.04 λ t (Fig. 5(a) uses 0 … 0.2)."));
 }
 
 ScenarioSource TimelinePanel::selectedPaperCase() const {

@@ -23,12 +23,13 @@ class QLabel;
 class QLineSeries;
 class QPushButton;
 class QStackedBarSeries;
-class QTableWidget;
+class QTableView;
 class QValueAxis;
 class QBarCategoryAxis;
 
 namespace tipover::studio {
 
+class AxesModel;
 class StudioDocument;
 
 inline constexpr int kChartRedrawIntervalMs = 40;  // at most 25 redraws a second
@@ -56,7 +57,8 @@ class PolygonView : public QWidget {
 };
 
 // One bar per tip-over axis (N·m), coloured by Algorithm 1's reading of it, with TOM_1 and
-// TOM_2 as lines.
+// TOM_2 as lines; below, the axes table (TOM, TOM_opt, ΔTOM, support force, state). Both read
+// one AxesModel: the bars through a QVBarModelMapper, the table as a QTableView.
 class TomBarsChart : public QWidget {
   Q_OBJECT
 
@@ -67,32 +69,35 @@ class TomBarsChart : public QWidget {
   [[nodiscard]] AxisState barState(int axis) const;
   [[nodiscard]] QChart* chart() const;
   [[nodiscard]] QChartView* chartView() const { return view_; }
+  [[nodiscard]] QTableView* table() const { return table_; }
 
  private:
+  void styleBarSets();  // the mapper's sets, coloured by AxisState
+
   QChartView* view_;
   StudioDocument* document_;
   QStackedBarSeries* bars_;
-  std::array<QBarSet*, 3> sets_{};  // by AxisState
   QLineSeries* tom1Line_;
   QLineSeries* tom2Line_;
   QBarCategoryAxis* categories_;
   QValueAxis* lineX_;
   QValueAxis* valueAxis_;
+  AxesModel* axes_;
+  QTableView* table_;
   QTimer redraw_;
 };
 
-// TOM, ZMP, force-angle, moment-height, support forces and traction, each with its verdict.
+// TOM, ZMP, force-angle, moment-height, support forces and traction, each with its verdict:
+// a QTableView on a CriteriaModel.
 class CriteriaPanel : public QWidget {
   Q_OBJECT
 
  public:
   explicit CriteriaPanel(StudioDocument* document, QWidget* parent = nullptr);
-  [[nodiscard]] QTableWidget* table() const { return table_; }
+  [[nodiscard]] QTableView* table() const { return table_; }
 
  private:
-  void refresh();
-  StudioDocument* document_;
-  QTableWidget* table_;
+  QTableView* table_;
 };
 
 // Algorithm 1's answer for the instant: state, action and reason, the suggested joint rates
@@ -103,7 +108,7 @@ class AvoidancePanel : public QWidget {
 
  public:
   explicit AvoidancePanel(StudioDocument* document, QWidget* parent = nullptr);
-  [[nodiscard]] QTableWidget* table() const { return table_; }
+  [[nodiscard]] QTableView* table() const { return table_; }  // on a SuggestionModel
   [[nodiscard]] QLabel* actionLabel() const { return action_; }
   [[nodiscard]] QPushButton* autoAvoidButton() const { return autoAvoid_; }
   [[nodiscard]] QDoubleSpinBox* autoAvoidDuration() const { return duration_; }
@@ -121,7 +126,7 @@ class AvoidancePanel : public QWidget {
   QLabel* status_;
   QLabel* action_;
   QLabel* reason_;
-  QTableWidget* table_;
+  QTableView* table_;
   QPushButton* autoAvoid_;
   QDoubleSpinBox* duration_;
 };

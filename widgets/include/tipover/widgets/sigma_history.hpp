@@ -1,10 +1,11 @@
 // √σ and TOM_max over time, while the user drags or a scenario plays: in live editing one
 // sample per evaluation (wall-clock time); while the document plays a scenario, the simulated
-// history up to the instant shown (simulated time, the axis spanning the whole run). Pause,
-// clear, and a window length; the chart redraws at a bounded rate with whole point lists
-// (replace()).
+// history up to the instant shown (simulated time, the axis spanning the whole run). The
+// samples are a HistoryModel; the chart reads it at a bounded rate and replaces whole point
+// lists (replace()), the CSV export writes it. Pause, clear, and a window length.
 #pragma once
 
+#include <QAbstractTableModel>
 #include <QTimer>
 #include <QWidget>
 
@@ -34,17 +35,44 @@ struct HistorySample {
   std::vector<double> tom; // per axis, N·m
 };
 
+// The samples as a table, one row each: time (s), √σ, TOM_max and the TOM of every axis
+// (N·m). Live samples are kept here; a simulation's are read from its history, up to the
+// instant shown, without a copy (the history must outlive showSimulation's use: clear() or
+// another showSimulation() before it goes).
+class HistoryModel : public QAbstractTableModel {
+  Q_OBJECT
+
+ public:
+  enum Column { Time, SqrtSigma, TomMax, FirstTom };
+
+  explicit HistoryModel(QObject* parent = nullptr);
+  void append(HistorySample sample);  // live; past 200 000 samples the oldest tenth goes
+  void clear();
+  void showSimulation(const SimulationHistory& history, int lastSample);
+  [[nodiscard]] bool showsSimulation() const { return simulation_ != nullptr; }
+  [[nodiscard]] double value(int row, int column) const;  // NaN for an axis a sample lacks
+
+  [[nodiscard]] int rowCount(const QModelIndex& parent = {}) const override;
+  [[nodiscard]] int columnCount(const QModelIndex& parent = {}) const override;
+  [[nodiscard]] QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+  [[nodiscard]] QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
+
+ private:
+  std::vector<HistorySample> live_;
+  const SimulationHistory* simulation_ = nullptr;
+  int simulationRows_ = 0;
+  int axes_ = 0;
+};
+
 class SigmaHistory : public QWidget {
   Q_OBJECT
 
  public:
   explicit SigmaHistory(StudioDocument* document, QWidget* parent = nullptr);
 
-  [[nodiscard]] const std::vector<HistorySample>& samples() const { return samples_; }
+  [[nodiscard]] const HistoryModel* model() const { return model_; }
   void clear();
   void setPaused(bool paused);
-  // Shows a simulation's samples up to `untilTime` (s), replacing the live ones.
-  void showSimulation(const SimulationHistory& history, double untilTime);
   // time_s, sqrt_sigma_Nm, tom_max_Nm, tom_axis_<i>_Nm…, one row per sample.
   [[nodiscard]] QString csv() const;
   void refreshNow();
@@ -53,7 +81,6 @@ class SigmaHistory : public QWidget {
 
  private:
   void onEvaluated();
-  void addSample();
 
   StudioDocument* document_;
   QChartView* view_;
@@ -66,7 +93,7 @@ class SigmaHistory : public QWidget {
   QPushButton* pause_;
   QTimer redraw_;
   QElapsedTimer clock_;
-  std::vector<HistorySample> samples_;
+  HistoryModel* model_;
   double timeAxisEnd_ = 0.0;  // s: the simulation's end while one is shown
   bool paused_ = false;
 };

@@ -48,6 +48,7 @@ class TimelinePanel : public QWidget {
   void openFileRequested();
 
  private:
+  void fillCaseChoices();  // the paper's cases and schemes, and case 1's λ
   void selectPaperCase(const ScenarioSource& source);
   void onScenarioChanged();
   void showInstant();
