@@ -119,7 +119,9 @@ class StudioWindowTest : public QObject {
       QCOMPARE(cell(axes, i, 2, kValueRole).toDouble(), report.tomOpt[i]);
       QCOMPARE(cell(axes, i, 3, kValueRole).toDouble(), report.deltaTom[i]);
       QCOMPARE(cell(axes, i, 4, kValueRole).toDouble(), report.supportForces[i]);
-      QCOMPARE(cell(axes, i, 5).toString(), QString::fromUtf8(toString(axisState(report.tom[i], margins))));
+      const AxisState state = axisState(report.tom[i], margins);
+      QCOMPARE(cell(axes, i, 5).toString(), QStringList({"safe", "avoid", "stop"})[static_cast<int>(state)]);
+      QCOMPARE(cell(axes, i, 5, Qt::ToolTipRole).toString(), QString::fromUtf8(toString(state)));
     }
   }
 

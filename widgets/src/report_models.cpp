@@ -92,11 +92,13 @@ QVariant AxesModel::data(const QModelIndex& index, int role) const {
   switch (role) {
     case Qt::DisplayRole:
       if (column == Axis) return QString::fromStdString(document_->model().axisName(axis));
-      if (column == State) return QString::fromUtf8(toString(state));
+      if (column == State) return headerData(TomSafe + static_cast<int>(state), Qt::Horizontal);  // as the bars' legend
       return number(value(axis, column), column == SupportForce ? 0 : 1);
     case kValueRole:
       if (column == Axis || column == State) return {};
       return value(axis, column);
+    case Qt::ToolTipRole:
+      return column == State ? QString::fromUtf8(toString(state)) : QVariant();
     case Qt::ForegroundRole:
       if (column != Tom && column != State) return {};
       return toneColor(std::array{Tone::Good, Tone::Warn, Tone::Bad}[static_cast<std::size_t>(state)]);

@@ -179,7 +179,14 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
   layout->addWidget(view_, 1);
   layout->addWidget(table_);
   for (int column = AxesModel::TomSafe; column <= AxesModel::TomPastTom1; ++column) table_->hideColumn(column);
-  table_->setMaximumHeight(150);
+  // As tall as its rows: the chart takes the rest.
+  table_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+  const auto fitRows = [this] {
+    table_->setFixedHeight(table_->horizontalHeader()->sizeHint().height() +
+                           axes_->rowCount() * table_->verticalHeader()->defaultSectionSize() + 2 * table_->frameWidth());
+  };
+  connect(axes_, &QAbstractItemModel::modelReset, this, fitRows);
+  fitRows();
   view_->setRenderHint(QPainter::Antialiasing);
   view_->setToolTip(tr("Tip-over moment about each axis of the support polygon, N·m. Negative is the margin; "
                        "Algorithm 1 avoids between TOM_2 and TOM_1 (amber) and stops past TOM_1 (red)."));
