@@ -181,6 +181,8 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
   for (int column = AxesModel::TomSafe; column <= AxesModel::TomPastTom1; ++column) table_->hideColumn(column);
   // As tall as its rows: the chart takes the rest.
   table_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+  table_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 4);
   const auto fitRows = [this] {
     table_->setFixedHeight(table_->horizontalHeader()->sizeHint().height() +
                            axes_->rowCount() * table_->verticalHeader()->defaultSectionSize() + 2 * table_->frameWidth());
