@@ -253,6 +253,26 @@ TEST(SimulationControl, ReportsProgressAndRecordsWhatThePlainRunRecords) {
   EXPECT_EQ(controlled->summary.rmsSqrtSigma, plain.summary.rmsSqrtSigma);
 }
 
+TEST(SimulationControl, AllocatesNothingPerPoll) {
+  if (!test_support::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting needs glibc and no AddressSanitizer";
+  const Model& model = paperRobot();
+  long counts[2] = {0, 0};
+  const double durations[2] = {0.25, 1.0};
+  for (int run = 0; run < 2; ++run) {
+    Scenario scenario = paperCase(model, 4, AvoidanceScheme::ArmAndPlatform);
+    scenario.duration = durations[run];
+    SimulationControl control;
+    control.progressInterval = 10;
+    long reports = 0;
+    control.progress = [&reports](long, long) { ++reports; };
+    const test_support::AllocationCount allocations;
+    const std::optional<Simulation> simulation = simulate(model, scenario, control);
+    counts[run] = allocations.count();
+    EXPECT_EQ(reports, static_cast<long>(durations[run] * 100) + 1);
+  }
+  EXPECT_EQ(counts[0], counts[1]);
+}
+
 TEST(SimulationControl, CancellingStopsTheRunAtTheNextPoll) {
   const Model& model = paperRobot();
   Scenario scenario = paperCase(model, 3, AvoidanceScheme::ArmAdjustment);
