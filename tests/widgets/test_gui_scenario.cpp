@@ -181,6 +181,12 @@ class StudioScenarioTest : public QObject {
     QCOMPARE(h.q, expected.history.q);
     QCOMPARE(h.tom, expected.history.tom);
     QVERIFY(h.sigma.back() < h.sigma.front());
+    // A session keeps the edited state, not the run.
+    QTemporaryDir dir;
+    QVERIFY(window.saveSession(dir.filePath("auto.json")));
+    QFile saved(dir.filePath("auto.json"));
+    QVERIFY(saved.open(QIODevice::ReadOnly));
+    QVERIFY(!saved.readAll().contains("\"scenario\""));
     // Back to live: the state edited before the run.
     document->leaveScenario();
     QVERIFY(sameState(document->state(), edited));
