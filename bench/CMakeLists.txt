@@ -5,6 +5,7 @@ find_package(benchmark REQUIRED)
 add_executable(tipover-bench
   bench_evaluate.cpp
   bench_avoidance.cpp
+  bench_margins.cpp
   bench_simulate.cpp
 )
 target_link_libraries(tipover-bench PRIVATE tipover_test_support tipover_kdl_arm benchmark::benchmark tipover_warnings)

@@ -4,6 +4,7 @@ add_library(tipover_core STATIC
   src/state.cpp
   src/evaluate.cpp
   src/avoidance.cpp
+  src/margins.cpp
   src/simulate.cpp
   src/paper_cases.cpp
 )

@@ -7,6 +7,7 @@ tipover_add_test(test_criteria_moving SOURCES test_criteria_moving.cpp LIBS tipo
 tipover_add_test(test_no_allocation SOURCES test_no_allocation.cpp LIBS tipover_core tipover_allocation_counter)
 tipover_add_test(test_avoidance SOURCES test_avoidance.cpp LIBS tipover_core tipover_allocation_counter)
 tipover_add_test(test_simulate SOURCES test_simulate.cpp LIBS tipover_core tipover_allocation_counter)
+tipover_add_test(test_margins SOURCES test_margins.cpp LIBS tipover_core tipover_allocation_counter)
 tipover_add_test(test_table3_pinned SOURCES test_table3_pinned.cpp LIBS tipover_core)
 
 # Our Newton–Euler against orocos KDL's, where KDL is installed.
