@@ -2,6 +2,7 @@
 // line.
 //   tipover model    --model PATH|NAME [--profile PATH] [--package-path DIR]... [--json]
 //   tipover eval     --model PATH|NAME [--profile PATH] [--package-path DIR]... --state FILE|-
+//   tipover margins  --model ... --state FILE|- [--tool-force-direction x,y,z] [--json]
 //   tipover simulate (--case N --scheme K [--lambda L] | --scenario FILE|-) [--model ...]
 //                    [--csv PATH] [--json]
 //   tipover paper    table3 [--json] | fig5a [--csv PATH] | fig6 [--csv PATH]  [--model ...]
@@ -18,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "margins_command.hpp"
 #include "model_text.hpp"
 #include "tipover/core/evaluate.hpp"
 #include "tipover/io/json_io.hpp"
@@ -40,6 +42,8 @@ constexpr std::string_view kMainUsage =
     "            wheels and support polygon\n"
     "  eval      evaluate one state (joints, platform motion, slope, payload, tool wrench)\n"
     "            and print the report as JSON\n"
+    "  margins   how far payload, tool force, acceleration, yaw rate and slope may change\n"
+    "            before avoidance, stop and tipping\n"
     "  simulate  run one of the paper's cases, or a scenario file, in closed loop with the\n"
     "            tip-over avoidance; print a summary, write every step as CSV\n"
     "  paper     reproduce the paper's Table 3 and the data of its Figs. 5(a) and 6\n"
@@ -158,6 +162,7 @@ struct Options {
   std::string profile;
   std::vector<std::string> packagePaths;
   std::string state;
+  std::optional<tipover::Vec3> toolForceDirection;  // margins
   bool json = false;
   bool help = false;
   // simulate
@@ -199,6 +204,7 @@ Number numberValue(const std::string& text, const std::string& name, std::string
 std::string_view usageOf(const std::string& command) {
   if (command == "model") return kModelUsage;
   if (command == "eval") return kEvalUsage;
+  if (command == "margins") return tipover::kMarginsUsage;
   if (command == "simulate") return kSimulateUsage;
   return kPaperUsage;
 }
@@ -215,7 +221,8 @@ Options parseOptions(const std::vector<std::string>& args) {
   const bool isEval = options.command == "eval";
   const bool isSimulate = options.command == "simulate";
   const bool isPaper = options.command == "paper";
-  if (!isModel && !isEval && !isSimulate && !isPaper)
+  const bool isMargins = options.command == "margins";
+  if (!isModel && !isEval && !isSimulate && !isPaper && !isMargins)
     throw UsageError("unknown command '" + options.command + "'", kMainUsage);
   const std::string_view usage = usageOf(options.command);
 
@@ -233,8 +240,15 @@ Options parseOptions(const std::vector<std::string>& args) {
       options.profile = *profile;
     } else if (auto packagePath = optionValue(args, i, "--package-path", usage)) {
       options.packagePaths.push_back(*packagePath);
-    } else if (auto state = isEval ? optionValue(args, i, "--state", usage) : std::nullopt) {
+    } else if (auto state = isEval || isMargins ? optionValue(args, i, "--state", usage)
+                                                : std::nullopt) {
       options.state = *state;
+    } else if (auto direction = isMargins ? optionValue(args, i, "--tool-force-direction", usage)
+                                          : std::nullopt) {
+      options.toolForceDirection = tipover::parseDirection(*direction);
+      if (!options.toolForceDirection)
+        throw UsageError("--tool-force-direction: '" + *direction +
+                             "' is not three numbers x,y,z, not all zero", usage);
     } else if (auto number = isSimulate ? optionValue(args, i, "--case", usage) : std::nullopt) {
       options.caseNumber = numberValue<int>(*number, "--case", usage);
     } else if (auto scheme = isSimulate ? optionValue(args, i, "--scheme", usage) : std::nullopt) {
@@ -251,8 +265,10 @@ Options parseOptions(const std::vector<std::string>& args) {
     }
   }
   if (options.help) return options;
-  if ((isModel || isEval) && options.model.empty()) throw UsageError("--model is required", usage);
-  if (isEval && options.state.empty()) throw UsageError("--state is required", usage);
+  if ((isModel || isEval || isMargins) && options.model.empty())
+    throw UsageError("--model is required", usage);
+  if ((isEval || isMargins) && options.state.empty())
+    throw UsageError("--state is required", usage);
   if (isSimulate) {
     const bool byCase = options.caseNumber || options.scheme || options.lambda;
     if (byCase == !options.scenario.empty())
@@ -302,6 +318,9 @@ void printHelp(const Options& options) {
     std::cout << kModelUsage << kModelHelp << kModelOptions << kModelJsonOption;
   } else if (options.command == "eval") {
     std::cout << kEvalUsage << kEvalHelp << kModelOptions << kEvalStateOption;
+  } else if (options.command == "margins") {
+    std::cout << tipover::kMarginsUsage << tipover::kMarginsHelp << kModelOptions
+              << tipover::kMarginsOptions;
   } else if (options.command == "simulate") {
     std::cout << kSimulateUsage << kSimulateHelp << kSimulateModelOptions;
   } else if (options.command == "paper") {
@@ -528,6 +547,14 @@ int runEval(const Options& options) {
   return 0;
 }
 
+int runMargins(const Options& options) {
+  const tipover::LoadedRobot robot = load(options);
+  printWarnings(robot);
+  const tipover::State state = tipover::readStateFile(robot.model, options.state);
+  std::cout << tipover::marginsOutput(robot.model, state, options.toolForceDirection, options.json);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -539,6 +566,7 @@ int main(int argc, char** argv) {
     }
     if (options.command == "model") return runModel(options);
     if (options.command == "eval") return runEval(options);
+    if (options.command == "margins") return runMargins(options);
     if (options.command == "simulate") return runSimulate(options);
     return runPaper(options);
   } catch (const UsageError& error) {

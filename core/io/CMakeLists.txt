@@ -4,6 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(tipover_io STATIC
   src/output_json.cpp
+  src/margins_json.cpp
   src/state_json.cpp
   src/strict_json.cpp
   src/scenario_json.cpp

@@ -2,3 +2,4 @@
 find_package(nlohmann_json 3 REQUIRED)
 tipover_add_cli_test(test_cli SOURCES test_cli.cpp LIBS tipover_io nlohmann_json::nlohmann_json)
 tipover_add_cli_test(test_paper_cases SOURCES test_paper_cases.cpp LIBS tipover_io)
+tipover_add_cli_test(test_margins_cli SOURCES test_margins_cli.cpp LIBS nlohmann_json::nlohmann_json)

@@ -2,14 +2,13 @@
 #include <cstddef>
 #include <nlohmann/json.hpp>
 
+#include "readable_json.hpp"
 #include "tipover/io/json_io.hpp"
 
 namespace tipover {
 
 namespace {
 
-// Keys stay in the order written, which is the order the reader meets them in.
-using Json = nlohmann::ordered_json;
 
 template <typename Derived>
 Json array(const Eigen::MatrixBase<Derived>& vector) {
@@ -90,13 +89,13 @@ void writeReadable(const Json& value, std::size_t indent, std::size_t column, st
   out += std::string(indent, ' ') + (value.is_object() ? "}" : "]");
 }
 
-std::string readable(const Json& value) {
+}  // namespace
+
+std::string readableJson(const Json& value) {
   std::string out;
   writeReadable(value, 0, 0, out);
   return out + "\n";
 }
-
-}  // namespace
 
 MassProperties massWithoutPayload(const Model& model) {
   State state = makeState(model);
@@ -154,7 +153,7 @@ std::string modelJson(const LoadedRobot& robot) {
       {"detected", robot.detected},
       {"warnings", warnings},
   };
-  return readable(result);
+  return readableJson(result);
 }
 
 std::string reportJson(const Model& model, const Report& report) {
@@ -189,7 +188,7 @@ std::string reportJson(const Model& model, const Report& report) {
       {"normal_force", report.normalForce},
       {"tom_opt", array(report.tomOpt)},
   };
-  return readable(result);
+  return readableJson(result);
 }
 
 }  // namespace tipover
