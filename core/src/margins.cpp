@@ -86,6 +86,11 @@ MarginSet valued(MarginSet set, double x0, double sign) {
   return set;
 }
 
+// The margins along ws.polynomial one way (sign ±1) from x0, within the range.
+MarginSet along(const MarginWorkspace& ws, double sign, double range, double x0) {
+  return valued(firstCrossings(ws.polynomial, ws.margins.thresholds, sign, 0.0, range), x0, sign);
+}
+
 // A quantity TOM is affine in (payload mass, tool force, platform acceleration): one probe at
 // the end of the range gives the slopes exactly, TOM_i = T_i + b_i Δ.
 template <typename Edit>
@@ -101,8 +106,7 @@ void payloadAndToolForce(const Model& model, const State& state, const MarginOpt
   Margins& m = ws.margins;
   const double massRange = options.payloadRange;
   fitAffine(model, state, ws, massRange, [&](State& s) { s.payload.mass += massRange; });
-  m.payloadMass = valued(firstCrossings(ws.polynomial, m.thresholds, 1.0, 0.0, massRange),
-                         state.payload.mass, 1.0);
+  m.payloadMass = along(ws, 1.0, massRange, state.payload.mass);
 
   // The direction is given in frame M; the state's tool wrench is in the tool link's frame.
   computeBodyPoses(model, state, ws.evaluation);
@@ -112,9 +116,7 @@ void payloadAndToolForce(const Model& model, const State& state, const MarginOpt
   const double forceRange = options.toolForceRange;
   fitAffine(model, state, ws, forceRange,
             [&](State& s) { s.toolWrench.head<3>() += forceRange * inTool; });
-  const double along = (toolInM * state.toolWrench.head<3>()).dot(direction);
-  m.toolForce =
-      valued(firstCrossings(ws.polynomial, m.thresholds, 1.0, 0.0, forceRange), along, 1.0);
+  m.toolForce = along(ws, 1.0, forceRange, (toolInM * state.toolWrench.head<3>()).dot(direction));
 }
 
 // ξ̇_x and ξ̇_y, each both ways, all else held (the Coriolis term ω_z × v of Eq. 18 is fixed).
@@ -124,15 +126,11 @@ void platformAcceleration(const Model& model, const State& state, const MarginOp
   const double range = options.accelerationRange;
   const Vec3& a = state.platform.acceleration;
   fitAffine(model, state, ws, range, [&](State& s) { s.platform.acceleration.x() += range; });
-  m.accelerationForward =
-      valued(firstCrossings(ws.polynomial, m.thresholds, 1.0, 0.0, range), a.x(), 1.0);
-  m.accelerationBackward =
-      valued(firstCrossings(ws.polynomial, m.thresholds, -1.0, 0.0, range), a.x(), -1.0);
+  m.accelerationForward = along(ws, 1.0, range, a.x());
+  m.accelerationBackward = along(ws, -1.0, range, a.x());
   fitAffine(model, state, ws, range, [&](State& s) { s.platform.acceleration.y() += range; });
-  m.accelerationLeft =
-      valued(firstCrossings(ws.polynomial, m.thresholds, 1.0, 0.0, range), a.y(), 1.0);
-  m.accelerationRight =
-      valued(firstCrossings(ws.polynomial, m.thresholds, -1.0, 0.0, range), a.y(), -1.0);
+  m.accelerationLeft = along(ws, 1.0, range, a.y());
+  m.accelerationRight = along(ws, -1.0, range, a.y());
 }
 
 // Every load is a polynomial of degree two in ω_z (Eqs. 7–11 and 18: ω × v, ω × (ω × r),
@@ -142,18 +140,20 @@ void yawRate(const Model& model, const State& state, const MarginOptions& option
   Margins& m = ws.margins;
   const double range = options.yawRateRange;
   const Vec3& v = state.platform.velocity;
+  const double curvature = 1.0 / (2.0 * range * range);
   probe(model, state, ws, [&](State& s) { s.platform.velocity.z() += range; });
-  for (std::size_t i = 0; i < ws.tom.size(); ++i) ws.polynomial[i].c1 = ws.probeTom[i];
+  for (std::size_t i = 0; i < ws.tom.size(); ++i) {
+    const double plus = ws.probeTom[i], t0 = ws.tom[i];
+    ws.polynomial[i] = {t0, plus / (2.0 * range), (plus - t0) * curvature};
+  }
   probe(model, state, ws, [&](State& s) { s.platform.velocity.z() -= range; });
   for (std::size_t i = 0; i < ws.tom.size(); ++i) {
-    AxisPolynomial& p = ws.polynomial[i];
-    const double plus = p.c1, minus = ws.probeTom[i];
-    p = {ws.tom[i], (plus - minus) / (2.0 * range),
-         (plus + minus - 2.0 * ws.tom[i]) / (2.0 * range * range)};
+    const double minus = ws.probeTom[i], t0 = ws.tom[i];
+    ws.polynomial[i].c1 -= minus / (2.0 * range);     // (T+ − T−) / 2h
+    ws.polynomial[i].c2 += (minus - t0) * curvature;  // (T+ + T− − 2 T0) / 2h²
   }
-  m.yawRateLeft = valued(firstCrossings(ws.polynomial, m.thresholds, 1.0, 0.0, range), v.z(), 1.0);
-  m.yawRateRight =
-      valued(firstCrossings(ws.polynomial, m.thresholds, -1.0, 0.0, range), v.z(), -1.0);
+  m.yawRateLeft = along(ws, 1.0, range, v.z());
+  m.yawRateRight = along(ws, -1.0, range, v.z());
 
   // The turning radius: the same polynomial about ω_z = 0, at the current speed.
   const double w0 = v.z();

@@ -5,6 +5,7 @@
 // its profiles, random models and the shared third-party models.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <numbers>
@@ -292,6 +293,39 @@ TEST(Margins, ValuesAreTheQuantityAtTheThreshold) {
   // Braking (−x) loads the front axis, TOA12 (axis 0); accelerating the rear, TOA43 (axis 2).
   EXPECT_EQ(m.accelerationBackward[tipping].axis, 0);
   EXPECT_EQ(m.accelerationForward[tipping].axis, 2);
+}
+
+// docs/theory.md's hand computation: at q0 at rest on flat ground the system COM is at
+// c = (0.05038, 0.01889, 0.35534) m; a platform acceleration a loads an axis at distance d
+// from c's ground point by m a c_z against the weight's m g d, so it tips at a = g d / c_z, and
+// a slope tips it at tan θ = d / c_z. The COM is given to 5e-6 m, hence the tolerances
+// (3e-4 m/s², 1.5e-5 rad).
+TEST(Margins, PaperRobotAtRestMatchesTheHandComputedStatics) {
+  const Model& model = test_support::paperRobot();
+  State state = makeState(model);
+  state.q << kPi / 12, kPi / 2, model.joints[2].lowerLimit, 0.0, kPi / 6, 0.0;
+  const MarginOptions options;
+  MarginWorkspace ws = makeMarginWorkspace(model, options);
+  const Margins& m = computeMargins(model, state, options, ws);
+  const int tip = static_cast<int>(MarginThreshold::Tipping);
+  const double g = 9.81, cx = 0.05038, cy = 0.01889, cz = 0.35534;
+  const double front = 0.255 - cx, rear = 0.255 + cx, left = 0.2375 - cy, right = 0.2375 + cy;
+  EXPECT_NEAR(m.accelerationForward[tip].value, g * rear / cz, 1e-3);  // tips back, TOA43
+  EXPECT_EQ(m.accelerationForward[tip].axis, 2);
+  EXPECT_NEAR(m.accelerationBackward[tip].value, -g * front / cz, 1e-3);  // forward, TOA12
+  EXPECT_EQ(m.accelerationBackward[tip].axis, 0);
+  EXPECT_NEAR(m.accelerationLeft[tip].value, g * right / cz, 1e-3);  // to the right, TOA31
+  EXPECT_EQ(m.accelerationLeft[tip].axis, 3);
+  EXPECT_NEAR(m.accelerationRight[tip].value, -g * left / cz, 1e-3);  // to the left, TOA24
+  EXPECT_EQ(m.accelerationRight[tip].axis, 1);
+  EXPECT_NEAR(m.slopeByHeading[0][tip].value, std::atan(rear / cz), 2e-5);    // facing uphill
+  EXPECT_NEAR(m.slopeByHeading[36][tip].value, std::atan(front / cz), 2e-5);  // downhill
+  EXPECT_NEAR(m.worstSlope[tip].value, std::atan(front / cz), 2e-5);
+  EXPECT_NEAR(m.worstHeading[tip], kPi, 1e-9);
+  // The payload is held 15 mm inside the front axle: no mass tips the robot.
+  EXPECT_EQ(m.payloadMass[tip].status, MarginStatus::Unbounded);
+  // At rest every turn is on the spot.
+  EXPECT_EQ(m.turningRadiusLeft[tip].status, MarginStatus::Undefined);
 }
 
 TEST(Margins, RefusesAWorkspaceOrDirectionItCannotUse) {
