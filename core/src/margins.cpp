@@ -315,6 +315,9 @@ const Margins& computeMargins(const Model& model, const State& state, const Marg
   if (ws.tom.size() != static_cast<std::size_t>(model.axisCount()) ||
       ws.probe.q.size() != model.jointCount())
     throw std::invalid_argument("margin workspace: made for another model");
+  const Eigen::Index joints = model.jointCount();
+  if (state.q.size() != joints || state.qd.size() != joints || state.qdd.size() != joints)
+    throw std::invalid_argument("state: sized for another model (see validateState)");
   if (ws.margins.slopeHeadings.size() != static_cast<std::size_t>(options.headingCount))
     throw std::invalid_argument("margin workspace: made for another heading count");
   const Vec3& direction = options.toolForceDirection;

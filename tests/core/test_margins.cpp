@@ -341,6 +341,9 @@ TEST(Margins, RefusesAWorkspaceOrDirectionItCannotUse) {
   Rng rng(1);
   const Model other = test::randomModel(rng);
   EXPECT_THROW(computeMargins(other, makeState(other), MarginOptions{}, ws), std::invalid_argument);
+  State shortQ = makeState(model);
+  shortQ.q.resize(3);
+  EXPECT_THROW(computeMargins(model, shortQ, MarginOptions{}, ws), std::invalid_argument);
 }
 
 TEST(Margins, AllocateNothingAfterSetUp) {

@@ -100,8 +100,8 @@ struct MarginWorkspace {
 [[nodiscard]] MarginWorkspace makeMarginWorkspace(const Model& model, const MarginOptions& options);
 
 // All margins of `state` (a valid state, see validateState). Throws std::invalid_argument when
-// the workspace was made for another model or heading count, or the tool force direction is
-// zero or not finite.
+// the workspace or the state was made for another model, the workspace for another heading
+// count, or the tool force direction is zero or not finite.
 const Margins& computeMargins(const Model& model, const State& state, const MarginOptions& options,
                               MarginWorkspace& ws);
 
