@@ -11,6 +11,7 @@ endif()
 
 include(GNUInstallDirs)
 include(cmake/TipoverWarnings.cmake)
+include(cmake/TipoverManPage.cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 option(TIPOVER_BUILD_TESTS "Build the test suite" ON)

@@ -1,5 +1,7 @@
-# Desktop integration: the menu entry and the icon (the app, CLI and models install from
-# their own folders).
+# Desktop integration: the menu entry, the icon, the AppStream metainfo and the example
+# sessions (the app, the CLI, their man pages and the models install from their own folders).
 install(FILES tipover-studio.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES tipover-studio.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+configure_file(tipover-studio.metainfo.xml ${CMAKE_CURRENT_BINARY_DIR}/tipover-studio.metainfo.xml @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tipover-studio.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/sessions/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tipover-studio/sessions)

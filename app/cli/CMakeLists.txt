@@ -6,3 +6,6 @@ add_executable(tipover
 target_link_libraries(tipover PRIVATE tipover_io)
 target_link_libraries(tipover PRIVATE tipover_warnings)
 install(TARGETS tipover RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+tipover_man_page(tipover SUBCOMMANDS
+  SUMMARY "tip-over stability of a wheeled mobile manipulator, from the command line"
+  EXTRA ${PROJECT_SOURCE_DIR}/packaging/tipover.1.extra)
