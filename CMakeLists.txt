@@ -32,6 +32,13 @@ endif()
 # Where the built-in models live: the source tree for the build, the share folder once installed.
 set(TIPOVER_MODELS_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
 set(TIPOVER_MODELS_INSTALL_DIR "${CMAKE_INSTALL_FULL_DATADIR}/tipover-studio/models")
+# A package's programs look for the models only where they are installed, never in the tree
+# they were built from (scripts/package; the tests need the source tree, so none are built).
+option(TIPOVER_PACKAGE_BUILD "Build for a package: models from the install folder only, no tests" OFF)
+if(TIPOVER_PACKAGE_BUILD)
+  set(TIPOVER_MODELS_SOURCE_DIR "${TIPOVER_MODELS_INSTALL_DIR}")
+  set(TIPOVER_BUILD_TESTS OFF CACHE BOOL "Build the test suite" FORCE)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(widgets)
@@ -49,3 +56,4 @@ if(TIPOVER_BENCH)
 endif()
 
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tipover-studio/models)
+include(cmake/TipoverPackage.cmake)
