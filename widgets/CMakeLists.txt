@@ -12,19 +12,24 @@ add_library(tipover_widgets STATIC
   include/tipover/widgets/main_window.hpp
   include/tipover/widgets/panels.hpp
   include/tipover/widgets/playback.hpp
+  include/tipover/widgets/report_models.hpp
   include/tipover/widgets/result_views.hpp
   include/tipover/widgets/robot_view.hpp
   include/tipover/widgets/sigma_history.hpp
+  include/tipover/widgets/simulation_runner.hpp
   include/tipover/widgets/studio_document.hpp
   include/tipover/widgets/timeline.hpp
   src/base_plate.cpp
   src/main_window.cpp
   src/panels.cpp
   src/playback.cpp
+  src/criteria_rows.cpp
+  src/report_models.cpp
   src/result_views.cpp
   src/robot_view.cpp
   src/session.cpp
   src/sigma_history.cpp
+  src/simulation_runner.cpp
   src/studio_document.cpp
   src/timeline.cpp
 )
