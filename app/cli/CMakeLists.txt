@@ -2,7 +2,11 @@
 add_executable(tipover
   main.cpp
   model_text.cpp
+  margins_command.cpp
 )
 target_link_libraries(tipover PRIVATE tipover_app)
 target_link_libraries(tipover PRIVATE tipover_warnings)
 install(TARGETS tipover RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+tipover_man_page(tipover SUBCOMMANDS
+  SUMMARY "tip-over stability of a wheeled mobile manipulator, from the command line"
+  EXTRA ${PROJECT_SOURCE_DIR}/packaging/tipover.1.extra)

@@ -3,6 +3,7 @@
 //   tipover model    --model PATH|NAME [--profile PATH] [--package-path DIR]... [--base-plate]
 //                    [--json]
 //   tipover eval     --model PATH|NAME [...] --state FILE|-|initial
+//   tipover margins  --model ... --state FILE|-|initial [--tool-force-direction x,y,z] [--json]
 //   tipover simulate (--case N --scheme K [--lambda L] | --scenario FILE|-) [--model ...]
 //                    [--csv PATH] [--json]
 //   tipover paper    table3 [--json] | fig5a [--csv PATH] | fig6 [--csv PATH]  [--model ...]
@@ -19,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "margins_command.hpp"
 #include "model_text.hpp"
 #include "tipover/app/robot.hpp"
 #include "tipover/app/verdicts.hpp"
@@ -44,6 +46,8 @@ constexpr std::string_view kMainUsage =
     "            wheels and support polygon\n"
     "  eval      evaluate one state (joints, platform motion, slope, payload, tool wrench)\n"
     "            and print the report as JSON\n"
+    "  margins   how far payload, tool force, acceleration, yaw rate and slope may change\n"
+    "            before avoidance, stop and tipping\n"
     "  simulate  run one of the paper's cases, or a scenario file, in closed loop with the\n"
     "            tip-over avoidance; print a summary, write every step as CSV\n"
     "  paper     reproduce the paper's Table 3 and the data of its Figs. 5(a) and 6\n"
@@ -152,6 +156,7 @@ struct Options {
   std::string command;
   tipover::RobotRequest robot;
   std::string state;
+  std::optional<tipover::Vec3> toolForceDirection;  // margins
   bool json = false;
   bool help = false;
   // simulate
@@ -207,6 +212,7 @@ std::optional<tipover::BasePlateRequest> basePlateOption(const std::string& arg,
 std::string_view usageOf(const std::string& command) {
   if (command == "model") return kModelUsage;
   if (command == "eval") return kEvalUsage;
+  if (command == "margins") return tipover::kMarginsUsage;
   if (command == "simulate") return kSimulateUsage;
   return kPaperUsage;
 }
@@ -223,7 +229,8 @@ Options parseOptions(const std::vector<std::string>& args) {
   const bool isEval = options.command == "eval";
   const bool isSimulate = options.command == "simulate";
   const bool isPaper = options.command == "paper";
-  if (!isModel && !isEval && !isSimulate && !isPaper)
+  const bool isMargins = options.command == "margins";
+  if (!isModel && !isEval && !isSimulate && !isPaper && !isMargins)
     throw UsageError("unknown command '" + options.command + "'", kMainUsage);
   const std::string_view usage = usageOf(options.command);
 
@@ -243,8 +250,15 @@ Options parseOptions(const std::vector<std::string>& args) {
       options.robot.packagePaths.push_back(*packagePath);
     } else if (auto plate = basePlateOption(arg, usage)) {
       options.robot.basePlate = plate;
-    } else if (auto state = isEval ? optionValue(args, i, "--state", usage) : std::nullopt) {
+    } else if (auto state = isEval || isMargins ? optionValue(args, i, "--state", usage)
+                                                : std::nullopt) {
       options.state = *state;
+    } else if (auto direction = isMargins ? optionValue(args, i, "--tool-force-direction", usage)
+                                          : std::nullopt) {
+      options.toolForceDirection = tipover::parseDirection(*direction);
+      if (!options.toolForceDirection)
+        throw UsageError("--tool-force-direction: '" + *direction +
+                             "' is not three numbers x,y,z, not all zero", usage);
     } else if (auto number = isSimulate ? optionValue(args, i, "--case", usage) : std::nullopt) {
       options.caseNumber = numberValue<int>(*number, "--case", usage);
     } else if (auto scheme = isSimulate ? optionValue(args, i, "--scheme", usage) : std::nullopt) {
@@ -261,8 +275,10 @@ Options parseOptions(const std::vector<std::string>& args) {
     }
   }
   if (options.help) return options;
-  if ((isModel || isEval) && options.robot.model.empty()) throw UsageError("--model is required", usage);
-  if (isEval && options.state.empty()) throw UsageError("--state is required", usage);
+  if ((isModel || isEval || isMargins) && options.robot.model.empty())
+    throw UsageError("--model is required", usage);
+  if ((isEval || isMargins) && options.state.empty())
+    throw UsageError("--state is required", usage);
   if (isSimulate) {
     const bool byCase = options.caseNumber || options.scheme || options.lambda;
     if (byCase == !options.scenario.empty())
@@ -295,6 +311,9 @@ void printHelp(const Options& options) {
     std::cout << kModelUsage << kModelHelp << tipover::robotOptionsHelp() << kModelJsonOption;
   } else if (options.command == "eval") {
     std::cout << kEvalUsage << kEvalHelp << tipover::robotOptionsHelp() << kEvalStateOption;
+  } else if (options.command == "margins") {
+    std::cout << tipover::kMarginsUsage << tipover::kMarginsHelp << tipover::robotOptionsHelp()
+              << tipover::kMarginsOptions;
   } else if (options.command == "simulate") {
     std::cout << kSimulateUsage << kSimulateHelp << tipover::robotOptionsHelp() << kHelpOption;
   } else if (options.command == "paper") {
@@ -481,16 +500,28 @@ int runModel(const Options& options) {
   return 0;
 }
 
+// --state FILE|-|initial.
+tipover::State stateOf(const tipover::LoadedRobot& robot, const Options& options) {
+  return options.state == "initial" ? tipover::initialState(robot)
+                                    : tipover::readStateFile(robot.model, options.state);
+}
+
 int runEval(const Options& options) {
   const tipover::LoadedRobot robot = tipover::openRobot(options.robot);
   printWarnings(robot);
-  const tipover::State state = options.state == "initial"
-                                   ? tipover::initialState(robot)
-                                   : tipover::readStateFile(robot.model, options.state);
+  const tipover::State state = stateOf(robot, options);
   tipover::Workspace workspace = tipover::makeWorkspace(robot.model);
   const tipover::Report& report = tipover::evaluate(robot.model, state, workspace);
   std::cout << tipover::reportJson(robot.model, report,
                                    tipover::criteriaVerdicts(robot.model, report));
+  return 0;
+}
+
+int runMargins(const Options& options) {
+  const tipover::LoadedRobot robot = tipover::openRobot(options.robot);
+  printWarnings(robot);
+  const tipover::State state = stateOf(robot, options);
+  std::cout << tipover::marginsOutput(robot.model, state, options.toolForceDirection, options.json);
   return 0;
 }
 
@@ -505,6 +536,7 @@ int main(int argc, char** argv) {
     }
     if (options.command == "model") return runModel(options);
     if (options.command == "eval") return runEval(options);
+    if (options.command == "margins") return runMargins(options);
     if (options.command == "simulate") return runSimulate(options);
     return runPaper(options);
   } catch (const UsageError& error) {

@@ -7,7 +7,8 @@
 
 #include <QFile>
 #include <QStandardPaths>
-#include <QTableWidget>
+#include <QAbstractItemModel>
+#include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -62,11 +63,11 @@ class FilesTest : public QObject {
     QVERIFY(window.openModel("paper-wmm", {}, true));
     const std::vector<CriterionVerdict> verdicts =
         criteriaVerdicts(window.document()->model(), window.document()->report());
-    QTableWidget* table = window.criteriaPanel()->table();
+    const QAbstractItemModel* table = window.criteriaPanel()->table()->model();
     // Row 1 (√σ) has no verdict; the others follow the app layer's order.
     const int rows[] = {0, 2, 3, 4, 5, 6};
     for (std::size_t i = 0; i < verdicts.size(); ++i) {
-      QCOMPARE(table->item(rows[i], 2)->text(), QString::fromStdString(verdicts[i].verdict));
+      QCOMPARE(table->data(table->index(rows[i], 2)).toString(), QString::fromStdString(verdicts[i].verdict));
     }
   }
 };

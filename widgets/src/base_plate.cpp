@@ -12,7 +12,6 @@
 #include <QStandardPaths>
 #include <QVBoxLayout>
 
-
 namespace tipover::studio {
 
 namespace {
