@@ -217,6 +217,34 @@ std::string_view usageOf(const std::string& command) {
   return kPaperUsage;
 }
 
+// The checks of simulate's options once all are read.
+void checkSimulateOptions(const Options& options, std::string_view usage) {
+  const bool byCase = options.caseNumber || options.scheme || options.lambda;
+  if (byCase == !options.scenario.empty())
+    throw UsageError("give either --case and --scheme, or --scenario", usage);
+  if (byCase && (!options.caseNumber || !options.scheme))
+    throw UsageError("--case and --scheme go together", usage);
+  if (byCase && (*options.caseNumber < 1 || *options.caseNumber > 4))
+    throw UsageError("--case: the paper has cases 1 to 4", usage);
+  if (byCase && (*options.scheme < 1 || *options.scheme > 3))
+    throw UsageError("--scheme: 1 (arm held), 2 (arm adjustment) or 3 (arm and platform)", usage);
+  if (options.lambda && *options.caseNumber != 1)
+    throw UsageError("--lambda belongs to case 1", usage);
+  if (options.lambda && !std::isfinite(*options.lambda))
+    throw UsageError("--lambda: not a finite number", usage);
+}
+
+// The checks of paper's options once all are read.
+void checkPaperOptions(const Options& options, std::string_view usage) {
+  if (options.figure.empty()) throw UsageError("say which: table3, fig5a or fig6", usage);
+  if (options.figure != "table3" && options.figure != "fig5a" && options.figure != "fig6")
+    throw UsageError("unknown '" + options.figure + "' (table3, fig5a or fig6)", usage);
+  if (options.figure == "table3" && !options.csv.empty())
+    throw UsageError("table3 prints its table; --csv belongs to fig5a and fig6", usage);
+  if (options.figure != "table3" && options.json)
+    throw UsageError("--json belongs to table3", usage);
+}
+
 Options parseOptions(const std::vector<std::string>& args) {
   Options options;
   if (args.empty()) throw UsageError("no command given", kMainUsage);
@@ -279,30 +307,8 @@ Options parseOptions(const std::vector<std::string>& args) {
     throw UsageError("--model is required", usage);
   if ((isEval || isMargins) && options.state.empty())
     throw UsageError("--state is required", usage);
-  if (isSimulate) {
-    const bool byCase = options.caseNumber || options.scheme || options.lambda;
-    if (byCase == !options.scenario.empty())
-      throw UsageError("give either --case and --scheme, or --scenario", usage);
-    if (byCase && (!options.caseNumber || !options.scheme))
-      throw UsageError("--case and --scheme go together", usage);
-    if (byCase && (*options.caseNumber < 1 || *options.caseNumber > 4))
-      throw UsageError("--case: the paper has cases 1 to 4", usage);
-    if (byCase && (*options.scheme < 1 || *options.scheme > 3))
-      throw UsageError("--scheme: 1 (arm held), 2 (arm adjustment) or 3 (arm and platform)", usage);
-    if (options.lambda && *options.caseNumber != 1)
-      throw UsageError("--lambda belongs to case 1", usage);
-    if (options.lambda && !std::isfinite(*options.lambda))
-      throw UsageError("--lambda: not a finite number", usage);
-  }
-  if (isPaper) {
-    if (options.figure.empty()) throw UsageError("say which: table3, fig5a or fig6", usage);
-    if (options.figure != "table3" && options.figure != "fig5a" && options.figure != "fig6")
-      throw UsageError("unknown '" + options.figure + "' (table3, fig5a or fig6)", usage);
-    if (options.figure == "table3" && !options.csv.empty())
-      throw UsageError("table3 prints its table; --csv belongs to fig5a and fig6", usage);
-    if (options.figure != "table3" && options.json)
-      throw UsageError("--json belongs to table3", usage);
-  }
+  if (isSimulate) checkSimulateOptions(options, usage);
+  if (isPaper) checkPaperOptions(options, usage);
   return options;
 }
 

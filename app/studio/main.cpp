@@ -30,17 +30,40 @@ std::optional<QString> takeBasePlateSize(QStringList& arguments) {
   return std::nullopt;
 }
 
-}  // namespace
+// The model options, with the meaning and help text `tipover` gives them.
+void addRobotOptions(QCommandLineParser& parser) {
+  for (const tipover::RobotOption& option : tipover::robotOptions()) {
+    parser.addOption(QCommandLineOption(option.name, option.help, option.valueName));
+  }
+}
 
-int main(int argc, char** argv) {
-  // OpenGL 2.1 compatibility: what the renderer's GLSL 1.20 needs, and what Mesa's llvmpipe
-  // gives everywhere. Set before the application exists (style.md §12).
+// The robot the model options ask for (paper-wmm by default). Throws std::invalid_argument
+// for a base plate size that is not WxD.
+tipover::RobotRequest robotRequest(const QCommandLineParser& parser, const std::optional<QString>& plateSize) {
+  tipover::RobotRequest request{parser.isSet("model") ? parser.value("model").toStdString() : "paper-wmm",
+                                parser.value("profile").toStdString(), {}, {}};
+  for (const QString& path : parser.values("package-path")) request.packagePaths.push_back(path.toStdString());
+  if (parser.isSet("base-plate")) {
+    request.basePlate = plateSize ? tipover::parseBasePlateSize(plateSize->toStdString()) : tipover::BasePlateRequest{};
+  }
+  return request;
+}
+
+// OpenGL 2.1 compatibility: what the renderer's GLSL 1.20 needs, and what Mesa's llvmpipe
+// gives everywhere. Set before the application exists (style.md §12).
+void useOpenGl21() {
   QSurfaceFormat format;
   format.setVersion(2, 1);
   format.setProfile(QSurfaceFormat::CompatibilityProfile);
   format.setDepthBufferSize(24);
   format.setSamples(4);
   QSurfaceFormat::setDefaultFormat(format);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  useOpenGl21();
 
   // Our arguments are read before QApplication takes its own: on X11 it would swallow
   // "--session" as the session manager's option.
@@ -56,26 +79,19 @@ int main(int argc, char** argv) {
   parser.setApplicationDescription("Live tip-over stability of a wheeled mobile manipulator.");
   parser.addHelpOption();
   parser.addVersionOption();
-  // The model options, with the meaning and help text `tipover` gives them.
-  for (const tipover::RobotOption& option : tipover::robotOptions()) {
-    parser.addOption(QCommandLineOption(option.name, option.help, option.valueName));
-  }
+  addRobotOptions(parser);
   const QCommandLineOption session("session", "Session file to open (model, state, view).", "S");
   const QCommandLineOption screenshot("screenshot", "Render the window once, write it as PNG and exit.", "FILE");
   parser.addOptions({session, screenshot});
   const std::optional<QString> plateSize = takeBasePlateSize(arguments);
   parser.process(arguments);
 
-  tipover::RobotRequest request{parser.isSet("model") ? parser.value("model").toStdString() : "paper-wmm",
-                                parser.value("profile").toStdString(), {}, {}};
-  for (const QString& path : parser.values("package-path")) request.packagePaths.push_back(path.toStdString());
-  if (parser.isSet("base-plate")) {
-    try {
-      request.basePlate = plateSize ? tipover::parseBasePlateSize(plateSize->toStdString()) : tipover::BasePlateRequest{};
-    } catch (const std::invalid_argument& error) {
-      std::fprintf(stderr, "tipover-studio: --base-plate: %s\n", error.what());
-      return 2;
-    }
+  tipover::RobotRequest request;
+  try {
+    request = robotRequest(parser, plateSize);
+  } catch (const std::invalid_argument& error) {
+    std::fprintf(stderr, "tipover-studio: --base-plate: %s\n", error.what());
+    return 2;
   }
 
   tipover::studio::MainWindow window;
