@@ -16,17 +16,17 @@ void BM_AvoidanceStep(benchmark::State& bench) {
 
   constexpr double pi = std::numbers::pi;
   tipover::State state = tipover::makeState(model);
-  state.q << pi / 12, pi / 2, model.joints[2].lowerLimit, 0.0, pi / 6, 0.0;  // q0 (Section V.A)
+  state.q << pi / 12, pi / 2, model.joints()[2].lowerLimit, 0.0, pi / 6, 0.0;  // q0 (Section V.A)
   state.platform.velocity.x() = 0.1;
 
   tipover::AvoidanceWorkspace ws = tipover::makeAvoidanceWorkspace(model);
-  const tipover::AvoidanceOptions avoidance;
-  if (tipover::suggestAvoidance(model, state, avoidance, ws).status != tipover::TipOverStatus::Avoiding) {
+  const tipover::Parameters& parameters = tipover::test_support::paperParameters();
+  if (tipover::suggestAvoidance(model, parameters, state, ws).status != tipover::TipOverStatus::Avoiding) {
     bench.SkipWithError("the benchmark state is not inside the avoidance band");
     return;
   }
   for (auto _ : bench) {
-    const tipover::Suggestion& suggestion = tipover::suggestAvoidance(model, state, avoidance, ws);
+    const tipover::Suggestion& suggestion = tipover::suggestAvoidance(model, parameters, state, ws);
     benchmark::DoNotOptimize(&suggestion);
     benchmark::ClobberMemory();
   }

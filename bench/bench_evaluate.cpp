@@ -28,7 +28,7 @@ using tipover::test_support::paperRobot;
 tipover::State movingState(const tipover::Model& model) {
   tipover::State state = tipover::makeState(model);
   for (int i = 0; i < model.jointCount(); ++i) {
-    const tipover::ArmJoint& joint = model.joints[static_cast<std::size_t>(i)];
+    const tipover::ArmJoint& joint = model.joints()[static_cast<std::size_t>(i)];
     state.q[i] = std::clamp(0.3 + 0.2 * i, joint.lowerLimit, joint.upperLimit);
     state.qd[i] = std::min(0.4 - 0.1 * i, 0.5 * joint.velocityLimit);
     state.qdd[i] = 0.8 - 0.25 * i;
@@ -50,9 +50,10 @@ tipover::State staticBaseState(const tipover::Model& model) {
 void BM_Evaluate(benchmark::State& bench) {
   const tipover::Model& model = paperRobot();
   const tipover::State state = movingState(model);
+  const tipover::Parameters& parameters = tipover::test_support::paperParameters();
   tipover::Workspace ws = tipover::makeWorkspace(model);
   for (auto _ : bench) {
-    const tipover::Report& report = tipover::evaluate(model, state, ws);
+    const tipover::Report& report = tipover::evaluate(model, parameters, state, ws);
     benchmark::DoNotOptimize(&report);
     benchmark::ClobberMemory();
   }

@@ -1,6 +1,9 @@
 # tipover_core: the physics, Eigen only.
 add_library(tipover_core STATIC
+  src/errors.cpp
+  src/geometry.cpp
   src/model.cpp
+  src/parameters.cpp
   src/state.cpp
   src/evaluate.cpp
   src/avoidance.cpp

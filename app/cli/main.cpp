@@ -286,7 +286,7 @@ std::string resolveModel(const std::string& model) {
   if (std::filesystem::exists(model, ignored)) return model;
   std::string builtin = tipover::builtinModelUrdf(model);
   if (!builtin.empty()) return builtin;
-  throw tipover::ModelError(model, "--model", "no such file, and no built-in model of that name");
+  throw tipover::ModelError(tipover::ErrorKind::Unreadable, model, "--model", "no such file, and no built-in model of that name");
 }
 
 tipover::LoadedRobot load(const Options& options) {
@@ -336,9 +336,9 @@ tipover::LoadedRobot loadForSimulation(const Options& options,
 tipover::Scenario paperScenario(const tipover::LoadedRobot& robot, int caseNumber,
                                 tipover::AvoidanceScheme scheme, double lambda) {
   try {
-    return tipover::paperCase(robot.model, caseNumber, scheme, lambda);
+    return tipover::paperCase(robot.model, robot.parameters, caseNumber, scheme, lambda);
   } catch (const std::invalid_argument& error) {
-    throw tipover::ModelError(robot.urdfPath, "arm", error.what());
+    throw tipover::ModelError(tipover::ErrorKind::Structure, robot.urdfPath, "arm", error.what());
   }
 }
 
@@ -394,11 +394,11 @@ int runSimulate(const Options& options) {
           ? paperScenario(robot, *options.caseNumber,
                           static_cast<tipover::AvoidanceScheme>(*options.scheme),
                           options.lambda.value_or(tipover::kPaperCase1DefaultLambda))
-          : tipover::parseScenarioJson(robot.model, text, fileName);
+          : tipover::parseScenarioJson(robot.model, robot.parameters, text, fileName);
   const TimedSimulation run = runTimed(robot.model, scenario);
   if (!options.csv.empty()) {
     tipover::writeFileAtomically(options.csv,
-                                 tipover::simulationCsv(run.simulation.model, run.simulation.history));
+                                 tipover::simulationCsv(robot.model, run.simulation.history));
   }
   std::cout << (options.json ? tipover::simulationSummaryJson(scenario, run.simulation.summary,
                                                               run.secondsPerStep)
@@ -433,9 +433,9 @@ struct FigureRun {
   tipover::Simulation simulation;
 };
 
-std::string figureCsv(const std::vector<FigureRun>& runs, bool allColumns) {
+std::string figureCsv(const tipover::Model& model, const std::vector<FigureRun>& runs,
+                      bool allColumns) {
   std::string csv = "t";
-  const tipover::Model& model = runs.front().simulation.model;
   const int n = model.jointCount(), axes = model.axisCount();
   const auto column = [&csv](const std::string& prefix, const char* name, int index) {
     csv += ',';
@@ -498,7 +498,7 @@ int runFigure(const tipover::LoadedRobot& robot, const Options& options) {
     }
   }
   const std::string path = options.csv.empty() ? options.figure + ".csv" : options.csv;
-  tipover::writeFileAtomically(path, figureCsv(runs, !fig5a));
+  tipover::writeFileAtomically(path, figureCsv(robot.model, runs, !fig5a));
   std::cout << "wrote " << path << ": " << runs.front().simulation.history.samples() << " rows\n";
   return 0;
 }
@@ -523,7 +523,7 @@ int runEval(const Options& options) {
   printWarnings(robot);
   const tipover::State state = tipover::readStateFile(robot.model, options.state);
   tipover::Workspace workspace = tipover::makeWorkspace(robot.model);
-  const tipover::Report& report = tipover::evaluate(robot.model, state, workspace);
+  const tipover::Report& report = tipover::evaluate(robot.model, robot.parameters, state, workspace);
   std::cout << tipover::reportJson(robot.model, report);
   return 0;
 }

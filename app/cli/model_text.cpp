@@ -1,5 +1,7 @@
 #include "model_text.hpp"
 
+#include "tipover/core/geometry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -13,7 +15,6 @@ namespace tipover {
 
 namespace {
 
-constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
 
 std::string fixed(double value, int decimals) {
   std::ostringstream out;
@@ -39,7 +40,7 @@ std::string vector(const Eigen::MatrixBase<Derived>& v, int decimals) {
 std::string jointQuantity(double value, JointType type, const char* revoluteUnit,
                           const char* prismaticUnit) {
   if (!std::isfinite(value)) return "none";
-  if (type == JointType::Revolute) return fixed(value * kDegreesPerRadian, 2) + revoluteUnit;
+  if (type == JointType::Revolute) return fixed(degrees(value), 2) + revoluteUnit;
   return fixed(value, 4) + prismaticUnit;
 }
 
@@ -88,29 +89,29 @@ std::string modelText(const LoadedRobot& robot, const MassProperties& unloaded) 
   std::string text;
 
   Table summary({false, false});
-  summary.addRow({"Robot", model.name});
+  summary.addRow({"Robot", model.name()});
   summary.addRow({"URDF", robot.urdfPath});
   summary.addRow({"Profile", robot.profilePath.empty() ? "none" : robot.profilePath});
   summary.addRow({"Mass", fixed(unloaded.mass, 3) + " kg  (without payload)"});
   summary.addRow({"COM", vector(unloaded.com, 4) + " m  (frame M, q = 0, without payload)"});
-  summary.addRow({"Platform link", model.platformLink});
-  summary.addRow({"Arm root link", model.armRootLink});
-  summary.addRow({"Tool link", model.toolLink});
-  summary.addRow({"Frame M", "xyz " + vector(model.platformToM.translation, 4) + " m, rpy " +
-                                 vector(rollPitchYaw(model.platformToM.rotation), 4) +
-                                 " rad  (in " + model.platformLink + ")"});
-  summary.addRow({"Frame R", "xyz " + vector(model.originR, 4) + " m, rpy " +
+  summary.addRow({"Platform link", model.platformLink()});
+  summary.addRow({"Arm root link", model.armRootLink()});
+  summary.addRow({"Tool link", model.toolLink()});
+  summary.addRow({"Frame M", "xyz " + vector(model.platformToM().translation, 4) + " m, rpy " +
+                                 vector(rollPitchYaw(model.platformToM().rotation), 4) +
+                                 " rad  (in " + model.platformLink() + ")"});
+  summary.addRow({"Frame R", "xyz " + vector(model.originR(), 4) + " m, rpy " +
                                  vector(Vec3::Zero().eval(), 4) + " rad  (in frame M)"});
-  summary.addRow({"Default payload", fixed(model.defaultPayload.mass, 3) + " kg at " +
-                                         vector(model.defaultPayload.com, 4) + " m  (in " +
-                                         model.toolLink + ")"});
+  summary.addRow({"Default payload", fixed(model.defaultPayload().mass, 3) + " kg at " +
+                                         vector(model.defaultPayload().com, 4) + " m  (in " +
+                                         model.toolLink() + ")"});
   text += summary.render("");
 
   text += "\nArm joints (" + std::to_string(model.jointCount()) + ", in state order)\n";
   Table joints({true, false, false, true, true, true, true});
   joints.addRow({"#", "name", "type", "lower", "upper", "velocity", "effort"});
-  for (std::size_t i = 0; i < model.joints.size(); ++i) {
-    const ArmJoint& joint = model.joints[i];
+  for (std::size_t i = 0; i < model.joints().size(); ++i) {
+    const ArmJoint& joint = model.joints()[i];
     const bool revolute = joint.type == JointType::Revolute;
     joints.addRow({std::to_string(i), joint.name, revolute ? "revolute" : "prismatic",
                    jointQuantity(joint.lowerLimit, joint.type, "°", " m"),
@@ -122,10 +123,10 @@ std::string modelText(const LoadedRobot& robot, const MassProperties& unloaded) 
   }
   text += joints.render("  ");
 
-  text += "\nWheels (" + std::to_string(model.wheels.size()) + ")\n";
+  text += "\nWheels (" + std::to_string(model.wheels().size()) + ")\n";
   Table wheels({false, true, false});
   wheels.addRow({"link", "radius", "contact (frame M)"});
-  for (const Wheel& wheel : model.wheels) {
+  for (const Wheel& wheel : model.wheels()) {
     wheels.addRow({wheel.link, fixed(wheel.radius, 4) + " m", vector(wheel.contact, 4) + " m"});
   }
   text += wheels.render("  ");
@@ -133,9 +134,9 @@ std::string modelText(const LoadedRobot& robot, const MassProperties& unloaded) 
   text += "\nSupport polygon (frame M, counterclockwise; axis i runs from vertex i to i + 1)\n";
   Table polygon({true, false, true, true, false});
   polygon.addRow({"#", "contact", "x", "y", "axis i"});
-  for (std::size_t i = 0; i < model.polygon.size(); ++i) {
-    polygon.addRow({std::to_string(i), model.contactName(static_cast<int>(i)), fixed(model.polygon[i].x(), 4) + " m",
-                    fixed(model.polygon[i].y(), 4) + " m", model.axisName(static_cast<int>(i))});
+  for (std::size_t i = 0; i < model.polygon().size(); ++i) {
+    polygon.addRow({std::to_string(i), model.contactName(static_cast<int>(i)), fixed(model.polygon()[i].x(), 4) + " m",
+                    fixed(model.polygon()[i].y(), 4) + " m", model.axisName(static_cast<int>(i))});
   }
   text += polygon.render("  ");
 

@@ -10,6 +10,8 @@ add_library(tipover_loader STATIC
   src/mesh_paths.cpp
   src/profile.cpp
   src/robot_builder.cpp
+  src/contacts.cpp
+  src/assembly.cpp
   src/urdf_reader.cpp
 )
 target_include_directories(tipover_loader

@@ -2,6 +2,8 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace tipover {
 namespace {
@@ -25,25 +27,26 @@ constexpr double kJointStep = 1e-5;
 constexpr double kPlatformProbeAcceleration = 1.0;
 
 // ΔTOM (Eq. 34) at `state` into `deltaTom`: the loads and the tip-over moments only.
-void evaluateDeltaTom(const Model& model, const State& state, Workspace& ws,
-                      Eigen::Ref<Eigen::VectorXd> deltaTom) {
+void evaluateDeltaTom(const Model& model, const Parameters& parameters, const State& state,
+                      Workspace& ws, Eigen::Ref<Eigen::VectorXd> deltaTom) {
   computeArmKinematics(model, state, ws);
   computeArmBaseWrench(model, state, ws);
   computePlatformLoads(model, state, ws);
-  computeTipOverMoments(model, state, ws);
+  computeTipOverMoments(model, parameters, ws);
   for (int i = 0; i < model.axisCount(); ++i) deltaTom[i] = ws.report.deltaTom[i];
 }
 
 // The joint rates the Eq. 36 step adds to qd, limited: |qd + Δq̇| within the velocity limit,
 // q + (qd + Δq̇)·Δt within the position limits, a limit already broken by qd not made worse.
-void limitedArmStep(const Model& model, const State& state, double period,
+void limitedArmStep(const Model& model, const Parameters& parameters, const State& state,
                     const Eigen::VectorXd& gradient, Eigen::VectorXd& step) {
+  const double period = parameters.period;
   for (int i = 0; i < model.jointCount(); ++i) {
-    const ArmJoint& joint = model.joints[i];
+    const ArmJoint& joint = model.joints()[i];
     const double taskRate = state.qd[i];
     const double low = std::min(std::max(-joint.velocityLimit, (joint.lowerLimit - state.q[i]) / period), taskRate);
     const double high = std::max(std::min(joint.velocityLimit, (joint.upperLimit - state.q[i]) / period), taskRate);
-    const double wanted = taskRate - model.avoidance.jointGains[i] * gradient[i];  // Eq. 36
+    const double wanted = taskRate - parameters.jointGains[i] * gradient[i];  // Eq. 36
     step[i] = std::clamp(wanted, low, high) - taskRate;
   }
 }
@@ -54,15 +57,15 @@ void limitedArmStep(const Model& model, const State& state, double period,
 // acceleration). We take the implicit (backward Euler) step of the same flow on σ's
 // Gauss–Newton model, Δξ = −K Δt (g + JᵀJ Δξ), i.e. Δξ = −(I + Δt K JᵀJ)⁻¹ Δt K g: equal to
 // the explicit step while Δt K JᵀJ ≪ I, never overshooting otherwise (docs/theory.md).
-Vec3 limitedPlatformStep(const Model& model, const State& state, double period,
+Vec3 limitedPlatformStep(const Parameters& limits, const State& state,
                          const Eigen::Matrix<double, Eigen::Dynamic, 3>& jacobian, const Vec3& gradient) {
-  const Mat3 gainTimesPeriod = (model.avoidance.platformGains * period).asDiagonal();
+  const double period = limits.period;
+  const Mat3 gainTimesPeriod = (limits.platformGains * period).asDiagonal();
   const Mat3 system = Mat3::Identity() + gainTimesPeriod * (jacobian.transpose() * jacobian);
   const Vec3 wanted = -system.partialPivLu().solve(gainTimesPeriod * gradient);
 
   const PlatformMotion& motion = state.platform;
   const Vec3 taskVelocity = motion.velocity + motion.acceleration * period;
-  const AvoidanceParameters& limits = model.avoidance;
   Vec3 step;
   for (int k = 0; k < 3; ++k) {
     const double low = std::min(limits.platformVelocityMin[k], taskVelocity[k]);
@@ -73,15 +76,6 @@ Vec3 limitedPlatformStep(const Model& model, const State& state, double period,
 }
 
 }  // namespace
-
-const char* toString(AvoidanceScheme scheme) {
-  switch (scheme) {
-    case AvoidanceScheme::None: return "scheme 1: arm held";
-    case AvoidanceScheme::ArmAdjustment: return "scheme 2: arm adjustment";
-    case AvoidanceScheme::ArmAndPlatform: return "scheme 3: arm, then platform velocity";
-  }
-  return "unknown";
-}
 
 const char* toString(AvoidanceAction action) {
   switch (action) {
@@ -125,10 +119,25 @@ AvoidanceWorkspace makeAvoidanceWorkspace(const Model& model) {
   return ws;
 }
 
-void computeSigmaGradients(const Model& model, const State& state, const AvoidanceOptions& options,
+void computeSigmaGradients(const Model& model, const Parameters& parameters, const State& state,
                            AvoidanceWorkspace& ws) {
+  requireFits(model, state, ws.evaluation, "computeSigmaGradients");
+  if (ws.armStep.size() != model.jointCount() || ws.deltaTom.size() != model.axisCount()) {
+    throw std::invalid_argument("computeSigmaGradients: the avoidance workspace was made for " +
+                                std::to_string(ws.armStep.size()) + " joints and " +
+                                std::to_string(ws.deltaTom.size()) + " axes, the model has " +
+                                std::to_string(model.jointCount()) + " and " +
+                                std::to_string(model.axisCount()) +
+                                "; make it with makeAvoidanceWorkspace");
+  }
+  if (static_cast<int>(parameters.jointGains.size()) != model.jointCount()) {
+    throw std::invalid_argument("computeSigmaGradients: the parameters have " +
+                                std::to_string(parameters.jointGains.size()) +
+                                " joint gains, the model has " +
+                                std::to_string(model.jointCount()) + " joints");
+  }
   Suggestion& s = ws.suggestion;
-  const Report& report = evaluate(model, state, ws.evaluation);
+  const Report& report = evaluate(model, parameters, state, ws.evaluation);
   s.sigma = report.sigma;
   s.tomMax = report.tomMax;
   s.status = report.status;
@@ -139,23 +148,22 @@ void computeSigmaGradients(const Model& model, const State& state, const Avoidan
   ws.probe = state;
   for (int j = 0; j < model.jointCount(); ++j) {
     ws.probe.q[j] = state.q[j] + kJointStep;
-    evaluateDeltaTom(model, ws.probe, ws.evaluation, ws.deltaTomPlus);
+    evaluateDeltaTom(model, parameters, ws.probe, ws.evaluation, ws.deltaTomPlus);
     ws.probe.q[j] = state.q[j] - kJointStep;
-    evaluateDeltaTom(model, ws.probe, ws.evaluation, ws.deltaTomJacobianQ.col(j));
+    evaluateDeltaTom(model, parameters, ws.probe, ws.evaluation, ws.deltaTomJacobianQ.col(j));
     ws.deltaTomJacobianQ.col(j) = (ws.deltaTomPlus - ws.deltaTomJacobianQ.col(j)) / (2.0 * kJointStep);
     ws.probe.q[j] = state.q[j];
   }
 
   // ∂ΔTOM/∂ξ_next: the commanded velocity and, with it, the acceleration over the period.
-  const double period = options.period;
-  const double velocityStep = kPlatformProbeAcceleration * period;
+  const double velocityStep = kPlatformProbeAcceleration * parameters.period;
   for (int k = 0; k < 3; ++k) {
     ws.probe.platform.velocity[k] = state.platform.velocity[k] + velocityStep;
     ws.probe.platform.acceleration[k] = state.platform.acceleration[k] + kPlatformProbeAcceleration;
-    evaluateDeltaTom(model, ws.probe, ws.evaluation, ws.deltaTomPlus);
+    evaluateDeltaTom(model, parameters, ws.probe, ws.evaluation, ws.deltaTomPlus);
     ws.probe.platform.velocity[k] = state.platform.velocity[k] - velocityStep;
     ws.probe.platform.acceleration[k] = state.platform.acceleration[k] - kPlatformProbeAcceleration;
-    evaluateDeltaTom(model, ws.probe, ws.evaluation, ws.deltaTomJacobianXi.col(k));
+    evaluateDeltaTom(model, parameters, ws.probe, ws.evaluation, ws.deltaTomJacobianXi.col(k));
     ws.deltaTomJacobianXi.col(k) = (ws.deltaTomPlus - ws.deltaTomJacobianXi.col(k)) / (2.0 * velocityStep);
     ws.probe.platform.velocity[k] = state.platform.velocity[k];
     ws.probe.platform.acceleration[k] = state.platform.acceleration[k];
@@ -165,16 +173,15 @@ void computeSigmaGradients(const Model& model, const State& state, const Avoidan
   s.sigmaGradientXi.noalias() = ws.deltaTomJacobianXi.transpose() * ws.deltaTom;
 }
 
-const Suggestion& suggestAvoidance(const Model& model, const State& state,
-                                   const AvoidanceOptions& options, AvoidanceWorkspace& ws) {
-  computeSigmaGradients(model, state, options, ws);
+const Suggestion& suggestAvoidance(const Model& model, const Parameters& parameters,
+                                   const State& state, AvoidanceWorkspace& ws) {
+  computeSigmaGradients(model, parameters, state, ws);
   Suggestion& s = ws.suggestion;
-  const double period = options.period;
 
   // Algorithm 1, line 9: the arm is optimal when its limited step can hardly lower σ.
-  limitedArmStep(model, state, period, s.sigmaGradientQ, ws.armStep);
+  limitedArmStep(model, parameters, state, s.sigmaGradientQ, ws.armStep);
   s.armDecreaseRate = -s.sigmaGradientQ.dot(ws.armStep);
-  s.armOptimal = s.armDecreaseRate < options.armOptimalRate * s.sigma;
+  s.armOptimal = s.armDecreaseRate < parameters.armOptimalRate * s.sigma;
 
   // Algorithm 1: traction and TOM_1 stop, below TOM_2 the task goes on, inside the band
   // the arm first and the platform only once the arm is optimal.
@@ -187,10 +194,10 @@ const Suggestion& suggestAvoidance(const Model& model, const State& state,
   } else if (s.status == TipOverStatus::Safe) {
     s.action = AvoidanceAction::Continue;
     s.reason = AvoidanceReason::MarginAboveTom2;
-  } else if (options.scheme == AvoidanceScheme::None) {
+  } else if (parameters.scheme == AvoidanceScheme::None) {
     s.action = AvoidanceAction::Continue;
     s.reason = AvoidanceReason::SchemeHoldsArm;
-  } else if (!s.armOptimal || options.scheme == AvoidanceScheme::ArmAdjustment) {
+  } else if (!s.armOptimal || parameters.scheme == AvoidanceScheme::ArmAdjustment) {
     s.action = AvoidanceAction::AdjustArm;
     s.reason = s.armOptimal ? AvoidanceReason::ArmOptimalSchemeHoldsPlatform : AvoidanceReason::ArmNotOptimal;
     s.jointRates = ws.armStep;
@@ -198,37 +205,37 @@ const Suggestion& suggestAvoidance(const Model& model, const State& state,
     s.action = AvoidanceAction::AdjustPlatform;
     s.reason = AvoidanceReason::ArmOptimal;
     s.platformVelocityChange =
-        limitedPlatformStep(model, state, period, ws.deltaTomJacobianXi, s.sigmaGradientXi);
+        limitedPlatformStep(parameters, state, ws.deltaTomJacobianXi, s.sigmaGradientXi);
   }
-  s.platformAcceleration = s.platformVelocityChange / period;
+  s.platformAcceleration = s.platformVelocityChange / parameters.period;
 
   // What one period of following the suggestion gives, re-evaluated.
-  advanceState(model, state, s, period, ws.next);
-  const Report& next = evaluate(model, ws.next, ws.evaluation);
+  advanceState(model, parameters, state, s, ws.next);
+  const Report& next = evaluate(model, parameters, ws.next, ws.evaluation);
   s.expectedSigma = next.sigma;
   s.expectedTomMax = next.tomMax;
   s.expectedStatus = next.status;
   return s;
 }
 
-void advanceState(const Model& model, const State& state, const Suggestion& suggestion, double period,
-                  State& next) {
+void advanceState(const Model& model, const Parameters& parameters, const State& state,
+                  const Suggestion& suggestion, State& next) {
+  const double period = parameters.period;
   next.qd = state.qd + suggestion.jointRates;
   for (int i = 0; i < model.jointCount(); ++i) {
     // The step was limited to reach a position limit at most; the clamp removes rounding.
-    const ArmJoint& joint = model.joints[i];
+    const ArmJoint& joint = model.joints()[i];
     const double q = state.q[i];
     next.q[i] = std::clamp(q + next.qd[i] * period, std::min(joint.lowerLimit, q), std::max(joint.upperLimit, q));
   }
   next.qdd = state.qdd;
   const PlatformMotion& motion = state.platform;
-  const AvoidanceParameters& limits = model.avoidance;
   for (int k = 0; k < 3; ++k) {
     const double taskVelocity = motion.velocity[k] + motion.acceleration[k] * period;
     next.platform.velocity[k] =
         std::clamp(taskVelocity + suggestion.platformVelocityChange[k],
-                   std::min(limits.platformVelocityMin[k], taskVelocity),
-                   std::max(limits.platformVelocityMax[k], taskVelocity));
+                   std::min(parameters.platformVelocityMin[k], taskVelocity),
+                   std::max(parameters.platformVelocityMax[k], taskVelocity));
   }
   next.platform.acceleration = motion.acceleration + suggestion.platformAcceleration;
   next.slope = state.slope;

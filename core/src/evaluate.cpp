@@ -2,8 +2,13 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "tipover/core/geometry.hpp"
 
 namespace tipover {
 namespace {
@@ -69,6 +74,8 @@ Workspace makeWorkspace(const Model& model) {
   const auto bodies = static_cast<size_t>(model.jointCount() + 1);
   const auto axes = static_cast<size_t>(model.axisCount());
   Workspace ws;
+  ws.joints = model.jointCount();
+  ws.axes = model.axisCount();
   ws.jointRotation.assign(bodies, Mat3::Identity());
   ws.jointOffset.assign(bodies, Vec3::Zero());
   ws.omega.assign(bodies, Vec3::Zero());
@@ -87,29 +94,45 @@ Workspace makeWorkspace(const Model& model) {
   return ws;
 }
 
+void requireFits(const Model& model, const State& state, const Workspace& ws, const char* caller) {
+  const int n = model.jointCount();
+  for (const auto& [vector, name] : {std::pair{&state.q, "q"}, {&state.qd, "qd"}, {&state.qdd, "qdd"}}) {
+    if (vector->size() != n) {
+      throw std::invalid_argument(std::string(caller) + ": " + name + " has " +
+                                  std::to_string(vector->size()) + " values, the model has " +
+                                  std::to_string(n) + " joints");
+    }
+  }
+  if (ws.joints != n || ws.axes != model.axisCount()) {
+    throw std::invalid_argument(std::string(caller) + ": the workspace was made for " +
+                                std::to_string(ws.joints) + " joints and " + std::to_string(ws.axes) +
+                                " axes, the model has " + std::to_string(n) + " and " +
+                                std::to_string(model.axisCount()) + "; make it with makeWorkspace");
+  }
+}
+
 void computeArmKinematics(const Model& model, const State& state, Workspace& ws) {
-  // Gravity in frame M (Eqs. 1, 14): W_S R = R_y(−θ_m), then the yaw φ_m about z_S.
-  const double st = std::sin(state.slope), ct = std::cos(state.slope);
-  const double sp = std::sin(state.heading), cp = std::cos(state.heading);
-  ws.gravity = kGravity * Vec3(-st * cp, st * sp, -ct);
+  requireFits(model, state, ws, "computeArmKinematics");
+  // Gravity in frame M (Eqs. 1, 14): g_W = [0, 0, −g] seen in M is −g times W_M R's last row.
+  ws.gravity = -kGravity * vehicleInWorld(state.slope, state.heading).rotation.row(2).transpose();
 
   // The arm root (body 0) moves with the platform (Eqs. 15–18 at O_R).
   const PlatformMotion& motion = state.platform;
-  const Mat3 toRoot = model.armRootRotation.transpose();
+  const Mat3 toRoot = model.armRootRotation().transpose();
   const Vec3 rootAcceleration =
       platformPointAcceleration(platformOriginAcceleration(motion), motion.velocity.z(),
-                                motion.acceleration.z(), model.originR);
+                                motion.acceleration.z(), model.originR());
   ws.omega[0] = toRoot.col(2) * motion.velocity.z();
   ws.omegaDot[0] = toRoot.col(2) * motion.acceleration.z();
   ws.accelMinusG[0] = toRoot * (rootAcceleration - ws.gravity);
 
   // Outward recursion over the arm, each body in its axis-aligned frame (Eqs. 7–10).
   for (int i = 1; i <= model.jointCount(); ++i) {
-    const JointType type = model.joints[i - 1].type;
+    const JointType type = model.joints()[i - 1].type;
     const double q = state.q[i - 1], qd = state.qd[i - 1], qdd = state.qdd[i - 1];
     Mat3& rotation = ws.jointRotation[i];
     Vec3& offset = ws.jointOffset[i];
-    jointTransform(model.axisAlignedJoints[i - 1], type, q, rotation, offset);
+    jointTransform(model.axisAlignedJoints()[i - 1], type, q, rotation, offset);
 
     const Vec3& omegaParent = ws.omega[i - 1];
     const Vec3 carriedOmega = rotation.transpose() * omegaParent;
@@ -131,25 +154,27 @@ void computeArmKinematics(const Model& model, const State& state, Workspace& ws)
 }
 
 void computeBodyPoses(const Model& model, const State& state, Workspace& ws) {
+  requireFits(model, state, ws, "computeBodyPoses");
   // Eq. 6 without the world part: B_0 is the arm root's link frame at O_R.
-  Pose axisFrame{model.armRootRotation, model.originR};
+  Pose axisFrame{model.armRootRotation(), model.originR()};
   ws.linkPose[0] = axisFrame;
   for (int i = 1; i <= model.jointCount(); ++i) {
-    const Model::AxisAlignedJoint& aligned = model.axisAlignedJoints[i - 1];
+    const Model::AxisAlignedJoint& aligned = model.axisAlignedJoints()[i - 1];
     Pose step;
-    jointTransform(aligned, model.joints[i - 1].type, state.q[i - 1], step.rotation, step.translation);
+    jointTransform(aligned, model.joints()[i - 1].type, state.q[i - 1], step.rotation, step.translation);
     axisFrame = axisFrame.compose(step);
     ws.linkPose[i] = {axisFrame.rotation * aligned.axisFrameInLink.transpose(), axisFrame.translation};
   }
-  ws.toolPose = axisFrame.compose(model.toolInAxisFrame);
+  ws.toolPose = axisFrame.compose(model.toolInAxisFrame());
 }
 
 void computeArmBaseWrench(const Model& model, const State& state, Workspace& ws) {
   const int last = model.jointCount();
+  assert(ws.joints == last && "computeArmKinematics checks the workspace first");
 
   // What acts on the last body beyond its own inertia: the payload point mass and the
   // environment's wrench on the tool (Eq. 26), both in the last body's frame.
-  const Pose& tool = model.toolInAxisFrame;
+  const Pose& tool = model.toolInAxisFrame();
   const Vec3 envForce = tool.rotation * state.toolWrench.head<3>();
   const Vec3 envMoment = tool.rotation * state.toolWrench.tail<3>() + tool.translation.cross(envForce);
   const Vec3 payloadCom = tool.apply(state.payload.com);
@@ -167,7 +192,7 @@ void computeArmBaseWrench(const Model& model, const State& state, Workspace& ws)
   // Inward recursion (Eqs. 11, 24–28): f_i = m_i (a_ci − g) + R f_{i+1},
   // n_i = I_ci ω̇_i + ω_i × I_ci ω_i + c_i × m_i (a_ci − g) + R n_{i+1} + p_{i+1} × R f_{i+1}.
   for (int i = last; i >= 0; --i) {
-    const RigidBodyInertia& body = i == 0 ? model.armRoot : model.axisAlignedJoints[i - 1].body;
+    const RigidBodyInertia& body = i == 0 ? model.armRoot() : model.axisAlignedJoints()[i - 1].body;
     const Vec3& omega = ws.omega[i];
     const Vec3& omegaDot = ws.omegaDot[i];
     const Vec3 comAccel =
@@ -192,14 +217,14 @@ void computeArmBaseWrench(const Model& model, const State& state, Workspace& ws)
 
   // Eq. 29: the arm's wrench on the platform is −w, here about O_R in frame R (parallel to M).
   Report& r = ws.report;
-  r.baseForce = -(model.armRootRotation * ws.jointForce[0]);
-  r.baseMoment = -(model.armRootRotation * ws.jointMoment[0]);
+  r.baseForce = -(model.armRootRotation() * ws.jointForce[0]);
+  r.baseMoment = -(model.armRootRotation() * ws.jointMoment[0]);
 }
 
 void computePlatformLoads(const Model& model, const State& state, Workspace& ws) {
   Report& r = ws.report;
   const PlatformMotion& motion = state.platform;
-  const RigidBodyInertia& platform = model.platform;
+  const RigidBodyInertia& platform = model.platform();
 
   // Eq. 33 written out for a rigid platform: gravity and d'Alembert force at its COM, and
   // the d'Alembert moment −(I α + ω × I ω), about O_M.
@@ -215,16 +240,17 @@ void computePlatformLoads(const Model& model, const State& state, Workspace& ws)
   // Whole robot with the payload, frame M: the platform and the arm subtree.
   r.mass = platform.mass + ws.subtreeMass[0];
   const Vec3 massMoment = platform.mass * platform.com +
-                          model.armRootRotation * ws.subtreeMassMoment[0] +
-                          ws.subtreeMass[0] * model.originR;
+                          model.armRootRotation() * ws.subtreeMassMoment[0] +
+                          ws.subtreeMass[0] * model.originR();
   r.com = r.mass > 0.0 ? Vec3(massMoment / r.mass) : Vec3::Zero();
 
   // Everything but the ground, about O_M.
   r.appliedForce = r.platformForce + r.baseForce;
-  r.appliedMoment = r.platformMoment + r.baseMoment + model.originR.cross(r.baseForce);
+  r.appliedMoment = r.platformMoment + r.baseMoment + model.originR().cross(r.baseForce);
 }
 
-void computeWheelTerrain(const Model& model, const State& state, Workspace& ws) {
+void computeWheelTerrain(const Model& model, const Parameters& parameters, const State& state,
+                         Workspace& ws) {
   Report& r = ws.report;
   const Vec3& v = state.platform.velocity;
 
@@ -234,17 +260,17 @@ void computeWheelTerrain(const Model& model, const State& state, Workspace& ws) 
   const Vec2 travel(v.x(), v.y());
   const double speed = travel.norm();
   const Vec2 resistance =
-      speed > 1e-9 ? Vec2(model.terrain.rollingFriction * r.normalForce * travel / speed)
+      speed > 1e-9 ? Vec2(parameters.terrain.rollingFriction * r.normalForce * travel / speed)
                    : Vec2::Zero();
   r.tractionForce = -r.appliedForce.head<2>() + resistance;
   r.tractionOk = r.normalForce > 0.0 &&
-                 r.tractionForce.norm() <= model.terrain.tractionCoefficient * r.normalForce;
+                 r.tractionForce.norm() <= parameters.terrain.tractionCoefficient * r.normalForce;
 
   // ICR offsets from O_R (Eqs. 16–17), from O_R's velocity in frame M.
   const double wz = v.z();
   r.icrDefined = wz != 0.0;
   if (r.icrDefined) {
-    const Vec3 velocityR = Vec3(v.x(), v.y(), 0.0) + Vec3(0.0, 0.0, wz).cross(model.originR);
+    const Vec3 velocityR = Vec3(v.x(), v.y(), 0.0) + Vec3(0.0, 0.0, wz).cross(model.originR());
     r.icrOffsetX = -velocityR.y() / wz;
     r.icrOffsetY = velocityR.x() / wz;
   } else {
@@ -252,8 +278,9 @@ void computeWheelTerrain(const Model& model, const State& state, Workspace& ws) 
   }
 }
 
-void computeTipOverMoments(const Model& model, const State& /*state*/, Workspace& ws) {
+void computeTipOverMoments(const Model& model, const Parameters& parameters, Workspace& ws) {
   Report& r = ws.report;
+  assert(ws.axes == model.axisCount() && "computeArmKinematics checks the workspace first");
   const Vec3& force = r.appliedForce;
   const Vec3& moment = r.appliedMoment;
   const int n = model.axisCount();
@@ -263,11 +290,11 @@ void computeTipOverMoments(const Model& model, const State& /*state*/, Workspace
   r.tomMax = -std::numeric_limits<double>::infinity();
   r.sigma = 0.0;
   for (int i = 0; i < n; ++i) {
-    const Vec2& p = model.polygon[i];
-    const Vec2& o = model.axisDirections[i];
+    const Vec2& p = model.polygon()[i];
+    const Vec2& o = model.axisDirections()[i];
     const double tom = o.x() * moment.x() + o.y() * moment.y() - force.z() * (o.x() * p.y() - o.y() * p.x());
     const Vec2 inward(-o.y(), o.x());
-    const double tomOpt = force.z() * inward.dot(model.polygonCentroid - p);
+    const double tomOpt = force.z() * inward.dot(model.polygonCentroid() - p);
     r.tom[i] = tom;
     r.tomOpt[i] = tomOpt;
     r.deltaTom[i] = tom - tomOpt;
@@ -282,19 +309,25 @@ void computeTipOverMoments(const Model& model, const State& /*state*/, Workspace
   if (!r.tractionOk) {
     r.status = TipOverStatus::Stop;
     r.reason = StatusReason::TractionLacking;
-  } else if (r.tomMax > model.margins.tom1) {
-    r.status = TipOverStatus::Stop;
-    r.reason = StatusReason::PastTom1;
-  } else if (r.tomMax >= model.margins.tom2) {
-    r.status = TipOverStatus::Avoiding;
-    r.reason = StatusReason::InsideTriggerBand;
-  } else {
-    r.status = TipOverStatus::Safe;
-    r.reason = StatusReason::MarginAboveTom2;
+    return;
+  }
+  switch (marginBand(r.tomMax, parameters.margins)) {
+    case MarginBand::PastTom1:
+      r.status = TipOverStatus::Stop;
+      r.reason = StatusReason::PastTom1;
+      break;
+    case MarginBand::TriggerBand:
+      r.status = TipOverStatus::Avoiding;
+      r.reason = StatusReason::InsideTriggerBand;
+      break;
+    case MarginBand::Safe:
+      r.status = TipOverStatus::Safe;
+      r.reason = StatusReason::MarginAboveTom2;
+      break;
   }
 }
 
-void computeStabilityCriteria(const Model& model, const State& /*state*/, Workspace& ws) {
+void computeStabilityCriteria(const Model& model, Workspace& ws) {
   Report& r = ws.report;
   const Vec3& force = r.appliedForce;
   const Vec3& moment = r.appliedMoment;
@@ -313,8 +346,8 @@ void computeStabilityCriteria(const Model& model, const State& /*state*/, Worksp
   r.forceAngleMeasure = std::numeric_limits<double>::infinity();
   r.momentHeightMeasure = std::numeric_limits<double>::infinity();
   for (int i = 0; i < n; ++i) {
-    const Vec2& p2 = model.polygon[i];
-    const Vec2& o2 = model.axisDirections[i];
+    const Vec2& p2 = model.polygon()[i];
+    const Vec2& o2 = model.axisDirections()[i];
     const Vec2 inward(-o2.y(), o2.x());
     r.zmpDistance[i] = loaded ? inward.dot(r.zmp - p2) : nan;
     r.zmpMargin = std::min(r.zmpMargin, r.zmpDistance[i]);
@@ -340,23 +373,24 @@ void computeStabilityCriteria(const Model& model, const State& /*state*/, Worksp
 
     // Moment-height (Moosavian–Alipour): the platform's inertia about the axis times the
     // restoring moment about it.
-    const double inertiaAboutAxis = model.platformInertiaAboutAxes[i];
+    const double inertiaAboutAxis = model.platformInertiaAboutAxes()[i];
     r.momentHeight[i] = inertiaAboutAxis * -r.tom[i];
     r.momentHeightMeasure = std::min(r.momentHeightMeasure, r.momentHeight[i]);
   }
 
   // Normal support forces: least-norm balance of [N, −M_x, −M_y] (a chassis on equal springs).
   const Vec3 balance(r.normalForce, -moment.x(), -moment.y());
-  for (int j = 0; j < n; ++j) r.supportForces[j] = model.supportForceMap.row(j).dot(balance);
+  for (int j = 0; j < n; ++j) r.supportForces[j] = model.supportForceMap().row(j).dot(balance);
 }
 
-const Report& evaluate(const Model& model, const State& state, Workspace& ws) {
+const Report& evaluate(const Model& model, const Parameters& parameters, const State& state,
+                       Workspace& ws) {
   computeArmKinematics(model, state, ws);
   computeArmBaseWrench(model, state, ws);
   computePlatformLoads(model, state, ws);
-  computeWheelTerrain(model, state, ws);
-  computeTipOverMoments(model, state, ws);
-  computeStabilityCriteria(model, state, ws);
+  computeWheelTerrain(model, parameters, state, ws);
+  computeTipOverMoments(model, parameters, ws);
+  computeStabilityCriteria(model, ws);
   return ws.report;
 }
 

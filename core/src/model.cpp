@@ -2,8 +2,10 @@
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <sstream>
-#include <stdexcept>
+#include <optional>
+
+#include "tipover/core/errors.hpp"
+#include "tipover/core/geometry.hpp"
 
 namespace tipover {
 namespace {
@@ -13,84 +15,94 @@ Mat3 parallelAxisTerm(double mass, const Vec3& d) {
   return mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
 }
 
-[[noreturn]] void fail(const std::string& message) { throw std::invalid_argument(message); }
-
-void requireFinite(double value, const std::string& what) {
-  if (!std::isfinite(value)) fail(what + " is not a finite number");
+[[noreturn]] void fail(ErrorKind kind, const std::string& element, const std::string& message) {
+  throw DescriptionError(kind, element, message);
 }
 
-void requireFinite(const Eigen::MatrixXd& value, const std::string& what) {
-  if (!value.allFinite()) fail(what + " has a value that is not a finite number");
+void requireFinite(double value, const std::string& element, const std::string& what) {
+  if (!std::isfinite(value)) fail(ErrorKind::OutOfRange, element, what + " is not a finite number");
+}
+
+void requireFinite(const Eigen::MatrixXd& value, const std::string& element, const std::string& what) {
+  if (!value.allFinite()) {
+    fail(ErrorKind::OutOfRange, element, what + " has a value that is not a finite number");
+  }
 }
 
 void checkInertia(const RigidBodyInertia& body, const std::string& what) {
-  requireFinite(body.mass, what + " mass");
-  if (body.mass < 0.0) fail(what + " mass is negative");
-  requireFinite(body.com, what + " COM");
-  requireFinite(body.inertiaAboutCom, what + " inertia");
+  requireFinite(body.mass, what, what + " mass");
+  if (body.mass < 0.0) fail(ErrorKind::OutOfRange, what, what + " mass is negative");
+  requireFinite(body.com, what, what + " COM");
+  requireFinite(body.inertiaAboutCom, what, what + " inertia");
 }
 
-double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+const char* const kPolygon = "support polygon";
 
-// Fills the polygon-derived fields after checking that the polygon is strictly convex and
-// counterclockwise seen from above (+z of frame M).
-void finalizePolygon(Model& model) {
-  const auto& polygon = model.polygon;
-  const int n = static_cast<int>(polygon.size());
-  if (n < 3) fail("support polygon has " + std::to_string(n) + " vertices, needs at least 3");
-  if (!model.contactNames.empty() && static_cast<int>(model.contactNames.size()) != n) {
-    fail("support polygon has " + std::to_string(n) + " vertices but " +
-         std::to_string(model.contactNames.size()) + " contact names");
+// Strictly convex and counterclockwise seen from above (+z of frame M), one name per vertex.
+void checkPolygon(const ModelDescription& d) {
+  const int n = static_cast<int>(d.polygon.size());
+  if (!d.contactNames.empty() && static_cast<int>(d.contactNames.size()) != n) {
+    fail(ErrorKind::WrongType, kPolygon,
+         "support polygon has " + std::to_string(n) + " vertices but " +
+             std::to_string(d.contactNames.size()) + " contact names");
   }
-  for (int i = 0; i < n; ++i) requireFinite(polygon[i], "support polygon vertex " + std::to_string(i));
-
-  double twiceArea = 0.0;
-  Vec2 weighted = Vec2::Zero();
-  model.axisDirections.resize(n);
   for (int i = 0; i < n; ++i) {
-    const Vec2& a = polygon[i];
-    const Vec2& b = polygon[(i + 1) % n];
-    const Vec2& c = polygon[(i + 2) % n];
-    const double edgeLength = (b - a).norm();
-    if (edgeLength < 1e-9) {
-      fail("support polygon vertices " + std::to_string(i) + " and " +
-           std::to_string((i + 1) % n) + " coincide");
-    }
-    // Every turn must be to the left for a convex counterclockwise polygon.
-    if (cross2(b - a, c - b) <= 1e-12 * edgeLength * (c - b).norm()) {
-      fail("support polygon is not strictly convex and counterclockwise at vertex " +
-           std::to_string((i + 1) % n));
-    }
-    model.axisDirections[i] = (b - a) / edgeLength;  // Eq. 31
-    const double cross = cross2(a, b);
-    twiceArea += cross;
-    weighted += cross * (a + b);
+    requireFinite(d.polygon[i], kPolygon, "support polygon vertex " + std::to_string(i));
   }
-  // A polygon that winds more than once turns left everywhere too; its signed area betrays it.
-  double turning = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const Vec2& o1 = model.axisDirections[i];
-    const Vec2& o2 = model.axisDirections[(i + 1) % n];
-    turning += std::atan2(cross2(o1, o2), o1.dot(o2));
+  const std::optional<PolygonDefect> defect = convexCounterclockwiseDefect(d.polygon);
+  if (!defect) return;
+  const std::string vertex = std::to_string(defect->vertex);
+  std::string message;
+  switch (defect->kind) {
+    case PolygonDefect::Kind::TooFewVertices:
+      message = "support polygon has " + std::to_string(n) + " vertices, needs at least 3";
+      break;
+    case PolygonDefect::Kind::CoincidentVertices:
+      message = "support polygon vertices " + vertex + " and " +
+                std::to_string((defect->vertex + 1) % n) + " coincide";
+      break;
+    case PolygonDefect::Kind::NotConvex:
+      message = "support polygon is not strictly convex and counterclockwise at vertex " + vertex;
+      break;
+    case PolygonDefect::Kind::WindsMoreThanOnce:
+      message = "support polygon winds around more than once";
+      break;
   }
-  if (std::abs(turning - 2.0 * M_PI) > 1e-6) fail("support polygon winds around more than once");
-  model.polygonCentroid = weighted / (3.0 * twiceArea);
+  fail(ErrorKind::NoSupportPolygon, kPolygon, message);
+}
 
-  // The platform's inertia about each axis line (parallel-axis theorem), for moment-height.
-  model.platformInertiaAboutAxes.resize(n);
-  const RigidBodyInertia& platform = model.platform;
-  for (int i = 0; i < n; ++i) {
-    const Vec3 axis(model.axisDirections[i].x(), model.axisDirections[i].y(), 0.0);
-    const Vec3 d = platform.com - Vec3(polygon[i].x(), polygon[i].y(), 0.0);
-    model.platformInertiaAboutAxes[i] = axis.dot(platform.inertiaAboutCom * axis) +
-                                        platform.mass * (d - d.dot(axis) * axis).squaredNorm();
+void checkJoint(const ArmJoint& joint, const RigidBodyInertia& body) {
+  const std::string what = "joint '" + joint.name + "'";
+  checkInertia(body, "body of " + what);
+  requireFinite(joint.parentToJoint.rotation, what, what + " origin");
+  requireFinite(joint.parentToJoint.translation, what, what + " origin");
+  requireFinite(joint.axis, what, what + " axis");
+  if (joint.axis.norm() < 1e-9) fail(ErrorKind::OutOfRange, what, what + " has a zero axis");
+  if (std::isnan(joint.lowerLimit) || std::isnan(joint.upperLimit) ||
+      joint.lowerLimit > joint.upperLimit) {
+    fail(ErrorKind::OutOfRange, what, what + " has a lower limit above its upper limit");
   }
+  if (std::isnan(joint.velocityLimit) || joint.velocityLimit <= 0.0) {
+    fail(ErrorKind::OutOfRange, what, what + " velocity limit must be positive");
+  }
+}
 
-  // Normal forces N (n) balancing [ΣN, Σ y N, −Σ x N] = b = [N, −M_x, −M_y]: least-norm N = Aᵀ(AAᵀ)⁻¹ b.
-  Eigen::Matrix<double, 3, Eigen::Dynamic> balance(3, n);
-  for (int j = 0; j < n; ++j) balance.col(j) << 1.0, polygon[j].y(), -polygon[j].x();
-  const Mat3 gram = balance * balance.transpose();
-  model.supportForceMap = balance.transpose() * gram.inverse();
+void checkDescription(const ModelDescription& d) {
+  const int n = static_cast<int>(d.joints.size());
+  if (n < 1) fail(ErrorKind::Structure, "arm", "the arm has no joints");
+  if (static_cast<int>(d.armBodies.size()) != n) {
+    fail(ErrorKind::WrongType, "arm",
+         "the arm has " + std::to_string(n) + " joints but " + std::to_string(d.armBodies.size()) +
+             " bodies");
+  }
+  checkInertia(d.platform, "platform");
+  checkInertia(d.armRoot, "arm root");
+  for (int i = 0; i < n; ++i) checkJoint(d.joints[i], d.armBodies[i]);
+  requireFinite(d.originR, "O_R", "O_R");
+  requireFinite(d.armRootRotation, "arm root", "arm root orientation");
+  requireFinite(d.toolInLastBody.translation, "tool", "tool pose");
+  checkInertia({d.defaultPayload.mass, d.defaultPayload.com, Mat3::Zero()}, "payload");
+  checkPolygon(d);
 }
 
 // A rotation whose z column is the unit vector `axis`.
@@ -100,25 +112,6 @@ Mat3 frameWithZAlong(const Vec3& axis) {
   Mat3 frame;
   frame << x, axis.cross(x), axis;
   return frame;
-}
-
-// Re-expresses every arm body in a frame whose z is its joint axis (B_i = C_i A_i, with C_i
-// the link frame): B_{i-1} → B_i is then fixedRotation · Rz(q), or a shift along z.
-void alignJointAxes(Model& model) {
-  const int n = model.jointCount();
-  model.axisAlignedJoints.resize(n);
-  Mat3 parentAxisFrame = Mat3::Identity();  // the arm root keeps its link frame
-  for (int i = 0; i < n; ++i) {
-    const ArmJoint& joint = model.joints[i];
-    Model::AxisAlignedJoint& aligned = model.axisAlignedJoints[i];
-    aligned.axisFrameInLink = frameWithZAlong(joint.axis);
-    aligned.fixedRotation =
-        parentAxisFrame.transpose() * joint.parentToJoint.rotation * aligned.axisFrameInLink;
-    aligned.offset = parentAxisFrame.transpose() * joint.parentToJoint.translation;
-    aligned.body = model.armBodies[i].expressedIn({aligned.axisFrameInLink.transpose(), Vec3::Zero()});
-    parentAxisFrame = aligned.axisFrameInLink;
-  }
-  model.toolInAxisFrame = Pose{parentAxisFrame.transpose(), Vec3::Zero()}.compose(model.toolInLastBody);
 }
 
 }  // namespace
@@ -141,54 +134,56 @@ RigidBodyInertia RigidBodyInertia::expressedIn(const Pose& pose) const {
   return {mass, pose.apply(com), pose.rotation * inertiaAboutCom * pose.rotation.transpose()};
 }
 
-void finalizeModel(Model& model) {
-  const int n = model.jointCount();
-  if (n < 1) fail("the arm has no joints");
-  if (static_cast<int>(model.armBodies.size()) != n) {
-    fail("the arm has " + std::to_string(n) + " joints but " +
-         std::to_string(model.armBodies.size()) + " bodies");
-  }
-  checkInertia(model.platform, "platform");
-  checkInertia(model.armRoot, "arm root");
+Model::Model(ModelDescription description) : d_(std::move(description)) {
+  checkDescription(d_);
+  for (ArmJoint& joint : d_.joints) joint.axis.normalize();
+  derivePolygonData();
+  alignJointAxes();
+}
+
+void Model::derivePolygonData() {
+  const auto& polygon = d_.polygon;
+  const int n = axisCount();
+  axisDirections_.resize(n);
   for (int i = 0; i < n; ++i) {
-    ArmJoint& joint = model.joints[i];
-    const std::string what = "joint '" + joint.name + "'";
-    checkInertia(model.armBodies[i], "body of " + what);
-    requireFinite(joint.parentToJoint.rotation, what + " origin");
-    requireFinite(joint.parentToJoint.translation, what + " origin");
-    requireFinite(joint.axis, what + " axis");
-    if (joint.axis.norm() < 1e-9) fail(what + " has a zero axis");
-    joint.axis.normalize();
-    if (std::isnan(joint.lowerLimit) || std::isnan(joint.upperLimit) ||
-        joint.lowerLimit > joint.upperLimit) {
-      fail(what + " has a lower limit above its upper limit");
-    }
-    if (std::isnan(joint.velocityLimit) || joint.velocityLimit <= 0.0) {
-      fail(what + " velocity limit must be positive");
-    }
+    axisDirections_[i] = (polygon[(i + 1) % n] - polygon[i]).normalized();  // Eq. 31
   }
-  requireFinite(model.originR, "O_R");
-  requireFinite(model.armRootRotation, "arm root orientation");
-  requireFinite(model.toolInLastBody.translation, "tool pose");
+  polygonCentroid_ = areaCentroid(polygon);  // Eq. 34's balanced reference point
 
-  if (model.avoidance.jointGains.empty()) model.avoidance.jointGains.assign(n, 1e-4);
-  if (static_cast<int>(model.avoidance.jointGains.size()) != n) {
-    fail("joint gains have " + std::to_string(model.avoidance.jointGains.size()) +
-         " entries for " + std::to_string(n) + " joints");
+  // The platform's inertia about each axis line (parallel-axis theorem), for moment-height.
+  platformInertiaAboutAxes_.resize(n);
+  const RigidBodyInertia& platform = d_.platform;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 axis(axisDirections_[i].x(), axisDirections_[i].y(), 0.0);
+    const Vec3 d = platform.com - Vec3(polygon[i].x(), polygon[i].y(), 0.0);
+    platformInertiaAboutAxes_[i] = axis.dot(platform.inertiaAboutCom * axis) +
+                                   platform.mass * (d - d.dot(axis) * axis).squaredNorm();
   }
-  for (double gain : model.avoidance.jointGains) {
-    if (!(gain > 0.0) || !std::isfinite(gain)) fail("joint gains must be positive");
-  }
-  if (!(model.margins.tom2 < model.margins.tom1)) fail("margins need tom2 < tom1");
-  requireFinite(model.margins.tom1, "tom1");
-  requireFinite(model.margins.tom2, "tom2");
-  if (!(model.terrain.rollingFriction >= 0.0) || !(model.terrain.tractionCoefficient > 0.0)) {
-    fail("terrain needs rolling_friction >= 0 and traction_coefficient > 0");
-  }
-  checkInertia({model.defaultPayload.mass, model.defaultPayload.com, Mat3::Zero()}, "payload");
 
-  finalizePolygon(model);
-  alignJointAxes(model);
+  // Normal forces N (n) balancing [ΣN, Σ y N, −Σ x N] = b = [N, −M_x, −M_y]: least-norm N = Aᵀ(AAᵀ)⁻¹ b.
+  Eigen::Matrix<double, 3, Eigen::Dynamic> balance(3, n);
+  for (int j = 0; j < n; ++j) balance.col(j) << 1.0, polygon[j].y(), -polygon[j].x();
+  const Mat3 gram = balance * balance.transpose();
+  supportForceMap_ = balance.transpose() * gram.inverse();
+}
+
+// Re-expresses every arm body in a frame whose z is its joint axis (B_i = C_i A_i, with C_i
+// the link frame): B_{i-1} → B_i is then fixedRotation · Rz(q), or a shift along z.
+void Model::alignJointAxes() {
+  const int n = jointCount();
+  axisAlignedJoints_.resize(n);
+  Mat3 parentAxisFrame = Mat3::Identity();  // the arm root keeps its link frame
+  for (int i = 0; i < n; ++i) {
+    const ArmJoint& joint = d_.joints[i];
+    AxisAlignedJoint& aligned = axisAlignedJoints_[i];
+    aligned.axisFrameInLink = frameWithZAlong(joint.axis);
+    aligned.fixedRotation =
+        parentAxisFrame.transpose() * joint.parentToJoint.rotation * aligned.axisFrameInLink;
+    aligned.offset = parentAxisFrame.transpose() * joint.parentToJoint.translation;
+    aligned.body = d_.armBodies[i].expressedIn({aligned.axisFrameInLink.transpose(), Vec3::Zero()});
+    parentAxisFrame = aligned.axisFrameInLink;
+  }
+  toolInAxisFrame_ = Pose{parentAxisFrame.transpose(), Vec3::Zero()}.compose(d_.toolInLastBody);
 }
 
 }  // namespace tipover

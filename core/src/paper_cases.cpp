@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "tipover/core/geometry.hpp"
+
 namespace tipover {
 namespace {
 
@@ -36,32 +38,35 @@ ToolPath case2Circle() {
 
 }  // namespace
 
-Scenario paperCase(const Model& model, int caseNumber, AvoidanceScheme scheme, double lambda) {
+Scenario paperCase(const Model& model, const Parameters& parameters, int caseNumber,
+                   AvoidanceScheme scheme, double lambda) {
   if (caseNumber < 1 || caseNumber > 4) {
     throw std::invalid_argument("case " + std::to_string(caseNumber) +
                                 ": the paper has cases 1 to 4");
   }
   if (model.jointCount() != 6) {
     throw std::invalid_argument("the paper's cases need a six-joint arm (q0 has six values); " +
-                                model.name + " has " + std::to_string(model.jointCount()));
+                                model.name() + " has " + std::to_string(model.jointCount()));
   }
   Scenario scenario;
   scenario.name = "case " + std::to_string(caseNumber) + ", " + toString(scheme);
   scenario.duration = kDuration;
-  scenario.timeStep = kTimeStep;
-  scenario.scheme = scheme;
-  scenario.avoidanceAccelerationLimit = kAvoidanceAccelerationLimit;
 
   scenario.initial = makeState(model);
   scenario.initial.q.resize(6);
   scenario.initial.q << kPi / 12, kPi / 2, -2 * kPi / 3, 0.0, kPi / 6, 0.0;
-  scenario.initial.payload = model.defaultPayload;
+  scenario.initial.payload = model.defaultPayload();
   scenario.initial.payload.mass = kPayloadMass;
 
-  scenario.overrides.margins = TipOverMargins{-10.0, -600.0};
-  scenario.overrides.jointGains = std::vector<double>(6, kJointGain);
-  scenario.overrides.platformGains = Vec3(0.2, 0.2, 0.6);
-  scenario.overrides.rollingFriction = 0.02;
+  Parameters& run = scenario.parameters;
+  run = parameters;
+  run.scheme = scheme;
+  run.period = kTimeStep;
+  run.avoidanceAccelerationLimit = kAvoidanceAccelerationLimit;
+  run.margins = TipOverMargins{-10.0, -600.0};
+  run.jointGains = std::vector<double>(6, kJointGain);
+  run.platformGains = Vec3(0.2, 0.2, 0.6);
+  run.terrain.rollingFriction = 0.02;
 
   VelocitySegment cruise;
   cruise.velocity = Vec3(kCruiseSpeed, 0.0, 0.0);
@@ -75,7 +80,7 @@ Scenario paperCase(const Model& model, int caseNumber, AvoidanceScheme scheme, d
     }
     case 2:
       scenario.platform.segments = {cruise};
-      scenario.initial.slope = kCase2SlopeDeg * kPi / 180.0;
+      scenario.initial.slope = radians(kCase2SlopeDeg);
       scenario.arm.kind = ArmTaskKind::ToolPath;
       scenario.arm.toolPath = case2Circle();
       break;

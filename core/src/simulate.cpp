@@ -34,7 +34,7 @@ void requireJointPositions(const Model& model, const Eigen::VectorXd& q, const s
                                 " joints");
   }
   for (int i = 0; i < model.jointCount(); ++i) {
-    const ArmJoint& joint = model.joints[static_cast<std::size_t>(i)];
+    const ArmJoint& joint = model.joints()[static_cast<std::size_t>(i)];
     const std::string label = indexed(what, static_cast<std::size_t>(i)) + " (" + joint.name + ")";
     requireFinite(q[i], label);
     if (q[i] < joint.lowerLimit || q[i] > joint.upperLimit) {
@@ -46,7 +46,7 @@ void requireJointPositions(const Model& model, const Eigen::VectorXd& q, const s
 }
 
 long stepCount(const Scenario& scenario) {
-  return std::lround(scenario.duration / scenario.timeStep);
+  return std::lround(scenario.duration / scenario.parameters.period);
 }
 
 // The scenario's joint trajectory as positions in time, with the initial q as a waypoint at 0.
@@ -128,7 +128,8 @@ class Simulator {
       : model_(model),
         scenario_(scenario),
         history_(history),
-        dt_(scenario.timeStep),
+        parameters_(scenario.parameters),
+        dt_(parameters_.period),
         steps_(stepCount(scenario)),
         n_(model.jointCount()),
         trajectory_(scenario.initial.q, scenario.arm),
@@ -136,9 +137,6 @@ class Simulator {
         avoidance_(makeAvoidanceWorkspace(model)),
         rateSolver_(model.jointCount()),
         jacobian_(3, model.jointCount()) {
-    options_.scheme = scenario.scheme;
-    options_.period = dt_;
-    options_.armOptimalRate = scenario.armOptimalRate;
     record_ = scenario.initial;
     record_.qd.setZero(n_);
     record_.qdd.setZero(n_);
@@ -189,18 +187,17 @@ class Simulator {
     history_.toolTarget.setConstant(3, columns, std::numeric_limits<double>::quiet_NaN());
   }
 
-  Vec3 toolInR() const { return evaluation_.toolPose.translation - model_.originR; }
+  Vec3 toolInR() const { return evaluation_.toolPose.translation - model_.originR(); }
 
   Vec3 clampPlatform(const Vec3& velocity) const {
-    return velocity.cwiseMax(model_.avoidance.platformVelocityMin)
-        .cwiseMin(model_.avoidance.platformVelocityMax);
+    return velocity.cwiseMax(parameters_.platformVelocityMin).cwiseMin(parameters_.platformVelocityMax);
   }
 
   // The rates the joints may take over the next period: within the rate limits and with
   // q + q̇·Δt within the position limits.
   void rateBounds() {
     for (int i = 0; i < n_; ++i) {
-      const ArmJoint& joint = model_.joints[static_cast<std::size_t>(i)];
+      const ArmJoint& joint = model_.joints()[static_cast<std::size_t>(i)];
       lower_[i] = std::max(-joint.velocityLimit, (joint.lowerLimit - q_[i]) / dt_);
       upper_[i] = std::min(joint.velocityLimit, (joint.upperLimit - q_[i]) / dt_);
     }
@@ -254,20 +251,20 @@ class Simulator {
     Vec3 velocityChange = Vec3::Zero();
     AvoidanceAction action = AvoidanceAction::Continue;
     avoidanceTarget_.setZero();
-    if (scenario_.scheme != AvoidanceScheme::None) {
+    if (parameters_.scheme != AvoidanceScheme::None) {
       probe_.q = q_;
       probe_.qd = nominal_;
       probe_.qdd = (nominal_ - previousNominal_) / dt_;
       probe_.platform.velocity = velocity_;
       probe_.platform.acceleration = taskAcceleration;
       probe_.heading = heading_;
-      const Suggestion& suggestion = suggestAvoidance(model_, probe_, options_, avoidance_);
+      const Suggestion& suggestion = suggestAvoidance(model_, parameters_, probe_, avoidance_);
       action = suggestion.action;
       if (action == AvoidanceAction::AdjustArm) avoidanceTarget_ = suggestion.jointRates;
       if (action == AvoidanceAction::AdjustPlatform) velocityChange = suggestion.platformVelocityChange;
     }
     // The avoidance's joint rates ramp towards what it asks for at a bounded acceleration.
-    const double maxChange = scenario_.avoidanceAccelerationLimit * dt_;
+    const double maxChange = parameters_.avoidanceAccelerationLimit * dt_;
     avoidanceRate_ = avoidanceTarget_.array()
                          .max(avoidanceRate_.array() - maxChange)
                          .min(avoidanceRate_.array() + maxChange)
@@ -288,14 +285,14 @@ class Simulator {
     record_.platform.velocity = velocity_;
     record_.platform.acceleration = (nextVelocity - velocity_) / dt_;
     record_.heading = heading_;
-    const Report& report = evaluate(model_, record_, evaluation_);
+    const Report& report = evaluate(model_, parameters_, record_, evaluation_);
     store(k, time, report, action);
 
     // Integrate over [t_k, t_k+1): joint rates held, ξ linear, heading by the trapezoid.
     q_ += rate_ * dt_;
     avoidanceOffset_ += avoidanceRate_ * dt_;
     for (int i = 0; i < n_; ++i) {
-      const ArmJoint& joint = model_.joints[static_cast<std::size_t>(i)];
+      const ArmJoint& joint = model_.joints()[static_cast<std::size_t>(i)];
       q_[i] = std::clamp(q_[i], joint.lowerLimit, joint.upperLimit);
     }
     heading_ += 0.5 * (velocity_.z() + nextVelocity.z()) * dt_;
@@ -333,11 +330,11 @@ class Simulator {
   const Model& model_;
   const Scenario& scenario_;
   SimulationHistory& history_;
+  const Parameters& parameters_;
   const double dt_;
   const long steps_;
   const int n_;
   const JointTrajectory trajectory_;
-  AvoidanceOptions options_;
   Workspace evaluation_;
   AvoidanceWorkspace avoidance_;
   RateSolver rateSolver_;
@@ -361,7 +358,7 @@ SimulationSummary summarize(const Scenario& scenario, const SimulationHistory& h
   SimulationSummary summary;
   const int samples = history.samples();
   summary.steps = samples - 1;
-  summary.duration = summary.steps * scenario.timeStep;
+  summary.duration = summary.steps * scenario.parameters.period;
   summary.maxAbsDeltaTom = history.deltaTom.cwiseAbs().maxCoeff();
   summary.tomMax = *std::max_element(history.tomMax.begin(), history.tomMax.end());
   double sigmaSum = 0.0, sqrtSigmaSum = 0.0;
@@ -401,8 +398,8 @@ void toolPositionJacobian(const Model& model, const Workspace& ws, PositionJacob
   for (int i = 0; i < model.jointCount(); ++i) {
     const auto body = static_cast<std::size_t>(i + 1);
     const Vec3 axis = ws.linkPose[body].rotation *
-                      model.axisAlignedJoints[static_cast<std::size_t>(i)].axisFrameInLink.col(2);
-    if (model.joints[static_cast<std::size_t>(i)].type == JointType::Revolute) {
+                      model.axisAlignedJoints()[static_cast<std::size_t>(i)].axisFrameInLink.col(2);
+    if (model.joints()[static_cast<std::size_t>(i)].type == JointType::Revolute) {
       jacobian.col(i) = axis.cross(tool - ws.linkPose[body].translation);
     } else {
       jacobian.col(i) = axis;
@@ -410,58 +407,15 @@ void toolPositionJacobian(const Model& model, const Workspace& ws, PositionJacob
   }
 }
 
-Model applyOverrides(const Model& model, const ScenarioOverrides& overrides) {
-  Model result = model;
-  if (overrides.margins) {
-    const TipOverMargins& margins = *overrides.margins;
-    requireFinite(margins.tom1, "margins.tom1");
-    requireFinite(margins.tom2, "margins.tom2");
-    if (!(margins.tom2 < margins.tom1))
-      throw std::invalid_argument("margins: tom2 must be below tom1");
-    result.margins = margins;
-  }
-  if (overrides.jointGains) {
-    const std::vector<double>& gains = *overrides.jointGains;
-    if (static_cast<int>(gains.size()) != model.jointCount()) {
-      throw std::invalid_argument("gains.joints: has " + std::to_string(gains.size()) +
-                                  " values, the arm has " + std::to_string(model.jointCount()) +
-                                  " joints");
-    }
-    for (std::size_t i = 0; i < gains.size(); ++i) {
-      requireFinite(gains[i], indexed("gains.joints", i));
-      if (gains[i] < 0.0) throw std::invalid_argument(indexed("gains.joints", i) + ": is negative");
-    }
-    result.avoidance.jointGains = gains;
-  }
-  if (overrides.platformGains) {
-    requireFinite(*overrides.platformGains, "gains.platform");
-    if ((overrides.platformGains->array() < 0.0).any())
-      throw std::invalid_argument("gains.platform: a gain is negative");
-    result.avoidance.platformGains = *overrides.platformGains;
-  }
-  if (overrides.rollingFriction) {
-    requireFinite(*overrides.rollingFriction, "rolling_friction");
-    if (*overrides.rollingFriction < 0.0)
-      throw std::invalid_argument("rolling_friction: is negative");
-    result.terrain.rollingFriction = *overrides.rollingFriction;
-  }
-  return result;
-}
-
 void validateScenario(const Model& model, const Scenario& scenario) {
-  requireFinite(scenario.timeStep, "time_step");
+  validateParameters(model, scenario.parameters);
   requireFinite(scenario.duration, "duration");
-  if (scenario.timeStep <= 0.0) throw std::invalid_argument("time_step: must be positive");
-  if (scenario.duration < scenario.timeStep)
+  if (scenario.duration < scenario.parameters.period)
     throw std::invalid_argument("duration: must be at least one time_step");
   if (stepCount(scenario) > kMaxSteps) {
     throw std::invalid_argument("duration: " + std::to_string(stepCount(scenario)) +
                                 " steps; at most " + std::to_string(kMaxSteps) + " are simulated");
   }
-  if (!(scenario.avoidanceAccelerationLimit > 0.0))
-    throw std::invalid_argument("avoidance_acceleration_limit: must be positive");
-  requireFinite(scenario.armOptimalRate, "arm_optimal_rate");
-  if (scenario.armOptimalRate < 0.0) throw std::invalid_argument("arm_optimal_rate: is negative");
 
   try {
     validateState(model, scenario.initial);
@@ -509,7 +463,7 @@ void validateScenario(const Model& model, const Scenario& scenario) {
       throw std::invalid_argument(name + ".start: must be later than the piece before");
   }
   const Vec3 start = scenario.platform.velocity(0.0);
-  const AvoidanceParameters& limits = model.avoidance;
+  const Parameters& limits = scenario.parameters;
   for (int k = 0; k < 3; ++k) {
     if (start[k] < limits.platformVelocityMin[k] || start[k] > limits.platformVelocityMax[k]) {
       throw std::invalid_argument(
@@ -523,9 +477,8 @@ void validateScenario(const Model& model, const Scenario& scenario) {
 
 Simulation simulate(const Model& model, const Scenario& scenario) {
   Simulation simulation;
-  simulation.model = applyOverrides(model, scenario.overrides);
-  validateScenario(simulation.model, scenario);
-  Simulator(simulation.model, scenario, simulation.history).run();
+  validateScenario(model, scenario);
+  Simulator(model, scenario, simulation.history).run();
   simulation.summary = summarize(scenario, simulation.history);
   return simulation;
 }

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "tipover/core/geometry.hpp"
+
 namespace tipover {
 namespace {
 
@@ -19,7 +21,7 @@ std::string describe(double value, const ArmJoint& joint, bool rate) {
   char text[64];
   if (joint.type == JointType::Revolute) {
     std::snprintf(text, sizeof text, "%.6g rad%s (%.4g°%s)", value, rate ? "/s" : "",
-                  value * 180.0 / M_PI, rate ? "/s" : "");
+                  degrees(value), rate ? "/s" : "");
   } else {
     std::snprintf(text, sizeof text, "%.6g m%s", value, rate ? "/s" : "");
   }
@@ -39,9 +41,9 @@ State makeState(const Model& model) {
   state.qd = Eigen::VectorXd::Zero(n);
   state.qdd = Eigen::VectorXd::Zero(n);
   for (int i = 0; i < n; ++i) {
-    state.q[i] = std::clamp(0.0, model.joints[i].lowerLimit, model.joints[i].upperLimit);
+    state.q[i] = std::clamp(0.0, model.joints()[i].lowerLimit, model.joints()[i].upperLimit);
   }
-  state.payload = model.defaultPayload;
+  state.payload = model.defaultPayload();
   return state;
 }
 
@@ -57,7 +59,7 @@ void validateState(const Model& model, const State& state) {
   checkSize(state.qd, "qd");
   checkSize(state.qdd, "qdd");
   for (int i = 0; i < n; ++i) {
-    const ArmJoint& joint = model.joints[i];
+    const ArmJoint& joint = model.joints()[i];
     requireFinite(state.q[i], jointLabel("q", i, joint));
     requireFinite(state.qd[i], jointLabel("qd", i, joint));
     requireFinite(state.qdd[i], jointLabel("qdd", i, joint));

@@ -65,24 +65,24 @@ TEST_F(Cli, ModelJsonDescribesTheLoadedRobot) {
   ASSERT_EQ(result.exitCode, 0) << result.err;
   const Json json = Json::parse(result.out);
 
-  ASSERT_EQ(json["joints"].size(), model.joints.size());
-  for (std::size_t i = 0; i < model.joints.size(); ++i) {
-    EXPECT_EQ(json["joints"][i]["name"], model.joints[i].name);
-    EXPECT_EQ(json["joints"][i]["lower"].get<double>(), model.joints[i].lowerLimit);
-    EXPECT_EQ(json["joints"][i]["upper"].get<double>(), model.joints[i].upperLimit);
+  ASSERT_EQ(json["joints"].size(), model.joints().size());
+  for (std::size_t i = 0; i < model.joints().size(); ++i) {
+    EXPECT_EQ(json["joints"][i]["name"], model.joints()[i].name);
+    EXPECT_EQ(json["joints"][i]["lower"].get<double>(), model.joints()[i].lowerLimit);
+    EXPECT_EQ(json["joints"][i]["upper"].get<double>(), model.joints()[i].upperLimit);
   }
-  EXPECT_EQ(json["platform_link"], model.platformLink);
-  EXPECT_EQ(json["tool_link"], model.toolLink);
-  ASSERT_EQ(json["polygon"].size(), model.polygon.size());
-  for (std::size_t i = 0; i < model.polygon.size(); ++i) {
-    EXPECT_EQ(json["polygon"][i][0].get<double>(), model.polygon[i].x());
-    EXPECT_EQ(json["polygon"][i][1].get<double>(), model.polygon[i].y());
+  EXPECT_EQ(json["platform_link"], model.platformLink());
+  EXPECT_EQ(json["tool_link"], model.toolLink());
+  ASSERT_EQ(json["polygon"].size(), model.polygon().size());
+  for (std::size_t i = 0; i < model.polygon().size(); ++i) {
+    EXPECT_EQ(json["polygon"][i][0].get<double>(), model.polygon()[i].x());
+    EXPECT_EQ(json["polygon"][i][1].get<double>(), model.polygon()[i].y());
   }
-  for (int k = 0; k < 3; ++k) EXPECT_EQ(json["frame_R"]["xyz"][k].get<double>(), model.originR[k]);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(json["frame_R"]["xyz"][k].get<double>(), model.originR()[k]);
 
   // The mass without payload is the sum of every body's mass.
-  double mass = model.platform.mass + model.armRoot.mass;
-  for (const RigidBodyInertia& body : model.armBodies) mass += body.mass;
+  double mass = model.platform().mass + model.armRoot().mass;
+  for (const RigidBodyInertia& body : model.armBodies()) mass += body.mass;
   EXPECT_NEAR(json["mass"].get<double>(), mass, 1e-12 * mass);
 }
 
@@ -120,7 +120,7 @@ TEST_F(Cli, EvalReportIsTheInProcessEvaluationOfTheState) {
 
   const State state = parseStateJson(robot.model, stateText, "state.json");
   Workspace workspace = makeWorkspace(robot.model);
-  const Report& report = evaluate(robot.model, state, workspace);
+  const Report& report = evaluate(robot.model, robot.parameters, state, workspace);
   const Json json = Json::parse(fromFile.out);
   EXPECT_EQ(json["mass"].get<double>(), report.mass);
   for (int k = 0; k < 3; ++k) {
@@ -128,13 +128,13 @@ TEST_F(Cli, EvalReportIsTheInProcessEvaluationOfTheState) {
     EXPECT_EQ(json["base_wrench"]["force"][k].get<double>(), report.baseForce[k]);
     EXPECT_EQ(json["base_wrench"]["moment"][k].get<double>(), report.baseMoment[k]);
   }
-  const std::size_t axes = robot.model.polygon.size();
+  const std::size_t axes = robot.model.polygon().size();
   ASSERT_EQ(json["tom"].size(), axes);
   ASSERT_EQ(json["axes"].size(), axes);
   for (std::size_t i = 0; i < axes; ++i) {
     EXPECT_EQ(json["tom"][i].get<double>(), report.tom[i]);
-    EXPECT_EQ(json["axes"][i][0][0].get<double>(), robot.model.polygon[i].x());
-    EXPECT_EQ(json["axes"][i][1][1].get<double>(), robot.model.polygon[(i + 1) % axes].y());
+    EXPECT_EQ(json["axes"][i][0][0].get<double>(), robot.model.polygon()[i].x());
+    EXPECT_EQ(json["axes"][i][1][1].get<double>(), robot.model.polygon()[(i + 1) % axes].y());
   }
   // TOM_max is the largest TOM, at the axis it names.
   const auto tom = json["tom"].get<std::vector<double>>();

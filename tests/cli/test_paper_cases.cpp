@@ -34,7 +34,7 @@ constexpr double kPi = std::numbers::pi;
 using test_support::paperRobot;
 
 SimulationSummary summaryOf(int caseNumber, AvoidanceScheme scheme) {
-  return simulate(paperRobot(), paperCase(paperRobot(), caseNumber, scheme)).summary;
+  return simulate(paperRobot(), paperCase(paperRobot(), test_support::paperParameters(), caseNumber, scheme)).summary;
 }
 
 TEST(PaperCases, AvoidanceLowersTheMeanTomTransfer) {
@@ -53,11 +53,11 @@ TEST(PaperCases, AvoidanceLowersTheMeanTomTransfer) {
 TEST(PaperCases, Case1AccelerationUnloadsTheFrontAxisByTheClosedForm) {
   constexpr double mass = 205.74, comHeight = 0.35534;
   const SimulationHistory atRest =
-      simulate(paperRobot(), paperCase(paperRobot(), 1, AvoidanceScheme::None, 0.0)).history;
+      simulate(paperRobot(), paperCase(paperRobot(), test_support::paperParameters(), 1, AvoidanceScheme::None, 0.0)).history;
   double previousFront = atRest.tom(0, 0) + 1.0;
   for (double lambda : kPaperCase1Lambdas) {
     const SimulationHistory h =
-        simulate(paperRobot(), paperCase(paperRobot(), 1, AvoidanceScheme::None, lambda)).history;
+        simulate(paperRobot(), paperCase(paperRobot(), test_support::paperParameters(), 1, AvoidanceScheme::None, lambda)).history;
     const double expected = atRest.tom(0, 0) - mass * 0.04 * lambda * comHeight;
     for (int k = 0; k < h.samples(); k += 250) {
       EXPECT_NEAR(h.tom(0, k), expected, 1e-4) << "lambda " << lambda << ", sample " << k;
@@ -71,7 +71,7 @@ TEST(PaperCases, Case1AccelerationUnloadsTheFrontAxisByTheClosedForm) {
 // z = 0.27, translated to start at the tool's position at q0.
 TEST(PaperCases, Case2FollowsTheCircleWithinOneMillimetre) {
   for (AvoidanceScheme scheme : {AvoidanceScheme::None, AvoidanceScheme::ArmAdjustment}) {
-    const SimulationHistory h = simulate(paperRobot(), paperCase(paperRobot(), 2, scheme)).history;
+    const SimulationHistory h = simulate(paperRobot(), paperCase(paperRobot(), test_support::paperParameters(), 2, scheme)).history;
     const Vec3 start = h.toolPosition.col(0);
     const auto circle = [](double t) {
       return Vec3(0.1 + 0.05 * std::sin(kPi * t / 2), 0.1 - 0.05 * std::cos(kPi * t / 2), 0.27);
@@ -130,7 +130,7 @@ TEST_F(PaperCli, EveryCsvRowIsWithinTheModelsLimits) {
       std::map<std::string, double> value;
       for (std::size_t c = 0; c + 1 < cells.size(); ++c) value[columns[c]] = std::stod(cells[c]);
       for (int i = 0; i < 6; ++i) {
-        const ArmJoint& joint = model.joints[static_cast<std::size_t>(i)];
+        const ArmJoint& joint = model.joints()[static_cast<std::size_t>(i)];
         const std::string number = std::to_string(i + 1);
         const double q = value[std::string("q").append(number)];
         const double qd = value[std::string("qd").append(number)];
@@ -140,8 +140,8 @@ TEST_F(PaperCli, EveryCsvRowIsWithinTheModelsLimits) {
       }
       const char* platform[] = {"v_x", "v_y", "w_z"};
       for (int k = 0; k < 3; ++k) {
-        EXPECT_GE(value[platform[k]], model.avoidance.platformVelocityMin[k]) << arguments;
-        EXPECT_LE(value[platform[k]], model.avoidance.platformVelocityMax[k]) << arguments;
+        EXPECT_GE(value[platform[k]], test_support::paperParameters().platformVelocityMin[k]) << arguments;
+        EXPECT_LE(value[platform[k]], test_support::paperParameters().platformVelocityMax[k]) << arguments;
       }
       EXPECT_TRUE(cells.back() == "safe" || cells.back() == "avoiding" || cells.back() == "stop")
           << cells.back();

@@ -31,14 +31,14 @@ constexpr double kPi = std::numbers::pi;
 // flat ground. q0's q3 = −2π/3 is exactly joint 3's lower limit.
 State paperCase3(const Model& model) {
   State state = makeState(model);
-  state.q << kPi / 12, kPi / 2, model.joints[2].lowerLimit, 0.0, kPi / 6, 0.0;
+  state.q << kPi / 12, kPi / 2, model.joints()[2].lowerLimit, 0.0, kPi / 6, 0.0;
   state.platform.velocity.x() = 0.1;
   return state;
 }
 
 double sigmaOf(const Model& model, const State& state) {
   Workspace ws = makeWorkspace(model);
-  return evaluate(model, state, ws).sigma;
+  return evaluate(model, defaultParameters(model), state, ws).sigma;
 }
 
 // f'(0) by Richardson extrapolation of two central differences, (4 D(h/2) − D(h)) / 3:
@@ -87,10 +87,10 @@ double gradientTolerance(const Eigen::VectorXd& expected) {
 }
 
 void expectGradientsMatch(const Model& model, const State& state, double period) {
-  AvoidanceOptions options;
+  Parameters options = defaultParameters(model);
   options.period = period;
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(model);
-  computeSigmaGradients(model, state, options, ws);
+  computeSigmaGradients(model, options, state, ws);
   const Suggestion& s = ws.suggestion;
 
   Eigen::VectorXd expectedQ(model.jointCount());
@@ -139,18 +139,18 @@ TEST(AvoidanceGradients, RandomModelsMatchRichardsonEstimates) {
 TEST(AvoidanceGradients, PlatformTranslationMatchesTheClosedForm) {
   const Model& model = test_support::paperRobot();
   const State state = paperCase3(model);
-  AvoidanceOptions options;
+  Parameters options = test_support::paperParameters();
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(model);
-  computeSigmaGradients(model, state, options, ws);
+  computeSigmaGradients(model, options, state, ws);
 
   const std::vector<BodyInM> bodies = bodiesInM(model, state.q, state.payload);
   const double mass = totalMass(bodies);
   const Vec3 com = centerOfMass(bodies);
   Workspace evaluation = makeWorkspace(model);
-  const Report& report = evaluate(model, state, evaluation);
+  const Report& report = evaluate(model, options, state, evaluation);
   double expectedX = 0.0, expectedY = 0.0;
   for (int i = 0; i < model.axisCount(); ++i) {
-    const Vec3 o = axisDirection(model.polygon, i);
+    const Vec3 o = axisDirection(model.polygon(), i);
     expectedX += report.deltaTom[i] * (-mass * com.z() * o.y()) / options.period;
     expectedY += report.deltaTom[i] * (mass * com.z() * o.x()) / options.period;
   }
@@ -169,16 +169,16 @@ TEST(AvoidanceArm, StepLowersSigmaToFirstOrder) {
   double previousMismatch = 0.0;
   for (const double period : {1e-3, 1e-4}) {
     SCOPED_TRACE("period " + std::to_string(period));
-    AvoidanceOptions options;
+    Parameters options = test_support::paperParameters();
     options.period = period;
     AvoidanceWorkspace ws = makeAvoidanceWorkspace(model);
-    const Suggestion& s = suggestAvoidance(model, state, options, ws);
+    const Suggestion& s = suggestAvoidance(model, options, state, ws);
     ASSERT_EQ(s.action, AvoidanceAction::AdjustArm);
 
     // Eq. 36 with joint 3 pinned at its lower limit: the rate k‖∇σ‖² over the free joints.
     double freeRate = 0.0;
     for (int j = 0; j < model.jointCount(); ++j) {
-      if (j != 2) freeRate += model.avoidance.jointGains[j] * s.sigmaGradientQ[j] * s.sigmaGradientQ[j];
+      if (j != 2) freeRate += options.jointGains[j] * s.sigmaGradientQ[j] * s.sigmaGradientQ[j];
     }
     EXPECT_NEAR(s.armDecreaseRate, freeRate, 1e-12 * freeRate);
 
@@ -198,19 +198,20 @@ TEST(AvoidanceArm, StepLowersSigmaToFirstOrder) {
 TEST(AvoidanceArm, JointAtALimitDoesNotMoveFurtherOut) {
   const Model& model = test_support::paperRobot();
   const State state = paperCase3(model);
-  AvoidanceOptions options;
+  Parameters options = test_support::paperParameters();
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(model);
-  const Suggestion& atLower = suggestAvoidance(model, state, options, ws);
+  const Suggestion& atLower = suggestAvoidance(model, options, state, ws);
   ASSERT_GT(atLower.sigmaGradientQ[2], 0.0) << "q0's joint 3 should be pushed below its lower limit";
   EXPECT_EQ(atLower.jointRates[2], 0.0);
   EXPECT_NE(atLower.jointRates[0], 0.0);
 
   // Joint 1 is pushed upward at q0: put its upper limit there.
-  Model limited = model;
+  ModelDescription description = model.description();
   ASSERT_LT(atLower.sigmaGradientQ[0], 0.0);
-  limited.joints[0].upperLimit = state.q[0];
+  description.joints[0].upperLimit = state.q[0];
+  const Model limited(description);
   AvoidanceWorkspace limitedWs = makeAvoidanceWorkspace(limited);
-  const Suggestion& atUpper = suggestAvoidance(limited, state, options, limitedWs);
+  const Suggestion& atUpper = suggestAvoidance(limited, options, state, limitedWs);
   EXPECT_EQ(atUpper.jointRates[0], 0.0);
   EXPECT_EQ(atUpper.jointRates[2], 0.0);
   EXPECT_NE(atUpper.jointRates[1], 0.0);
@@ -222,27 +223,28 @@ TEST(AvoidanceArm, RatesAndPositionsStayWithinLimits) {
   Rng rng(4102);
   for (int c = 0; c < 200; ++c) {
     SCOPED_TRACE("case " + std::to_string(c));
-    Model model = randomModel(rng);
-    for (ArmJoint& joint : model.joints) joint.velocityLimit = uniform(rng, 0.2, 2.0);
-    for (double& gain : model.avoidance.jointGains) gain = std::pow(10.0, uniform(rng, -6.0, -1.0));
-    model.margins = {1e9, -1e9};              // every state inside the band
-    model.terrain.tractionCoefficient = 1e9;  // and never short of traction
+    ModelDescription description = randomModel(rng).description();
+    for (ArmJoint& joint : description.joints) joint.velocityLimit = uniform(rng, 0.2, 2.0);
+    const Model model(description);
+    Parameters options = defaultParameters(model);
+    for (double& gain : options.jointGains) gain = std::pow(10.0, uniform(rng, -6.0, -1.0));
+    options.margins = {1e9, -1e9};              // every state inside the band
+    options.terrain.tractionCoefficient = 1e9;  // and never short of traction
     State state = randomMovingState(model, rng);
     for (int j = 0; j < model.jointCount(); ++j) {
-      const ArmJoint& joint = model.joints[j];
+      const ArmJoint& joint = model.joints()[j];
       if (c % 4 == 0) state.q[j] = uniform(rng, 0.0, 1.0) < 0.5 ? joint.lowerLimit : joint.upperLimit;
       state.qd[j] = uniform(rng, -0.5, 0.5) * joint.velocityLimit;
     }
-    AvoidanceOptions options;
     options.scheme = AvoidanceScheme::ArmAdjustment;
     options.period = uniform(rng, 1e-3, 1e-2);
     AvoidanceWorkspace ws = makeAvoidanceWorkspace(model);
-    const Suggestion& s = suggestAvoidance(model, state, options, ws);
+    const Suggestion& s = suggestAvoidance(model, options, state, ws);
     ASSERT_EQ(s.action, AvoidanceAction::AdjustArm);
     State next = makeState(model);
-    advanceState(model, state, s, options.period, next);
+    advanceState(model, options, state, s, next);
     for (int j = 0; j < model.jointCount(); ++j) {
-      const ArmJoint& joint = model.joints[j];
+      const ArmJoint& joint = model.joints()[j];
       // The sum is formed again here: a few ulps of rounding above a limit the step meets exactly.
       EXPECT_LE(std::abs(state.qd[j] + s.jointRates[j]), joint.velocityLimit * (1.0 + 1e-15)) << "joint " << j;
       EXPECT_GE(next.q[j], joint.lowerLimit) << "joint " << j;
@@ -256,16 +258,16 @@ TEST(AvoidanceArm, RatesAndPositionsStayWithinLimits) {
 // Algorithm 1's branches on the paper robot.
 TEST(AvoidanceAlgorithm, BelowTom2NothingMoves) {
   const Model& model = test_support::paperRobot();
-  Model relaxed = model;
+  Parameters relaxed = test_support::paperParameters();
   relaxed.margins.tom2 = -400.0;  // case 3's TOM_max, −413 N·m, is now below TOM_2
-  const State state = paperCase3(relaxed);
+  const State state = paperCase3(model);
   for (const AvoidanceScheme scheme :
        {AvoidanceScheme::None, AvoidanceScheme::ArmAdjustment, AvoidanceScheme::ArmAndPlatform}) {
     SCOPED_TRACE(toString(scheme));
-    AvoidanceOptions options;
+    Parameters options = relaxed;
     options.scheme = scheme;
-    AvoidanceWorkspace ws = makeAvoidanceWorkspace(relaxed);
-    const Suggestion& s = suggestAvoidance(relaxed, state, options, ws);
+    AvoidanceWorkspace ws = makeAvoidanceWorkspace(model);
+    const Suggestion& s = suggestAvoidance(model, options, state, ws);
     EXPECT_EQ(s.status, TipOverStatus::Safe);
     EXPECT_EQ(s.action, AvoidanceAction::Continue);
     EXPECT_EQ(s.reason, AvoidanceReason::MarginAboveTom2);
@@ -286,8 +288,8 @@ TEST(AvoidanceAlgorithm, PastTom1Stops) {
   state.toolWrench.head<3>() = tool.rotation.transpose() * Vec3(600.0, 0.0, 0.0);
   ASSERT_GT(tool.translation.z(), 1.0);
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(model);
-  const Suggestion& s = suggestAvoidance(model, state, AvoidanceOptions{}, ws);
-  EXPECT_GT(s.tomMax, model.margins.tom1);
+  const Suggestion& s = suggestAvoidance(model, test_support::paperParameters(), state, ws);
+  EXPECT_GT(s.tomMax, test_support::paperParameters().margins.tom1);
   EXPECT_EQ(s.status, TipOverStatus::Stop);
   EXPECT_EQ(s.action, AvoidanceAction::Stop);
   EXPECT_EQ(s.reason, AvoidanceReason::PastTom1);
@@ -301,9 +303,9 @@ TEST(AvoidanceAlgorithm, LackingTractionStopsFirst) {
   // 8 m/s² forward needs m·a ≈ 1650 N of traction; the ground gives 0.7 · W ≈ 1410 N.
   state.platform.acceleration.x() = 8.0;
   const double mass = totalMass(bodiesInM(model, state.q, state.payload));
-  ASSERT_GT(mass * 8.0, model.terrain.tractionCoefficient * mass * kGravity);
+  ASSERT_GT(mass * 8.0, test_support::paperParameters().terrain.tractionCoefficient * mass * kGravity);
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(model);
-  const Suggestion& s = suggestAvoidance(model, state, AvoidanceOptions{}, ws);
+  const Suggestion& s = suggestAvoidance(model, test_support::paperParameters(), state, ws);
   EXPECT_EQ(s.status, TipOverStatus::Stop);
   EXPECT_EQ(s.action, AvoidanceAction::Stop);
   EXPECT_EQ(s.reason, AvoidanceReason::TractionLacking);
@@ -314,24 +316,24 @@ TEST(AvoidanceAlgorithm, LackingTractionStopsFirst) {
 // The paper robot with every joint's range squeezed to ±`halfRange` around case 3's q0
 // (joint 3 keeps its lower limit at q0), so that the arm soon runs out of room.
 Model squeezedPaperRobot(const Model& model, double halfRange) {
-  Model squeezed = model;
+  ModelDescription squeezed = model.description();
   const State state = paperCase3(model);
-  for (int j = 0; j < squeezed.jointCount(); ++j) {
+  for (int j = 0; j < model.jointCount(); ++j) {
     ArmJoint& joint = squeezed.joints[j];
     joint.lowerLimit = std::max(joint.lowerLimit, state.q[j] - halfRange);
     joint.upperLimit = std::min(joint.upperLimit, state.q[j] + halfRange);
   }
-  return squeezed;
+  return Model(squeezed);
 }
 
 TEST(AvoidanceSchemes, EachSchemeMovesWhatItMay) {
   const Model& model = test_support::paperRobot();
   const State state = paperCase3(model);
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(model);
-  AvoidanceOptions options;
+  Parameters options = test_support::paperParameters();
 
   options.scheme = AvoidanceScheme::None;
-  const Suggestion held = suggestAvoidance(model, state, options, ws);
+  const Suggestion held = suggestAvoidance(model, options, state, ws);
   EXPECT_EQ(held.status, TipOverStatus::Avoiding);
   EXPECT_EQ(held.action, AvoidanceAction::Continue);
   EXPECT_EQ(held.reason, AvoidanceReason::SchemeHoldsArm);
@@ -342,7 +344,7 @@ TEST(AvoidanceSchemes, EachSchemeMovesWhatItMay) {
   for (const AvoidanceScheme scheme : {AvoidanceScheme::ArmAdjustment, AvoidanceScheme::ArmAndPlatform}) {
     SCOPED_TRACE(toString(scheme));
     options.scheme = scheme;
-    const Suggestion& s = suggestAvoidance(model, state, options, ws);
+    const Suggestion& s = suggestAvoidance(model, options, state, ws);
     EXPECT_FALSE(s.armOptimal);
     EXPECT_EQ(s.action, AvoidanceAction::AdjustArm);
     EXPECT_EQ(s.reason, AvoidanceReason::ArmNotOptimal);
@@ -355,14 +357,14 @@ TEST(AvoidanceSchemes, EachSchemeMovesWhatItMay) {
   const Model pinned = squeezedPaperRobot(model, 0.0);
   AvoidanceWorkspace pinnedWs = makeAvoidanceWorkspace(pinned);
   options.scheme = AvoidanceScheme::ArmAdjustment;
-  const Suggestion armOnly = suggestAvoidance(pinned, state, options, pinnedWs);
+  const Suggestion armOnly = suggestAvoidance(pinned, options, state, pinnedWs);
   EXPECT_TRUE(armOnly.armOptimal);
   EXPECT_EQ(armOnly.action, AvoidanceAction::AdjustArm);
   EXPECT_EQ(armOnly.reason, AvoidanceReason::ArmOptimalSchemeHoldsPlatform);
   EXPECT_TRUE(armOnly.platformVelocityChange.isZero(0.0));
 
   options.scheme = AvoidanceScheme::ArmAndPlatform;
-  const Suggestion& platform = suggestAvoidance(pinned, state, options, pinnedWs);
+  const Suggestion& platform = suggestAvoidance(pinned, options, state, pinnedWs);
   EXPECT_TRUE(platform.armOptimal);
   EXPECT_EQ(platform.action, AvoidanceAction::AdjustPlatform);
   EXPECT_EQ(platform.reason, AvoidanceReason::ArmOptimal);
@@ -382,11 +384,11 @@ TEST(AvoidancePlatform, StepAcceleratesTowardsTheBalancedZmp) {
   const Model pinned = squeezedPaperRobot(model, 0.0);
   const State state = paperCase3(pinned);
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(pinned);
-  const Suggestion& s = suggestAvoidance(pinned, state, AvoidanceOptions{}, ws);
+  const Suggestion& s = suggestAvoidance(pinned, test_support::paperParameters(), state, ws);
   ASSERT_EQ(s.action, AvoidanceAction::AdjustPlatform);
 
   const Vec3 com = centerOfMass(bodiesInM(pinned, state.q, state.payload));
-  const Vec2 balancing = kGravity * (com.head<2>() - areaCentroid(pinned.polygon)) / com.z();
+  const Vec2 balancing = kGravity * (com.head<2>() - areaCentroid(pinned.polygon())) / com.z();
   EXPECT_TRUE(allNear(balancing, s.platformAcceleration.head<2>(), 1e-3 * balancing.norm()));
   EXPECT_LT(std::abs(s.platformAcceleration.z()), 0.05);
   EXPECT_LT(s.expectedSigma, 1e-3 * s.sigma);
@@ -398,20 +400,20 @@ TEST(AvoidancePlatform, VelocityStaysWithinItsLimits) {
   State state = paperCase3(pinned);
   // The balancing step asks for +1.4 m/s² forward and +0.5 m/s² to the left; start just
   // short of both limits.
-  state.platform.velocity << pinned.avoidance.platformVelocityMax.x() - 1e-4,
-      pinned.avoidance.platformVelocityMax.y() - 1e-4, 0.0;
-  AvoidanceOptions options;
+  const Parameters& options = test_support::paperParameters();
+  state.platform.velocity << options.platformVelocityMax.x() - 1e-4,
+      options.platformVelocityMax.y() - 1e-4, 0.0;
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(pinned);
-  const Suggestion& s = suggestAvoidance(pinned, state, options, ws);
+  const Suggestion& s = suggestAvoidance(pinned, options, state, ws);
   ASSERT_EQ(s.action, AvoidanceAction::AdjustPlatform);
   State next = makeState(pinned);
-  advanceState(pinned, state, s, options.period, next);
+  advanceState(pinned, options, state, s, next);
   for (int k = 0; k < 3; ++k) {
-    EXPECT_LE(next.platform.velocity[k], pinned.avoidance.platformVelocityMax[k]) << k;
-    EXPECT_GE(next.platform.velocity[k], pinned.avoidance.platformVelocityMin[k]) << k;
+    EXPECT_LE(next.platform.velocity[k], options.platformVelocityMax[k]) << k;
+    EXPECT_GE(next.platform.velocity[k], options.platformVelocityMin[k]) << k;
   }
-  EXPECT_EQ(next.platform.velocity.x(), pinned.avoidance.platformVelocityMax.x());
-  EXPECT_EQ(next.platform.velocity.y(), pinned.avoidance.platformVelocityMax.y());
+  EXPECT_EQ(next.platform.velocity.x(), options.platformVelocityMax.x());
+  EXPECT_EQ(next.platform.velocity.y(), options.platformVelocityMax.y());
 }
 
 // A closed loop of scheme 3 on the squeezed robot: the arm moves first, runs into its
@@ -422,21 +424,21 @@ TEST(AvoidanceSchemes, ArmFirstThenPlatformOnceTheArmIsOptimal) {
   const State start = paperCase3(squeezed);
   State state = start;
   State next = makeState(squeezed);
-  AvoidanceOptions options;
+  Parameters options = test_support::paperParameters();
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(squeezed);
 
   int switchStep = -1;
   for (int step = 0; step < 500 && switchStep < 0; ++step) {
-    const Suggestion& s = suggestAvoidance(squeezed, state, options, ws);
+    const Suggestion& s = suggestAvoidance(squeezed, options, state, ws);
     ASSERT_EQ(s.status, TipOverStatus::Avoiding) << "step " << step;
     if (s.action == AvoidanceAction::AdjustPlatform) {
       switchStep = step;
       // Every joint that could still lower σ noticeably is too close to the limit it is
       // pushed to for the full Eq. 36 step, k·|∂σ/∂q|·Δt.
       for (int j = 0; j < squeezed.jointCount(); ++j) {
-        const ArmJoint& joint = squeezed.joints[j];
+        const ArmJoint& joint = squeezed.joints()[j];
         const double gradient = s.sigmaGradientQ[j];
-        const double gain = squeezed.avoidance.jointGains[j];
+        const double gain = options.jointGains[j];
         const double room = gradient > 0.0 ? state.q[j] - joint.lowerLimit : joint.upperLimit - state.q[j];
         const bool blocked = room < gain * std::abs(gradient) * options.period;
         const bool negligible = gain * gradient * gradient < options.armOptimalRate * s.sigma;
@@ -447,7 +449,7 @@ TEST(AvoidanceSchemes, ArmFirstThenPlatformOnceTheArmIsOptimal) {
       break;
     }
     ASSERT_EQ(s.action, AvoidanceAction::AdjustArm) << "step " << step;
-    advanceState(squeezed, state, s, options.period, next);
+    advanceState(squeezed, options, state, s, next);
     state.q = next.q;  // the task holds the arm: its rates and accelerations stay zero
   }
   EXPECT_GT(switchStep, 0) << "the arm never reached its optimal configuration";
@@ -458,16 +460,16 @@ TEST(AvoidanceWorkspaceUse, SuggestingAllocatesNothing) {
   const Model& model = test_support::paperRobot();
   const Model pinned = squeezedPaperRobot(model, 0.0);
   const State state = paperCase3(model);
-  AvoidanceOptions options;
+  Parameters options = test_support::paperParameters();
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(model);
   AvoidanceWorkspace pinnedWs = makeAvoidanceWorkspace(pinned);
   State next = makeState(model);
   long allocated = 0;
   {
     const test_support::AllocationCount allocations;
-    const Suggestion& arm = suggestAvoidance(model, state, options, ws);
-    advanceState(model, state, arm, options.period, next);
-    const Suggestion& platform = suggestAvoidance(pinned, state, options, pinnedWs);
+    const Suggestion& arm = suggestAvoidance(model, options, state, ws);
+    advanceState(model, options, state, arm, next);
+    const Suggestion& platform = suggestAvoidance(pinned, options, state, pinnedWs);
     allocated = allocations.count();
     EXPECT_EQ(arm.action, AvoidanceAction::AdjustArm);
     EXPECT_EQ(platform.action, AvoidanceAction::AdjustPlatform);
@@ -488,9 +490,9 @@ TEST(AvoidanceAlgorithm, ExpectedValuesAreTheStateOnePeriodOn) {
   const Model pinned = squeezedPaperRobot(model, 0.0);
   const std::vector<std::pair<const Model*, State>> cases = {{&model, armMoving}, {&pinned, moving}};
   for (const auto& [robot, state] : cases) {
-    AvoidanceOptions options;
+    Parameters options = test_support::paperParameters();
     AvoidanceWorkspace ws = makeAvoidanceWorkspace(*robot);
-    const Suggestion& s = suggestAvoidance(*robot, state, options, ws);
+    const Suggestion& s = suggestAvoidance(*robot, options, state, ws);
     SCOPED_TRACE(toString(s.action));
     const double dt = options.period;
     State next = state;
@@ -500,7 +502,7 @@ TEST(AvoidanceAlgorithm, ExpectedValuesAreTheStateOnePeriodOn) {
     next.platform.acceleration = state.platform.acceleration + s.platformVelocityChange / dt;
     next.heading = state.heading + state.platform.velocity.z() * dt;
     Workspace evaluation = makeWorkspace(*robot);
-    const Report& report = evaluate(*robot, next, evaluation);
+    const Report& report = evaluate(*robot, options, next, evaluation);
     EXPECT_NEAR(s.expectedSigma, report.sigma, 1e-9 * report.sigma);
     EXPECT_NEAR(s.expectedTomMax, report.tomMax, 1e-9 * std::abs(report.tomMax));
   }

@@ -26,7 +26,7 @@ constexpr double kRelativeTolerance = 1e-10;
 std::vector<double> distancesTo(const Model& model, const Vec2& point) {
   std::vector<double> distance;
   for (int i = 0; i < model.axisCount(); ++i) {
-    distance.push_back(signedDistanceToAxis(model.polygon, i, point));
+    distance.push_back(signedDistanceToAxis(model.polygon(), i, point));
   }
   return distance;
 }
@@ -52,7 +52,7 @@ State randomStateAtRestOnSlope(const Model& model, Rng& rng) {
 
 // Replaces the platform inertia by a uniform box aligned with M and the polygon by the
 // rectangle [x0 ± a] × [y0 ± b], one contact per corner.
-Model withBoxPlatformOnRectangle(Model model, const Vec3& boxSize, const Vec2& centre,
+Model withBoxPlatformOnRectangle(ModelDescription model, const Vec3& boxSize, const Vec2& centre,
                                  const Vec2& halfSize) {
   model.platform.inertiaAboutCom = boxInertia(model.platform.mass, boxSize);
   model.polygon = {centre + Vec2(halfSize.x(), -halfSize.y()), centre + halfSize,
@@ -63,8 +63,7 @@ Model withBoxPlatformOnRectangle(Model model, const Vec3& boxSize, const Vec2& c
     model.wheels[j].radius = 0.0;
     model.wheels[j].contact = Vec3(model.polygon[j].x(), model.polygon[j].y(), 0.0);
   }
-  finalizeModel(model);
-  return model;
+  return Model(std::move(model));
 }
 
 // The ZMP is where the applied moment has no in-plane part: with N = −F_z,
@@ -76,7 +75,7 @@ TEST(Criteria, ZmpIsASecondFormulationOfTheTom) {
     const Model model = randomModel(rng);
     const State state = randomMovingState(model, rng);
     Workspace workspace = makeWorkspace(model);
-    const Report& report = evaluate(model, state, workspace);
+    const Report& report = evaluate(model, defaultParameters(model), state, workspace);
 
     const double normal = -report.appliedForce.z();
     const double scale = report.appliedMoment.norm() + std::abs(normal);
@@ -105,7 +104,7 @@ TEST(Criteria, ZmpAtRestIsTheComProjectedAlongGravity) {
     const Model model = randomModel(rng);
     const State state = randomStateAtRestOnSlope(model, rng);
     Workspace workspace = makeWorkspace(model);
-    const Report& report = evaluate(model, state, workspace);
+    const Report& report = evaluate(model, defaultParameters(model), state, workspace);
 
     const AtRest rest = atRest(model, state);
     const Vec2 zmp = rest.com.head<2>() - rest.com.z() * rest.gravity.head<2>() / rest.gravity.z();
@@ -123,16 +122,16 @@ TEST(Criteria, SupportForcesBalanceTheAppliedLoadsWithLeastNorm) {
   for (int c = 0; c < kCases; ++c) {
     SCOPED_TRACE("case " + std::to_string(c));
     const Model model = randomModel(rng);
-    const int contacts = static_cast<int>(model.wheels.size());
+    const int contacts = static_cast<int>(model.wheels().size());
     Eigen::MatrixXd balance(3, contacts);
     for (int j = 0; j < contacts; ++j) {
-      balance.col(j) << 1.0, model.wheels[j].contact.x(), model.wheels[j].contact.y();
+      balance.col(j) << 1.0, model.wheels()[j].contact.x(), model.wheels()[j].contact.y();
     }
     Workspace workspace = makeWorkspace(model);
 
     // In motion: the balance with the report's own applied loads.
     {
-      const Report& report = evaluate(model, randomMovingState(model, rng), workspace);
+      const Report& report = evaluate(model, defaultParameters(model), randomMovingState(model, rng), workspace);
       const Eigen::Vector3d needed(-report.appliedForce.z(), report.appliedMoment.y(),
                                    -report.appliedMoment.x());
       const double scale = needed.norm() + report.appliedMoment.norm();
@@ -144,7 +143,7 @@ TEST(Criteria, SupportForcesBalanceTheAppliedLoadsWithLeastNorm) {
 
     // At rest on a slope: the least-norm solution N = Aᵀ (A Aᵀ)⁻¹ [W_n, W_n zmp_x, W_n zmp_y].
     const State state = randomStateAtRestOnSlope(model, rng);
-    const Report& report = evaluate(model, state, workspace);
+    const Report& report = evaluate(model, defaultParameters(model), state, workspace);
     const AtRest rest = atRest(model, state);
     const double normal = -rest.mass * rest.gravity.z();
     const Vec2 zmp = rest.com.head<2>() - rest.com.z() * rest.gravity.head<2>() / rest.gravity.z();
@@ -166,15 +165,15 @@ TEST(Criteria, RectangleAtRestFollowsTheLeverRule) {
     const Vec2 centre(uniform(rng, -0.1, 0.1), uniform(rng, -0.1, 0.1));
     const Vec2 half(uniform(rng, 0.3, 0.7), uniform(rng, 0.2, 0.5));
     const Model model =
-        withBoxPlatformOnRectangle(randomModel(rng), Vec3(1.0, 0.7, 0.3), centre, half);
+        withBoxPlatformOnRectangle(randomModel(rng).description(), Vec3(1.0, 0.7, 0.3), centre, half);
     const State state = randomStateAtRest(model, rng);
     Workspace workspace = makeWorkspace(model);
-    const Report& report = evaluate(model, state, workspace);
+    const Report& report = evaluate(model, defaultParameters(model), state, workspace);
 
     const AtRest rest = atRest(model, state);
     const double weight = rest.mass * kGravity;
     std::vector<double> lever;
-    for (const Vec2& corner : model.polygon) {
+    for (const Vec2& corner : model.polygon()) {
       lever.push_back(weight / 4.0 +
                       weight * (rest.com.x() - centre.x()) * (corner.x() - centre.x()) /
                           (4.0 * half.x() * half.x()) +
@@ -195,20 +194,20 @@ TEST(Criteria, TomOptDeltaTomSigmaAndTomMaxAtRest) {
     const Model model = randomModel(rng);
     const State state = randomStateAtRestOnSlope(model, rng);
     Workspace workspace = makeWorkspace(model);
-    const Report& report = evaluate(model, state, workspace);
+    const Report& report = evaluate(model, defaultParameters(model), state, workspace);
 
-    const Vec2 centroid = areaCentroid(model.polygon);
-    EXPECT_TRUE(allNear(centroid, model.polygonCentroid, 1e-12)) << "polygonCentroid";
+    const Vec2 centroid = areaCentroid(model.polygon());
+    EXPECT_TRUE(allNear(centroid, model.polygonCentroid(), 1e-12)) << "polygonCentroid";
     const AtRest rest = atRest(model, state);
     const double normal = -rest.mass * rest.gravity.z();
     const Wrench gravityAboutOM{rest.mass * rest.gravity,
                                 rest.com.cross(rest.mass * rest.gravity)};
-    const std::vector<double> tom = tipOverMoments(model.polygon, gravityAboutOM);
+    const std::vector<double> tom = tipOverMoments(model.polygon(), gravityAboutOM);
     std::vector<double> tomOpt;
     std::vector<double> deltaTom;
     double sigma = 0.0;
     for (int i = 0; i < model.axisCount(); ++i) {
-      tomOpt.push_back(-normal * signedDistanceToAxis(model.polygon, i, centroid));
+      tomOpt.push_back(-normal * signedDistanceToAxis(model.polygon(), i, centroid));
       deltaTom.push_back(tom[i] - tomOpt[i]);
       sigma += 0.5 * deltaTom[i] * deltaTom[i];
     }
@@ -232,7 +231,7 @@ TEST(Criteria, ForceAngleAtRestOnFlatGround) {
     const Model model = randomModel(rng);
     const State state = randomStateAtRest(model, rng);
     Workspace workspace = makeWorkspace(model);
-    const Report& report = evaluate(model, state, workspace);
+    const Report& report = evaluate(model, defaultParameters(model), state, workspace);
 
     const AtRest rest = atRest(model, state);
     std::vector<double> angle;
@@ -254,25 +253,25 @@ TEST(Criteria, MomentHeightAtRestWithABoxPlatform) {
   for (int c = 0; c < kCases; ++c) {
     SCOPED_TRACE("case " + std::to_string(c));
     const Vec3 box = Vec3(uniform(rng, 0.6, 1.4), uniform(rng, 0.4, 1.0), uniform(rng, 0.2, 0.5));
-    Model model = randomModel(rng);
-    model.platform.inertiaAboutCom = boxInertia(model.platform.mass, box);
-    finalizeModel(model);
+    ModelDescription description = randomModel(rng).description();
+    description.platform.inertiaAboutCom = boxInertia(description.platform.mass, box);
+    const Model model(description);
     const State state = randomStateAtRest(model, rng);
     Workspace workspace = makeWorkspace(model);
-    const Report& report = evaluate(model, state, workspace);
+    const Report& report = evaluate(model, defaultParameters(model), state, workspace);
 
     const AtRest rest = atRest(model, state);
     const double weight = rest.mass * kGravity;
-    const double m = model.platform.mass;
-    const Vec3 cp = model.platform.com;
+    const double m = model.platform().mass;
+    const Vec3 cp = model.platform().com;
     const Vec3 s = box.cwiseAbs2();
     std::vector<double> alpha;
     for (int i = 0; i < model.axisCount(); ++i) {
-      const Vec3 o = axisDirection(model.polygon, i);
-      const double dp = signedDistanceToAxis(model.polygon, i, cp.head<2>());
+      const Vec3 o = axisDirection(model.polygon(), i);
+      const double dp = signedDistanceToAxis(model.polygon(), i, cp.head<2>());
       const double inertia = m / 12.0 * (o.x() * o.x() * (s.y() + s.z()) + o.y() * o.y() * (s.x() + s.z())) +
                              m * (dp * dp + cp.z() * cp.z());
-      const double tom = -weight * signedDistanceToAxis(model.polygon, i, rest.com.head<2>());
+      const double tom = -weight * signedDistanceToAxis(model.polygon(), i, rest.com.head<2>());
       alpha.push_back(-inertia * tom);
     }
     const double scale = 1.0 + toEigen(alpha).cwiseAbs().maxCoeff();
@@ -288,7 +287,8 @@ TEST(Criteria, StatusOnEachSideOfTheMargins) {
   Rng rng(4008);
   for (int c = 0; c < kCases; ++c) {
     SCOPED_TRACE("case " + std::to_string(c));
-    Model model = randomModel(rng);
+    const Model model = randomModel(rng);
+    Parameters parameters = defaultParameters(model);
     const State state = randomStateAtRest(model, rng);
     const AtRest rest = atRest(model, state);
     double tomMax = -std::numeric_limits<double>::infinity();
@@ -309,9 +309,9 @@ TEST(Criteria, StatusOnEachSideOfTheMargins) {
         {tomMax + 2 * gap, tomMax + gap, TipOverStatus::Safe, StatusReason::MarginAboveTom2},
     };
     for (const Expected& expected : cases) {
-      model.margins = {expected.tom1, expected.tom2};
+      parameters.margins = {expected.tom1, expected.tom2};  // the model stays as it is
       Workspace workspace = makeWorkspace(model);
-      const Report& report = evaluate(model, state, workspace);
+      const Report& report = evaluate(model, parameters, state, workspace);
       EXPECT_TRUE(report.tractionOk);
       EXPECT_EQ(report.status, expected.status)
           << "TOM_max " << tomMax << ", TOM_1 " << expected.tom1 << ", TOM_2 " << expected.tom2
@@ -328,22 +328,23 @@ TEST(Criteria, StopWhenTheGroundCannotHoldTheRobot) {
   Rng rng(4009);
   for (int c = 0; c < kCases; ++c) {
     SCOPED_TRACE("case " + std::to_string(c));
-    Model model = randomModel(rng);
-    model.margins = {1e9, 1e8};  // every TOM far below TOM_2
+    const Model model = randomModel(rng);
+    Parameters parameters = defaultParameters(model);
+    parameters.margins = {1e9, 1e8};  // every TOM far below TOM_2
     State state = randomStateAtRest(model, rng);
     state.heading = uniform(rng, -std::numbers::pi, std::numbers::pi);
 
-    model.terrain.tractionCoefficient = 0.1;
+    parameters.terrain.tractionCoefficient = 0.1;
     state.slope = (c % 2 == 0 ? 1.0 : -1.0) * uniform(rng, std::atan(0.5), 0.8);
     Workspace workspace = makeWorkspace(model);
-    const Report& steep = evaluate(model, state, workspace);
+    const Report& steep = evaluate(model, parameters, state, workspace);
     EXPECT_FALSE(steep.tractionOk) << "slope " << state.slope;
     EXPECT_EQ(steep.status, TipOverStatus::Stop) << "got " << toString(steep.status);
     EXPECT_EQ(steep.reason, StatusReason::TractionLacking) << "got " << toString(steep.reason);
 
-    model.terrain.tractionCoefficient = 0.6;
+    parameters.terrain.tractionCoefficient = 0.6;
     state.slope = uniform(rng, -0.05, 0.05);
-    const Report& gentle = evaluate(model, state, workspace);
+    const Report& gentle = evaluate(model, parameters, state, workspace);
     EXPECT_TRUE(gentle.tractionOk) << "slope " << state.slope;
     EXPECT_EQ(gentle.status, TipOverStatus::Safe) << "got " << toString(gentle.status);
     EXPECT_EQ(gentle.reason, StatusReason::MarginAboveTom2) << "got " << toString(gentle.reason);

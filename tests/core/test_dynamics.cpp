@@ -45,7 +45,7 @@ TEST(DynamicsReference, PlatformMotionMatchesClosedForm) {
     const Vec3 dv = state.platform.acceleration;
     const Vec3 omega(0.0, 0.0, v.z());
     const Vec3 omegaDot(0.0, 0.0, dv.z());
-    const Vec3 com = model.platform.com;
+    const Vec3 com = model.platform().com;
     const Vec3 expected = Vec3(dv.x() - v.z() * v.y(), dv.y() + v.z() * v.x(), 0.0) +
                           omegaDot.cross(com) + omega.cross(omega.cross(com));
     EXPECT_TRUE(allNear(expected, platform.comAcceleration, kMotionTolerance)) << "acceleration";
@@ -60,15 +60,16 @@ TEST(DynamicsReference, FirstJointRotationMatchesItsAxis) {
   Rng rng(2002);
   for (int c = 0; c < kCases; ++c) {
     SCOPED_TRACE("case " + std::to_string(c));
-    Model model = randomModel(rng);
-    model.joints[0].type = JointType::Revolute;
+    ModelDescription description = randomModel(rng).description();
+    description.joints[0].type = JointType::Revolute;
+    const Model model(description);
     State state = randomStateAtRest(model, rng);
     state.qd[0] = uniform(rng, -2.0, 2.0);
     state.qdd[0] = uniform(rng, -4.0, 4.0);
     const std::vector<BodyMotion> motions = motionsByFiniteDifferences(model, state, kStep);
 
-    const Vec3 axisInM = model.armRootRotation * model.joints[0].parentToJoint.rotation *
-                         model.joints[0].axis;
+    const Vec3 axisInM = model.armRootRotation() * model.joints()[0].parentToJoint.rotation *
+                         model.joints()[0].axis;
     EXPECT_TRUE(allNear(Vec3::Zero(), motions[1].omega, kMotionTolerance)) << "arm root omega";
     EXPECT_TRUE(allNear(Vec3(state.qd[0] * axisInM), motions[2].omega, kMotionTolerance)) << "omega";
     EXPECT_TRUE(allNear(Vec3(state.qdd[0] * axisInM), motions[2].omegaDot, kMotionTolerance)) << "omegaDot";
@@ -84,8 +85,7 @@ struct MovingCase {
 };
 
 MovingCase randomMovingCase(Rng& rng) {
-  MovingCase movingCase;
-  movingCase.model = randomModel(rng);
+  MovingCase movingCase{randomModel(rng), {}, {}, 0.0};
   movingCase.state = randomMovingState(movingCase.model, rng);
   movingCase.motions = motionsByFiniteDifferences(movingCase.model, movingCase.state, kStep);
   movingCase.tolerance = kFiniteDifferenceTolerance *
@@ -101,10 +101,10 @@ TEST(Dynamics, BaseWrenchIsTheArmSubtreeDalembertSum) {
     SCOPED_TRACE("case " + std::to_string(c));
     const MovingCase mc = randomMovingCase(rng);
     Workspace workspace = makeWorkspace(mc.model);
-    const Report& report = evaluate(mc.model, mc.state, workspace);
+    const Report& report = evaluate(mc.model, defaultParameters(mc.model), mc.state, workspace);
 
     const Wrench expected = appliedLoadsAbout(mc.model, mc.state, mc.motions,
-                                              BodySelection::ArmSubtree, mc.model.originR);
+                                              BodySelection::ArmSubtree, mc.model.originR());
     EXPECT_TRUE(allNear(expected.force, report.baseForce, mc.tolerance)) << "baseForce";
     EXPECT_TRUE(allNear(expected.moment, report.baseMoment, mc.tolerance)) << "baseMoment";
   }
@@ -119,9 +119,9 @@ TEST(Dynamics, BaseWrenchIsGravityAndToolWrenchMinusMomentumRate) {
     SCOPED_TRACE("case " + std::to_string(c));
     const MovingCase mc = randomMovingCase(rng);
     Workspace workspace = makeWorkspace(mc.model);
-    const Report& report = evaluate(mc.model, mc.state, workspace);
+    const Report& report = evaluate(mc.model, defaultParameters(mc.model), mc.state, workspace);
 
-    const Vec3& originR = mc.model.originR;
+    const Vec3& originR = mc.model.originR();
     const std::vector<BodyMotion> still(mc.motions.size());
     const Wrench gravityAndTool =
         appliedLoadsAbout(mc.model, mc.state, still, BodySelection::ArmSubtree, originR);
@@ -142,7 +142,7 @@ TEST(Dynamics, PlatformLoadsAreThePlatformDalembertLoads) {
     SCOPED_TRACE("case " + std::to_string(c));
     const MovingCase mc = randomMovingCase(rng);
     Workspace workspace = makeWorkspace(mc.model);
-    const Report& report = evaluate(mc.model, mc.state, workspace);
+    const Report& report = evaluate(mc.model, defaultParameters(mc.model), mc.state, workspace);
 
     const Wrench expected = appliedLoadsAbout(mc.model, mc.state, mc.motions,
                                               BodySelection::PlatformOnly, Vec3::Zero());
@@ -160,14 +160,14 @@ TEST(Dynamics, AppliedLoadsAndTomAreTheSumOverAllBodies) {
     SCOPED_TRACE("case " + std::to_string(c));
     const MovingCase mc = randomMovingCase(rng);
     Workspace workspace = makeWorkspace(mc.model);
-    const Report& report = evaluate(mc.model, mc.state, workspace);
+    const Report& report = evaluate(mc.model, defaultParameters(mc.model), mc.state, workspace);
 
     const Wrench expected =
         appliedLoadsAbout(mc.model, mc.state, mc.motions, BodySelection::All, Vec3::Zero());
     EXPECT_TRUE(allNear(expected.force, report.appliedForce, mc.tolerance)) << "appliedForce";
     EXPECT_TRUE(allNear(expected.moment, report.appliedMoment, mc.tolerance))
         << "appliedMoment";
-    EXPECT_TRUE(allNear(tipOverMoments(mc.model.polygon, expected), report.tom, mc.tolerance))
+    EXPECT_TRUE(allNear(tipOverMoments(mc.model.polygon(), expected), report.tom, mc.tolerance))
         << "TOM";
   }
 }
@@ -180,7 +180,7 @@ TEST(Dynamics, MassAndComOfAMovingRobot) {
     const Model model = randomModel(rng);
     const State state = randomMovingState(model, rng);
     Workspace workspace = makeWorkspace(model);
-    const Report& report = evaluate(model, state, workspace);
+    const Report& report = evaluate(model, defaultParameters(model), state, workspace);
 
     const std::vector<BodyInM> bodies = bodiesInM(model, state.q, state.payload);
     const double mass = totalMass(bodies);

@@ -85,12 +85,12 @@ TEST(Invariance, ReportDependsOnlyOnTheState) {
     const State other = randomMovingState(model, rng);
 
     Workspace fresh = makeWorkspace(model);
-    const Report first = evaluate(model, state, fresh);
+    const Report first = evaluate(model, defaultParameters(model), state, fresh);
     Workspace used = makeWorkspace(model);
-    static_cast<void>(evaluate(model, other, used));
-    expectSameReport(first, evaluate(model, state, used), true);
-    static_cast<void>(evaluate(model, other, fresh));
-    expectSameReport(first, evaluate(model, state, fresh), true);
+    static_cast<void>(evaluate(model, defaultParameters(model), other, used));
+    expectSameReport(first, evaluate(model, defaultParameters(model), state, used), true);
+    static_cast<void>(evaluate(model, defaultParameters(model), other, fresh));
+    expectSameReport(first, evaluate(model, defaultParameters(model), state, fresh), true);
   }
 }
 
@@ -104,10 +104,10 @@ TEST(Invariance, HeadingOnFlatGroundChangesNothing) {
     state.slope = 0.0;
     state.heading = 0.0;
     Workspace workspace = makeWorkspace(model);
-    const Report reference = evaluate(model, state, workspace);
+    const Report reference = evaluate(model, defaultParameters(model), state, workspace);
     state.heading = uniform(rng, -std::numbers::pi, std::numbers::pi);
     SCOPED_TRACE("heading " + std::to_string(state.heading));
-    expectSameReport(reference, evaluate(model, state, workspace), false);
+    expectSameReport(reference, evaluate(model, defaultParameters(model), state, workspace), false);
   }
 }
 
@@ -125,10 +125,10 @@ TEST(Invariance, MirroredStateOfASymmetricRobotMirrorsTheReport) {
     const Model& model = symmetric.model;
     const State state = randomMovingState(model, rng);
     Workspace workspace = makeWorkspace(model);
-    const Report original = evaluate(model, state, workspace);
+    const Report original = evaluate(model, defaultParameters(model), state, workspace);
     Workspace mirroredWorkspace = makeWorkspace(model);
     const Report& mirrored =
-        evaluate(model, mirroredState(symmetric, state), mirroredWorkspace);
+        evaluate(model, defaultParameters(model), mirroredState(symmetric, state), mirroredWorkspace);
 
     const auto permuted = [](const std::vector<double>& values, const std::vector<int>& map) {
       std::vector<double> result(values.size());
@@ -225,11 +225,11 @@ TEST(Invariance, ToolWrenchEntersLinearly) {
     const Vec6 wrench = state.toolWrench;
     Workspace workspace = makeWorkspace(model);
     state.toolWrench.setZero();
-    const Report atZero = evaluate(model, state, workspace);
+    const Report atZero = evaluate(model, defaultParameters(model), state, workspace);
     state.toolWrench = wrench;
-    const Report atOne = evaluate(model, state, workspace);
+    const Report atOne = evaluate(model, defaultParameters(model), state, workspace);
     state.toolWrench = 2.0 * wrench;
-    const Report atTwo = evaluate(model, state, workspace);
+    const Report atTwo = evaluate(model, defaultParameters(model), state, workspace);
     expectAffine(atZero, atOne, atTwo);
   }
 }
@@ -244,11 +244,11 @@ TEST(Invariance, PayloadMassEntersLinearly) {
     const double mass = uniform(rng, 0.5, 5.0);
     Workspace workspace = makeWorkspace(model);
     state.payload.mass = 0.0;
-    const Report atZero = evaluate(model, state, workspace);
+    const Report atZero = evaluate(model, defaultParameters(model), state, workspace);
     state.payload.mass = mass;
-    const Report atOne = evaluate(model, state, workspace);
+    const Report atOne = evaluate(model, defaultParameters(model), state, workspace);
     state.payload.mass = 2.0 * mass;
-    const Report atTwo = evaluate(model, state, workspace);
+    const Report atTwo = evaluate(model, defaultParameters(model), state, workspace);
     expectAffine(atZero, atOne, atTwo);
     EXPECT_NEAR(atTwo.mass - atOne.mass, mass, kRelativeTolerance * atTwo.mass);
   }

@@ -54,9 +54,9 @@ KdlResult kdlInverseDynamics(const Model& model, const State& state, const Vec3&
 Eigen::VectorXd ourJointTorques(const Model& model, const Workspace& ws) {
   Eigen::VectorXd torques(model.jointCount());
   for (int i = 0; i < model.jointCount(); ++i) {
-    const ArmJoint& joint = model.joints[i];
+    const ArmJoint& joint = model.joints()[i];
     const Vec3 axisInB =
-        model.axisAlignedJoints[i].axisFrameInLink.transpose() * joint.axis.normalized();
+        model.axisAlignedJoints()[i].axisFrameInLink.transpose() * joint.axis.normalized();
     const Vec3& transmitted =
         joint.type == JointType::Revolute ? ws.jointMoment[i + 1] : ws.jointForce[i + 1];
     torques[i] = axisInB.dot(transmitted);

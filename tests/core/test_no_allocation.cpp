@@ -22,12 +22,13 @@ TEST(NoAllocation, EvaluateOnThePaperRobotAllocatesNothing) {
   state.slope = 0.1;
   state.heading = 0.4;
   state.toolWrench << 5, -3, 2, 0.1, 0.2, -0.3;
+  const Parameters& parameters = test_support::paperParameters();
   Workspace workspace = makeWorkspace(model);
 
   const test_support::AllocationCount allocations;
   for (int k = 0; k < 100; ++k) {
     state.q[0] = 0.26 + 0.001 * k;
-    evaluate(model, state, workspace);
+    evaluate(model, parameters, state, workspace);
     computeBodyPoses(model, state, workspace);
   }
   EXPECT_EQ(allocations.count(), 0);

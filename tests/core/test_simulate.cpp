@@ -38,6 +38,8 @@ Scenario cruise() {
   scenario.initial.q = q0();
   scenario.platform.segments = {{0.0, Vec3(0.1, 0.0, 0.0), Vec3::Zero()}};
   scenario.duration = 0.2;
+  scenario.parameters = test_support::paperParameters();
+  scenario.parameters.scheme = AvoidanceScheme::None;
   return scenario;
 }
 
@@ -105,7 +107,7 @@ TEST(Simulate, ConstantVelocityWithTheArmHeldKeepsTomConstant) {
 // recorded loads are those of the recorded state.
 void expectConsistentHistory(const Model& model, const Scenario& scenario, const Simulation& run) {
   const SimulationHistory& h = run.history;
-  const double dt = scenario.timeStep;
+  const double dt = scenario.parameters.period;
   for (int k = 0; k + 1 < h.samples(); ++k) {
     const Eigen::VectorXd rate = (h.q.col(k + 1) - h.q.col(k)) / dt;
     EXPECT_LT((rate - h.qd.col(k)).cwiseAbs().maxCoeff(), 1e-9) << "sample " << k;
@@ -119,7 +121,7 @@ void expectConsistentHistory(const Model& model, const Scenario& scenario, const
   Workspace ws = makeWorkspace(model);
   for (int k : {0, h.samples() / 3, h.samples() - 1}) {
     const State state = recordedState(scenario, h, k);
-    const Report& report = evaluate(run.model, state, ws);
+    const Report& report = evaluate(model, scenario.parameters, state, ws);
     for (int i = 0; i < model.axisCount(); ++i) EXPECT_NEAR(report.tom[i], h.tom(i, k), 1e-9);
     EXPECT_NEAR(report.sigma, h.sigma[static_cast<std::size_t>(k)], 1e-6);
   }
@@ -127,8 +129,8 @@ void expectConsistentHistory(const Model& model, const Scenario& scenario, const
 
 TEST(Simulate, RecordedRatesAndAccelerationsAreThoseOfTheIntegratedMotion) {
   const Model& model = paperRobot();
-  for (const Scenario& scenario : {paperCase(model, 3, AvoidanceScheme::ArmAdjustment),
-                                   paperCase(model, 2, AvoidanceScheme::ArmAdjustment)}) {
+  for (const Scenario& scenario : {paperCase(model, test_support::paperParameters(), 3, AvoidanceScheme::ArmAdjustment),
+                                   paperCase(model, test_support::paperParameters(), 2, AvoidanceScheme::ArmAdjustment)}) {
     Scenario shorter = scenario;
     shorter.duration = 0.3;
     SCOPED_TRACE(shorter.name);
@@ -184,20 +186,20 @@ TEST(Simulate, RatesAndPositionsStayWithinTheLimits) {
   scenario.duration = 1.0;
   scenario.arm.kind = ArmTaskKind::JointTrajectory;
   Eigen::VectorXd target = q0();
-  target[1] = model.joints[1].upperLimit;  // 0.52 rad in 0.1 s: 5.2 rad/s asked, 2 allowed
+  target[1] = model.joints()[1].upperLimit;  // 0.52 rad in 0.1 s: 5.2 rad/s asked, 2 allowed
   scenario.arm.waypoints = {{0.1, target}};
   const SimulationHistory h = simulate(model, scenario).history;
   double fastest = 0.0;
   for (int k = 0; k < h.samples(); ++k) {
     for (int i = 0; i < 6; ++i) {
-      EXPECT_LE(std::abs(h.qd(i, k)), model.joints[i].velocityLimit);
-      EXPECT_GE(h.q(i, k), model.joints[i].lowerLimit);
-      EXPECT_LE(h.q(i, k), model.joints[i].upperLimit);
+      EXPECT_LE(std::abs(h.qd(i, k)), model.joints()[i].velocityLimit);
+      EXPECT_GE(h.q(i, k), model.joints()[i].lowerLimit);
+      EXPECT_LE(h.q(i, k), model.joints()[i].upperLimit);
     }
     fastest = std::max(fastest, h.qd(1, k));
   }
-  EXPECT_EQ(fastest, model.joints[1].velocityLimit);
-  EXPECT_EQ(h.q(1, h.samples() - 1), model.joints[1].upperLimit);  // reached, not passed
+  EXPECT_EQ(fastest, model.joints()[1].velocityLimit);
+  EXPECT_EQ(h.q(1, h.samples() - 1), model.joints()[1].upperLimit);  // reached, not passed
 }
 
 TEST(Simulate, PlatformVelocityIsClampedToItsLimits) {
@@ -207,14 +209,14 @@ TEST(Simulate, PlatformVelocityIsClampedToItsLimits) {
   const Model& model = paperRobot();
   const SimulationHistory h = simulate(model, scenario).history;
   EXPECT_NEAR(h.platformVelocity(0, 100), 0.35, 1e-12);
-  EXPECT_EQ(h.platformVelocity(0, 1000), model.avoidance.platformVelocityMax.x());
+  EXPECT_EQ(h.platformVelocity(0, 1000), scenario.parameters.platformVelocityMax.x());
 }
 
 TEST(Simulate, AllocatesNothingPerStep) {
   if (!test_support::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting needs glibc and no AddressSanitizer";
   const Model& model = paperRobot();
-  for (const Scenario& preset : {paperCase(model, 2, AvoidanceScheme::ArmAdjustment),
-                                 paperCase(model, 4, AvoidanceScheme::ArmAndPlatform)}) {
+  for (const Scenario& preset : {paperCase(model, test_support::paperParameters(), 2, AvoidanceScheme::ArmAdjustment),
+                                 paperCase(model, test_support::paperParameters(), 4, AvoidanceScheme::ArmAndPlatform)}) {
     long counts[2] = {0, 0};
     const double durations[2] = {0.25, 1.0};
     for (int run = 0; run < 2; ++run) {
@@ -231,7 +233,7 @@ TEST(Simulate, AllocatesNothingPerStep) {
 
 TEST(ValidateScenario, NamesTheOffendingValue) {
   Scenario scenario = cruise();
-  scenario.timeStep = 0.0;
+  scenario.parameters.period = 0.0;
   EXPECT_NE(invalidMessage(scenario).find("time_step"), std::string::npos);
 
   scenario = cruise();
@@ -247,9 +249,11 @@ TEST(ValidateScenario, NamesTheOffendingValue) {
   scenario.platform.segments = {{0.0, Vec3(0.5, 0.0, 0.0), Vec3::Zero()}};
   EXPECT_NE(invalidMessage(scenario).find("platform[0].velocity[0]"), std::string::npos);
 
-  ScenarioOverrides overrides;
-  overrides.jointGains = std::vector<double>(5, 1e-4);
-  EXPECT_THROW((void)applyOverrides(paperRobot(), overrides), std::invalid_argument);
+  scenario = cruise();
+  scenario.parameters.jointGains = std::vector<double>(5, 1e-4);
+  EXPECT_NE(invalidMessage(scenario).find("gains.joints: has 5 values, the arm has 6 joints"),
+            std::string::npos)
+      << invalidMessage(scenario);
 }
 
 }  // namespace

@@ -29,8 +29,8 @@ std::vector<double> closedFormStaticTom(const Model& model, double mass, const V
                                         const Vec3& gravity) {
   std::vector<double> tom;
   for (int i = 0; i < model.axisCount(); ++i) {
-    const Vec3 o = axisDirection(model.polygon, i);
-    const double inside = signedDistanceToAxis(model.polygon, i, com.head<2>());
+    const Vec3 o = axisDirection(model.polygon(), i);
+    const double inside = signedDistanceToAxis(model.polygon(), i, com.head<2>());
     const double outwardGravity = gravity.x() * o.y() - gravity.y() * o.x();
     tom.push_back(mass * (gravity.z() * inside + com.z() * outwardGravity));
   }
@@ -39,7 +39,7 @@ std::vector<double> closedFormStaticTom(const Model& model, double mass, const V
 
 double momentScale(const Model& model, double mass, const Vec3& com) {
   double lever = 0.0;
-  for (const Vec2& vertex : model.polygon) {
+  for (const Vec2& vertex : model.polygon()) {
     lever = std::max(lever, (com - Vec3(vertex.x(), vertex.y(), 0.0)).norm());
   }
   return mass * kGravity * (1.0 + lever);
@@ -49,7 +49,7 @@ double momentScale(const Model& model, double mass, const Vec3& com) {
 // platform against its weight and the moment of it about O_R.
 void expectStaticsMatch(const Model& model, const State& state) {
   Workspace workspace = makeWorkspace(model);
-  const Report& report = evaluate(model, state, workspace);
+  const Report& report = evaluate(model, defaultParameters(model), state, workspace);
 
   const std::vector<BodyInM> bodies = bodiesInM(model, state.q, state.payload);
   const double mass = totalMass(bodies);
@@ -68,7 +68,7 @@ void expectStaticsMatch(const Model& model, const State& state) {
   for (const BodyInM& body : bodies) {
     if (!body.inArmSubtree) continue;
     armWeight += body.mass * gravity;
-    armMomentAboutR += (body.com - model.originR).cross(body.mass * gravity);
+    armMomentAboutR += (body.com - model.originR()).cross(body.mass * gravity);
   }
   EXPECT_TRUE(allNear(armWeight, report.baseForce, kRelativeTolerance * scale)) << "baseForce";
   EXPECT_TRUE(allNear(armMomentAboutR, report.baseMoment, kRelativeTolerance * scale))

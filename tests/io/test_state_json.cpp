@@ -25,7 +25,7 @@ constexpr const char* kFile = "s.json";
 // A two-joint arm (revolute within ±90°, prismatic within [-0.1, 0.5] m) on a square
 // platform; every rotation is the identity, so positions add up by hand.
 Model twoJointModel() {
-  Model model;
+  ModelDescription model;
   model.name = "two-joint";
   model.platformLink = "base";
   model.armRootLink = "arm_base";
@@ -59,8 +59,7 @@ Model twoJointModel() {
   for (const Vec2& vertex : model.polygon)
     model.wheels.push_back({"wheel", 0.1, Vec3(vertex.x(), vertex.y(), 0.0)});
   model.defaultPayload = {2.0, Vec3(0.0, 0.0, 0.1)};
-  finalizeModel(model);
-  return model;
+  return Model(std::move(model));
 }
 
 State parse(const std::string& text) { return parseStateJson(twoJointModel(), text, kFile); }
@@ -109,17 +108,17 @@ TEST(StateJson, KeysLeftOutAreZeroExceptThePayload) {
   EXPECT_EQ(state.slope, 0.0);
   EXPECT_EQ(state.heading, 0.0);
   EXPECT_EQ(state.toolWrench, Vec6::Zero());
-  EXPECT_EQ(state.payload.mass, model.defaultPayload.mass);
-  EXPECT_EQ(state.payload.com, model.defaultPayload.com);
+  EXPECT_EQ(state.payload.mass, model.defaultPayload().mass);
+  EXPECT_EQ(state.payload.com, model.defaultPayload().com);
 }
 
 TEST(StateJson, APayloadKeyLeftOutTakesTheDefault) {
   const Model model = twoJointModel();
   const State heavier = parseStateJson(model, R"({"payload": {"mass": 3}})", kFile);
   EXPECT_EQ(heavier.payload.mass, 3.0);
-  EXPECT_EQ(heavier.payload.com, model.defaultPayload.com);
+  EXPECT_EQ(heavier.payload.com, model.defaultPayload().com);
   const State moved = parseStateJson(model, R"({"payload": {"com": [1, 2, 3]}})", kFile);
-  EXPECT_EQ(moved.payload.mass, model.defaultPayload.mass);
+  EXPECT_EQ(moved.payload.mass, model.defaultPayload().mass);
   EXPECT_EQ(moved.payload.com, Vec3(1, 2, 3));
 }
 
@@ -262,8 +261,7 @@ void expectVector(const Json& value, const std::vector<double>& expected) {
 }
 
 TEST(ModelJson, DescribesTheRobotWithoutPayload) {
-  LoadedRobot robot;
-  robot.model = twoJointModel();
+  LoadedRobot robot(twoJointModel());
   robot.detected = {"platform: 'base', the URDF's root link"};
   robot.warnings = {{"robot.urdf", "link 'tool'", "no <inertial>"}};
   const Json json = Json::parse(modelJson(robot));
@@ -275,12 +273,12 @@ TEST(ModelJson, DescribesTheRobotWithoutPayload) {
   // Mass and COM by hand at q = 0 (all rotations identity): the shoulder body sits 0.1 above
   // O_R, the slide body 0.3 further along x; the payload is left out.
   const Model& m = robot.model;
-  const Vec3 shoulderOrigin = m.originR + Vec3(0.0, 0.0, 0.1);
+  const Vec3 shoulderOrigin = m.originR() + Vec3(0.0, 0.0, 0.1);
   const Vec3 slideOrigin = shoulderOrigin + Vec3(0.3, 0.0, 0.0);
   const double mass = 40.0 + 3.0 + 2.0 + 1.0;
   const Vec3 com =
-      (40.0 * m.platform.com + 3.0 * (m.originR + m.armRoot.com) +
-       2.0 * (shoulderOrigin + m.armBodies[0].com) + 1.0 * (slideOrigin + m.armBodies[1].com)) /
+      (40.0 * m.platform().com + 3.0 * (m.originR() + m.armRoot().com) +
+       2.0 * (shoulderOrigin + m.armBodies()[0].com) + 1.0 * (slideOrigin + m.armBodies()[1].com)) /
       mass;
   EXPECT_NEAR(json["mass"].get<double>(), mass, 1e-12);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(json["com"][k].get<double>(), com[k], 1e-12);
@@ -315,10 +313,10 @@ TEST(ModelJson, DescribesTheRobotWithoutPayload) {
 }
 
 TEST(ModelJson, WritesThePoseOfFrameMAsUrdfDoes) {
-  LoadedRobot robot;
-  robot.model = twoJointModel();
+  ModelDescription description = twoJointModel().description();
   const Vec3 rpy(0.1, -0.2, 0.3);
-  robot.model.platformToM = {fromRollPitchYaw(rpy), Vec3(0.01, 0.02, -0.1)};
+  description.platformToM = {fromRollPitchYaw(rpy), Vec3(0.01, 0.02, -0.1)};
+  const LoadedRobot robot(Model{description});
   const Json json = Json::parse(modelJson(robot));
   expectVector(json["frame_M"]["xyz"], Eigen::Vector3d(0.01, 0.02, -0.1));
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(json["frame_M"]["rpy"][k].get<double>(), rpy[k], 1e-12);
@@ -385,8 +383,8 @@ TEST(ReportJson, WritesEveryFieldOfTheReport) {
   // Axis i runs from polygon vertex i to vertex i + 1, the last one back to vertex 0.
   ASSERT_EQ(json["axes"].size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) {
-    expectVector(json["axes"][i][0], model.polygon[i]);
-    expectVector(json["axes"][i][1], model.polygon[(i + 1) % 4]);
+    expectVector(json["axes"][i][0], model.polygon()[i]);
+    expectVector(json["axes"][i][1], model.polygon()[(i + 1) % 4]);
   }
 }
 

@@ -51,8 +51,8 @@ Mat3 pointMassInertia(double mass, const Vec3& d) {
 
 // Arm body frames at q = 0 in frame M: [0] the arm root, [i] body i.
 std::vector<Pose> armFramesInM(const Model& model) {
-  std::vector<Pose> frames{{model.armRootRotation, model.originR}};
-  for (const ArmJoint& joint : model.joints)
+  std::vector<Pose> frames{{model.armRootRotation(), model.originR()}};
+  for (const ArmJoint& joint : model.joints())
     frames.push_back(frames.back().compose(joint.parentToJoint));
   return frames;
 }
@@ -71,10 +71,10 @@ struct MassSum {
 MassSum modelMassInM(const Model& model) {
   MassSum sum;
   const std::vector<Pose> frames = armFramesInM(model);
-  sum.add(model.platform.mass, model.platform.com);
-  sum.add(model.armRoot.mass, frames[0].apply(model.armRoot.com));
-  for (std::size_t i = 0; i < model.armBodies.size(); ++i) {
-    sum.add(model.armBodies[i].mass, frames[i + 1].apply(model.armBodies[i].com));
+  sum.add(model.platform().mass, model.platform().com);
+  sum.add(model.armRoot().mass, frames[0].apply(model.armRoot().com));
+  for (std::size_t i = 0; i < model.armBodies().size(); ++i) {
+    sum.add(model.armBodies()[i].mass, frames[i + 1].apply(model.armBodies()[i].com));
   }
   return sum;
 }
@@ -142,15 +142,15 @@ const Vec3 kMInBase(0.0, 0.0, -0.15);  // wheel contacts at z = -0.05 - 0.1, cen
 TEST(SmallWmm, DetectsPlatformWheelsArmAndTool) {
   const LoadedRobot robot = load(smallWmm());
   const Model& model = robot.model;
-  EXPECT_EQ(model.name, "small_wmm");
-  EXPECT_EQ(model.platformLink, "base_link");
-  EXPECT_EQ(model.armRootLink, "arm_base_link");
-  EXPECT_EQ(model.toolLink, "tool0");
+  EXPECT_EQ(model.name(), "small_wmm");
+  EXPECT_EQ(model.platformLink(), "base_link");
+  EXPECT_EQ(model.armRootLink(), "arm_base_link");
+  EXPECT_EQ(model.toolLink(), "tool0");
   ASSERT_EQ(model.jointCount(), 3);
-  EXPECT_EQ(model.joints[0].name, "joint1");
-  EXPECT_EQ(model.joints[1].name, "joint2");
-  EXPECT_EQ(model.joints[2].name, "joint3");
-  EXPECT_EQ(model.joints[2].type, JointType::Prismatic);
+  EXPECT_EQ(model.joints()[0].name, "joint1");
+  EXPECT_EQ(model.joints()[1].name, "joint2");
+  EXPECT_EQ(model.joints()[2].name, "joint3");
+  EXPECT_EQ(model.joints()[2].type, JointType::Prismatic);
   EXPECT_TRUE(robot.profilePath.empty());
   EXPECT_TRUE(robot.warnings.empty()) << robot.warnings.front().message;
 
@@ -195,19 +195,19 @@ TEST(SmallWmm, CollapsesLinksIntoTheBodiesTheyRideOn) {
   }
   platform.add(5.0, kBatteryCom - kMInBase);
   platform.add(0.3, kLidarCom - kMInBase);
-  EXPECT_NEAR(model.platform.mass, platform.mass, kTight);
-  EXPECT_TRUE(allNear(platform.com(), model.platform.com, kTight));
+  EXPECT_NEAR(model.platform().mass, platform.mass, kTight);
+  EXPECT_TRUE(allNear(platform.com(), model.platform().com, kTight));
 
   // Arm root and the first and last bodies: one link each, in their own frames.
-  EXPECT_NEAR(model.armRoot.mass, 2.0, kTight);
-  EXPECT_TRUE(allNear(Vec3(0.0, 0.0, 0.05), model.armRoot.com, kTight));
-  ASSERT_EQ(model.armBodies.size(), 3u);
-  EXPECT_NEAR(model.armBodies[0].mass, 1.5, kTight);
-  EXPECT_TRUE(allNear(Vec3(0.0, 0.0, 0.1), model.armBodies[0].com, kTight));
+  EXPECT_NEAR(model.armRoot().mass, 2.0, kTight);
+  EXPECT_TRUE(allNear(Vec3(0.0, 0.0, 0.05), model.armRoot().com, kTight));
+  ASSERT_EQ(model.armBodies().size(), 3u);
+  EXPECT_NEAR(model.armBodies()[0].mass, 1.5, kTight);
+  EXPECT_TRUE(allNear(Vec3(0.0, 0.0, 0.1), model.armBodies()[0].com, kTight));
   EXPECT_TRUE(allNear(Vec3(0.02, 0.02, 0.005).asDiagonal().toDenseMatrix(),
-                      model.armBodies[0].inertiaAboutCom, kTight));
-  EXPECT_NEAR(model.armBodies[2].mass, 0.5, kTight);
-  EXPECT_TRUE(allNear(Vec3(0.05, 0.0, 0.0), model.armBodies[2].com, kTight));
+                      model.armBodies()[0].inertiaAboutCom, kTight));
+  EXPECT_NEAR(model.armBodies()[2].mass, 0.5, kTight);
+  EXPECT_TRUE(allNear(Vec3(0.05, 0.0, 0.0), model.armBodies()[2].com, kTight));
 
   // Body 2: link2, whose inertial frame is pitched 90° (diag(0.01, 0.01, 0.001) becomes
   // diag(0.001, 0.01, 0.01) in the link frame), plus the camera fixed to it.
@@ -217,9 +217,9 @@ TEST(SmallWmm, CollapsesLinksIntoTheBodiesTheyRideOn) {
   const Mat3 inertia = Vec3(0.001, 0.01, 0.01).asDiagonal().toDenseMatrix() +
                        pointMassInertia(1.0, link2Com - com) + 0.0001 * Mat3::Identity() +
                        pointMassInertia(0.2, cameraCom - com);
-  EXPECT_NEAR(model.armBodies[1].mass, 1.2, kTight);
-  EXPECT_TRUE(allNear(com, model.armBodies[1].com, kTight));
-  EXPECT_TRUE(allNear(inertia, model.armBodies[1].inertiaAboutCom, 1e-15));
+  EXPECT_NEAR(model.armBodies()[1].mass, 1.2, kTight);
+  EXPECT_TRUE(allNear(com, model.armBodies()[1].com, kTight));
+  EXPECT_TRUE(allNear(inertia, model.armBodies()[1].inertiaAboutCom, 1e-15));
 }
 
 TEST(SmallWmm, JointsCarryTheirOriginsAxesAndLimits) {
@@ -228,53 +228,53 @@ TEST(SmallWmm, JointsCarryTheirOriginsAxesAndLimits) {
   const std::vector<Vec3> axes{Vec3::UnitZ(), Vec3::UnitY(),
                                Vec3::UnitX()};  // joint1's "0 0 2" normalized
   for (int i = 0; i < 3; ++i) {
-    SCOPED_TRACE(model.joints[i].name);
-    EXPECT_TRUE(allNear(origins[i], model.joints[i].parentToJoint.translation, kTight));
-    EXPECT_TRUE(allNear(Mat3::Identity(), model.joints[i].parentToJoint.rotation, kTight));
-    EXPECT_TRUE(allNear(axes[i], model.joints[i].axis, kTight));
+    SCOPED_TRACE(model.joints()[i].name);
+    EXPECT_TRUE(allNear(origins[i], model.joints()[i].parentToJoint.translation, kTight));
+    EXPECT_TRUE(allNear(Mat3::Identity(), model.joints()[i].parentToJoint.rotation, kTight));
+    EXPECT_TRUE(allNear(axes[i], model.joints()[i].axis, kTight));
   }
-  EXPECT_EQ(model.joints[0].lowerLimit, -3.0);
-  EXPECT_EQ(model.joints[0].upperLimit, 3.0);
-  EXPECT_EQ(model.joints[0].velocityLimit, 2.0);
-  EXPECT_EQ(model.joints[0].effortLimit, 50.0);
-  EXPECT_EQ(model.joints[1].lowerLimit, -1.5);
-  EXPECT_EQ(model.joints[1].upperLimit, 1.5);
-  EXPECT_EQ(model.joints[1].velocityLimit, kInf);  // velocity="0": unspecified
-  EXPECT_EQ(model.joints[1].effortLimit, kInf);
-  EXPECT_EQ(model.joints[2].lowerLimit, 0.0);
-  EXPECT_EQ(model.joints[2].upperLimit, 0.1);
-  EXPECT_EQ(model.joints[2].velocityLimit, 0.5);
+  EXPECT_EQ(model.joints()[0].lowerLimit, -3.0);
+  EXPECT_EQ(model.joints()[0].upperLimit, 3.0);
+  EXPECT_EQ(model.joints()[0].velocityLimit, 2.0);
+  EXPECT_EQ(model.joints()[0].effortLimit, 50.0);
+  EXPECT_EQ(model.joints()[1].lowerLimit, -1.5);
+  EXPECT_EQ(model.joints()[1].upperLimit, 1.5);
+  EXPECT_EQ(model.joints()[1].velocityLimit, kInf);  // velocity="0": unspecified
+  EXPECT_EQ(model.joints()[1].effortLimit, kInf);
+  EXPECT_EQ(model.joints()[2].lowerLimit, 0.0);
+  EXPECT_EQ(model.joints()[2].upperLimit, 0.1);
+  EXPECT_EQ(model.joints()[2].velocityLimit, 0.5);
 }
 
 TEST(SmallWmm, FrameMSitsOnTheGroundBetweenTheWheels) {
   const Model& model = load(smallWmm()).model;
-  EXPECT_TRUE(allNear(kMInBase, model.platformToM.translation, kTight));
-  EXPECT_TRUE(allNear(Mat3::Identity(), model.platformToM.rotation, kTight));
-  EXPECT_TRUE(allNear(Vec3(kArmBaseOrigin - kMInBase), model.originR, kTight));
-  EXPECT_TRUE(allNear(rotZ(kQuarterTurn), model.armRootRotation, kTight));
+  EXPECT_TRUE(allNear(kMInBase, model.platformToM().translation, kTight));
+  EXPECT_TRUE(allNear(Mat3::Identity(), model.platformToM().rotation, kTight));
+  EXPECT_TRUE(allNear(Vec3(kArmBaseOrigin - kMInBase), model.originR(), kTight));
+  EXPECT_TRUE(allNear(rotZ(kQuarterTurn), model.armRootRotation(), kTight));
 
   // Four contacts 0.1 m (the wheel radius) below the wheel centres, counterclockwise.
-  ASSERT_EQ(model.polygon.size(), 4u);
-  ASSERT_EQ(model.wheels.size(), 4u);
-  EXPECT_NEAR(twiceSignedArea(model.polygon), 2.0 * 0.4 * 0.5, kTight);
+  ASSERT_EQ(model.polygon().size(), 4u);
+  ASSERT_EQ(model.wheels().size(), 4u);
+  EXPECT_NEAR(twiceSignedArea(model.polygon()), 2.0 * 0.4 * 0.5, kTight);
   std::set<std::pair<double, double>> corners;
   for (std::size_t i = 0; i < 4; ++i) {
-    EXPECT_EQ(model.wheels[i].radius, 0.1);
-    EXPECT_NEAR(model.wheels[i].contact.z(), 0.0, kTight);
-    EXPECT_TRUE(allNear(model.wheels[i].contact.head<2>(), model.polygon[i], kTight));
-    corners.insert({std::round(model.polygon[i].x() * 1e9) / 1e9,
-                    std::round(model.polygon[i].y() * 1e9) / 1e9});
+    EXPECT_EQ(model.wheels()[i].radius, 0.1);
+    EXPECT_NEAR(model.wheels()[i].contact.z(), 0.0, kTight);
+    EXPECT_TRUE(allNear(model.wheels()[i].contact.head<2>(), model.polygon()[i], kTight));
+    corners.insert({std::round(model.polygon()[i].x() * 1e9) / 1e9,
+                    std::round(model.polygon()[i].y() * 1e9) / 1e9});
   }
   const std::set<std::pair<double, double>> expected{
       {0.2, 0.25}, {0.2, -0.25}, {-0.2, 0.25}, {-0.2, -0.25}};
   EXPECT_EQ(corners, expected);
-  EXPECT_TRUE(allNear(Vec2::Zero(), model.polygonCentroid, kTight));
+  EXPECT_TRUE(allNear(Vec2::Zero(), model.polygonCentroid(), kTight));
 }
 
 TEST(SmallWmm, ToolPoseInTheLastBody) {
   const Model& model = load(smallWmm()).model;
-  EXPECT_TRUE(allNear(Vec3(0.1, 0.0, 0.0), model.toolInLastBody.translation, kTight));
-  EXPECT_TRUE(allNear(rotY(kQuarterTurn), model.toolInLastBody.rotation, kTight));
+  EXPECT_TRUE(allNear(Vec3(0.1, 0.0, 0.0), model.toolInLastBody().translation, kTight));
+  EXPECT_TRUE(allNear(rotY(kQuarterTurn), model.toolInLastBody().rotation, kTight));
 }
 
 TEST(SmallWmm, DescriptionPlacesEveryLinkOnItsBody) {
@@ -316,20 +316,20 @@ TEST(Profile, OverridesEveryKey) {
 
   // Two arm joints: joint3 is held at zero, so link3 rides on body 2 and is the tool.
   ASSERT_EQ(model.jointCount(), 2);
-  EXPECT_EQ(model.toolLink, "link3");
+  EXPECT_EQ(model.toolLink(), "link3");
   const Vec3 link3Com(0.35, 0.0, 0.0);  // link3 origin (0.3, 0, 0) + 0.05 x, in link2's frame
-  EXPECT_NEAR(model.armBodies[1].mass, 1.7, kTight);
+  EXPECT_NEAR(model.armBodies()[1].mass, 1.7, kTight);
   EXPECT_TRUE(
       allNear(Vec3((1.0 * Vec3(0.15, 0, 0) + 0.2 * Vec3(0.1, 0, 0.05) + 0.5 * link3Com) / 1.7),
-              model.armBodies[1].com, kTight));
-  EXPECT_TRUE(allNear(Vec3(0.3, 0.0, 0.0), model.toolInLastBody.translation, kTight));
+              model.armBodies()[1].com, kTight));
+  EXPECT_TRUE(allNear(Vec3(0.3, 0.0, 0.0), model.toolInLastBody().translation, kTight));
 
   // Wheels named with a radius of 0.12 m; frame M 0.17 m below base_link, yawed 90°.
-  EXPECT_TRUE(allNear(Vec3(0.0, 0.0, -0.17), model.platformToM.translation, kTight));
-  EXPECT_TRUE(allNear(rotZ(kQuarterTurn), model.platformToM.rotation, kTight));
-  ASSERT_EQ(model.wheels.size(), 4u);
+  EXPECT_TRUE(allNear(Vec3(0.0, 0.0, -0.17), model.platformToM().translation, kTight));
+  EXPECT_TRUE(allNear(rotZ(kQuarterTurn), model.platformToM().rotation, kTight));
+  ASSERT_EQ(model.wheels().size(), 4u);
   std::set<std::pair<double, double>> corners;
-  for (const Wheel& wheel : model.wheels) {
+  for (const Wheel& wheel : model.wheels()) {
     EXPECT_EQ(wheel.radius, 0.12);
     EXPECT_NEAR(wheel.contact.z(), 0.0, kTight);
     corners.insert(
@@ -339,28 +339,28 @@ TEST(Profile, OverridesEveryKey) {
   const std::set<std::pair<double, double>> expected{
       {0.25, -0.2}, {-0.25, -0.2}, {0.25, 0.2}, {-0.25, 0.2}};
   EXPECT_EQ(corners, expected);
-  EXPECT_GT(twiceSignedArea(model.polygon), 0.0);
-  EXPECT_TRUE(allNear(Vec3(0.0, -0.1, 0.27), model.originR, kTight));
-  EXPECT_TRUE(allNear(Mat3::Identity(), model.armRootRotation, kTight));
+  EXPECT_GT(twiceSignedArea(model.polygon()), 0.0);
+  EXPECT_TRUE(allNear(Vec3(0.0, -0.1, 0.27), model.originR(), kTight));
+  EXPECT_TRUE(allNear(Mat3::Identity(), model.armRootRotation(), kTight));
 
   // Numbers.
-  EXPECT_EQ(model.defaultPayload.mass, 2.5);
-  EXPECT_TRUE(allNear(Vec3(0.0, 0.0, 0.05), model.defaultPayload.com, 0.0));
-  EXPECT_EQ(model.margins.tom1, -5.0);
-  EXPECT_EQ(model.margins.tom2, -300.0);
-  EXPECT_TRUE(allNear(std::vector<double>{0.001, 0.002}, model.avoidance.jointGains, 0.0));
-  EXPECT_TRUE(allNear(Vec3(0.1, 0.2, 0.3), model.avoidance.platformGains, 0.0));
-  EXPECT_TRUE(allNear(Vec3(-0.2, -0.1, -0.5), model.avoidance.platformVelocityMin, 0.0));
-  EXPECT_TRUE(allNear(Vec3(0.3, 0.1, 0.5), model.avoidance.platformVelocityMax, 0.0));
-  EXPECT_EQ(model.joints[0].lowerLimit, -1.0);
-  EXPECT_EQ(model.joints[0].upperLimit, 1.0);
-  EXPECT_EQ(model.joints[1].lowerLimit, -0.5);
-  EXPECT_EQ(model.joints[1].upperLimit, 0.7);
-  EXPECT_EQ(model.joints[0].velocityLimit, 1.5);
-  EXPECT_EQ(model.joints[1].velocityLimit, 1.5);
-  EXPECT_EQ(model.joints[0].effortLimit, 50.0);  // not in the profile: the URDF's
-  EXPECT_EQ(model.terrain.rollingFriction, 0.03);
-  EXPECT_EQ(model.terrain.tractionCoefficient, 0.8);
+  EXPECT_EQ(model.defaultPayload().mass, 2.5);
+  EXPECT_TRUE(allNear(Vec3(0.0, 0.0, 0.05), model.defaultPayload().com, 0.0));
+  EXPECT_EQ(robot.parameters.margins.tom1, -5.0);
+  EXPECT_EQ(robot.parameters.margins.tom2, -300.0);
+  EXPECT_TRUE(allNear(std::vector<double>{0.001, 0.002}, robot.parameters.jointGains, 0.0));
+  EXPECT_TRUE(allNear(Vec3(0.1, 0.2, 0.3), robot.parameters.platformGains, 0.0));
+  EXPECT_TRUE(allNear(Vec3(-0.2, -0.1, -0.5), robot.parameters.platformVelocityMin, 0.0));
+  EXPECT_TRUE(allNear(Vec3(0.3, 0.1, 0.5), robot.parameters.platformVelocityMax, 0.0));
+  EXPECT_EQ(model.joints()[0].lowerLimit, -1.0);
+  EXPECT_EQ(model.joints()[0].upperLimit, 1.0);
+  EXPECT_EQ(model.joints()[1].lowerLimit, -0.5);
+  EXPECT_EQ(model.joints()[1].upperLimit, 0.7);
+  EXPECT_EQ(model.joints()[0].velocityLimit, 1.5);
+  EXPECT_EQ(model.joints()[1].velocityLimit, 1.5);
+  EXPECT_EQ(model.joints()[0].effortLimit, 50.0);  // not in the profile: the URDF's
+  EXPECT_EQ(robot.parameters.terrain.rollingFriction, 0.03);
+  EXPECT_EQ(robot.parameters.terrain.tractionCoefficient, 0.8);
 }
 
 TEST(Profile, TriangleSupportPolygonCentresFrameM) {
@@ -369,15 +369,15 @@ TEST(Profile, TriangleSupportPolygonCentresFrameM) {
   // A triangle's area centroid is the mean of its corners.
   const std::vector<Vec3> corners{{0.3, 0.0, -0.15}, {-0.2, 0.25, -0.15}, {-0.2, -0.25, -0.15}};
   const Vec3 centroid = (corners[0] + corners[1] + corners[2]) / 3.0;
-  EXPECT_TRUE(allNear(centroid, model.platformToM.translation, kTight));
-  ASSERT_EQ(model.polygon.size(), 3u);
-  ASSERT_EQ(model.wheels.size(), 3u);
+  EXPECT_TRUE(allNear(centroid, model.platformToM().translation, kTight));
+  ASSERT_EQ(model.polygon().size(), 3u);
+  ASSERT_EQ(model.wheels().size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_TRUE(allNear(Vec2((corners[i] - centroid).head<2>()), model.polygon[i], kTight));
-    EXPECT_EQ(model.wheels[i].radius, 0.0);
-    EXPECT_TRUE(model.wheels[i].link.empty());
+    EXPECT_TRUE(allNear(Vec2((corners[i] - centroid).head<2>()), model.polygon()[i], kTight));
+    EXPECT_EQ(model.wheels()[i].radius, 0.0);
+    EXPECT_TRUE(model.wheels()[i].link.empty());
   }
-  EXPECT_TRUE(allNear(Vec2::Zero(), model.polygonCentroid, kTight));
+  EXPECT_TRUE(allNear(Vec2::Zero(), model.polygonCentroid(), kTight));
   // Platform, arm, tool and frame M still detected; the wheels not.
   ASSERT_EQ(robot.detected.size(), 4u);
   EXPECT_EQ(robot.detected[0].rfind("platform:", 0), 0u);
@@ -387,7 +387,8 @@ TEST(Profile, TriangleSupportPolygonCentresFrameM) {
 }
 
 TEST(Profile, PentagonKeepsItsOrderAndPerJointValues) {
-  const Model& model = load(smallWmm(), testModel("small_wmm/pentagon.profile.json")).model;
+  const LoadedRobot robot = load(smallWmm(), testModel("small_wmm/pentagon.profile.json"));
+  const Model& model = robot.model;
   const std::vector<Vec2> corners{
       {0.3, 0.0}, {0.1, 0.28}, {-0.25, 0.18}, {-0.25, -0.18}, {0.1, -0.28}};
   // Area centroid by a fan of triangles from corner 0: each triangle's centroid weighted by its
@@ -403,14 +404,14 @@ TEST(Profile, PentagonKeepsItsOrderAndPerJointValues) {
   }
   const Vec2 centroid = weighted / area;
   EXPECT_TRUE(
-      allNear(Vec3(centroid.x(), centroid.y(), -0.15), model.platformToM.translation, kTight));
-  ASSERT_EQ(model.polygon.size(), 5u);
+      allNear(Vec3(centroid.x(), centroid.y(), -0.15), model.platformToM().translation, kTight));
+  ASSERT_EQ(model.polygon().size(), 5u);
   for (std::size_t i = 0; i < 5; ++i)
-    EXPECT_TRUE(allNear(Vec2(corners[i] - centroid), model.polygon[i], kTight));
-  EXPECT_TRUE(allNear(std::vector<double>{0.002, 0.002, 0.002}, model.avoidance.jointGains, 0.0));
-  EXPECT_EQ(model.joints[0].velocityLimit, 1.0);
-  EXPECT_EQ(model.joints[1].velocityLimit, 2.0);
-  EXPECT_EQ(model.joints[2].velocityLimit, 0.3);
+    EXPECT_TRUE(allNear(Vec2(corners[i] - centroid), model.polygon()[i], kTight));
+  EXPECT_TRUE(allNear(std::vector<double>{0.002, 0.002, 0.002}, robot.parameters.jointGains, 0.0));
+  EXPECT_EQ(model.joints()[0].velocityLimit, 1.0);
+  EXPECT_EQ(model.joints()[1].velocityLimit, 2.0);
+  EXPECT_EQ(model.joints()[2].velocityLimit, 0.3);
 }
 
 TEST(Profile, BesideTheUrdfIsFoundByName) {
@@ -426,14 +427,14 @@ TEST(Profile, ArmRootThatIsThePlatformLeavesItsMassOnThePlatform) {
       folder.write("plate.profile.json",
                    R"({"support_polygon": [[0.2, 0, 0], [-0.1, 0.2, 0], [-0.1, -0.2, 0]]})");
   const Model& model = load(testModel("bad/no_wheels.urdf"), profile).model;
-  EXPECT_EQ(model.platformLink, "base_link");
-  EXPECT_EQ(model.armRootLink, "base_link");
-  EXPECT_EQ(model.armRoot.mass, 0.0);
-  EXPECT_NEAR(model.platform.mass, 3.0, kTight);
-  EXPECT_TRUE(allNear(Vec3(0.0, 0.0, 0.1), model.joints[0].parentToJoint.translation, kTight));
-  EXPECT_TRUE(allNear(Vec3(0.0, 0.0, 0.3), model.joints[1].parentToJoint.translation, kTight));
-  EXPECT_EQ(model.toolLink, "link2");
-  EXPECT_EQ(model.armBodies[1].mass, 0.0);
+  EXPECT_EQ(model.platformLink(), "base_link");
+  EXPECT_EQ(model.armRootLink(), "base_link");
+  EXPECT_EQ(model.armRoot().mass, 0.0);
+  EXPECT_NEAR(model.platform().mass, 3.0, kTight);
+  EXPECT_TRUE(allNear(Vec3(0.0, 0.0, 0.1), model.joints()[0].parentToJoint.translation, kTight));
+  EXPECT_TRUE(allNear(Vec3(0.0, 0.0, 0.3), model.joints()[1].parentToJoint.translation, kTight));
+  EXPECT_EQ(model.toolLink(), "link2");
+  EXPECT_EQ(model.armBodies()[1].mass, 0.0);
 }
 
 // --- warnings ---
@@ -456,7 +457,7 @@ TEST(Warnings, SuspiciousInertiasFloatingJointsAndMissingMeshesLoad) {
     EXPECT_EQ(w.file, testModel("inertia_warnings/inertia_warnings.urdf"));
 
   // The floating link rides on the platform as if fixed.
-  EXPECT_NEAR(robot.model.platform.mass, 0.5, kTight);
+  EXPECT_NEAR(robot.model.platform().mass, 0.5, kTight);
   // Visuals: named and inline materials, scale, nothing resolved for a missing mesh.
   const LinkDescription& base = describedLink(robot, "base_link");
   ASSERT_EQ(base.visuals.size(), 2u);
@@ -466,8 +467,8 @@ TEST(Warnings, SuspiciousInertiasFloatingJointsAndMissingMeshesLoad) {
   EXPECT_EQ(base.visuals[0].meshUri, "missing/base.stl");
   EXPECT_TRUE(base.visuals[0].meshPath.empty());
   // The continuous joint1 is an arm joint without limits.
-  EXPECT_EQ(robot.model.joints[0].lowerLimit, -kInf);
-  EXPECT_EQ(robot.model.joints[0].upperLimit, kInf);
+  EXPECT_EQ(robot.model.joints()[0].lowerLimit, -kInf);
+  EXPECT_EQ(robot.model.joints()[0].upperLimit, kInf);
 }
 
 // --- mesh paths ---
@@ -553,8 +554,8 @@ TEST(BuiltinModels, PaperRobotNamesItsAxesAsThePaper) {
   EXPECT_EQ(model.axisName(2), "TOA43");
   EXPECT_EQ(model.axisName(3), "TOA31");
   // TOA12 is the front axis: both of its contacts at x = +L/2.
-  EXPECT_DOUBLE_EQ(model.polygon[0].x(), 0.255);
-  EXPECT_DOUBLE_EQ(model.polygon[1].x(), 0.255);
+  EXPECT_DOUBLE_EQ(model.polygon()[0].x(), 0.255);
+  EXPECT_DOUBLE_EQ(model.polygon()[1].x(), 0.255);
 }
 
 TEST(BuiltinModels, FoundByFolderName) {

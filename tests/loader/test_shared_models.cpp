@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -82,14 +83,14 @@ class SharedModels : public ::testing::TestWithParam<SharedModel> {
     options.urdfPath = urdfPath_;
     if (!GetParam().profile.empty())
       options.profilePath = std::string(TIPOVER_TEST_MODELS_DIR) + "/" + GetParam().profile;
-    robot_ = loadRobot(options);
+    robot_.emplace(loadRobot(options));
     std::string warnings;
-    for (const LoadWarning& w : robot_.warnings) warnings += w.element + ": " + w.message + "; ";
+    for (const LoadWarning& w : robot_->warnings) warnings += w.element + ": " + w.message + "; ";
     RecordProperty("warnings", warnings);
   }
 
   std::string urdfPath_;
-  LoadedRobot robot_;
+  std::optional<LoadedRobot> robot_;  // loaded in SetUp
 };
 
 TEST_P(SharedModels, MassComAndInertiaEqualTheSumOverInertials) {
@@ -106,22 +107,22 @@ TEST_P(SharedModels, MassComAndInertiaEqualTheSumOverInertials) {
   }
 
   // The model: every body at q = 0, brought into the URDF root frame through frame M.
-  const Model& model = robot_.model;
-  const Frame& platform = frames.at(model.platformLink);
+  const Model& model = robot_->model;
+  const Frame& platform = frames.at(model.platformLink());
   auto inRoot = [&](const Vec3& pInPlatform) {
     return toVec3(platform.apply(urdf::Vector3(pInPlatform.x(), pInPlatform.y(), pInPlatform.z())));
   };
-  std::vector<Pose> bodies{{model.armRootRotation, model.originR}};  // in M
-  for (const ArmJoint& joint : model.joints)
+  std::vector<Pose> bodies{{model.armRootRotation(), model.originR()}};  // in M
+  for (const ArmJoint& joint : model.joints())
     bodies.push_back(bodies.back().compose(joint.parentToJoint));
-  double modelMass = model.platform.mass + model.armRoot.mass;
+  double modelMass = model.platform().mass + model.armRoot().mass;
   Vec3 modelMoment =
-      model.platform.mass * inRoot(model.platformToM.apply(model.platform.com)) +
-      model.armRoot.mass * inRoot(model.platformToM.apply(bodies[0].apply(model.armRoot.com)));
-  for (std::size_t i = 0; i < model.armBodies.size(); ++i) {
-    const RigidBodyInertia& body = model.armBodies[i];
+      model.platform().mass * inRoot(model.platformToM().apply(model.platform().com)) +
+      model.armRoot().mass * inRoot(model.platformToM().apply(bodies[0].apply(model.armRoot().com)));
+  for (std::size_t i = 0; i < model.armBodies().size(); ++i) {
+    const RigidBodyInertia& body = model.armBodies()[i];
     modelMass += body.mass;
-    modelMoment += body.mass * inRoot(model.platformToM.apply(bodies[i + 1].apply(body.com)));
+    modelMoment += body.mass * inRoot(model.platformToM().apply(bodies[i + 1].apply(body.com)));
   }
 
   ASSERT_GT(mass, 0.0);
@@ -141,19 +142,19 @@ TEST_P(SharedModels, MassComAndInertiaEqualTheSumOverInertials) {
     const Vec3 c = toVec3(frames.at(name).apply(in.origin.position));
     inertia += rotation * principal * rotation.transpose() + pointMassInertia(in.mass, c - com);
   }
-  const Mat3 platformRotation = toMat3(platform.rotation) * model.platformToM.rotation;
+  const Mat3 platformRotation = toMat3(platform.rotation) * model.platformToM().rotation;
   auto bodyInertia = [&](const RigidBodyInertia& body, const Mat3& rotationInM,
                          const Vec3& comInM) {
     const Mat3 rotation = platformRotation * rotationInM;
-    const Vec3 c = inRoot(model.platformToM.apply(comInM));
+    const Vec3 c = inRoot(model.platformToM().apply(comInM));
     return Mat3(rotation * body.inertiaAboutCom * rotation.transpose() +
                 pointMassInertia(body.mass, c - com));
   };
   Mat3 modelInertia =
-      bodyInertia(model.platform, Mat3::Identity(), model.platform.com) +
-      bodyInertia(model.armRoot, bodies[0].rotation, bodies[0].apply(model.armRoot.com));
-  for (std::size_t i = 0; i < model.armBodies.size(); ++i) {
-    const RigidBodyInertia& body = model.armBodies[i];
+      bodyInertia(model.platform(), Mat3::Identity(), model.platform().com) +
+      bodyInertia(model.armRoot(), bodies[0].rotation, bodies[0].apply(model.armRoot().com));
+  for (std::size_t i = 0; i < model.armBodies().size(); ++i) {
+    const RigidBodyInertia& body = model.armBodies()[i];
     modelInertia += bodyInertia(body, bodies[i + 1].rotation, bodies[i + 1].apply(body.com));
   }
   EXPECT_TRUE(allNear(inertia, modelInertia, 1e-12 * inertia.norm()));
@@ -161,7 +162,7 @@ TEST_P(SharedModels, MassComAndInertiaEqualTheSumOverInertials) {
 
 TEST_P(SharedModels, EveryMeshResolves) {
   int meshes = 0;
-  for (const LinkDescription& link : robot_.description.links) {
+  for (const LinkDescription& link : robot_->description.links) {
     for (const VisualGeometry& visual : link.visuals) {
       if (visual.kind != VisualGeometry::Kind::Mesh) continue;
       ++meshes;
@@ -170,7 +171,7 @@ TEST_P(SharedModels, EveryMeshResolves) {
     }
   }
   EXPECT_GT(meshes, 0);
-  for (const LoadWarning& w : robot_.warnings)
+  for (const LoadWarning& w : robot_->warnings)
     EXPECT_FALSE(w.message.find("not found") != std::string::npos) << w.message;
 }
 
@@ -195,11 +196,11 @@ TEST(HuskyUr5, DetectsWheelsArmAndSupportPolygon) {
   const LoadedRobot robot = loadRobot(options);
   const Model& model = robot.model;
   EXPECT_TRUE(robot.profilePath.empty());
-  EXPECT_EQ(model.platformLink, "base_link");
-  EXPECT_EQ(model.armRootLink, "ur5_arm_base_link");
+  EXPECT_EQ(model.platformLink(), "base_link");
+  EXPECT_EQ(model.armRootLink(), "ur5_arm_base_link");
   ASSERT_EQ(model.jointCount(), 6);
-  EXPECT_EQ(model.joints.front().name, "ur5_arm_shoulder_pan_joint");
-  EXPECT_EQ(model.joints.back().name, "ur5_arm_wrist_3_joint");
+  EXPECT_EQ(model.joints().front().name, "ur5_arm_shoulder_pan_joint");
+  EXPECT_EQ(model.joints().back().name, "ur5_arm_wrist_3_joint");
 
   // Truth from the URDF: wheel joint origins and the collision cylinders' radius.
   const urdf::ModelInterfaceSharedPtr urdfModel = urdf::parseURDFFile(urdf);
@@ -217,18 +218,18 @@ TEST(HuskyUr5, DetectsWheelsArmAndSupportPolygon) {
   Vec3 centre = Vec3::Zero();
   for (const Vec3& c : contacts) centre += c / 4.0;  // a rectangle's centroid is its corners' mean
 
-  EXPECT_TRUE(allNear(centre, model.platformToM.translation, 1e-12));
-  ASSERT_EQ(model.polygon.size(), 4u);
+  EXPECT_TRUE(allNear(centre, model.platformToM().translation, 1e-12));
+  ASSERT_EQ(model.polygon().size(), 4u);
   for (const Vec3& c : contacts) {
     bool found = false;
-    for (const Vec2& vertex : model.polygon)
+    for (const Vec2& vertex : model.polygon())
       found = found || (vertex - (c - centre).head<2>()).norm() < 1e-12;
     EXPECT_TRUE(found) << "no polygon vertex at " << (c - centre).transpose();
   }
   double twiceArea = 0.0;
   for (std::size_t i = 0; i < 4; ++i) {
-    const Vec2& a = model.polygon[i];
-    const Vec2& b = model.polygon[(i + 1) % 4];
+    const Vec2& a = model.polygon()[i];
+    const Vec2& b = model.polygon()[(i + 1) % 4];
     twiceArea += a.x() * b.y() - b.x() * a.y();
   }
   EXPECT_GT(twiceArea, 0.0);  // counterclockwise

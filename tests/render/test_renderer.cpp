@@ -72,7 +72,6 @@ class RendererTest : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!context_.valid()) GTEST_SKIP() << "OSMesa could not create an OpenGL 2.1 context";
-    robot_ = loadRobot({builtinModelUrdf("paper-wmm"), "", {}});
     state_ = readStateFile(robot_.model, std::string(TIPOVER_SOURCE_MODELS_DIR) + "/paper-wmm/states/q0-rest.json");
     ws_ = makeWorkspace(robot_.model);
     renderer_ = std::make_unique<SceneRenderer>(&OffscreenContext::resolve);
@@ -83,9 +82,9 @@ class RendererTest : public ::testing::Test {
 
   // Evaluates the state, builds the scene and draws it from straight above the polygon.
   Scene drawFromAbove(bool withRobot) {
-    evaluate(robot_.model, state_, ws_);
+    evaluate(robot_.model, robot_.parameters, state_, ws_);
     computeBodyPoses(robot_.model, state_, ws_);
-    Scene scene = buildScene(robot_, state_, ws_);
+    Scene scene = buildScene(robot_, robot_.parameters, state_, ws_);
     if (!withRobot) scene.shapes.clear();
     camera_ = Camera::framing(Eigen::Vector3f(0, 0, 0), 0.45f, Camera::Preset::Top);
     renderer_->render(scene, meshes_, camera_, kSize, kSize);
@@ -97,20 +96,20 @@ class RendererTest : public ::testing::Test {
 
   // Where a point of frame M lands on the image.
   Eigen::Vector2f pixelOf(const Vec3& pointInM) const {
-    const Eigen::Vector3f world = vehicleInWorld(state_).apply(pointInM).cast<float>();
+    const Eigen::Vector3f world = vehicleInWorld(state_.slope, state_.heading).apply(pointInM).cast<float>();
     const auto at = camera_.project(world, kSize, kSize);
     EXPECT_TRUE(at.has_value());
     return at.value_or(Eigen::Vector2f::Zero());
   }
 
   Eigen::Vector2f axisMiddle(int axis) const {
-    const auto& polygon = robot_.model.polygon;
+    const auto& polygon = robot_.model.polygon();
     const Vec2 middle = 0.5 * (polygon[axis] + polygon[(axis + 1) % polygon.size()]);
     return pixelOf(Vec3(middle.x(), middle.y(), 0.0));
   }
 
   OffscreenContext context_;
-  LoadedRobot robot_;
+  LoadedRobot robot_ = loadRobot({builtinModelUrdf("paper-wmm"), "", {}});
   State state_;
   Workspace ws_;
   MeshLibrary meshes_;
@@ -147,8 +146,8 @@ TEST_F(RendererTest, RobotIsDrawnOverItsPlatformAndArmBase) {
   drawFromAbove(true);
   // Seen from above, the arm's base casting and joint 1 at O_R are Staubli orange, the chassis
   // behind it is grey, and the ground beyond the bumper is not the robot.
-  EXPECT_TRUE(isStaubliOrange(context_.colorAt(pixelOf(robot_.model.originR))))
-      << context_.colorAt(pixelOf(robot_.model.originR)).transpose();
+  EXPECT_TRUE(isStaubliOrange(context_.colorAt(pixelOf(robot_.model.originR()))))
+      << context_.colorAt(pixelOf(robot_.model.originR())).transpose();
   const Eigen::Vector3f chassis = context_.colorAt(pixelOf(Vec3(-0.18, 0.0, 0.385)));
   EXPECT_LT((chassis - Eigen::Vector3f(chassis.x(), chassis.x(), chassis.x())).cwiseAbs().maxCoeff(), 0.05f)
       << "chassis should be grey: " << chassis.transpose();
@@ -159,7 +158,7 @@ TEST_F(RendererTest, AnAxisTurnsFromAmberToGreenWhenItsTomDropsBelowTom2) {
   // Flat: the right axis TOA31 carries −517 N·m, inside the trigger band. (The robot is left
   // out: at q0 the arm hides part of that axis from above.)
   drawFromAbove(false);
-  ASSERT_GT(ws_.report.tom[3], robot_.model.margins.tom2);
+  ASSERT_GT(ws_.report.tom[3], robot_.parameters.margins.tom2);
   expectColor(context_.colorAt(axisMiddle(3)), axisColor(AxisState::TriggerBand), "right axis, flat");
 
   // A 10° slope with the uphill side on the right (heading 90°) loads the left wheels and
@@ -167,7 +166,7 @@ TEST_F(RendererTest, AnAxisTurnsFromAmberToGreenWhenItsTomDropsBelowTom2) {
   state_.slope = 10.0 * kPi / 180.0;
   state_.heading = 90.0 * kPi / 180.0;
   drawFromAbove(false);
-  ASSERT_LT(ws_.report.tom[3], robot_.model.margins.tom2);
+  ASSERT_LT(ws_.report.tom[3], robot_.parameters.margins.tom2);
   expectColor(context_.colorAt(axisMiddle(3)), axisColor(AxisState::Safe), "right axis, 10 deg slope");
 }
 
@@ -181,9 +180,9 @@ TEST(SharedModelRendering, HuskyUr5DrawsItsColladaMeshes) {
   const LoadedRobot robot = loadRobot({urdf.string(), "", {root.string()}});
   const State state = makeState(robot.model);
   Workspace ws = makeWorkspace(robot.model);
-  evaluate(robot.model, state, ws);
+  evaluate(robot.model, robot.parameters, state, ws);
   computeBodyPoses(robot.model, state, ws);
-  const Scene scene = buildScene(robot, state, ws);
+  const Scene scene = buildScene(robot, robot.parameters, state, ws);
   int meshShapes = 0;
   for (const SceneShape& shape : scene.shapes) meshShapes += shape.kind == SceneShape::Kind::Mesh;
   EXPECT_GT(meshShapes, 5);

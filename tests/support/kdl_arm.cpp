@@ -33,33 +33,33 @@ KDL::RigidBodyInertia toKdl(const RigidBodyInertia& body) {
 
 KDL::Chain kdlArmChain(const Model& model, const Payload& payload, bool withVirtualBase) {
   KDL::Chain chain;
-  const KDL::Frame rootInR(toKdl(model.armRootRotation),
+  const KDL::Frame rootInR(toKdl(model.armRootRotation()),
                            KDL::Vector::Zero());  // body 0 sits at O_R
   if (withVirtualBase) {
     for (const auto type : {KDL::Joint::TransX, KDL::Joint::TransY, KDL::Joint::TransZ,
                             KDL::Joint::RotX, KDL::Joint::RotY}) {
       chain.addSegment(KDL::Segment(KDL::Joint(type)));
     }
-    chain.addSegment(KDL::Segment(model.armRootLink, KDL::Joint(KDL::Joint::RotZ), rootInR,
-                                  toKdl(model.armRoot)));
+    chain.addSegment(KDL::Segment(model.armRootLink(), KDL::Joint(KDL::Joint::RotZ), rootInR,
+                                  toKdl(model.armRoot())));
   } else {
-    chain.addSegment(KDL::Segment(model.armRootLink, KDL::Joint(KDL::Joint::Fixed), rootInR,
-                                  toKdl(model.armRoot)));
+    chain.addSegment(KDL::Segment(model.armRootLink(), KDL::Joint(KDL::Joint::Fixed), rootInR,
+                                  toKdl(model.armRoot())));
   }
 
   // Each arm joint turns (or slides) its body about its axis through the joint frame, placed
   // by parentToJoint in the parent body: the joint's origin and axis go in the parent's frame,
   // the segment's tip is the body frame.
   for (int i = 0; i < model.jointCount(); ++i) {
-    const ArmJoint& joint = model.joints[static_cast<std::size_t>(i)];
+    const ArmJoint& joint = model.joints()[static_cast<std::size_t>(i)];
     const KDL::Frame parentToJoint = toKdl(joint.parentToJoint);
     const KDL::Joint::JointType type =
         joint.type == JointType::Revolute ? KDL::Joint::RotAxis : KDL::Joint::TransAxis;
     const KDL::Joint kdlJoint(joint.name, parentToJoint.p, parentToJoint.M * kdlVector(joint.axis),
                               type);
-    KDL::RigidBodyInertia inertia = toKdl(model.armBodies[static_cast<std::size_t>(i)]);
+    KDL::RigidBodyInertia inertia = toKdl(model.armBodies()[static_cast<std::size_t>(i)]);
     if (i + 1 == model.jointCount()) {
-      const Vec3 payloadCom = model.toolInLastBody.apply(payload.com);
+      const Vec3 payloadCom = model.toolInLastBody().apply(payload.com);
       inertia = inertia + KDL::RigidBodyInertia(payload.mass, kdlVector(payloadCom));
     }
     chain.addSegment(KDL::Segment(joint.name, kdlJoint, parentToJoint, inertia));
@@ -71,7 +71,7 @@ std::vector<KDL::Wrench> kdlExternalWrenches(const KDL::Chain& chain, const Mode
                                              const Vec6& toolWrench) {
   std::vector<KDL::Wrench> wrenches(chain.getNrOfSegments(), KDL::Wrench::Zero());
   const KDL::Wrench onTool(kdlVector(toolWrench.head<3>()), kdlVector(toolWrench.tail<3>()));
-  wrenches.back() = toKdl(model.toolInLastBody) * onTool;  // into the last body, about its origin
+  wrenches.back() = toKdl(model.toolInLastBody()) * onTool;  // into the last body, about its origin
   return wrenches;
 }
 

@@ -19,5 +19,7 @@ inline const LoadedRobot& loadedPaperRobot() {
 }
 
 inline const Model& paperRobot() { return loadedPaperRobot().model; }
+// Its profile's parameters (margins, gains, limits, terrain).
+inline const Parameters& paperParameters() { return loadedPaperRobot().parameters; }
 
 }  // namespace tipover::test_support

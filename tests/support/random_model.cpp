@@ -62,8 +62,8 @@ ArmJoint makeJoint(int index, JointType type, const Pose& parentToJoint, const V
   return joint;
 }
 
-// Names, wheels, payload and gains shared by every random model; then finalizeModel.
-void completeModel(Model& model) {
+// Names, wheels and payload shared by every random model; then the Model.
+Model completeModel(ModelDescription& model) {
   model.name = "random";
   model.platformLink = "base_link";
   model.armRootLink = "arm_base";
@@ -76,8 +76,7 @@ void completeModel(Model& model) {
     model.wheels.push_back(wheel);
   }
   model.defaultPayload = {1.0, Vec3(0.0, 0.0, 0.05)};
-  model.avoidance.jointGains.assign(model.joints.size(), 1e-4);
-  finalizeModel(model);
+  return Model(std::move(model));
 }
 
 // Sorted angles in [0, span) with every gap (the wrap-around one when `wrap`) at least
@@ -107,7 +106,7 @@ Mat3 boxInertia(double mass, const Vec3& size) {
 }
 
 Model randomModel(Rng& rng) {
-  Model model;
+  ModelDescription model;
 
   // Platform: a box lifted above the ground, inertia turned arbitrarily.
   const Vec3 platformSize = uniformVector(rng, Vec3(0.6, 0.4, 0.2), Vec3(1.4, 1.0, 0.5));
@@ -144,15 +143,14 @@ Model randomModel(Rng& rng) {
     model.polygon.push_back(centre + turn * Vec2(semiX * std::cos(angle), semiY * std::sin(angle)));
   }
 
-  completeModel(model);
-  return model;
+  return completeModel(model);
 }
 
-SymmetricModel randomSymmetricModel(Rng& rng) {
-  SymmetricModel symmetric;
-  Model& model = symmetric.model;
+namespace {
 
-  // Every pose keeps y = 0 and turns about y only; every inertia has I_xy = I_yz = 0.
+// Every pose keeps y = 0 and turns about y only; every inertia has I_xy = I_yz = 0. Fills
+// `model`'s bodies and arm, and the joints' mirror signs.
+void randomSymmetricArm(Rng& rng, ModelDescription& model, std::vector<double>& jointMirrorSign) {
   const Vec3 platformSize = uniformVector(rng, Vec3(0.6, 0.4, 0.2), Vec3(1.4, 1.0, 0.5));
   model.platform.mass = uniform(rng, 20.0, 150.0);
   model.platform.com = Vec3(uniform(rng, -0.1, 0.1), 0.0,
@@ -187,12 +185,14 @@ SymmetricModel randomSymmetricModel(Rng& rng) {
     model.joints.push_back(makeJoint(i, type, symmetricPose(0.3), axis));
     model.armBodies.push_back(symmetricBody(0.3, 8.0));
     const bool keepsSign = (type == JointType::Revolute) == alongY;
-    symmetric.jointMirrorSign.push_back(keepsSign ? 1.0 : -1.0);
+    jointMirrorSign.push_back(keepsSign ? 1.0 : -1.0);
   }
   model.toolInLastBody = symmetricPose(0.15);
+}
 
-  // Polygon on an ellipse centred on the x axis: optional vertices at angles 0 and π, and
-  // upper vertices mirrored below, in counterclockwise order.
+// A polygon on an ellipse centred on the x axis: optional vertices at angles 0 and π, and
+// upper vertices mirrored below, in counterclockwise order.
+std::vector<Vec2> randomSymmetricPolygon(Rng& rng) {
   int upperCount = 0;
   bool atZero = false;
   bool atPi = false;
@@ -208,17 +208,29 @@ SymmetricModel randomSymmetricModel(Rng& rng) {
   const auto onEllipse = [&](double angle) {
     return Vec2(centreX + semiX * std::cos(angle), semiY * std::sin(angle));
   };
-  if (atZero) model.polygon.push_back(Vec2(centreX + semiX, 0.0));
-  for (double angle : upper) model.polygon.push_back(onEllipse(angle));
-  if (atPi) model.polygon.push_back(Vec2(centreX - semiX, 0.0));
+  std::vector<Vec2> polygon;
+  if (atZero) polygon.push_back(Vec2(centreX + semiX, 0.0));
+  for (double angle : upper) polygon.push_back(onEllipse(angle));
+  if (atPi) polygon.push_back(Vec2(centreX - semiX, 0.0));
   for (auto angle = upper.rbegin(); angle != upper.rend(); ++angle) {
     const Vec2 above = onEllipse(*angle);
-    model.polygon.push_back(Vec2(above.x(), -above.y()));
+    polygon.push_back(Vec2(above.x(), -above.y()));
   }
+  return polygon;
+}
+
+}  // namespace
+
+SymmetricModel randomSymmetricModel(Rng& rng) {
+  ModelDescription model;
+  std::vector<double> jointMirrorSign;
+  randomSymmetricArm(rng, model, jointMirrorSign);
+  model.polygon = randomSymmetricPolygon(rng);
 
   // Vertex j mirrors onto the vertex with the same x and opposite y; the mirror of axis
   // i (vertex i → i+1) runs from mirror(i+1) to mirror(i), which is axis mirror(i+1).
   const int n = static_cast<int>(model.polygon.size());
+  std::vector<int> mirroredVertex;
   for (int j = 0; j < n; ++j) {
     int match = 0;
     for (int k = 0; k < n; ++k) {
@@ -227,12 +239,11 @@ SymmetricModel randomSymmetricModel(Rng& rng) {
         match = k;
       }
     }
-    symmetric.mirroredVertex.push_back(match);
+    mirroredVertex.push_back(match);
   }
-  for (int i = 0; i < n; ++i) symmetric.mirroredAxis.push_back(symmetric.mirroredVertex[(i + 1) % n]);
-
-  completeModel(model);
-  return symmetric;
+  std::vector<int> mirroredAxis;
+  for (int i = 0; i < n; ++i) mirroredAxis.push_back(mirroredVertex[(i + 1) % n]);
+  return {completeModel(model), jointMirrorSign, mirroredAxis, mirroredVertex};
 }
 
 State mirroredState(const SymmetricModel& symmetric, const State& state) {
@@ -258,7 +269,7 @@ State mirroredState(const SymmetricModel& symmetric, const State& state) {
 Eigen::VectorXd randomConfiguration(const Model& model, Rng& rng) {
   Eigen::VectorXd q(model.jointCount());
   for (int i = 0; i < model.jointCount(); ++i) {
-    const ArmJoint& joint = model.joints[i];
+    const ArmJoint& joint = model.joints()[i];
     const double open = joint.type == JointType::Revolute ? 3.0 : 0.25;
     const double low = std::isfinite(joint.lowerLimit) ? joint.lowerLimit : -open;
     const double high = std::isfinite(joint.upperLimit) ? joint.upperLimit : open;
@@ -277,7 +288,7 @@ State randomStateAtRest(const Model& model, Rng& rng) {
 State randomMovingState(const Model& model, Rng& rng) {
   State state = randomStateAtRest(model, rng);
   for (int i = 0; i < model.jointCount(); ++i) {
-    const bool revolute = model.joints[i].type == JointType::Revolute;
+    const bool revolute = model.joints()[i].type == JointType::Revolute;
     state.qd[i] = revolute ? uniform(rng, -2.0, 2.0) : uniform(rng, -0.3, 0.3);
     state.qdd[i] = revolute ? uniform(rng, -4.0, 4.0) : uniform(rng, -0.5, 0.5);
   }

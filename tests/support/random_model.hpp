@@ -1,6 +1,6 @@
 // Random models and states for the physics tests, drawn from a seeded generator so that
-// every failure can be replayed. Models are built field by field as model.hpp describes
-// them and finalized with finalizeModel.
+// every failure can be replayed. Models are described field by field (ModelDescription) and
+// made into a Model.
 #pragma once
 
 #include "tipover/core/model.hpp"

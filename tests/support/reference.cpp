@@ -36,12 +36,12 @@ BodyFrames bodyFrames(const Model& model, const Eigen::VectorXd& q, const Payloa
   const ArmPoses poses = armPoses(model, q);
   BodyFrames frames;
   frames.frame.push_back(Pose{});
-  frames.localCom.push_back(model.platform.com);
+  frames.localCom.push_back(model.platform().com);
   frames.frame.push_back(poses.body[0]);
-  frames.localCom.push_back(model.armRoot.com);
+  frames.localCom.push_back(model.armRoot().com);
   for (int i = 0; i < model.jointCount(); ++i) {
     frames.frame.push_back(poses.body[i + 1]);
-    frames.localCom.push_back(model.armBodies[i].com);
+    frames.localCom.push_back(model.armBodies()[i].com);
   }
   frames.frame.push_back(poses.tool);
   frames.localCom.push_back(payload.com);
@@ -74,8 +74,8 @@ Pose platformPoseAt(const PlatformMotion& motion, double t) {
 
 // Body inertias about their COMs in their own frames, in bodiesInM's order.
 std::vector<Mat3> inertiasInBodyFrames(const Model& model) {
-  std::vector<Mat3> inertia{model.platform.inertiaAboutCom, model.armRoot.inertiaAboutCom};
-  for (const RigidBodyInertia& body : model.armBodies) inertia.push_back(body.inertiaAboutCom);
+  std::vector<Mat3> inertia{model.platform().inertiaAboutCom, model.armRoot().inertiaAboutCom};
+  for (const RigidBodyInertia& body : model.armBodies()) inertia.push_back(body.inertiaAboutCom);
   inertia.push_back(Mat3::Zero());
   return inertia;
 }
@@ -132,13 +132,13 @@ Pose jointMotion(const ArmJoint& joint, double q) {
 
 ArmPoses armPoses(const Model& model, const Eigen::VectorXd& q) {
   ArmPoses poses;
-  poses.body.push_back(Pose{model.armRootRotation, model.originR});
+  poses.body.push_back(Pose{model.armRootRotation(), model.originR()});
   for (int i = 0; i < model.jointCount(); ++i) {
-    const ArmJoint& joint = model.joints[i];
+    const ArmJoint& joint = model.joints()[i];
     poses.body.push_back(
         poses.body.back().compose(joint.parentToJoint).compose(jointMotion(joint, q[i])));
   }
-  poses.tool = poses.body.back().compose(model.toolInLastBody);
+  poses.tool = poses.body.back().compose(model.toolInLastBody());
   return poses;
 }
 
@@ -151,11 +151,11 @@ std::vector<BodyInM> bodiesInM(const Model& model, const Eigen::VectorXd& q,
     bodies.push_back({mass, frame.apply(frames.localCom[index]),
                       frame.rotation * inertiaInBody * frame.rotation.transpose(), index > 0});
   };
-  add(0, model.platform.mass, model.platform.inertiaAboutCom);
-  add(1, model.armRoot.mass, model.armRoot.inertiaAboutCom);
+  add(0, model.platform().mass, model.platform().inertiaAboutCom);
+  add(1, model.armRoot().mass, model.armRoot().inertiaAboutCom);
   for (int i = 0; i < model.jointCount(); ++i) {
-    add(static_cast<std::size_t>(i) + 2, model.armBodies[i].mass,
-        model.armBodies[i].inertiaAboutCom);
+    add(static_cast<std::size_t>(i) + 2, model.armBodies()[i].mass,
+        model.armBodies()[i].inertiaAboutCom);
   }
   add(frames.frame.size() - 1, payload.mass, Mat3::Zero());
   return bodies;

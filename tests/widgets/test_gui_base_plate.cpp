@@ -94,7 +94,8 @@ class BasePlateTest : public QObject {
       QFAIL("a URDF without wheels and profile should not load");
     } catch (const ModelError& error) {
       QCOMPARE(error.element(), std::string("wheels"));
-      QVERIFY(platePossible(options, error.element()));
+      QCOMPARE(error.kind(), ErrorKind::NoSupportPolygon);
+      QVERIFY(platePossible(options, error.kind()));
     }
 
     MeshLibrary meshes;
@@ -124,10 +125,10 @@ class BasePlateTest : public QObject {
     const LoadedRobot robot = loadRobot(options);
 
     // Frame M sits at the plate's centre on its plane; the polygon is the plate in it.
-    QVERIFY((robot.model.platformToM.translation - Vec3(0, 0, -0.05)).norm() < kTolerance);
+    QVERIFY((robot.model.platformToM().translation - Vec3(0, 0, -0.05)).norm() < kTolerance);
     const std::vector<Vec2> expected{{0.20, -0.12}, {0.20, 0.12}, {-0.20, 0.12}, {-0.20, -0.12}};
-    QCOMPARE(robot.model.polygon.size(), expected.size());
-    for (std::size_t i = 0; i < expected.size(); ++i) QVERIFY((robot.model.polygon[i] - expected[i]).norm() < kTolerance);
+    QCOMPARE(robot.model.polygon().size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) QVERIFY((robot.model.polygon()[i] - expected[i]).norm() < kTolerance);
     // Read back from the loaded robot (frame M no longer on the root), the plate is the same.
     const BasePlate again = basePlateFor(robot, meshes);
     verifyCorners(plateCorners(again), plateCorners(plate));
@@ -147,8 +148,8 @@ class BasePlateTest : public QObject {
     const QString profile = plateProfilePath(urdf);
     QCOMPARE(QString::fromStdString(window.document()->loadOptions().profilePath), profile);
     QVERIFY(QFileInfo::exists(profile));
-    QCOMPARE(window.document()->model().polygon.size(), std::size_t{4});
-    QCOMPARE(window.document()->model().name, std::string("box_arm"));
+    QCOMPARE(window.document()->model().polygon().size(), std::size_t{4});
+    QCOMPARE(window.document()->model().name(), std::string("box_arm"));
   }
 
   void dialogEditsOnlyTheSides() {
@@ -178,7 +179,7 @@ class BasePlateTest : public QObject {
     MainWindow window;
     QVERIFY2(window.openModel(path, {}, true), qPrintable(window.lastError()));
     StudioDocument* document = window.document();
-    QCOMPARE(document->model().polygon.size(), std::size_t{4});
+    QCOMPARE(document->model().polygon().size(), std::size_t{4});
     MeshLibrary meshes;
     for (const LinkDescription& link : document->robot().description.links) {
       for (const VisualGeometry& visual : link.visuals) {

@@ -39,7 +39,7 @@ struct CoreRun {
 
 CoreRun simulateHere(int caseNumber, AvoidanceScheme scheme, double lambda = kPaperCase1DefaultLambda) {
   CoreRun run{loadRobot({builtinModelUrdf("paper-wmm"), "", {}}), {}, {}};
-  run.scenario = paperCase(run.robot.model, caseNumber, scheme, lambda);
+  run.scenario = paperCase(run.robot.model, run.robot.parameters, caseNumber, scheme, lambda);
   run.simulation = simulate(run.robot.model, run.scenario);
   return run;
 }
@@ -85,10 +85,10 @@ class StudioScenarioTest : public QObject {
     QCOMPARE(document->playback()->sample, k);
     QCOMPARE(window.timeline()->timeLabel()->text(), QString("t = 1.000 s / 2.000 s"));
 
-    // The core's evaluate() of that instant's state, with the model as the scenario runs it.
+    // The core's evaluate() of that instant's state, with the parameters the scenario runs under.
     const State expected = stateOfSample(run, k);
-    Workspace ws = makeWorkspace(run.simulation.model);
-    const Report& report = evaluate(run.simulation.model, expected, ws);
+    Workspace ws = makeWorkspace(run.robot.model);
+    const Report& report = evaluate(run.robot.model, run.scenario.parameters, expected, ws);
     for (int i = 0; i < 4; ++i) QVERIFY(std::abs(report.tom[i] - h.tom(i, k)) < 1e-9);
 
     window.tomBars()->refreshNow();
@@ -96,7 +96,7 @@ class StudioScenarioTest : public QObject {
     QCOMPARE(labels.size(), 4);
     for (int i = 0; i < 4; ++i) {
       QVERIFY2(std::abs(window.tomBars()->barValue(i) - h.tom(i, k)) < 1e-9, qPrintable(QString::number(i)));
-      QCOMPARE(window.tomBars()->barState(i), axisState(report.tom[i], run.simulation.model.margins));
+      QCOMPARE(window.tomBars()->barState(i), marginBand(report.tom[i], run.scenario.parameters.margins));
       QCOMPARE(labels[i], QString("%1 N·m").arg(report.tom[i], 0, 'f', 1));
     }
     for (int j = 0; j < 6; ++j) {
@@ -169,7 +169,7 @@ class StudioScenarioTest : public QObject {
     for (int i = 0; i < 4; ++i) QCOMPARE(last[16 + i].toDouble(), h.tom(i, k));
     QCOMPARE(last[24].toDouble(), h.sigma[k]);
     // Algorithm 1's verdict for TOM_max against the margins.
-    const TipOverMargins& margins = run.simulation.model.margins;
+    const TipOverMargins& margins = run.scenario.parameters.margins;
     const double tomMax = *std::max_element(h.tom.col(k).begin(), h.tom.col(k).end());
     QCOMPARE(last[30], QString(tomMax > margins.tom1 ? "stop" : tomMax >= margins.tom2 ? "avoiding" : "safe"));
 
@@ -215,7 +215,7 @@ class StudioScenarioTest : public QObject {
 
     QVERIFY(!window.openScenario(dir.filePath("missing.json"), true));
     QVERIFY2(window.lastError().contains("missing.json"), qPrintable(window.lastError()));
-    QCOMPARE(QString::fromStdString(window.document()->model().name), QString("paper-wmm"));
+    QCOMPARE(QString::fromStdString(window.document()->model().name()), QString("paper-wmm"));
   }
 
   void sessionRoundTripWithAScenario() {

@@ -40,7 +40,7 @@ CoreTruth truthFor(const State& state) {
   CoreTruth t{loadRobot({builtinModelUrdf("paper-wmm"), "", {}}), state, {}, {}};
   t.ws = makeWorkspace(t.robot.model);
   t.avoidance = makeAvoidanceWorkspace(t.robot.model);
-  evaluate(t.robot.model, t.state, t.ws);
+  evaluate(t.robot.model, t.robot.parameters, t.state, t.ws);
   return t;
 }
 }  // namespace
@@ -68,14 +68,14 @@ class StudioWindowTest : public QObject {
     CoreTruth truth = truthFor(expected);
     QVERIFY(std::abs(document->state().q[1] - expected.q[1]) < 1e-12);
     const Report& report = truth.ws.report;
-    const TipOverMargins& margins = truth.robot.model.margins;
+    const TipOverMargins& margins = truth.robot.parameters.margins;
 
     // TOM bars: one per axis, the core's value, in the set of its state.
     window.tomBars()->refreshNow();
     QCOMPARE(static_cast<int>(report.tom.size()), 4);
     for (int i = 0; i < 4; ++i) {
       QVERIFY2(std::abs(window.tomBars()->barValue(i) - report.tom[i]) < 1e-9, qPrintable(QString::number(i)));
-      QCOMPARE(window.tomBars()->barState(i), axisState(report.tom[i], margins));
+      QCOMPARE(window.tomBars()->barState(i), marginBand(report.tom[i], margins));
     }
 
     // Polygon view: each axis labelled with the core's TOM; the ZMP drawn where the core puts it.
@@ -88,7 +88,7 @@ class StudioWindowTest : public QObject {
     QVERIFY2(atZmp.red() > 180 && atZmp.green() < 80 && atZmp.blue() > 150, qPrintable(atZmp.name()));
 
     // Suggestions: Algorithm 1's answer for the same state.
-    const Suggestion& suggestion = suggestAvoidance(truth.robot.model, expected, document->avoidanceOptions(), truth.avoidance);
+    const Suggestion& suggestion = suggestAvoidance(truth.robot.model, document->parameters(), expected, truth.avoidance);
     QCOMPARE(window.avoidancePanel()->actionLabel()->text(), QString::fromUtf8(toString(suggestion.action)));
     QTableWidget* table = window.avoidancePanel()->table();
     QCOMPARE(table->item(0, 1)->text(), QString::number(suggestion.sigma, 'f', 0));
@@ -159,7 +159,7 @@ class StudioWindowTest : public QObject {
     QCOMPARE(s.payload.mass, 20.0);
     const CoreTruth truth = truthFor(s);
     QCOMPARE(window.document()->report().tomMax, truth.ws.report.tomMax);
-    QVERIFY(truth.ws.report.tomMax > truth.robot.model.margins.tom2);
+    QVERIFY(truth.ws.report.tomMax > truth.robot.parameters.margins.tom2);
   }
 
   void historyCsvReadsBackAsRecorded() {
@@ -206,7 +206,7 @@ class StudioWindowTest : public QObject {
     QVERIFY(!window.openModel(path, {}, true));
     QVERIFY2(window.lastError().contains("broken.urdf"), qPrintable(window.lastError()));
     // The paper robot stays open and usable.
-    QCOMPARE(QString::fromStdString(window.document()->model().name), QString("paper-wmm"));
+    QCOMPARE(QString::fromStdString(window.document()->model().name()), QString("paper-wmm"));
     // With the dialog: it opens without blocking and names the file.
     QVERIFY(!window.openModel(path));
     QVERIFY(window.lastError().contains("broken.urdf"));

@@ -91,12 +91,12 @@ QString number(double value) { return QString::number(value, 'g', 12); }
 BasePlate basePlateFor(const LoadedRobot& robot, MeshLibrary& meshes) {
   const Model& model = robot.model;
   // Platform links are placed in frame M, the arm root's links in its own frame.
-  const Pose armRootInM{model.armRootRotation, model.originR};
+  const Pose armRootInM{model.armRootRotation(), model.originR()};
   Bounds bounds;
   for (const LinkDescription& link : robot.description.links) {
     if (link.body != kPlatformBody && link.body != kArmRootBody) continue;
     const Pose linkInM = link.body == kPlatformBody ? link.poseInBody : armRootInM.compose(link.poseInBody);
-    const Pose linkInRoot = model.platformToM.compose(linkInM);
+    const Pose linkInRoot = model.platformToM().compose(linkInM);
     for (const VisualGeometry& visual : link.visuals) addVisual(visual, linkInRoot, meshes, bounds);
   }
   if (bounds.empty()) return {};
@@ -134,8 +134,8 @@ std::optional<QString> writePlateProfile(const BasePlate& plate, const QString& 
   return std::nullopt;
 }
 
-bool platePossible(const LoadOptions& options, const std::string& failedElement) {
-  if (failedElement != "wheels" || !options.profilePath.empty()) return false;
+bool platePossible(const LoadOptions& options, std::optional<ErrorKind> failure) {
+  if (failure != ErrorKind::NoSupportPolygon || !options.profilePath.empty()) return false;
   const QFileInfo urdf(QString::fromStdString(options.urdfPath));
   return !QFileInfo::exists(urdf.path() + "/" + urdf.completeBaseName() + ".profile.json");
 }
@@ -149,7 +149,7 @@ BasePlate suggestBasePlate(const LoadOptions& options, MeshLibrary& meshes) {
   const QByteArray text = R"({"support_polygon": [[1, -1, 0], [1, 1, 0], [-1, 1, 0], [-1, -1, 0]],
                               "frame_M": {"xyz": [0, 0, 0], "rpy": [0, 0, 0]}})";
   if (!folder.isValid() || !file.open(QIODevice::WriteOnly) || file.write(text) != text.size() || !file.commit()) {
-    throw ModelError(probe.profilePath, "(file)", "cannot write a stand-in profile: " + file.errorString().toStdString());
+    throw ModelError(ErrorKind::Unreadable, probe.profilePath, "(file)", "cannot write a stand-in profile: " + file.errorString().toStdString());
   }
   return basePlateFor(loadRobot(probe), meshes);
 }

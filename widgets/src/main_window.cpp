@@ -188,7 +188,7 @@ void MainWindow::updateStatus() {
 
 void MainWindow::updateTitle() {
   QString name = tr("no robot");
-  if (document_->hasRobot()) name = QString::fromStdString(document_->model().name);
+  if (document_->hasRobot()) name = QString::fromStdString(document_->model().name());
   if (!sessionPath_.isEmpty()) name += " — " + QFileInfo(sessionPath_).fileName();
   setWindowTitle(tr("%1%2 — Tipover Studio").arg(name, document_->isModified() ? " *" : ""));
 }
@@ -209,7 +209,7 @@ bool MainWindow::openModel(const QString& model, const QString& profile, bool qu
   options.profilePath = profile.toStdString();
   for (const QString& path : QSettings().value(packagePathsKey()).toStringList()) options.packagePaths.push_back(path.toStdString());
   std::optional<QString> problem = document_->open(options);
-  if (problem && platePossible(options, document_->lastFailedElement())) {
+  if (problem && platePossible(options, document_->lastFailure())) {
     const std::optional<QString> plateProfile = chooseBasePlate(options, *problem, quiet);
     if (!plateProfile) return false;
     options.profilePath = plateProfile->toStdString();
@@ -279,7 +279,10 @@ bool MainWindow::openSession(const QString& path, bool quiet) {
       fail(tr("Cannot open the session's robot"), *problem, quiet);
       return false;
     }
-    document_->setAvoidanceOptions(session.avoidance);
+    Parameters parameters = document_->editedParameters();
+    parameters.scheme = session.avoidance.scheme;
+    parameters.period = session.avoidance.period;
+    document_->setParameters(parameters);
     document_->setState(parseStateJson(document_->model(), session.stateJson.toStdString(), path.toStdString() + " (state)"));
     if (session.camera) robotView_->setCamera(*session.camera);
     if (session.scenario) {
@@ -315,7 +318,7 @@ bool MainWindow::saveSession(const QString& path) {
   Session session;
   session.model = document_->loadOptions();
   session.stateJson = stateToJson(document_->editedState());
-  session.avoidance = document_->avoidanceOptions();
+  session.avoidance = {document_->editedParameters().scheme, document_->editedParameters().period};
   session.camera = robotView_->camera();
   if (const Playback* playback = document_->playback()) {
     session.scenario = playback->source;
@@ -361,7 +364,7 @@ bool MainWindow::exportScenarioCsv(const QString& path) {
     fail(tr("Cannot export"), tr("No scenario is playing: run a paper case or open a scenario file first."), false);
     return false;
   }
-  return saveFile(path, QByteArray::fromStdString(simulationCsv(playback->simulation.model, playback->simulation.history)));
+  return saveFile(path, QByteArray::fromStdString(simulationCsv(document_->model(), playback->simulation.history)));
 }
 
 bool MainWindow::exportHistoryCsv(const QString& path) { return saveFile(path, sigmaHistory_->csv().toUtf8()); }

@@ -91,7 +91,7 @@ void JointPanel::rebuild() {
 
   const Model& model = document_->model();
   for (int i = 0; i < model.jointCount(); ++i) {
-    const ArmJoint& joint = model.joints[i];
+    const ArmJoint& joint = model.joints()[i];
     const bool revolute = joint.type == JointType::Revolute;
     Row row;
     row.displayPerSi = revolute ? kDegreesPerRadian : 1000.0;

@@ -93,7 +93,7 @@ void PolygonView::refresh() {
 
 QPointF PolygonView::toWidget(const Vec2& p) const {
   if (!document_->hasRobot()) return {};
-  const auto& polygon = document_->model().polygon;
+  const auto& polygon = document_->model().polygon();
   double extent = 0.1;
   for (const Vec2& v : polygon) extent = std::max({extent, std::abs(v.x()), std::abs(v.y())});
   const double scale = 0.29 * std::min(width(), height() - 24) / extent;  // pixels per metre
@@ -120,7 +120,7 @@ void PolygonView::paintEvent(QPaintEvent*) {
 
   // The polygon, then each axis in its state's colour with its TOM.
   QPolygonF outline;
-  for (const Vec2& v : model.polygon) outline << toWidget(v);
+  for (const Vec2& v : model.polygon()) outline << toWidget(v);
   painter.setPen(Qt::NoPen);
   painter.setBrush(QColor(64, 115, 217, 40));
   painter.drawPolygon(outline);
@@ -132,7 +132,7 @@ void PolygonView::paintEvent(QPaintEvent*) {
     const QColor color = toQColor(scene.axisColors[i]);
     painter.setPen(QPen(color, 5, Qt::SolidLine, Qt::RoundCap));
     painter.drawLine(a, b);
-    const Vec2 outward(model.axisDirections[i].y(), -model.axisDirections[i].x());
+    const Vec2 outward(model.axisDirections()[i].y(), -model.axisDirections()[i].x());
     const QPointF labelAt = 0.5 * (a + b) + 26.0 * QPointF(-outward.y(), -outward.x());
     const QString text = QString::fromStdString(model.axisName(i)) + "\n" + axisLabels_.value(i);
     QRectF box(labelAt - QPointF(48, 17), QSizeF(96, 34));
@@ -158,11 +158,11 @@ void PolygonView::paintEvent(QPaintEvent*) {
   }
 
   // Centroid, COM plumb-line foot and ZMP.
-  const QPointF centroid = toWidget(model.polygonCentroid);
+  const QPointF centroid = toWidget(model.polygonCentroid());
   painter.setPen(QPen(QColor(64, 115, 217), 1.5));
   painter.drawLine(centroid + QPointF(-6, 0), centroid + QPointF(6, 0));
   painter.drawLine(centroid + QPointF(0, -6), centroid + QPointF(0, 6));
-  const Pose mInWorld = vehicleInWorld(document_->state());
+  const Pose mInWorld = vehicleInWorld(document_->state().slope, document_->state().heading);
   const Vec3 comFoot = mInWorld.inverse().apply(scene.comOnGround.cast<double>());
   const QPointF com = toWidget(comFoot.head<2>());
   painter.setPen(Qt::NoPen);
@@ -250,6 +250,7 @@ void TomBarsChart::refreshNow() {
   redraw_.stop();
   if (!document_->hasRobot()) return;
   const Model& model = document_->model();
+  const TipOverMargins& margins = document_->parameters().margins;
   const Report& report = document_->report();
   const int n = static_cast<int>(report.tom.size());
 
@@ -263,7 +264,7 @@ void TomBarsChart::refreshNow() {
   for (int k = 0; k < 3; ++k) {
     QList<qreal> values(n, 0.0);
     for (int i = 0; i < n; ++i) {
-      if (static_cast<int>(axisState(report.tom[i], model.margins)) == k) values[i] = report.tom[i];
+      if (static_cast<int>(marginBand(report.tom[i], margins)) == k) values[i] = report.tom[i];
     }
     if (sets_[k]->count() != n) {
       sets_[k]->remove(0, sets_[k]->count());
@@ -273,10 +274,10 @@ void TomBarsChart::refreshNow() {
     }
   }
   lineX_->setRange(-0.5, n - 0.5);
-  tom1Line_->replace({QPointF(-0.5, model.margins.tom1), QPointF(n - 0.5, model.margins.tom1)});
-  tom2Line_->replace({QPointF(-0.5, model.margins.tom2), QPointF(n - 0.5, model.margins.tom2)});
-  double low = model.margins.tom2;
-  double high = std::max(0.0, model.margins.tom1);
+  tom1Line_->replace({QPointF(-0.5, margins.tom1), QPointF(n - 0.5, margins.tom1)});
+  tom2Line_->replace({QPointF(-0.5, margins.tom2), QPointF(n - 0.5, margins.tom2)});
+  double low = margins.tom2;
+  double high = std::max(0.0, margins.tom1);
   for (double tom : report.tom) {
     low = std::min(low, tom);
     high = std::max(high, tom);
@@ -320,7 +321,7 @@ void CriteriaPanel::refresh() {
   };
   const auto minForce = std::min_element(r.supportForces.begin(), r.supportForces.end());
   const int lifting = static_cast<int>(std::count_if(r.supportForces.begin(), r.supportForces.end(), [](double f) { return f < 0; }));
-  const auto& platformInertia = document_->model().platformInertiaAboutAxes;
+  const auto& platformInertia = document_->model().platformInertiaAboutAxes();
   const bool vehicleHasInertia =
       std::any_of(platformInertia.begin(), platformInertia.end(), [](double i) { return i > 0; });
   const std::vector<Row> rows{
@@ -430,10 +431,10 @@ AvoidancePanel::AvoidancePanel(StudioDocument* document, QWidget* parent)
 void AvoidancePanel::stepOnce() { document_->applyAvoidance(1); }
 
 void AvoidancePanel::writeOptions() {
-  AvoidanceOptions options = document_->avoidanceOptions();
-  options.scheme = static_cast<AvoidanceScheme>(scheme_->currentData().toInt());
-  options.period = period_->value() / 1000.0;
-  document_->setAvoidanceOptions(options);
+  Parameters parameters = document_->editedParameters();
+  parameters.scheme = static_cast<AvoidanceScheme>(scheme_->currentData().toInt());
+  parameters.period = period_->value() / 1000.0;
+  document_->setParameters(parameters);
 }
 
 void AvoidancePanel::refresh() {
@@ -459,11 +460,11 @@ void AvoidancePanel::refresh() {
   rows.push_back({tr("√σ (N·m)"), number(std::sqrt(s.sigma), 2), number(std::sqrt(std::max(0.0, s.expectedSigma)), 2)});
   rows.push_back({tr("TOM_max (N·m)"), number(s.tomMax, 2), number(s.expectedTomMax, 2)});
   for (int i = 0; i < model.jointCount(); ++i) {
-    const bool revolute = model.joints[i].type == JointType::Revolute;
+    const bool revolute = model.joints()[i].type == JointType::Revolute;
     const double scale = revolute ? kDegreesPerRadian : 1000.0;
     const QString unit = revolute ? QStringLiteral("°/s") : QStringLiteral("mm/s");
     const double delta = i < s.jointRates.size() ? s.jointRates[i] : 0.0;
-    rows.push_back({tr("q̇ %1 (%2)").arg(QString::fromStdString(model.joints[i].name), unit), number(state.qd[i] * scale, 2),
+    rows.push_back({tr("q̇ %1 (%2)").arg(QString::fromStdString(model.joints()[i].name), unit), number(state.qd[i] * scale, 2),
                     tr("%1%2").arg(delta >= 0 ? "+" : "").arg(number(delta * scale, 3))});
   }
   const std::array<QString, 3> names{tr("v_x (m/s)"), tr("v_y (m/s)"), tr("ω_z (rad/s)")};

@@ -40,13 +40,18 @@ StudioDocument::~StudioDocument() = default;
 
 std::optional<QString> StudioDocument::open(const LoadOptions& options) {
   const bool wasPlaying = playback_ != nullptr;
-  lastFailedElement_.clear();
+  lastFailure_.reset();
   try {
     auto loaded = std::make_unique<LoadedRobot>(loadRobot(options));
     State initial = initialStateFor(*loaded);
+    // The new robot's parameters, with the scheme and period the user chose.
+    Parameters parameters = loaded->parameters;
+    parameters.scheme = parameters_.scheme;
+    parameters.period = parameters_.period;
+    parameters.armOptimalRate = parameters_.armOptimalRate;
     playback_.reset();
-    scenarioRobot_.reset();
     robot_ = std::move(loaded);
+    parameters_ = std::move(parameters);
     loadOptions_ = options;
     initialState_ = initial;
     state_ = initial;
@@ -55,7 +60,7 @@ std::optional<QString> StudioDocument::open(const LoadOptions& options) {
     avoidance_ = makeAvoidanceWorkspace(robot_->model);
     meshes_ = MeshLibrary();
   } catch (const ModelError& error) {
-    lastFailedElement_ = error.element();
+    lastFailure_ = error.kind();
     return QString::fromStdString(error.what());
   } catch (const std::exception& error) {
     return QString::fromStdString(options.urdfPath) + ": " + QString::fromStdString(error.what());
@@ -97,7 +102,7 @@ void StudioDocument::changeState(const State& state) {
 
 void StudioDocument::setJointPosition(int joint, double value) {
   State s = state_;
-  const ArmJoint& limits = model().joints[joint];
+  const ArmJoint& limits = model().joints()[joint];
   s.q[joint] = std::clamp(value, limits.lowerLimit, limits.upperLimit);
   changeState(s);
 }
@@ -158,8 +163,9 @@ void StudioDocument::setState(const State& state) {
 
 void StudioDocument::resetToInitialState() { changeState(initialState_); }
 
-void StudioDocument::setAvoidanceOptions(const AvoidanceOptions& options) {
-  avoidanceOptions_ = options;
+void StudioDocument::setParameters(const Parameters& parameters) {
+  if (robot_) validateParameters(model(), parameters);
+  parameters_ = parameters;
   if (!robot_) return;
   reevaluate();
   emit evaluated();
@@ -176,9 +182,9 @@ void StudioDocument::applyAvoidance(int periods) {
   if (!robot_) return;
   State s = state_;
   for (int k = 0; k < periods; ++k) {
-    const Suggestion& suggestion = suggestAvoidance(model(), s, avoidanceOptions_, avoidance_);
+    const Suggestion& suggestion = suggestAvoidance(model(), parameters(), s, avoidance_);
     if (suggestion.action == AvoidanceAction::Continue || suggestion.action == AvoidanceAction::Stop) break;
-    advanceState(model(), s, suggestion, avoidanceOptions_.period, next_);
+    advanceState(model(), parameters(), s, suggestion, next_);
     // The task's rates and accelerations stay what the user set; q, ξ and φ_m move.
     next_.qd = state_.qd;
     next_.qdd = state_.qdd;
@@ -209,11 +215,12 @@ std::optional<QString> StudioDocument::runScenario(const ScenarioSource& source)
   playback->source = source;
   try {
     if (source.isPaperCase()) {
-      playback->scenario = paperCase(robot_->model, source.paperCase, source.scheme, source.lambda);
+      playback->scenario =
+          paperCase(robot_->model, robot_->parameters, source.paperCase, source.scheme, source.lambda);
     } else {
       const std::string text = readInputFile(file);
       if (auto problem = openRobotNamedBy(parseScenarioRobot(text, file), file)) return problem;
-      playback->scenario = parseScenarioJson(robot_->model, text, file);
+      playback->scenario = parseScenarioJson(robot_->model, robot_->parameters, text, file);
     }
     QElapsedTimer timer;
     timer.start();
@@ -228,11 +235,7 @@ std::optional<QString> StudioDocument::runScenario(const ScenarioSource& source)
     return QString::fromStdString(where + ": " + error.what());
   }
   if (!playback_) editedState_ = state_;
-  scenarioRobot_ = std::make_unique<LoadedRobot>(*robot_);
-  scenarioRobot_->model = playback->simulation.model;
   playback_ = std::move(playback);
-  workspace_ = makeWorkspace(model());
-  avoidance_ = makeAvoidanceWorkspace(model());
   state_ = recordedState(playback_->scenario, playback_->simulation.history, 0);
   reevaluate();
   setModified(true);
@@ -257,9 +260,6 @@ void StudioDocument::showScenarioTime(double seconds) {
 
 void StudioDocument::endPlayback() {
   playback_.reset();
-  scenarioRobot_.reset();
-  workspace_ = makeWorkspace(model());
-  avoidance_ = makeAvoidanceWorkspace(model());
   setModified(true);
   emit scenarioChanged();
 }
@@ -275,11 +275,11 @@ void StudioDocument::leaveScenario() {
 void StudioDocument::reevaluate() {
   QElapsedTimer timer;
   timer.start();
-  evaluate(model(), state_, workspace_);
+  evaluate(model(), parameters(), state_, workspace_);
   computeBodyPoses(model(), state_, workspace_);
   evaluateOnlyMicroseconds_ = static_cast<double>(timer.nsecsElapsed()) / 1000.0;
-  suggestAvoidance(model(), state_, avoidanceOptions_, avoidance_);
-  scene_ = buildScene(robot(), state_, workspace_, sceneOptions_);
+  suggestAvoidance(model(), parameters(), state_, avoidance_);
+  scene_ = buildScene(robot(), parameters(), state_, workspace_, sceneOptions_);
   evaluationMicroseconds_ = static_cast<double>(timer.nsecsElapsed()) / 1000.0;
 }
 

@@ -192,7 +192,7 @@ void TimelinePanel::onScenarioChanged() {
     title_->setText(tr("<b>%1</b>: %2 samples, Δt = %3 ms, simulated in %4 ms")
                         .arg(playback->source.title().toHtmlEscaped())
                         .arg(playback->samples())
-                        .arg(playback->scenario.timeStep * 1e3, 0, 'g', 3)
+                        .arg(playback->scenario.parameters.period * 1e3, 0, 'g', 3)
                         .arg(playback->simulationMilliseconds, 0, 'f', 0));
   } else {
     title_->setText(tr("Live editing. Run a paper case or open a scenario file to play it."));

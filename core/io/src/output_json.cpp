@@ -103,7 +103,7 @@ MassProperties massWithoutPayload(const Model& model) {
   state.q.setZero();
   state.payload = Payload{};
   Workspace workspace = makeWorkspace(model);
-  const Report& report = evaluate(model, state, workspace);
+  const Report& report = evaluate(model, defaultParameters(model), state, workspace);
   return {report.mass, report.com};
 }
 
@@ -122,14 +122,14 @@ std::string modelJson(const LoadedRobot& robot) {
   const MassProperties unloaded = massWithoutPayload(model);
 
   Json joints = Json::array();
-  for (const ArmJoint& armJoint : model.joints) joints.push_back(joint(armJoint));
+  for (const ArmJoint& armJoint : model.joints()) joints.push_back(joint(armJoint));
   Json wheels = Json::array();
-  for (const Wheel& wheel : model.wheels) {
+  for (const Wheel& wheel : model.wheels()) {
     wheels.push_back(
         {{"link", wheel.link}, {"radius", wheel.radius}, {"contact", array(wheel.contact)}});
   }
   Json polygon = Json::array();
-  for (const Vec2& vertex : model.polygon) polygon.push_back(array(vertex));
+  for (const Vec2& vertex : model.polygon()) polygon.push_back(array(vertex));
   Json warnings = Json::array();
   for (const LoadWarning& warning : robot.warnings) {
     warnings.push_back(
@@ -142,12 +142,12 @@ std::string modelJson(const LoadedRobot& robot) {
   const Json result = {
       {"mass", unloaded.mass},
       {"com", array(unloaded.com)},
-      {"platform_link", model.platformLink},
-      {"arm_root_link", model.armRootLink},
+      {"platform_link", model.platformLink()},
+      {"arm_root_link", model.armRootLink()},
       {"joints", joints},
-      {"tool_link", model.toolLink},
-      {"frame_M", pose(model.platformToM.translation, rollPitchYaw(model.platformToM.rotation))},
-      {"frame_R", pose(model.originR, Vec3::Zero())},  // R is parallel to M (Eq. 1)
+      {"tool_link", model.toolLink()},
+      {"frame_M", pose(model.platformToM().translation, rollPitchYaw(model.platformToM().rotation))},
+      {"frame_R", pose(model.originR(), Vec3::Zero())},  // R is parallel to M (Eq. 1)
       {"wheels", wheels},
       {"polygon", polygon},
       {"contact_names", contactNames},
@@ -160,9 +160,9 @@ std::string modelJson(const LoadedRobot& robot) {
 std::string reportJson(const Model& model, const Report& report) {
   Json axes = Json::array();
   Json axisNames = Json::array();
-  const std::size_t n = model.polygon.size();
+  const std::size_t n = model.polygon().size();
   for (std::size_t i = 0; i < n; ++i) {
-    axes.push_back({array(model.polygon[i]), array(model.polygon[(i + 1) % n])});
+    axes.push_back({array(model.polygon()[i]), array(model.polygon()[(i + 1) % n])});
     axisNames.push_back(model.axisName(static_cast<int>(i)));
   }
 

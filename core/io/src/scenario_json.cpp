@@ -1,6 +1,7 @@
 #include "tipover/io/scenario_json.hpp"
 
 #include "strict_json.hpp"
+#include "tipover/core/geometry.hpp"
 
 #include <cerrno>
 #include <charconv>
@@ -25,13 +26,11 @@ namespace fs = std::filesystem;
 using strict_json::describe;
 using strict_json::Json;
 
-constexpr double kDegree = std::numbers::pi / 180.0;
-
 // Reads the scenario object, naming the file and the key in every complaint.
 class ScenarioReader : strict_json::Reader {
  public:
-  ScenarioReader(const Model& model, std::string fileName)
-      : Reader(std::move(fileName)), model_(model) {}
+  ScenarioReader(const Model& model, const Parameters& parameters, std::string fileName)
+      : Reader(std::move(fileName)), model_(model), parameters_(parameters) {}
 
   Scenario read(const Json& root) const {
     requireObject(root, "");
@@ -39,47 +38,49 @@ class ScenarioReader : strict_json::Reader {
                       {"robot", "name", "duration", "time_step", "initial", "platform", "arm",
                        "scheme", "avoidance", "gains", "margins", "rolling_friction"});
     Scenario scenario;
+    // The robot's parameters, run under scheme 1 unless the file says otherwise.
+    Parameters& run = scenario.parameters;
+    run = parameters_;
+    run.scheme = AvoidanceScheme::None;
     scenario.name = find(root, "name") ? string(*find(root, "name"), "name") : fileName_;
     if (const Json* v = find(root, "duration")) scenario.duration = number(*v, "duration");
-    if (const Json* v = find(root, "time_step")) scenario.timeStep = number(*v, "time_step");
+    if (const Json* v = find(root, "time_step")) run.period = number(*v, "time_step");
     scenario.initial = initialState(root);
     if (const Json* v = find(root, "platform")) scenario.platform = platform(*v);
     if (const Json* v = find(root, "arm")) scenario.arm = arm(*v, scenario.initial.q);
-    if (const Json* v = find(root, "scheme")) scenario.scheme = scheme(*v);
+    if (const Json* v = find(root, "scheme")) run.scheme = scheme(*v);
     if (const Json* v = find(root, "avoidance")) {
       requireObject(*v, "avoidance");
       rejectUnknownKeys(*v, "avoidance.", {"acceleration_limit", "arm_optimal_rate"});
       if (const Json* a = find(*v, "acceleration_limit"))
-        scenario.avoidanceAccelerationLimit = number(*a, "avoidance.acceleration_limit");
+        run.avoidanceAccelerationLimit = number(*a, "avoidance.acceleration_limit");
       if (const Json* a = find(*v, "arm_optimal_rate"))
-        scenario.armOptimalRate = number(*a, "avoidance.arm_optimal_rate");
+        run.armOptimalRate = number(*a, "avoidance.arm_optimal_rate");
     }
     if (const Json* v = find(root, "gains")) {
       requireObject(*v, "gains");
       rejectUnknownKeys(*v, "gains.", {"joints", "platform"});
-      if (const Json* g = find(*v, "joints")) scenario.overrides.jointGains = jointGains(*g);
-      if (const Json* g = find(*v, "platform")) scenario.overrides.platformGains = vec3(*g, "gains.platform");
+      if (const Json* g = find(*v, "joints")) run.jointGains = jointGains(*g);
+      if (const Json* g = find(*v, "platform")) run.platformGains = vec3(*g, "gains.platform");
     }
     if (const Json* v = find(root, "margins")) {
       requireObject(*v, "margins");
       rejectUnknownKeys(*v, "margins.", {"tom1", "tom2"});
-      TipOverMargins margins = model_.margins;
-      if (const Json* m = find(*v, "tom1")) margins.tom1 = number(*m, "margins.tom1");
-      if (const Json* m = find(*v, "tom2")) margins.tom2 = number(*m, "margins.tom2");
-      scenario.overrides.margins = margins;
+      if (const Json* m = find(*v, "tom1")) run.margins.tom1 = number(*m, "margins.tom1");
+      if (const Json* m = find(*v, "tom2")) run.margins.tom2 = number(*m, "margins.tom2");
     }
     if (const Json* v = find(root, "rolling_friction"))
-      scenario.overrides.rollingFriction = number(*v, "rolling_friction");
+      run.terrain.rollingFriction = number(*v, "rolling_friction");
     return scenario;
   }
 
  private:
   int jointIndex(const std::string& name, const std::string& key) const {
     for (int i = 0; i < model_.jointCount(); ++i)
-      if (model_.joints[static_cast<std::size_t>(i)].name == name) return i;
+      if (model_.joints()[static_cast<std::size_t>(i)].name == name) return i;
     std::string joints;
-    for (const ArmJoint& joint : model_.joints) joints += (joints.empty() ? "" : ", ") + joint.name;
-    fail(key + "." + name, "no arm joint of that name (the arm's joints: " + joints + ")");
+    for (const ArmJoint& joint : model_.joints()) joints += (joints.empty() ? "" : ", ") + joint.name;
+    fail(ErrorKind::UnknownName, key + "." + name, "no arm joint of that name (the arm's joints: " + joints + ")");
   }
 
   // One value per joint: an array in the model's joint order, or an object keyed by joint
@@ -103,9 +104,9 @@ class ScenarioReader : strict_json::Reader {
       state.q.setZero();
       perJoint(*q, "initial.q", state.q);
     }
-    if (const Json* v = find(*initial, "slope_deg")) state.slope = number(*v, "initial.slope_deg") * kDegree;
+    if (const Json* v = find(*initial, "slope_deg")) state.slope = radians(number(*v, "initial.slope_deg"));
     if (const Json* v = find(*initial, "heading_deg"))
-      state.heading = number(*v, "initial.heading_deg") * kDegree;
+      state.heading = radians(number(*v, "initial.heading_deg"));
     if (const Json* payload = find(*initial, "payload")) {
       requireObject(*payload, "initial.payload");
       rejectUnknownKeys(*payload, "initial.payload.", {"mass", "com"});
@@ -117,7 +118,7 @@ class ScenarioReader : strict_json::Reader {
   }
 
   PlatformProfile platform(const Json& value) const {
-    if (!value.is_array()) fail("platform", "expected an array of pieces, got " + describe(value));
+    if (!value.is_array()) fail(ErrorKind::WrongType, "platform", "expected an array of pieces, got " + describe(value));
     PlatformProfile profile;
     for (std::size_t s = 0; s < value.size(); ++s) {
       const std::string key = "platform[" + std::to_string(s) + "]";
@@ -136,7 +137,7 @@ class ScenarioReader : strict_json::Reader {
   ArmTask arm(const Json& value, const Eigen::VectorXd& initialQ) const {
     requireObject(value, "arm");
     const Json* type = find(value, "type");
-    if (type == nullptr) fail("arm.type", "missing (one of: hold, joint_trajectory, tool_path)");
+    if (type == nullptr) fail(ErrorKind::MissingKey, "arm.type", "missing (one of: hold, joint_trajectory, tool_path)");
     const std::string kind = string(*type, "arm.type");
     ArmTask task;
     if (kind == "hold") {
@@ -149,12 +150,12 @@ class ScenarioReader : strict_json::Reader {
         if (interpolation == "smooth") {
           task.interpolation = JointInterpolation::Smooth;
         } else if (interpolation != "linear") {
-          fail("arm.interpolation", "'" + interpolation + "' is not one of: linear, smooth");
+          fail(ErrorKind::OutOfRange, "arm.interpolation", "'" + interpolation + "' is not one of: linear, smooth");
         }
       }
       const Json* waypoints = find(value, "waypoints");
       if (waypoints == nullptr || !waypoints->is_array())
-        fail("arm.waypoints", "expected an array of {\"time\": s, \"q\": ...}");
+        fail(ErrorKind::WrongType, "arm.waypoints", "expected an array of {\"time\": s, \"q\": ...}");
       Eigen::VectorXd previous = initialQ;
       for (std::size_t w = 0; w < waypoints->size(); ++w) {
         const std::string key = "arm.waypoints[" + std::to_string(w) + "]";
@@ -163,8 +164,8 @@ class ScenarioReader : strict_json::Reader {
         rejectUnknownKeys(entry, key + ".", {"time", "q"});
         const Json* time = find(entry, "time");
         const Json* q = find(entry, "q");
-        if (time == nullptr) fail(key + ".time", "missing");
-        if (q == nullptr) fail(key + ".q", "missing");
+        if (time == nullptr) fail(ErrorKind::MissingKey, key + ".time", "missing");
+        if (q == nullptr) fail(ErrorKind::MissingKey, key + ".q", "missing");
         JointWaypoint waypoint;
         waypoint.time = number(*time, key + ".time");
         waypoint.q = previous;  // joints left out of an object keep the previous waypoint's q
@@ -183,20 +184,20 @@ class ScenarioReader : strict_json::Reader {
         path.angularFrequency = vec3(*v, "arm.angular_frequency");
       if (const Json* v = find(value, "phase")) path.phase = vec3(*v, "arm.phase");
       if (const Json* v = find(value, "start_at_tool")) {
-        if (!v->is_boolean()) fail("arm.start_at_tool", "expected true or false, got " + describe(*v));
+        if (!v->is_boolean()) fail(ErrorKind::WrongType, "arm.start_at_tool", "expected true or false, got " + describe(*v));
         path.startAtTool = v->get<bool>();
       }
       if (const Json* v = find(value, "gain")) task.inverseKinematics.gain = number(*v, "arm.gain");
       if (const Json* v = find(value, "damping")) task.inverseKinematics.damping = number(*v, "arm.damping");
     } else {
-      fail("arm.type", "'" + kind + "' is not one of: hold, joint_trajectory, tool_path");
+      fail(ErrorKind::OutOfRange, "arm.type", "'" + kind + "' is not one of: hold, joint_trajectory, tool_path");
     }
     return task;
   }
 
   AvoidanceScheme scheme(const Json& value) const {
     if (!value.is_number_integer() || value.get<long>() < 1 || value.get<long>() > 3) {
-      fail("scheme", "expected 1 (arm held), 2 (arm adjustment) or 3 (arm and platform), got " +
+      fail(ErrorKind::OutOfRange, "scheme", "expected 1 (arm held), 2 (arm adjustment) or 3 (arm and platform), got " +
                          describe(value));
     }
     return static_cast<AvoidanceScheme>(value.get<int>());
@@ -204,7 +205,7 @@ class ScenarioReader : strict_json::Reader {
 
   std::vector<double> jointGains(const Json& value) const {
     Eigen::VectorXd gains = Eigen::Map<const Eigen::VectorXd>(
-        model_.avoidance.jointGains.data(), static_cast<Eigen::Index>(model_.avoidance.jointGains.size()));
+        parameters_.jointGains.data(), static_cast<Eigen::Index>(parameters_.jointGains.size()));
     if (value.is_number()) {
       gains.setConstant(number(value, "gains.joints"));
     } else {
@@ -214,6 +215,7 @@ class ScenarioReader : strict_json::Reader {
   }
 
   const Model& model_;
+  const Parameters& parameters_;
 };
 
 }  // namespace
@@ -233,10 +235,10 @@ ScenarioRobot parseScenarioRobot(const std::string& text, const std::string& fil
   };
   const auto stringAt = [&](const Json& v, const std::string& key) {
     if (!v.is_string() || v.get<std::string>().empty())
-      throw InputError(fileName, key, "expected a non-empty string, got " + describe(v));
+      throw InputError(ErrorKind::WrongType, fileName, key, "expected a non-empty string, got " + describe(v));
     return v.get<std::string>();
   };
-  if (!value.is_object()) throw InputError(fileName, "robot", "expected an object, got " + describe(value));
+  if (!value.is_object()) throw InputError(ErrorKind::WrongType, fileName, "robot", "expected an object, got " + describe(value));
   for (const auto& [key, entry] : value.items()) {
     if (key == "model") {
       robot.model = relative(stringAt(entry, "robot.model"));
@@ -244,24 +246,27 @@ ScenarioRobot parseScenarioRobot(const std::string& text, const std::string& fil
       robot.profile = relative(stringAt(entry, "robot.profile"));
     } else if (key == "package_paths") {
       if (!entry.is_array())
-        throw InputError(fileName, "robot.package_paths", "expected an array of strings, got " + describe(entry));
+        throw InputError(ErrorKind::WrongType, fileName, "robot.package_paths", "expected an array of strings, got " + describe(entry));
       for (std::size_t i = 0; i < entry.size(); ++i)
         robot.packagePaths.push_back(relative(stringAt(entry[i], "robot.package_paths[" + std::to_string(i) + "]")));
     } else {
-      throw InputError(fileName, "robot." + key, "unknown key (expected one of: model, profile, package_paths)");
+      throw InputError(ErrorKind::UnknownKey, fileName, "robot." + key, "unknown key (expected one of: model, profile, package_paths)");
     }
   }
-  if (robot.model.empty()) throw InputError(fileName, "robot.model", "missing");
+  if (robot.model.empty()) throw InputError(ErrorKind::MissingKey, fileName, "robot.model", "missing");
   return robot;
 }
 
-Scenario parseScenarioJson(const Model& model, const std::string& text, const std::string& fileName) {
+Scenario parseScenarioJson(const Model& model, const Parameters& parameters,
+                           const std::string& text, const std::string& fileName) {
   const Json root = strict_json::parse(text, fileName);
-  Scenario scenario = ScenarioReader(model, fileName).read(root);
+  Scenario scenario = ScenarioReader(model, parameters, fileName).read(root);
   try {
-    validateScenario(applyOverrides(model, scenario.overrides), scenario);
+    validateScenario(model, scenario);
+  } catch (const DescriptionError& error) {
+    throw InputError(error.kind(), fileName, "", error.what());
   } catch (const std::invalid_argument& error) {
-    throw InputError(fileName, "", error.what());
+    throw InputError(ErrorKind::OutOfRange, fileName, "", error.what());
   }
   return scenario;
 }
@@ -365,13 +370,13 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   const fs::path temporary = target.parent_path() / temporaryName;
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, "", std::string("cannot write: ") + std::strerror(errno));
+    if (!out) throw InputError(ErrorKind::Unreadable, path, "", std::string("cannot write: ") + std::strerror(errno));
     out << text;
     out.flush();
     if (!out) {
       std::error_code ignored;
       fs::remove(temporary, ignored);
-      throw InputError(path, "", "cannot write the file");
+      throw InputError(ErrorKind::Unreadable, path, "", "cannot write the file");
     }
   }
   std::error_code error;
@@ -379,7 +384,7 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   if (error) {
     std::error_code ignored;
     fs::remove(temporary, ignored);
-    throw InputError(path, "", "cannot write: " + error.message());
+    throw InputError(ErrorKind::Unreadable, path, "", "cannot write: " + error.message());
   }
 }
 

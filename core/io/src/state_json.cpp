@@ -2,6 +2,7 @@
 #include <string>
 
 #include "strict_json.hpp"
+#include "tipover/core/geometry.hpp"
 #include "tipover/io/json_io.hpp"
 
 namespace tipover {
@@ -9,8 +10,6 @@ namespace {
 
 using strict_json::describe;
 using strict_json::Json;
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 // Reads one state object, naming the file and the key in every complaint about its shape;
 // validateState judges the values (limits, signs) afterwards.
@@ -20,7 +19,7 @@ class StateReader : strict_json::Reader {
       : Reader(std::move(fileName)), model_(model) {}
 
   State read(const Json& root) const {
-    if (!root.is_object()) fail("", "expected a JSON object, got " + describe(root));
+    if (!root.is_object()) fail(ErrorKind::WrongType, "", "expected a JSON object, got " + describe(root));
     rejectUnknownKeys(
         root, "",
         {"q", "qd", "qdd", "platform", "slope_deg", "heading_deg", "payload", "tool_wrench"});
@@ -36,8 +35,8 @@ class StateReader : strict_json::Reader {
       state.platform.velocity = optionalVec3(*platform, "platform.", "velocity", Vec3::Zero());
       state.platform.acceleration = optionalVec3(*platform, "platform.", "acceleration", Vec3::Zero());
     }
-    state.slope = optionalNumber(root, "slope_deg") * kDegree;
-    state.heading = optionalNumber(root, "heading_deg") * kDegree;
+    state.slope = radians(optionalNumber(root, "slope_deg"));
+    state.heading = radians(optionalNumber(root, "heading_deg"));
     if (const Json* payload = find(root, "payload")) {
       requireObject(*payload, "payload");
       rejectUnknownKeys(*payload, "payload.", {"mass", "com"});
@@ -80,7 +79,7 @@ State parseStateJson(const Model& model, const std::string& text, const std::str
   try {
     validateState(model, state);
   } catch (const std::invalid_argument& error) {
-    throw InputError(fileName, "", error.what());
+    throw InputError(ErrorKind::OutOfRange, fileName, "", error.what());
   }
   return state;
 }

@@ -14,8 +14,9 @@
 
 namespace tipover {
 
-InputError::InputError(std::string file, std::string key, const std::string& problem)
+InputError::InputError(ErrorKind kind, std::string file, std::string key, const std::string& problem)
     : std::runtime_error(file + ": " + (key.empty() ? "" : key + ": ") + problem),
+      kind_(kind),
       file_(std::move(file)),
       key_(std::move(key)) {}
 
@@ -26,13 +27,13 @@ std::string readInputFile(const std::string& path) {
   if (!fromStdin) {
     std::error_code ignored;
     if (std::filesystem::is_directory(path, ignored))
-      throw InputError(fileName, "", "is a directory");
+      throw InputError(ErrorKind::Unreadable, fileName, "", "is a directory");
     file.open(path, std::ios::binary);
-    if (!file) throw InputError(fileName, "", std::string("cannot open: ") + std::strerror(errno));
+    if (!file) throw InputError(ErrorKind::Unreadable, fileName, "", std::string("cannot open: ") + std::strerror(errno));
   }
   std::istream& in = fromStdin ? std::cin : file;
   std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) throw InputError(fileName, "", "cannot read the file");
+  if (in.bad()) throw InputError(ErrorKind::Unreadable, fileName, "", "cannot read the file");
   return text;
 }
 
@@ -79,14 +80,14 @@ InputError syntaxError(const std::string& fileName, const std::string& text,
   const std::string word = wordAround(text, failedAt);
   if (isNanOrInfinity(word)) {
     return InputError(
-        fileName, where,
+        ErrorKind::Syntax, fileName, where,
         word + " is not a JSON number (JSON has no NaN or Infinity); give a finite number");
   }
   std::string description = error.what();
   const std::size_t columnAt = description.find("column ");
   const std::size_t detailAt = description.find(": ", columnAt == std::string::npos ? 0 : columnAt);
   if (detailAt != std::string::npos) description = description.substr(detailAt + 2);
-  return InputError(fileName, where, "invalid JSON: " + description);
+  return InputError(ErrorKind::Syntax, fileName, where, "invalid JSON: " + description);
 }
 
 // nlohmann reports a number too large for a double (1e999) as out_of_range 406, with the
@@ -96,10 +97,10 @@ InputError overflowError(const std::string& fileName, const std::string& text,
   const std::string what = error.what();
   const std::size_t open = what.find('\'');
   const std::size_t close = what.rfind('\'');
-  if (open == std::string::npos || close <= open) return InputError(fileName, "", what);
+  if (open == std::string::npos || close <= open) return InputError(ErrorKind::OutOfRange, fileName, "", what);
   const std::string number = what.substr(open + 1, close - open - 1);
   const std::size_t at = text.find(number);
-  return InputError(fileName, at == std::string::npos ? "" : lineAndColumn(text, at),
+  return InputError(ErrorKind::OutOfRange, fileName, at == std::string::npos ? "" : lineAndColumn(text, at),
                     number + " is not a finite number (too large for a double)");
 }
 
@@ -119,7 +120,7 @@ class DuplicateKeyCheck {
       case Json::parse_event_t::key: {
         lastKey_ = parsed.get<std::string>();
         if (!open_.back().keys.insert(lastKey_).second) {
-          throw InputError(fileName_, pathTo(lastKey_), "given twice");
+          throw InputError(ErrorKind::UnknownKey, fileName_, pathTo(lastKey_), "given twice");
         }
         break;
       }
@@ -170,8 +171,8 @@ Json parse(const std::string& text, const std::string& fileName) {
   }
 }
 
-void Reader::fail(const std::string& key, const std::string& problem) const {
-  throw InputError(fileName_, key, problem);
+void Reader::fail(ErrorKind kind, const std::string& key, const std::string& problem) const {
+  throw InputError(kind, fileName_, key, problem);
 }
 
 const Json* Reader::find(const Json& object, const char* key) {
@@ -180,7 +181,7 @@ const Json* Reader::find(const Json& object, const char* key) {
 }
 
 void Reader::requireObject(const Json& value, const std::string& key) const {
-  if (!value.is_object()) fail(key, "expected an object, got " + describe(value));
+  if (!value.is_object()) fail(ErrorKind::WrongType, key, "expected an object, got " + describe(value));
 }
 
 void Reader::rejectUnknownKeys(const Json& object, const std::string& prefix,
@@ -192,12 +193,12 @@ void Reader::rejectUnknownKeys(const Json& object, const std::string& prefix,
       isKnown = isKnown || key == name;
       expected += (expected.empty() ? "" : ", ") + std::string(name);
     }
-    if (!isKnown) fail(prefix + key, "unknown key (expected one of: " + expected + ")");
+    if (!isKnown) fail(ErrorKind::UnknownKey, prefix + key, "unknown key (expected one of: " + expected + ")");
   }
 }
 
 double Reader::number(const Json& value, const std::string& key) const {
-  if (!value.is_number()) fail(key, "expected a number, got " + describe(value));
+  if (!value.is_number()) fail(ErrorKind::WrongType, key, "expected a number, got " + describe(value));
   return value.get<double>();
 }
 
@@ -205,9 +206,9 @@ Eigen::VectorXd Reader::numbers(const Json& value, const std::string& key, std::
                                 const std::string& meaning) const {
   const std::string wanted =
       std::to_string(count) + " numbers" + (meaning.empty() ? "" : " (" + meaning + ")");
-  if (!value.is_array()) fail(key, "expected an array of " + wanted + ", got " + describe(value));
+  if (!value.is_array()) fail(ErrorKind::WrongType, key, "expected an array of " + wanted + ", got " + describe(value));
   if (value.size() != count) {
-    fail(key, "expected " + wanted + ", got " + std::to_string(value.size()));
+    fail(ErrorKind::WrongType, key, "expected " + wanted + ", got " + std::to_string(value.size()));
   }
   Eigen::VectorXd result(static_cast<Eigen::Index>(count));
   for (std::size_t i = 0; i < count; ++i) {
@@ -217,7 +218,7 @@ Eigen::VectorXd Reader::numbers(const Json& value, const std::string& key, std::
 }
 
 std::string Reader::string(const Json& value, const std::string& key) const {
-  if (!value.is_string()) fail(key, "expected a string, got " + describe(value));
+  if (!value.is_string()) fail(ErrorKind::WrongType, key, "expected a string, got " + describe(value));
   return value.get<std::string>();
 }
 

@@ -27,7 +27,7 @@ class Reader {
   explicit Reader(std::string fileName) : fileName_(std::move(fileName)) {}
 
  protected:
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const;
+  [[noreturn]] void fail(ErrorKind kind, const std::string& key, const std::string& problem) const;
   [[nodiscard]] static const Json* find(const Json& object, const char* key);
   void requireObject(const Json& value, const std::string& key) const;
   // `prefix` ("payload.") is put before an unknown key in the message.

@@ -92,7 +92,7 @@ std::string withoutExceptionTag(const std::string& message) {
 Json parseJson(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    throw ModelError(path, "", std::string("cannot open the profile: ") + std::strerror(errno));
+    throw ModelError(ErrorKind::Unreadable, path, "", std::string("cannot open the profile: ") + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   try {
@@ -100,7 +100,7 @@ Json parseJson(const std::string& path) {
   } catch (const Json::exception& e) {
     KeyPathLocator locator;
     Json::sax_parse(text.str(), &locator);
-    throw ModelError(path, locator.failedPath().empty() ? "JSON" : locator.failedPath(),
+    throw ModelError(ErrorKind::Syntax, path, locator.failedPath().empty() ? "JSON" : locator.failedPath(),
                      withoutExceptionTag(e.what()));
   }
 }
@@ -114,8 +114,8 @@ class ProfileReader {
  public:
   ProfileReader(std::string file, const UrdfRobot& robot) : file_(std::move(file)), robot_(robot) {}
 
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    throw ModelError(file_, key, problem);
+  [[noreturn]] void fail(ErrorKind kind, const std::string& key, const std::string& problem) const {
+    throw ModelError(kind, file_, key, problem);
   }
 
   void requireKeys(const Json& object, const std::string& key,
@@ -129,29 +129,29 @@ class ProfileReader {
         list += (list.empty() ? "" : ", ") + std::string(name);
       }
       if (!known) {
-        fail(key.empty() ? item.key() : key + "." + item.key(),
+        fail(ErrorKind::UnknownKey, key.empty() ? item.key() : key + "." + item.key(),
              "unknown key (allowed: " + list + ")");
       }
     }
   }
 
   double number(const Json& value, const std::string& key) const {
-    if (!value.is_number()) fail(key, std::string("expected a number, found ") + value.type_name());
+    if (!value.is_number()) fail(ErrorKind::WrongType, key, std::string("expected a number, found ") + value.type_name());
     const double number = value.get<double>();
-    if (!std::isfinite(number)) fail(key, "is not a finite number");
+    if (!std::isfinite(number)) fail(ErrorKind::OutOfRange, key, "is not a finite number");
     return number;
   }
 
   double nonNegative(const Json& value, const std::string& key) const {
     const double number = this->number(value, key);
-    if (number < 0.0) fail(key, "must not be negative (" + std::to_string(number) + ")");
+    if (number < 0.0) fail(ErrorKind::OutOfRange, key, "must not be negative (" + std::to_string(number) + ")");
     return number;
   }
 
   std::vector<double> numbers(const Json& value, const std::string& key, std::size_t size) const {
     requireType(value, key, Json::value_t::array, "an array");
     if (size != 0 && value.size() != size) {
-      fail(key,
+      fail(ErrorKind::WrongType, key,
            "expected " + std::to_string(size) + " numbers, found " + std::to_string(value.size()));
     }
     std::vector<double> numbers;
@@ -166,21 +166,21 @@ class ProfileReader {
   }
 
   std::string text(const Json& value, const std::string& key) const {
-    if (!value.is_string()) fail(key, std::string("expected a string, found ") + value.type_name());
+    if (!value.is_string()) fail(ErrorKind::WrongType, key, std::string("expected a string, found ") + value.type_name());
     return value.get<std::string>();
   }
 
   std::string linkName(const Json& value, const std::string& key) const {
     std::string name = text(value, key);
     if (robot_.linkIndex.count(name) == 0)
-      fail(key, "no link named '" + name + "' in " + fileName(robot_.file));
+      fail(ErrorKind::UnknownName, key, "no link named '" + name + "' in " + fileName(robot_.file));
     return name;
   }
 
   std::string jointName(const Json& value, const std::string& key) const {
     std::string name = text(value, key);
     if (robot_.jointIndex.count(name) == 0)
-      fail(key, "no joint named '" + name + "' in " + fileName(robot_.file));
+      fail(ErrorKind::UnknownName, key, "no joint named '" + name + "' in " + fileName(robot_.file));
     return name;
   }
 
@@ -205,7 +205,7 @@ class ProfileReader {
 
   double positive(const Json& value, const std::string& key) const {
     const double number = this->number(value, key);
-    if (!(number > 0.0)) fail(key, "must be positive (" + std::to_string(number) + ")");
+    if (!(number > 0.0)) fail(ErrorKind::OutOfRange, key, "must be positive (" + std::to_string(number) + ")");
     return number;
   }
 
@@ -219,7 +219,7 @@ class ProfileReader {
       return result;
     }
     if (!value.is_array())
-      fail(key,
+      fail(ErrorKind::WrongType, key,
            std::string("expected a number or an array of numbers, found ") + value.type_name());
     for (std::size_t i = 0; i < value.size(); ++i)
       result.values.push_back(positive(value[i], indexed(key, i)));
@@ -230,7 +230,7 @@ class ProfileReader {
   void requireType(const Json& value, const std::string& key, Json::value_t type,
                    const char* name) const {
     if (value.type() != type)
-      fail(key.empty() ? "JSON" : key,
+      fail(ErrorKind::WrongType, key.empty() ? "JSON" : key,
            std::string("expected ") + name + ", found " + value.type_name());
   }
 
@@ -244,43 +244,60 @@ std::string fileName(const std::string& path) {
   return std::filesystem::path(path).filename().string();
 }
 
-Profile readProfile(const std::string& path, const UrdfRobot& robot) {
-  const Json root = parseJson(path);
-  const ProfileReader read(path, robot);
-  read.requireKeys(root, "",
-                   {"platform_link", "arm_joints", "tool_link", "wheels", "support_polygon",
-                    "contact_names", "frame_M", "payload", "margins", "joint_gains", "platform_gains",
-                    "joint_limits", "joint_rate_limits", "platform_velocity_limits", "terrain"});
-  Profile profile;
-  profile.file = path;
+namespace {
 
-  // Which links and joints play which part.
+// Which links and joints play which part.
+void readRoles(const Json& root, const ProfileReader& read, Profile& profile) {
   if (root.contains("platform_link"))
     profile.platformLink = read.linkName(root["platform_link"], "platform_link");
   if (root.contains("arm_joints")) {
     const Json& joints = root["arm_joints"];
     read.requireArray(joints, "arm_joints");
-    if (joints.empty()) read.fail("arm_joints", "lists no joint");
+    if (joints.empty()) read.fail(ErrorKind::WrongType, "arm_joints", "lists no joint");
     profile.armJoints.emplace();
     for (std::size_t i = 0; i < joints.size(); ++i) {
       std::string name = read.jointName(joints[i], indexed("arm_joints", i));
       for (std::size_t j = 0; j < profile.armJoints->size(); ++j) {
         if ((*profile.armJoints)[j] == name)
-          read.fail(indexed("arm_joints", i), "'" + name + "' is listed twice");
+          read.fail(ErrorKind::UnknownKey, indexed("arm_joints", i), "'" + name + "' is listed twice");
       }
       profile.armJoints->push_back(name);
     }
   }
   if (root.contains("tool_link")) profile.toolLink = read.linkName(root["tool_link"], "tool_link");
+}
 
-  // Where the robot touches the ground.
+void readContactNames(const Json& names, const ProfileReader& read, Profile& profile) {
+  read.requireArray(names, "contact_names");
+  const std::size_t contacts = profile.wheels          ? profile.wheels->links.size()
+                               : profile.supportPolygon ? profile.supportPolygon->size()
+                                                        : 0;
+  if (contacts == 0) {
+    read.fail(ErrorKind::Structure, "contact_names",
+              "names the contacts of wheels or support_polygon, and there are none");
+  }
+  if (names.size() != contacts) {
+    read.fail(ErrorKind::WrongType, "contact_names",
+              "has " + std::to_string(names.size()) + " names for " + std::to_string(contacts) +
+                  " contacts");
+  }
+  profile.contactNames.emplace();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    std::string name = read.text(names[i], indexed("contact_names", i));
+    if (name.empty()) read.fail(ErrorKind::WrongType, indexed("contact_names", i), "is empty");
+    profile.contactNames->push_back(std::move(name));
+  }
+}
+
+// Where the robot touches the ground, and frame M.
+void readContacts(const Json& root, const ProfileReader& read, Profile& profile) {
   if (root.contains("wheels") && root.contains("support_polygon")) {
-    read.fail("wheels", "give either wheels or support_polygon, not both");
+    read.fail(ErrorKind::Structure, "wheels", "give either wheels or support_polygon, not both");
   }
   if (root.contains("wheels")) {
     const Json& wheels = root["wheels"];
     read.requireKeys(wheels, "wheels", {"links", "radius"});
-    if (!wheels.contains("links")) read.fail("wheels.links", "is missing");
+    if (!wheels.contains("links")) read.fail(ErrorKind::MissingKey, "wheels.links", "is missing");
     read.requireArray(wheels["links"], "wheels.links");
     profile.wheels.emplace();
     for (std::size_t i = 0; i < wheels["links"].size(); ++i) {
@@ -294,34 +311,19 @@ Profile readProfile(const std::string& path, const UrdfRobot& robot) {
     const Json& points = root["support_polygon"];
     read.requireArray(points, "support_polygon");
     if (points.size() < 3)
-      read.fail("support_polygon",
+      read.fail(ErrorKind::NoSupportPolygon, "support_polygon",
                 "needs at least 3 points, found " + std::to_string(points.size()));
     profile.supportPolygon.emplace();
     for (std::size_t i = 0; i < points.size(); ++i) {
       profile.supportPolygon->push_back(read.vec3(points[i], indexed("support_polygon", i)));
     }
   }
-  if (root.contains("contact_names")) {
-    const Json& names = root["contact_names"];
-    read.requireArray(names, "contact_names");
-    const std::size_t contacts = profile.wheels          ? profile.wheels->links.size()
-                                 : profile.supportPolygon ? profile.supportPolygon->size()
-                                                          : 0;
-    if (contacts == 0) read.fail("contact_names", "names the contacts of wheels or support_polygon, and there are none");
-    if (names.size() != contacts) {
-      read.fail("contact_names", "has " + std::to_string(names.size()) + " names for " +
-                                     std::to_string(contacts) + " contacts");
-    }
-    profile.contactNames.emplace();
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      std::string name = read.text(names[i], indexed("contact_names", i));
-      if (name.empty()) read.fail(indexed("contact_names", i), "is empty");
-      profile.contactNames->push_back(std::move(name));
-    }
-  }
+  if (root.contains("contact_names")) readContactNames(root["contact_names"], read, profile);
   if (root.contains("frame_M")) profile.frameM = read.pose(root["frame_M"], "frame_M");
+}
 
-  // What the tool carries and the avoidance's tuning.
+// What the tool carries, Algorithm 1's margins and the avoidance's gains.
+void readPayloadMarginsGains(const Json& root, const ProfileReader& read, Profile& profile) {
   if (root.contains("payload")) {
     const Json& payload = root["payload"];
     read.requireKeys(payload, "payload", {"mass", "com"});
@@ -339,9 +341,9 @@ Profile readProfile(const std::string& path, const UrdfRobot& robot) {
     if (margins.contains("tom2"))
       profile.margins->tom2 = read.number(margins["tom2"], "margins.tom2");
     if (!(profile.margins->tom2 < profile.margins->tom1)) {
-      read.fail("margins", "tom2 (" + std::to_string(profile.margins->tom2) +
-                               ") must be below tom1 (" + std::to_string(profile.margins->tom1) +
-                               ")");
+      read.fail(ErrorKind::OutOfRange, "margins",
+                "tom2 (" + std::to_string(profile.margins->tom2) + ") must be below tom1 (" +
+                    std::to_string(profile.margins->tom1) + ")");
     }
   }
   if (root.contains("joint_gains"))
@@ -349,8 +351,12 @@ Profile readProfile(const std::string& path, const UrdfRobot& robot) {
   if (root.contains("platform_gains")) {
     profile.platformGains = read.vec3(root["platform_gains"], "platform_gains");
     if (profile.platformGains->minCoeff() < 0.0)
-      read.fail("platform_gains", "gains must not be negative");
+      read.fail(ErrorKind::OutOfRange, "platform_gains", "gains must not be negative");
   }
+}
+
+// Joint and platform limits, and the terrain.
+void readLimitsTerrain(const Json& root, const ProfileReader& read, Profile& profile) {
   if (root.contains("joint_limits")) {
     const Json& limits = root["joint_limits"];
     read.requireArray(limits, "joint_limits");
@@ -358,7 +364,8 @@ Profile readProfile(const std::string& path, const UrdfRobot& robot) {
     for (std::size_t i = 0; i < limits.size(); ++i) {
       const std::vector<double> range = read.numbers(limits[i], indexed("joint_limits", i), 2);
       if (!(range[0] <= range[1]))
-        read.fail(indexed("joint_limits", i), "lower limit is above the upper limit");
+        read.fail(ErrorKind::OutOfRange, indexed("joint_limits", i),
+                  "lower limit is above the upper limit");
       profile.jointLimits->emplace_back(range[0], range[1]);
     }
   }
@@ -368,14 +375,14 @@ Profile readProfile(const std::string& path, const UrdfRobot& robot) {
   if (root.contains("platform_velocity_limits")) {
     const Json& limits = root["platform_velocity_limits"];
     read.requireKeys(limits, "platform_velocity_limits", {"min", "max"});
-    const AvoidanceParameters defaults;
+    const Parameters defaults;
     Vec3 lower = defaults.platformVelocityMin;
     Vec3 upper = defaults.platformVelocityMax;
     if (limits.contains("min")) lower = read.vec3(limits["min"], "platform_velocity_limits.min");
     if (limits.contains("max")) upper = read.vec3(limits["max"], "platform_velocity_limits.max");
     for (int i = 0; i < 3; ++i) {
       if (lower(i) > upper(i))
-        read.fail(indexed("platform_velocity_limits.min", i), "is above max");
+        read.fail(ErrorKind::OutOfRange, indexed("platform_velocity_limits.min", i), "is above max");
     }
     profile.platformVelocityLimits = std::make_pair(lower, upper);
   }
@@ -392,6 +399,23 @@ Profile readProfile(const std::string& path, const UrdfRobot& robot) {
           read.positive(terrain["traction_coefficient"], "terrain.traction_coefficient");
     }
   }
+}
+
+}  // namespace
+
+Profile readProfile(const std::string& path, const UrdfRobot& robot) {
+  const Json root = parseJson(path);
+  const ProfileReader read(path, robot);
+  read.requireKeys(root, "",
+                   {"platform_link", "arm_joints", "tool_link", "wheels", "support_polygon",
+                    "contact_names", "frame_M", "payload", "margins", "joint_gains", "platform_gains",
+                    "joint_limits", "joint_rate_limits", "platform_velocity_limits", "terrain"});
+  Profile profile;
+  profile.file = path;
+  readRoles(root, read, profile);
+  readContacts(root, read, profile);
+  readPayloadMarginsGains(root, read, profile);
+  readLimitsTerrain(root, read, profile);
   return profile;
 }
 

@@ -60,9 +60,9 @@ std::string joined(const std::vector<std::string>& lines) {
 
 std::string readText(const std::string& path) {
   if (std::filesystem::is_directory(path))
-    throw ModelError(path, "", "is a folder, not a URDF file");
+    throw ModelError(ErrorKind::Unreadable, path, "", "is a folder, not a URDF file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelError(path, "", std::string("cannot open the file: ") + std::strerror(errno));
+  if (!in) throw ModelError(ErrorKind::Unreadable, path, "", std::string("cannot open the file: ") + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
@@ -82,7 +82,7 @@ void requireFinite(const std::string& file, const std::string& element, const ch
                    std::initializer_list<double> values) {
   for (double v : values) {
     if (!std::isfinite(v))
-      throw ModelError(file, element, std::string(what) + " is not a finite number");
+      throw ModelError(ErrorKind::OutOfRange, file, element, std::string(what) + " is not a finite number");
   }
 }
 
@@ -130,7 +130,7 @@ UrdfLink toLink(const urdf::Link& source, const urdf::ModelInterface& model,
                   {inertial->mass, inertial->ixx, inertial->ixy, inertial->ixz, inertial->iyy,
                    inertial->iyz, inertial->izz});
     if (inertial->mass < 0.0) {
-      throw ModelError(file, element,
+      throw ModelError(ErrorKind::OutOfRange, file, element,
                        "<inertial> mass is negative (" + std::to_string(inertial->mass) + " kg)");
     }
     RigidBodyInertia principal;
@@ -221,7 +221,7 @@ UrdfJoint toJoint(const urdf::Joint& source, const UrdfRobot& robot, const std::
       joint.kind = UrdfJointKind::Planar;
       break;
     default:
-      throw ModelError(file, element, "unknown joint type");
+      throw ModelError(ErrorKind::UnsupportedJoint, file, element, "unknown joint type");
   }
   joint.parent = robot.linkIndex.at(source.parent_link_name);
   joint.child = robot.linkIndex.at(source.child_link_name);
@@ -244,21 +244,21 @@ UrdfJoint toJoint(const urdf::Joint& source, const UrdfRobot& robot, const std::
 
 UrdfRobot readUrdf(const LoadOptions& options, std::vector<LoadWarning>& warnings) {
   const std::string& file = options.urdfPath;
-  if (file.empty()) throw ModelError("(no file)", "", "no URDF file given");
+  if (file.empty()) throw ModelError(ErrorKind::Unreadable, "(no file)", "", "no URDF file given");
   const std::string text = readText(file);
 
   // Well-formed XML with a <robot> root.
   TiXmlDocument document;
   document.Parse(text.c_str());
   if (document.Error()) {
-    throw ModelError(file,
+    throw ModelError(ErrorKind::Syntax, file,
                      "line " + std::to_string(document.ErrorRow()) + ", column " +
                          std::to_string(document.ErrorCol()),
                      std::string("malformed XML: ") + document.ErrorDesc());
   }
   const TiXmlElement* robotElement = document.RootElement();
   if (robotElement == nullptr || robotElement->ValueStr() != "robot") {
-    throw ModelError(file, robotElement ? "<" + robotElement->ValueStr() + ">" : "",
+    throw ModelError(ErrorKind::Syntax, file, robotElement ? "<" + robotElement->ValueStr() + ">" : "",
                      "the root element is not <robot>");
   }
 
@@ -274,7 +274,7 @@ UrdfRobot readUrdf(const LoadOptions& options, std::vector<LoadWarning>& warning
     }
     if (!model) {
       throw ModelError(
-          file, "<robot>",
+          ErrorKind::Syntax, file, "<robot>",
           console.errors.empty() ? "urdfdom cannot read the robot" : joined(console.errors));
     }
     for (const std::string& warning : console.warnings)

@@ -82,12 +82,6 @@ void addArrow(std::vector<SceneLine>& lines, const Eigen::Vector3f& from, const 
 
 }  // namespace
 
-AxisState axisState(double tom, const TipOverMargins& margins) {
-  if (tom > margins.tom1) return AxisState::PastTom1;
-  if (tom >= margins.tom2) return AxisState::TriggerBand;
-  return AxisState::Safe;
-}
-
 Color axisColor(AxisState state) {
   switch (state) {
     case AxisState::Safe: return {0.13f, 0.70f, 0.25f, 1.0f};
@@ -106,17 +100,11 @@ const char* toString(AxisState state) {
   return "";
 }
 
-Pose vehicleInWorld(const State& state) {
-  // Eq. 1: W_S T = R_y(−θ_m), S_M T = R_z(φ_m).
-  const Mat3 slope = Eigen::AngleAxisd(-state.slope, Vec3::UnitY()).toRotationMatrix();
-  const Mat3 heading = Eigen::AngleAxisd(state.heading, Vec3::UnitZ()).toRotationMatrix();
-  return {slope * heading, Vec3::Zero()};
-}
-
-Scene buildScene(const LoadedRobot& robot, const State& state, const Workspace& ws, const SceneOptions& options) {
+Scene buildScene(const LoadedRobot& robot, const Parameters& parameters, const State& state,
+                 const Workspace& ws, const SceneOptions& options) {
   const Model& model = robot.model;
   const Report& report = ws.report;
-  const Pose mInWorld = vehicleInWorld(state);
+  const Pose mInWorld = vehicleInWorld(state.slope, state.heading);
   const Eigen::Matrix4f mToWorld = toMatrix(mInWorld);
   auto toWorld = [&](const Vec3& pointInM) { return mInWorld.apply(pointInM).cast<float>().eval(); };
 
@@ -139,20 +127,20 @@ Scene buildScene(const LoadedRobot& robot, const State& state, const Workspace& 
   }
 
   // The ground plane S and the support polygon on it, each axis coloured by its TOM.
-  scene.ground = toMatrix({Eigen::AngleAxisd(-state.slope, Vec3::UnitY()).toRotationMatrix(), Vec3::Zero()});
+  scene.ground = toMatrix(vehicleInWorld(state.slope, 0.0));
   const int n = model.axisCount();
   for (int i = 0; i < n; ++i) {
-    const Vec2& vertex = model.polygon[i];
+    const Vec2& vertex = model.polygon()[i];
     scene.polygon.push_back(toWorld(Vec3(vertex.x(), vertex.y(), 0.0)));
     boundsMin = boundsMin.cwiseMin(scene.polygon.back());
     boundsMax = boundsMax.cwiseMax(scene.polygon.back());
   }
   for (int i = 0; i < n && i < static_cast<int>(report.tom.size()); ++i) {
-    const AxisState stateOfAxis = axisState(report.tom[i], model.margins);
+    const AxisState stateOfAxis = marginBand(report.tom[i], parameters.margins);
     scene.axisStates.push_back(stateOfAxis);
     scene.axisColors.push_back(axisColor(stateOfAxis));
-    const Vec2 middle = 0.5 * (model.polygon[i] + model.polygon[(i + 1) % n]);
-    const Vec2 outward = Vec2(model.axisDirections[i].y(), -model.axisDirections[i].x());
+    const Vec2 middle = 0.5 * (model.polygon()[i] + model.polygon()[(i + 1) % n]);
+    const Vec2 outward = Vec2(model.axisDirections()[i].y(), -model.axisDirections()[i].x());
     const Vec2 labelAt = middle + 0.08 * outward;
     scene.labels.push_back({toWorld(Vec3(labelAt.x(), labelAt.y(), 0.0)), formatTom(report.tom[i]),
                             axisColor(stateOfAxis)});
@@ -168,7 +156,7 @@ Scene buildScene(const LoadedRobot& robot, const State& state, const Workspace& 
 
   // The arm's wrench on the platform at O_R (frame R is parallel to M).
   if (options.showWrench) {
-    const Eigen::Vector3f originR = toWorld(model.originR);
+    const Eigen::Vector3f originR = toWorld(model.originR());
     const Mat3 rToWorld = mInWorld.rotation;
     addArrow(scene.lines, originR, (rToWorld * report.baseForce * options.forceScale).cast<float>(),
              kWrenchForceColor);

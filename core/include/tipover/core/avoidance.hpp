@@ -4,22 +4,20 @@
 // (Algorithm 1, Eqs. 34–36)", gives every reading of the paper made here.
 //
 // Frames and units as in model.hpp and state.hpp: SI, radians, platform quantities in frame M.
-// Like evaluate(), every function takes (model, state, options, workspace) and allocates
-// nothing once the workspace is made by makeAvoidanceWorkspace(model).
+// Every function takes (model, parameters, state, workspace): the gains, limits, scheme,
+// period and arm-optimal rate are the Parameters' (parameters.hpp). They allocate nothing once
+// the workspace is made by makeAvoidanceWorkspace(model); suggestAvoidance and
+// computeSigmaGradients check the state and the workspace against the model (evaluate.hpp).
 #pragma once
 
 #include "tipover/core/evaluate.hpp"
 #include "tipover/core/model.hpp"
+#include "tipover/core/parameters.hpp"
 #include "tipover/core/state.hpp"
 
 #include <Eigen/Core>
 
 namespace tipover {
-
-// The paper's schemes (Section V.A): 1 the arm is held, 2 the arm is adjusted by Eq. 36,
-// 3 the arm and then the platform's velocity, as Algorithm 1 orders them.
-enum class AvoidanceScheme { None = 1, ArmAdjustment = 2, ArmAndPlatform = 3 };
-[[nodiscard]] const char* toString(AvoidanceScheme scheme);
 
 // What the suggestion asks for. Only AdjustArm moves the joints and only AdjustPlatform
 // changes the platform's velocity (Algorithm 1's either/or); Continue and Stop move nothing.
@@ -44,15 +42,6 @@ enum class AvoidanceReason {
 };
 [[nodiscard]] const char* toString(AvoidanceReason reason);
 
-struct AvoidanceOptions {
-  AvoidanceScheme scheme = AvoidanceScheme::ArmAndPlatform;
-  double period = 1e-3;  // Δt, s: one control period (the paper's experiment plans at 1 ms)
-  // The arm counts as being in its optimal configuration (Algorithm 1, line 9) when its
-  // limited step would lower σ at a rate below armOptimalRate · σ, i.e. by less than this
-  // fraction of σ per second (1/s). See docs/theory.md.
-  double armOptimalRate = 0.05;
-};
-
 // The answer for one state. Joint quantities are in the model's joint order (rad, rad/s for
 // revolute joints; m, m/s for prismatic ones); platform quantities are ξ = [v_x, v_y, ω_z] in
 // frame M (m/s, m/s, rad/s), as PlatformMotion.
@@ -67,7 +56,7 @@ struct Suggestion {
   StatusReason statusReason = StatusReason::MarginAboveTom2;
   AvoidanceAction action = AvoidanceAction::Continue;
   AvoidanceReason reason = AvoidanceReason::MarginAboveTom2;
-  bool armOptimal = false;  // the arm test of Algorithm 1, line 9 (see AvoidanceOptions)
+  bool armOptimal = false;  // the arm test of Algorithm 1, line 9 (Parameters::armOptimalRate)
 
   // Δq̇: the joint rates Eq. 36 adds to the task's rates state.qd for the next period, after
   // the limits: |qd + Δq̇| stays within each joint's velocity limit and q + (qd + Δq̇)·Δt
@@ -122,20 +111,21 @@ struct AvoidanceWorkspace {
 
 // ΔTOM at the state, its Jacobians and σ's gradients: fills ws.deltaTom,
 // ws.deltaTomJacobianQ, ws.deltaTomJacobianXi and, in ws.suggestion, sigma, tomMax, status,
-// statusReason, sigmaGradientQ and sigmaGradientXi. Uses options.period only.
-void computeSigmaGradients(const Model& model, const State& state, const AvoidanceOptions& options,
+// statusReason, sigmaGradientQ and sigmaGradientXi.
+void computeSigmaGradients(const Model& model, const Parameters& parameters, const State& state,
                            AvoidanceWorkspace& ws);
 
 // Algorithm 1 for one state: the status, the action, the limited Eq. 36 step and the σ and
 // TOM_max expected one period later. Returns ws.suggestion.
-const Suggestion& suggestAvoidance(const Model& model, const State& state,
-                                   const AvoidanceOptions& options, AvoidanceWorkspace& ws);
+const Suggestion& suggestAvoidance(const Model& model, const Parameters& parameters,
+                                   const State& state, AvoidanceWorkspace& ws);
 
 // The state one period later with the suggestion followed and the task's rates and
 // accelerations held: q + (qd + Δq̇)·Δt, qd + Δq̇, qdd; ξ + ξ̇·Δt + Δξ, ξ̇ + Δξ/Δt; heading
 // + ω_z·Δt; slope, payload and tool wrench unchanged. q and ξ stay within their limits
-// (one the task is already past is not made worse). `next` must be sized for the model (makeState).
-void advanceState(const Model& model, const State& state, const Suggestion& suggestion, double period,
-                  State& next);
+// (one the task is already past is not made worse); Δt is parameters.period. `next` must be
+// sized for the model (makeState).
+void advanceState(const Model& model, const Parameters& parameters, const State& state,
+                  const Suggestion& suggestion, State& next);
 
 }  // namespace tipover

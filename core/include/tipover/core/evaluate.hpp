@@ -2,11 +2,17 @@
 // the platform's own loads, the tip-over moment about every axis of the support polygon
 // (ITOMSC, Eqs. 29–35) and the criteria the paper compares itself with.
 //
-// Every function takes (model, state, workspace), writes named workspace fields and
-// allocates nothing once the workspace is made by makeWorkspace(model).
+// Every function takes (model, state, workspace), those that read Algorithm 1's margins or
+// the terrain (parameters.hpp) take the Parameters too; they write named workspace fields and
+// allocate nothing once the workspace is made by makeWorkspace(model).
+//
+// Entry points (evaluate, computeArmKinematics, computeBodyPoses) check that the state's q,
+// qd and qdd and the workspace fit the model and throw std::invalid_argument saying what
+// does not, with the sizes; the steps after them assume it (debug asserts).
 #pragma once
 
 #include "tipover/core/model.hpp"
+#include "tipover/core/parameters.hpp"
 #include "tipover/core/state.hpp"
 
 #include <string>
@@ -91,6 +97,10 @@ struct Report {
 // (1..n) moves with arm joint i. The recursions work in each body's axis-aligned frame B_i
 // (Model::axisAlignedJoints; B_0 is the arm root's link frame).
 struct Workspace {
+  // What makeWorkspace sized the buffers for.
+  int joints = -1;
+  int axes = -1;
+
   // Filled by computeArmKinematics (Eqs. 7–10), in frame B_i.
   std::vector<Mat3> jointRotation;  // B_i's axes in B_{i-1}
   std::vector<Vec3> jointOffset;    // B_i's origin in B_{i-1}, m
@@ -114,6 +124,10 @@ struct Workspace {
 
 [[nodiscard]] Workspace makeWorkspace(const Model& model);
 
+// Throws std::invalid_argument naming `caller` when q, qd or qdd does not have one value per
+// joint of `model`, or `ws` was made for another number of joints or axes.
+void requireFits(const Model& model, const State& state, const Workspace& ws, const char* caller);
+
 // Velocities and accelerations of the platform and every arm body (Eqs. 1, 7–10, 14–18).
 void computeArmKinematics(const Model& model, const State& state, Workspace& ws);
 // Link poses in frame M at the state's q (Eqs. 2–6); not needed by evaluate().
@@ -125,13 +139,15 @@ void computeArmBaseWrench(const Model& model, const State& state, Workspace& ws)
 void computePlatformLoads(const Model& model, const State& state, Workspace& ws);
 // TOM about every axis, TOM_max, ΔTOM, σ and Algorithm 1's status (Eqs. 30–35). Needs the
 // three functions above and computeWheelTerrain.
-void computeTipOverMoments(const Model& model, const State& state, Workspace& ws);
+void computeTipOverMoments(const Model& model, const Parameters& parameters, Workspace& ws);
 // Traction needed against what the ground supplies, and the ICR offsets (Eqs. 15–23).
-void computeWheelTerrain(const Model& model, const State& state, Workspace& ws);
+void computeWheelTerrain(const Model& model, const Parameters& parameters, const State& state,
+                         Workspace& ws);
 // ZMP, force-angle, moment-height and support forces from the same applied loads.
-void computeStabilityCriteria(const Model& model, const State& state, Workspace& ws);
+void computeStabilityCriteria(const Model& model, Workspace& ws);
 
 // All of the above in order; returns ws.report.
-const Report& evaluate(const Model& model, const State& state, Workspace& ws);
+const Report& evaluate(const Model& model, const Parameters& parameters, const State& state,
+                       Workspace& ws);
 
 }  // namespace tipover

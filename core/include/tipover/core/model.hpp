@@ -78,30 +78,11 @@ struct Payload {
   Vec3 com = Vec3::Zero();
 };
 
-// Algorithm 1's margins (N·m): avoidance runs while TOM_2 <= TOM_max <= TOM_1, a stop is
-// requested past TOM_1.
-struct TipOverMargins {
-  double tom1 = -10.0;
-  double tom2 = -600.0;
-};
-
-// Gains and limits of the avoidance law (Eq. 36).
-struct AvoidanceParameters {
-  std::vector<double> jointGains;                    // k_i, one per arm joint
-  Vec3 platformGains = Vec3(0.2, 0.2, 0.6);          // k_m = [k_x, k_y, k_z]
-  Vec3 platformVelocityMin = Vec3(-0.4, -0.4, -0.8);  // ξ_min: [v_x, v_y, ω_z], m/s and rad/s
-  Vec3 platformVelocityMax = Vec3(0.4, 0.4, 0.8);     // ξ_max
-};
-
-// Wheel–terrain contact (Eqs. 19–21).
-struct TerrainParameters {
-  double rollingFriction = 0.02;     // μ: rolling resistance per unit normal load
-  double tractionCoefficient = 0.6;  // peak tangential/normal force ratio the ground supplies
-};
-
-// The robot as the evaluation sees it: a platform body and a serial arm on it. Links that
-// are not moved by an arm joint are merged into the rigid body they ride on.
-struct Model {
+// What a robot is, as the loader (or a test) writes it down: a platform body and a serial
+// arm on it. Links that are not moved by an arm joint are merged into the rigid body they
+// ride on. A Model is made from it once (Model's constructor checks it); the description is
+// plain data, the Model immutable.
+struct ModelDescription {
   std::string name;
   std::string platformLink;
   std::string armRootLink;  // the link the first arm joint hangs from (the paper's m0)
@@ -113,51 +94,95 @@ struct Model {
 
   RigidBodyInertia platform;  // everything outside the arm subtree, in frame M
   RigidBodyInertia armRoot;   // the arm root link with what rides on it, in its own frame
-  std::vector<ArmJoint> joints;
+  std::vector<ArmJoint> joints;             // root to tip; axes need not be unit length
   std::vector<RigidBodyInertia> armBodies;  // body i moves with joint i, in joint i's frame
   Pose toolInLastBody;      // tool link frame in the last arm body's frame
 
   std::vector<Wheel> wheels;
   std::vector<Vec2> polygon;  // support polygon vertices [x, y] in frame M, counterclockwise
   std::vector<std::string> contactNames;  // a short name per polygon vertex; empty: 1, 2, ...
-  // Filled by finalizeModel from the polygon:
-  Vec2 polygonCentroid = Vec2::Zero();  // area centroid: the balanced reference point
-  std::vector<Vec2> axisDirections;     // o_i: unit vector from vertex i to i+1 (Eq. 31)
-  std::vector<double> platformInertiaAboutAxes;  // the platform's moment of inertia about axis i, kg·m²
-  // Least-norm map from [normal load, −M_x, −M_y] (applied moment about O_M) to the contacts' normal forces
-  // (n × 3): the distribution of a rigid chassis on equal springs.
-  Eigen::Matrix<double, Eigen::Dynamic, 3> supportForceMap;
-  // Filled by finalizeModel for the evaluation: each arm body re-expressed in a frame whose z
-  // is its joint axis, so a joint moves its body by a rotation about, or a translation along, z.
+
+  Payload defaultPayload;
+};
+
+// The robot as the evaluation sees it, immutable once made. The accessors named as
+// ModelDescription's fields return them (joint axes normalized); the others return what the
+// constructor derives from them.
+class Model {
+ public:
+  // Each arm body re-expressed in a frame whose z is its joint axis, so a joint moves its
+  // body by a rotation about, or a translation along, z.
   struct AxisAlignedJoint {
     Mat3 fixedRotation;     // body frame at q = 0 in the parent's axis-aligned frame
     Vec3 offset;            // body origin at q = 0 in the parent's axis-aligned frame
     Mat3 axisFrameInLink;   // the axis-aligned frame's axes in the link frame (z = joint axis)
     RigidBodyInertia body;  // armBodies[i] in the axis-aligned frame
   };
-  std::vector<AxisAlignedJoint> axisAlignedJoints;
-  Pose toolInAxisFrame;     // toolInLastBody in the last body's axis-aligned frame
 
-  Payload defaultPayload;
-  TipOverMargins margins;
-  AvoidanceParameters avoidance;
-  TerrainParameters terrain;
+  // Checks what the evaluation relies on (at least one joint, sizes agree, polygon strictly
+  // convex and counterclockwise, masses finite and non-negative, limits ordered, positive
+  // rate limits) and derives the rest. Throws DescriptionError (errors.hpp) with its kind and
+  // the offending element ("support polygon", "joint 'elbow'", "platform", ...).
+  explicit Model(ModelDescription description);
 
-  [[nodiscard]] int jointCount() const { return static_cast<int>(joints.size()); }
-  [[nodiscard]] int axisCount() const { return static_cast<int>(polygon.size()); }
+  [[nodiscard]] const ModelDescription& description() const { return d_; }
+  [[nodiscard]] const std::string& name() const { return d_.name; }
+  [[nodiscard]] const std::string& platformLink() const { return d_.platformLink; }
+  [[nodiscard]] const std::string& armRootLink() const { return d_.armRootLink; }
+  [[nodiscard]] const std::string& toolLink() const { return d_.toolLink; }
+  [[nodiscard]] const Pose& platformToM() const { return d_.platformToM; }
+  [[nodiscard]] const Vec3& originR() const { return d_.originR; }
+  [[nodiscard]] const Mat3& armRootRotation() const { return d_.armRootRotation; }
+  [[nodiscard]] const RigidBodyInertia& platform() const { return d_.platform; }
+  [[nodiscard]] const RigidBodyInertia& armRoot() const { return d_.armRoot; }
+  [[nodiscard]] const std::vector<ArmJoint>& joints() const { return d_.joints; }
+  [[nodiscard]] const std::vector<RigidBodyInertia>& armBodies() const { return d_.armBodies; }
+  [[nodiscard]] const Pose& toolInLastBody() const { return d_.toolInLastBody; }
+  [[nodiscard]] const std::vector<Wheel>& wheels() const { return d_.wheels; }
+  [[nodiscard]] const std::vector<Vec2>& polygon() const { return d_.polygon; }
+  [[nodiscard]] const std::vector<std::string>& contactNames() const { return d_.contactNames; }
+  [[nodiscard]] const Payload& defaultPayload() const { return d_.defaultPayload; }
+
+  // Derived from the polygon.
+  [[nodiscard]] const Vec2& polygonCentroid() const { return polygonCentroid_; }  // area centroid
+  // o_i: unit vector from vertex i to i+1 (Eq. 31).
+  [[nodiscard]] const std::vector<Vec2>& axisDirections() const { return axisDirections_; }
+  // The platform's moment of inertia about axis i, kg·m² (moment-height).
+  [[nodiscard]] const std::vector<double>& platformInertiaAboutAxes() const {
+    return platformInertiaAboutAxes_;
+  }
+  // Least-norm map from [normal load, −M_x, −M_y] (applied moment about O_M) to the contacts'
+  // normal forces (n × 3): the distribution of a rigid chassis on equal springs.
+  [[nodiscard]] const Eigen::Matrix<double, Eigen::Dynamic, 3>& supportForceMap() const {
+    return supportForceMap_;
+  }
+  // Derived from the arm: joint i's body in its axis-aligned frame, and the tool in the last.
+  [[nodiscard]] const std::vector<AxisAlignedJoint>& axisAlignedJoints() const {
+    return axisAlignedJoints_;
+  }
+  [[nodiscard]] const Pose& toolInAxisFrame() const { return toolInAxisFrame_; }
+
+  [[nodiscard]] int jointCount() const { return static_cast<int>(d_.joints.size()); }
+  [[nodiscard]] int axisCount() const { return static_cast<int>(d_.polygon.size()); }
   [[nodiscard]] std::string contactName(int i) const {
-    return contactNames.empty() ? std::to_string(i + 1) : contactNames[i];
+    return d_.contactNames.empty() ? std::to_string(i + 1) : d_.contactNames[i];
   }
   // Axis i as the paper names its tip-over axes: "TOA" and its two contacts' names (TOA12).
   [[nodiscard]] std::string axisName(int i) const {
     return "TOA" + contactName(i) + contactName((i + 1) % axisCount());
   }
-};
 
-// Checks what the evaluation relies on (sizes agree, polygon convex and counterclockwise,
-// masses finite and non-negative, limits ordered, margins ordered), normalizes the joint
-// axes, fills the polygon-derived fields and sizes jointGains (default 1e-4 each); throws
-// std::invalid_argument naming the offending element.
-void finalizeModel(Model& model);
+ private:
+  void derivePolygonData();
+  void alignJointAxes();
+
+  ModelDescription d_;
+  Vec2 polygonCentroid_ = Vec2::Zero();
+  std::vector<Vec2> axisDirections_;
+  std::vector<double> platformInertiaAboutAxes_;
+  Eigen::Matrix<double, Eigen::Dynamic, 3> supportForceMap_;
+  std::vector<AxisAlignedJoint> axisAlignedJoints_;
+  Pose toolInAxisFrame_;
+};
 
 }  // namespace tipover

@@ -17,9 +17,10 @@ inline constexpr double kPaperCase1DefaultLambda = 0.2;
 
 // Case `caseNumber` (1 … 4) of Section V.A under `scheme`, for a six-joint arm (the paper's
 // q0 = [π/12, π/2, −2π/3, 0, π/6, 0]): t ∈ [0, 2] s at the 1 ms planning cycle, flat ground,
-// a 1 kg payload at the model's default payload point, k_i = 1e-4, k_m = [0.2, 0.2, 0.6],
-// μ = 0.02, TOM_1 = −10 N·m, TOM_2 = −600 N·m; the limits are the model's; the avoidance's
-// joint rates ramp at 2 rad/s² (not in the paper, see docs/theory.md).
+// a 1 kg payload at the model's default payload point; the scenario's parameters are
+// `parameters` with k_i = 1e-4, k_m = [0.2, 0.2, 0.6], μ = 0.02, TOM_1 = −10 N·m,
+// TOM_2 = −600 N·m, the scheme, a 1 ms period and the avoidance's joint rates ramping at
+// 2 rad/s² (not in the paper, see docs/theory.md); the limits and the rest are `parameters'`.
 //   1: v_x = 0.04 λ t, the arm holds q0;
 //   2: v_x = 0.1 m/s on a 5° slope (facing uphill), the tool follows the circle of radius
 //      5 cm at ω = π/2 rad/s, translated to start where the tool is at q0;
@@ -27,8 +28,8 @@ inline constexpr double kPaperCase1DefaultLambda = 0.2;
 //      case 4 under scheme 3; the two cases are the same task).
 // `lambda` is used by case 1 only. Throws std::invalid_argument for another case number or
 // an arm that does not have six joints.
-[[nodiscard]] Scenario paperCase(const Model& model, int caseNumber, AvoidanceScheme scheme,
-                                 double lambda = kPaperCase1DefaultLambda);
+[[nodiscard]] Scenario paperCase(const Model& model, const Parameters& parameters, int caseNumber,
+                                 AvoidanceScheme scheme, double lambda = kPaperCase1DefaultLambda);
 
 // One row of Table 3 as printed.
 struct PaperTable3Row {

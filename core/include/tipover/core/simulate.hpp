@@ -9,7 +9,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +16,7 @@
 #include "tipover/core/avoidance.hpp"
 #include "tipover/core/evaluate.hpp"
 #include "tipover/core/model.hpp"
+#include "tipover/core/parameters.hpp"
 #include "tipover/core/state.hpp"
 
 namespace tipover {
@@ -88,14 +88,6 @@ struct ArmTask {
   InverseKinematicsGains inverseKinematics;
 };
 
-// Values of the model a scenario may replace for its run.
-struct ScenarioOverrides {
-  std::optional<TipOverMargins> margins;
-  std::optional<std::vector<double>> jointGains;  // k_i, one per arm joint
-  std::optional<Vec3> platformGains;              // k_m
-  std::optional<double> rollingFriction;          // μ
-};
-
 struct Scenario {
   std::string name;
   // q, slope, heading, payload and tool wrench at t = 0. Its rates, accelerations and platform
@@ -103,28 +95,21 @@ struct Scenario {
   State initial;
   ArmTask arm;
   PlatformProfile platform;
-  AvoidanceScheme scheme = AvoidanceScheme::None;
-  // Avoidance::armOptimalRate, Algorithm 1's line 9 (the period is timeStep).
-  double armOptimalRate = AvoidanceOptions{}.armOptimalRate;
-  ScenarioOverrides overrides;
-  double duration = 2.0;   // s
-  double timeStep = 1e-3;  // s: the paper's 1 ms planning cycle
-  // How fast the joint rates the avoidance adds may change (rad/s², m/s² for a prismatic
-  // joint): they ramp towards each suggestion instead of stepping to it. Infinite: they step,
-  // as Eq. 36 literally has it (see docs/theory.md for why that fails at 1 kHz).
-  double avoidanceAccelerationLimit = std::numeric_limits<double>::infinity();
+  double duration = 2.0;  // s
+  // The run's parameters: the robot's (LoadedRobot::parameters) with what the scenario
+  // changes. parameters.period is the step (the paper's 1 ms planning cycle); the scheme,
+  // gains, margins, limits, terrain, arm-optimal rate and the avoidance's acceleration limit
+  // are Algorithm 1's. A scenario made without a robot's parameters must fill jointGains.
+  Parameters parameters;
 };
 
-// The model as the scenario runs it: `model` with the scenario's overrides applied.
-// Throws std::invalid_argument for an override of the wrong size or out of range.
-[[nodiscard]] Model applyOverrides(const Model& model, const ScenarioOverrides& overrides);
-
-// Checks a scenario against its model: sizes, finite numbers, joint positions and waypoints
-// within the limits, increasing waypoint and segment times, a positive step no longer than
-// the duration. Throws std::invalid_argument naming the offending value.
+// Checks a scenario against its model: its parameters (validateParameters), sizes, finite
+// numbers, joint positions and waypoints within the limits, increasing waypoint and segment
+// times, a step no longer than the duration. Throws std::invalid_argument (DescriptionError
+// for the parameters) naming the offending value.
 void validateScenario(const Model& model, const Scenario& scenario);
 
-// One column per recorded instant t_k = k · timeStep, k = 0 … steps: the state at t_k and what
+// One column per recorded instant t_k = k · Δt (Δt = parameters.period), k = 0 … steps: the state at t_k and what
 // was commanded for the period [t_k, t_k+1). Rates and accelerations are those of the
 // integrated motion (see docs/theory.md): qd is (q_{k+1} − q_k)/Δt, qdd is
 // (qd_k − qd_{k−1})/Δt, platformAcceleration is (ξ_{k+1} − ξ_k)/Δt.
@@ -159,13 +144,12 @@ struct SimulationSummary {
 };
 
 struct Simulation {
-  Model model;  // the model with the scenario's overrides, as run
   SimulationHistory history;
   SimulationSummary summary;
 };
 
-// Runs the scenario: validates it, sizes every buffer once, then integrates
-// steps = round(duration / timeStep) periods with no allocation per period.
+// Runs the scenario with its parameters: validates it, sizes every buffer once, then
+// integrates steps = round(duration / period) periods with no allocation per period.
 // Throws std::invalid_argument for an invalid scenario.
 [[nodiscard]] Simulation simulate(const Model& model, const Scenario& scenario);
 

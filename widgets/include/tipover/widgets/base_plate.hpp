@@ -52,9 +52,9 @@ struct BasePlate {
 // the file, or nothing on success.
 [[nodiscard]] std::optional<QString> writePlateProfile(const BasePlate& plate, const QString& path);
 
-// A failed load a plate would fix: the URDF has no wheels reaching the ground (ModelError
-// element "wheels") and no profile was given or lies beside it.
-[[nodiscard]] bool platePossible(const LoadOptions& options, const std::string& failedElement);
+// A failed load a plate would fix: the URDF has no support polygon (ModelError kind
+// NoSupportPolygon: no wheels reach the ground) and no profile was given or lies beside it.
+[[nodiscard]] bool platePossible(const LoadOptions& options, std::optional<ErrorKind> failure);
 
 // The plate suggested for the URDF of `options`: the robot is read with a stand-in support
 // polygon (and frame M on the root link frame) to get its description, then basePlateFor().

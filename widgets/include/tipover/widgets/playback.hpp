@@ -26,8 +26,8 @@ struct ScenarioSource {
 
 struct Playback {
   ScenarioSource source;
-  Scenario scenario;
-  Simulation simulation;  // its model carries the scenario's overrides
+  Scenario scenario;      // with the parameters it runs under
+  Simulation simulation;
   int sample = 0;         // the instant shown, 0 … samples − 1
   double simulationMilliseconds = 0.0;  // wall time simulate() took
 

@@ -29,7 +29,11 @@ namespace tipover::studio {
 struct Session {
   LoadOptions model;
   QByteArray stateJson;  // the "state" object as text, for parseStateJson
-  AvoidanceOptions avoidance;
+  // The avoidance panel's scheme and control period.
+  struct Avoidance {
+    AvoidanceScheme scheme = AvoidanceScheme::ArmAndPlatform;
+    double period = 1e-3;  // s
+  } avoidance;
   std::optional<Camera> camera;
   std::optional<ScenarioSource> scenario;
   double scenarioTime = 0.0;  // s, the instant shown

@@ -4,8 +4,8 @@
 // re-evaluates once and emits evaluated(); a setter that changes nothing emits nothing.
 //
 // It also plays scenarios: runScenario() has the core simulate one, then the document shows
-// the state recorded at the chosen instant (evaluated by the core, with the model as the
-// scenario runs it) until leaveScenario() or any setter, which return to live editing.
+// the state recorded at the chosen instant (evaluated by the core, with the parameters the
+// scenario runs under) until leaveScenario() or any setter, which return to live editing.
 #pragma once
 
 #include "tipover/core/avoidance.hpp"
@@ -36,13 +36,12 @@ class StudioDocument : public QObject {
   // Loads a URDF (with its profile or the detected one). On failure the open robot stays
   // and the problem is returned as one line naming the file and the element.
   [[nodiscard]] std::optional<QString> open(const LoadOptions& options);
-  // The element (ModelError::element()) the last open() failed on; empty after a success or
-  // when the failure named none.
-  [[nodiscard]] const std::string& lastFailedElement() const { return lastFailedElement_; }
+  // The kind of ModelError (ModelError::kind()) the last open() failed with; empty after a
+  // success or another failure.
+  [[nodiscard]] std::optional<ErrorKind> lastFailure() const { return lastFailure_; }
   [[nodiscard]] bool hasRobot() const { return robot_ != nullptr; }
 
-  // While a scenario plays: the robot with the scenario's overrides in its model.
-  [[nodiscard]] const LoadedRobot& robot() const { return scenarioRobot_ ? *scenarioRobot_ : *robot_; }
+  [[nodiscard]] const LoadedRobot& robot() const { return *robot_; }
   [[nodiscard]] const Model& model() const { return robot().model; }
   [[nodiscard]] const LoadOptions& loadOptions() const { return loadOptions_; }
   [[nodiscard]] const State& state() const { return state_; }
@@ -57,7 +56,13 @@ class StudioDocument : public QObject {
   [[nodiscard]] const Workspace& workspace() const { return workspace_; }
   [[nodiscard]] const Scene& scene() const { return scene_; }
   [[nodiscard]] MeshLibrary& meshes() { return meshes_; }
-  [[nodiscard]] const AvoidanceOptions& avoidanceOptions() const { return avoidanceOptions_; }
+  // The parameters the shown instant is evaluated with: the playing scenario's, else
+  // editedParameters().
+  [[nodiscard]] const Parameters& parameters() const {
+    return playback_ ? playback_->scenario.parameters : parameters_;
+  }
+  // The robot's (its profile's) with the scheme, period and arm-optimal rate set here.
+  [[nodiscard]] const Parameters& editedParameters() const { return parameters_; }
   [[nodiscard]] const SceneOptions& sceneOptions() const { return sceneOptions_; }
   // Wall time of the last evaluate() + suggestAvoidance() + scene build, microseconds.
   [[nodiscard]] double evaluationMicroseconds() const { return evaluationMicroseconds_; }
@@ -83,7 +88,9 @@ class StudioDocument : public QObject {
   void setState(const State& state);
   void resetToInitialState();
 
-  void setAvoidanceOptions(const AvoidanceOptions& options);
+  // Replaces editedParameters(); throws DescriptionError (validateParameters) if they do not
+  // fit the model. The robot's model is not touched.
+  void setParameters(const Parameters& parameters);
   void setSceneOptions(const SceneOptions& options);
 
   // Simulates the scenario (core simulate(), on the open robot; a scenario file that names
@@ -112,21 +119,20 @@ class StudioDocument : public QObject {
  private:
   void reevaluate();
   void changeState(const State& state);
-  void endPlayback();  // drops the scenario and its model; the caller re-evaluates
+  void endPlayback();  // drops the scenario; the caller re-evaluates
   std::optional<QString> openRobotNamedBy(const ScenarioRobot& named, const std::string& file);
 
   std::unique_ptr<LoadedRobot> robot_;
-  std::unique_ptr<LoadedRobot> scenarioRobot_;  // robot_ with the playing scenario's model
   std::unique_ptr<Playback> playback_;
   State editedState_;
   LoadOptions loadOptions_;
-  std::string lastFailedElement_;
+  std::optional<ErrorKind> lastFailure_;
   State state_;
   State initialState_;
   State next_;
   Workspace workspace_;
   AvoidanceWorkspace avoidance_;
-  AvoidanceOptions avoidanceOptions_;
+  Parameters parameters_;
   SceneOptions sceneOptions_;
   MeshLibrary meshes_;
   Scene scene_;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "tipover/core/errors.hpp"
 #include "tipover/core/evaluate.hpp"
 #include "tipover/loader/loader.hpp"
 #include "tipover/core/model.hpp"
@@ -13,14 +14,21 @@
 namespace tipover {
 
 // An input file that cannot be used. what() is one line: "<file>: <key>: <problem>", or
-// "<file>: <problem>" when no single key is at fault (an unreadable file).
+// "<file>: <problem>" when no single key is at fault (an unreadable file). kind() says what is
+// wrong (errors.hpp): Unreadable (a file that cannot be read or written), Syntax (not JSON;
+// the key is "line L, column C"), UnknownKey (unknown, or given twice), MissingKey, WrongType
+// (a wrong type or length), OutOfRange (a number too large or not finite, past a limit, of
+// the wrong sign, a value not among those allowed), UnknownName (a joint the arm does not
+// have).
 class InputError : public std::runtime_error {
  public:
-  InputError(std::string file, std::string key, const std::string& problem);
-  const std::string& file() const { return file_; }
-  const std::string& key() const { return key_; }
+  InputError(ErrorKind kind, std::string file, std::string key, const std::string& problem);
+  [[nodiscard]] ErrorKind kind() const { return kind_; }
+  [[nodiscard]] const std::string& file() const { return file_; }
+  [[nodiscard]] const std::string& key() const { return key_; }
 
  private:
+  ErrorKind kind_;
   std::string file_;
   std::string key_;
 };

@@ -25,12 +25,14 @@ struct ScenarioRobot {
 // the key for malformed JSON or a malformed "robot".
 [[nodiscard]] ScenarioRobot parseScenarioRobot(const std::string& text, const std::string& fileName);
 
-// A scenario for `model`. Every key but "robot" is checked here: an unknown or repeated key,
-// a wrong type or length, an unknown joint name, an unknown arm task or interpolation, a
-// scheme other than 1–3, and anything validateScenario rejects all throw InputError naming
+// A scenario for `model`, its parameters `parameters` (the robot's) with what the file
+// changes (time_step, scheme — 1 when not given —, avoidance, gains, margins,
+// rolling_friction). Every key but "robot" is checked here: an unknown or repeated key, a
+// wrong type or length, an unknown joint name, an unknown arm task or interpolation, a scheme
+// other than 1–3, and anything validateScenario rejects all throw InputError naming
 // `fileName` and the key.
-[[nodiscard]] Scenario parseScenarioJson(const Model& model, const std::string& text,
-                                         const std::string& fileName);
+[[nodiscard]] Scenario parseScenarioJson(const Model& model, const Parameters& parameters,
+                                         const std::string& text, const std::string& fileName);
 
 // One row per recorded instant, comma separated, with a header line of the column names
 //   t, q1 … qn, qd1 … qn, v_x, v_y, w_z, tom_1 … tom_m, dtom_1 … dtom_m, sigma, sqrt_sigma,

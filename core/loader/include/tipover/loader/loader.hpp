@@ -1,8 +1,11 @@
-// Loading a robot: a URDF (through urdfdom) and its robot profile (JSON) become a Model for
-// the core and a RobotDescription for drawing. urdfdom types stay inside the .cpp.
+// Loading a robot: a URDF (through urdfdom) and its robot profile (JSON) become a Model and
+// its Parameters for the core and a RobotDescription for drawing. urdfdom types stay inside
+// the .cpp.
 #pragma once
 
+#include "tipover/core/errors.hpp"
 #include "tipover/core/model.hpp"
+#include "tipover/core/parameters.hpp"
 
 #include <Eigen/Core>
 #include <stdexcept>
@@ -11,14 +14,23 @@
 
 namespace tipover {
 
-// A file that cannot be used. what() is one line: "<file>: <element>: <problem>".
+// A file that cannot be used. what() is one line: "<file>: <element>: <problem>". kind()
+// says what is wrong (errors.hpp): Unreadable (a missing file, a folder), Syntax (malformed
+// XML or JSON), UnknownKey, MissingKey, WrongType (a profile value of the wrong type or
+// length), OutOfRange (a number not finite, negative, unordered), UnknownName (a link or joint
+// the URDF does not have), NoSupportPolygon (no wheels reach the ground, too few contacts, a
+// polygon that is not convex: a base plate would help), UnsupportedJoint (an arm joint that
+// is fixed, floating or planar, an unknown joint type), Structure (an arm that is not one
+// chain, a tool off the arm, a wheel or the platform moved by the arm, no arm at all).
 class ModelError : public std::runtime_error {
  public:
-  ModelError(std::string file, std::string element, const std::string& problem);
-  const std::string& file() const { return file_; }
-  const std::string& element() const { return element_; }
+  ModelError(ErrorKind kind, std::string file, std::string element, const std::string& problem);
+  [[nodiscard]] ErrorKind kind() const { return kind_; }
+  [[nodiscard]] const std::string& file() const { return file_; }
+  [[nodiscard]] const std::string& element() const { return element_; }
 
  private:
+  ErrorKind kind_;
   std::string file_;
   std::string element_;
 };
@@ -64,7 +76,12 @@ struct LoadOptions {
 };
 
 struct LoadedRobot {
+  // A robot with `model`, its default parameters and nothing else (loadRobot fills the rest).
+  explicit LoadedRobot(Model robotModel)
+      : model(std::move(robotModel)), parameters(defaultParameters(model)) {}
+
   Model model;
+  Parameters parameters;  // the profile's margins, gains, limits and terrain; defaults otherwise
   RobotDescription description;
   std::vector<LoadWarning> warnings;
   std::vector<std::string> detected;      // what was found without a profile, one sentence each

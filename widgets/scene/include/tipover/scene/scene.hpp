@@ -12,6 +12,7 @@
 #include "tipover/core/evaluate.hpp"
 #include "tipover/loader/loader.hpp"
 #include "tipover/core/model.hpp"
+#include "tipover/core/geometry.hpp"
 #include "tipover/core/state.hpp"
 
 #include <Eigen/Core>
@@ -22,13 +23,8 @@ namespace tipover::studio {
 
 using Color = Eigen::Vector4f;  // r, g, b, a in [0, 1]
 
-// Algorithm 1's reading of one axis's TOM against the profile's margins.
-enum class AxisState {
-  Safe,         // TOM_i < TOM_2: far from tipping about this axis
-  TriggerBand,  // TOM_2 <= TOM_i <= TOM_1: avoidance would act on it
-  PastTom1,     // TOM_i > TOM_1: a stop is requested
-};
-[[nodiscard]] AxisState axisState(double tom, const TipOverMargins& margins);
+// Algorithm 1's reading of one axis's TOM against the margins: the core's marginBand.
+using AxisState = MarginBand;
 [[nodiscard]] Color axisColor(AxisState state);  // green, amber, red
 [[nodiscard]] const char* toString(AxisState state);
 
@@ -82,12 +78,10 @@ struct SceneOptions {
   double momentScale = 1.0 / 400.0;   // m per N·m
 };
 
-// Frame M in frame W for the state's slope and heading (Eq. 1: R_y(−θ_m) R_z(φ_m)).
-[[nodiscard]] Pose vehicleInWorld(const State& state);
-
 // The scene for one evaluated instant. `ws` must hold computeBodyPoses and evaluate() results
-// for `state`.
-[[nodiscard]] Scene buildScene(const LoadedRobot& robot, const State& state, const Workspace& ws,
+// for `state` under `parameters` (whose margins colour the axes).
+[[nodiscard]] Scene buildScene(const LoadedRobot& robot, const Parameters& parameters,
+                               const State& state, const Workspace& ws,
                                const SceneOptions& options = {});
 
 }  // namespace tipover::studio

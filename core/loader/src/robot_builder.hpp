@@ -1,0 +1,114 @@
+// From the URDF tree and the profile to the model description and its parameters: choose the
+// platform, wheels, arm and tool (or detect them, docs/profile-format.md), then collapse
+// every link into the rigid body it rides on. The steps are split by what they do:
+// robot_builder.cpp (platform, arm, bodies, tool), contacts.cpp (wheels, support polygon,
+// frame M) and assembly.cpp (the description, the parameters, the drawing, loadRobot).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "loader_internal.hpp"
+
+namespace tipover::detail {
+
+inline constexpr int kPlatformBody = -1;
+inline constexpr int kArmRootBody = 0;
+
+std::string inQuotes(const std::string& name);
+std::string formatted(double value);
+std::string formatted(const Vec3& v);
+
+// A point where the robot touches the ground, in the platform link's frame.
+struct Contact {
+  std::string link;  // empty for an explicit polygon vertex
+  double radius = 0.0;
+  Vec3 point = Vec3::Zero();
+  bool onHull = true;  // a corner of the support polygon
+  std::string name;    // the profile's contact_names entry; empty: numbered in polygon order
+};
+
+// What loadRobot returns, but the model as a description still to be checked.
+struct BuiltRobot {
+  ModelDescription model;
+  Parameters parameters;
+  RobotDescription drawing;
+  std::vector<std::string> detected;
+};
+
+class RobotBuilder {
+ public:
+  RobotBuilder(UrdfRobot robot, std::optional<Profile> profile, std::vector<LoadWarning>& warnings)
+      : robot_(std::move(robot)), profile_(std::move(profile)), warnings_(warnings) {}
+
+  // Every step in order. Throws ModelError.
+  BuiltRobot build();
+  // The error a model description refused by Model's constructor becomes: the polygon's file
+  // and element for a polygon problem (kind NoSupportPolygon), the profile (or URDF) otherwise.
+  [[nodiscard]] ModelError refused(const DescriptionError& error) const;
+
+ private:
+  const std::string& urdfFile() const { return robot_.file; }
+  const std::string& profileFile() const { return profile_->file; }
+  [[noreturn]] void failInProfile(ErrorKind kind, const std::string& key,
+                                  const std::string& problem) const {
+    throw ModelError(kind, profileFile(), key, problem);
+  }
+  void noteDetected(const std::string& sentence) { result_.detected.push_back(sentence); }
+  const UrdfLink& link(int index) const { return robot_.links[index]; }
+  int linkCount() const { return static_cast<int>(robot_.links.size()); }
+  const UrdfJoint& joint(int index) const { return robot_.joints[index]; }
+  Pose inPlatform(int linkIndex) const {
+    return linkInRoot_[platform_].inverse().compose(linkInRoot_[linkIndex]);
+  }
+  int armIndexOf(int jointIndex) const;
+
+  // robot_builder.cpp
+  void computeLinkPoses();
+  void choosePlatform();
+  void chooseArm();
+  void checkArmIsOneChain();
+  void detectArm();
+  void assignBodies();
+  void checkContactsRideOnPlatform();
+  void chooseTool();
+  std::string profileForHints() const;
+
+  // contacts.cpp
+  void chooseContacts();
+  void nameContactsFromProfile();
+  void detectWheels(const Vec3& down);
+  void orderContactsCounterclockwise();
+  void markHullCorners(const Mat3& mAxes);
+  void chooseFrameM();
+
+  // assembly.cpp
+  Pose bodyFrame(int body) const;
+  Pose inBody(int body, int linkIndex) const;
+  void fillModel();
+  void fillParameters();
+  ArmJoint armJoint(int i) const;
+  void applyProfileLimits(ModelDescription& model);
+  std::vector<double> perJoint(const PerJointValues& values, int n) const;
+  void fillDrawing();
+
+  UrdfRobot robot_;
+  std::optional<Profile> profile_;
+  std::vector<LoadWarning>& warnings_;
+  BuiltRobot result_;
+
+  std::vector<Pose> linkInRoot_;
+  int platform_ = -1;
+  int armRoot_ = -1;
+  int tool_ = -1;
+  std::vector<int> arm_;           // joint indices, root to tip
+  std::vector<int> bodyOf_;        // per link
+  std::vector<Contact> contacts_;  // polygon order
+  std::vector<int> wheelLinks_;    // parallel to contacts_, empty for an explicit polygon
+  std::string polygonFile_;
+  std::string polygonElement_;
+  Pose platformToM_;
+};
+
+}  // namespace tipover::detail

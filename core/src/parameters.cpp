@@ -1,0 +1,97 @@
+#include "tipover/core/parameters.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "tipover/core/errors.hpp"
+
+namespace tipover {
+namespace {
+
+[[noreturn]] void fail(ErrorKind kind, const std::string& key, const std::string& problem) {
+  throw DescriptionError(kind, key, key + ": " + problem);
+}
+
+std::string indexed(const std::string& key, std::size_t index) {
+  return key + "[" + std::to_string(index) + "]";
+}
+
+void requireFinite(double value, const std::string& key) {
+  if (!std::isfinite(value)) fail(ErrorKind::OutOfRange, key, "not a finite number");
+}
+
+void requireFinite(const Vec3& value, const std::string& key) {
+  for (int k = 0; k < 3; ++k) requireFinite(value[k], indexed(key, static_cast<std::size_t>(k)));
+}
+
+void checkGains(const Model& model, const Parameters& p) {
+  if (static_cast<int>(p.jointGains.size()) != model.jointCount()) {
+    fail(ErrorKind::WrongType, "gains.joints",
+         "has " + std::to_string(p.jointGains.size()) + " values, the arm has " +
+             std::to_string(model.jointCount()) + " joints");
+  }
+  for (std::size_t i = 0; i < p.jointGains.size(); ++i) {
+    requireFinite(p.jointGains[i], indexed("gains.joints", i));
+    if (p.jointGains[i] < 0.0) fail(ErrorKind::OutOfRange, indexed("gains.joints", i), "is negative");
+  }
+  requireFinite(p.platformGains, "gains.platform");
+  if ((p.platformGains.array() < 0.0).any()) {
+    fail(ErrorKind::OutOfRange, "gains.platform", "a gain is negative");
+  }
+}
+
+void checkLimitsAndTerrain(const Parameters& p) {
+  requireFinite(p.platformVelocityMin, "platform_velocity_limits.min");
+  requireFinite(p.platformVelocityMax, "platform_velocity_limits.max");
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (p.platformVelocityMin[static_cast<int>(k)] > p.platformVelocityMax[static_cast<int>(k)]) {
+      fail(ErrorKind::OutOfRange, indexed("platform_velocity_limits.min", k), "is above max");
+    }
+  }
+  requireFinite(p.terrain.rollingFriction, "rolling_friction");
+  if (p.terrain.rollingFriction < 0.0) fail(ErrorKind::OutOfRange, "rolling_friction", "is negative");
+  if (!(p.terrain.tractionCoefficient > 0.0) || !std::isfinite(p.terrain.tractionCoefficient)) {
+    fail(ErrorKind::OutOfRange, "terrain.traction_coefficient", "must be positive");
+  }
+}
+
+}  // namespace
+
+const char* toString(AvoidanceScheme scheme) {
+  switch (scheme) {
+    case AvoidanceScheme::None: return "scheme 1: arm held";
+    case AvoidanceScheme::ArmAdjustment: return "scheme 2: arm adjustment";
+    case AvoidanceScheme::ArmAndPlatform: return "scheme 3: arm, then platform velocity";
+  }
+  return "unknown";
+}
+
+Parameters defaultParameters(const Model& model) {
+  Parameters parameters;
+  parameters.jointGains.assign(static_cast<std::size_t>(model.jointCount()), kDefaultJointGain);
+  return parameters;
+}
+
+void validateParameters(const Model& model, const Parameters& parameters) {
+  const Parameters& p = parameters;
+  requireFinite(p.margins.tom1, "margins.tom1");
+  requireFinite(p.margins.tom2, "margins.tom2");
+  if (!(p.margins.tom2 < p.margins.tom1)) {
+    fail(ErrorKind::OutOfRange, "margins",
+         "tom2 (" + std::to_string(p.margins.tom2) + ") must be below tom1 (" +
+             std::to_string(p.margins.tom1) + ")");
+  }
+  checkGains(model, p);
+  checkLimitsAndTerrain(p);
+  const int scheme = static_cast<int>(p.scheme);
+  if (scheme < 1 || scheme > 3) fail(ErrorKind::OutOfRange, "scheme", "must be 1, 2 or 3");
+  requireFinite(p.period, "time_step");
+  if (p.period <= 0.0) fail(ErrorKind::OutOfRange, "time_step", "must be positive");
+  requireFinite(p.armOptimalRate, "avoidance.arm_optimal_rate");
+  if (p.armOptimalRate < 0.0) fail(ErrorKind::OutOfRange, "avoidance.arm_optimal_rate", "is negative");
+  if (!(p.avoidanceAccelerationLimit > 0.0)) {
+    fail(ErrorKind::OutOfRange, "avoidance.acceleration_limit", "must be positive");
+  }
+}
+
+}  // namespace tipover
