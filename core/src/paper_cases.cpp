@@ -91,6 +91,21 @@ Scenario paperCase(const Model& model, const Parameters& parameters, int caseNum
   return scenario;
 }
 
+Scenario avoidanceScenario(const Model& model, const Parameters& parameters, const State& from,
+                           double duration) {
+  Scenario scenario;
+  scenario.name = std::string("auto-avoid, ") + toString(parameters.scheme);
+  scenario.initial = from;
+  scenario.initial.qd.setZero(model.jointCount());
+  scenario.initial.qdd.setZero(model.jointCount());
+  scenario.initial.platform = PlatformMotion{};
+  scenario.platform.segments = {{0.0, from.platform.velocity, Vec3::Zero()}};
+  scenario.duration = duration;
+  scenario.parameters = parameters;
+  scenario.parameters.avoidanceAccelerationLimit = kAvoidanceAccelerationLimit;
+  return scenario;
+}
+
 const std::array<PaperTable3Row, 3>& paperTable3() {
   static const std::array<PaperTable3Row, 3> rows = {{
       {3, AvoidanceScheme::None, 14.29, -412.98, 14.29, true},
