@@ -1,4 +1,6 @@
 # The physics, the avoidance and the simulator, against independent truths.
+tipover_add_test(test_model SOURCES test_model.cpp LIBS tipover_core)
+tipover_add_test(test_geometry SOURCES test_geometry.cpp LIBS tipover_core)
 tipover_add_test(test_statics SOURCES test_statics.cpp LIBS tipover_core)
 tipover_add_test(test_dynamics SOURCES test_dynamics.cpp LIBS tipover_core)
 tipover_add_test(test_invariance SOURCES test_invariance.cpp LIBS tipover_core)

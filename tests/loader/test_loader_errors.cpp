@@ -1,0 +1,183 @@
+// Every bad input fails with one line naming the file and the element, and a kind
+// (ErrorKind) that code can test instead of the message.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "loader_test_support.hpp"
+
+namespace tipover::loader_test {
+namespace {
+
+using test::allNear;
+
+// --- errors: one line naming the file and the element ---
+
+struct BadInput {
+  std::string name;
+  ErrorKind kind = ErrorKind::Syntax;
+  std::string urdf;                // relative to tests/models
+  std::string profile;             // JSON text; empty: none
+  std::vector<std::string> parts;  // expected in what()
+};
+
+void PrintTo(const BadInput& input, std::ostream* out) { *out << input.name; }
+
+class Errors : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(Errors, NameTheFileTheElementAndTheKind) {
+  const BadInput& input = GetParam();
+  TemporaryFolder folder;
+  LoadOptions options;
+  options.urdfPath = testModel(input.urdf);
+  if (!input.profile.empty())
+    options.profilePath = folder.write("robot.profile.json", input.profile);
+  try {
+    (void)loadRobot(options);
+    FAIL() << "loaded without an error";
+  } catch (const ModelError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    const std::string expectedFile = input.profile.empty() ? options.urdfPath : options.profilePath;
+    EXPECT_EQ(e.file(), expectedFile);
+    EXPECT_EQ(message.rfind(expectedFile + ": ", 0), 0u) << message;
+    for (const std::string& part : input.parts)
+      EXPECT_TRUE(contains(message, part)) << message << "\n  lacks: " << part;
+    EXPECT_EQ(e.kind(), input.kind) << message << "\n  kind: " << toString(e.kind());
+  }
+}
+
+const std::string kSmall = "small_wmm/small_wmm.urdf";
+
+INSTANTIATE_TEST_SUITE_P(
+    Loader, Errors,
+    ::testing::Values(
+        BadInput{"MissingUrdf", ErrorKind::Unreadable, "no/such/robot.urdf", "", {"cannot open"}},
+        BadInput{"MalformedXml", ErrorKind::Syntax, "bad/malformed.urdf", "", {"line 6", "malformed XML"}},
+        BadInput{"UnknownParentLink", ErrorKind::Syntax, "bad/unknown_parent.urdf", "", {"no_such_link", "joint1"}},
+        BadInput{"NegativeLinkMass", ErrorKind::OutOfRange, "bad/negative_mass.urdf", "", {"link 'link1'", "negative"}},
+        BadInput{
+            "NoWheelsNoProfile", ErrorKind::NoSupportPolygon, "bad/no_wheels.urdf", "", {"wheels:", "no_wheels.profile.json"}},
+        BadInput{"UnknownArmJoint", ErrorKind::UnknownName,
+                 kSmall,
+                 R"({"arm_joints": ["joint1", "foo"]})",
+                 {"arm_joints[1]: no joint named 'foo' in small_wmm.urdf"}},
+        BadInput{"FixedJointInArm", ErrorKind::UnsupportedJoint,
+                 kSmall,
+                 R"({"arm_joints": ["joint1", "camera_joint"]})",
+                 {"arm_joints[1]", "camera_joint"}},
+        BadInput{"ArmJointsOutOfOrder", ErrorKind::Structure,
+                 kSmall,
+                 R"({"arm_joints": ["joint2", "joint1"]})",
+                 {"arm_joints[1]", "does not hang below"}},
+        BadInput{
+            "FloatingJointInArm", ErrorKind::UnsupportedJoint,
+            "inertia_warnings/inertia_warnings.urdf",
+            R"({"arm_joints": ["tag_joint"], "support_polygon": [[0.2, 0, 0], [-0.1, 0.2, 0], [-0.1, -0.2, 0]]})",
+            {"arm_joints[0]", "tag_joint", "not revolute, continuous or prismatic"}},
+        BadInput{"UnknownKey", ErrorKind::UnknownKey,
+                 kSmall,
+                 R"({"platfrom_link": "base_link"})",
+                 {"platfrom_link: unknown key"}},
+        BadInput{"UnknownNestedKey", ErrorKind::UnknownKey,
+                 kSmall,
+                 R"({"payload": {"mass": 1, "centre": [0, 0, 0]}})",
+                 {"payload.centre: unknown key"}},
+        BadInput{"WrongType", ErrorKind::WrongType,
+                 kSmall,
+                 R"({"platform_link": 3})",
+                 {"platform_link: expected a string, found number"}},
+        BadInput{
+            "UnknownLink", ErrorKind::UnknownName, kSmall, R"({"tool_link": "hand"})", {"tool_link: no link named 'hand'"}},
+        BadInput{
+            "ToolNotOnLastJoint", ErrorKind::Structure, kSmall, R"({"tool_link": "link1"})", {"tool_link", "joint3"}},
+        BadInput{"PayloadComLength", ErrorKind::WrongType,
+                 kSmall,
+                 R"({"payload": {"mass": 1, "com": [0, 0]}})",
+                 {"payload.com: expected 3 numbers, found 2"}},
+        BadInput{"NegativePayload", ErrorKind::OutOfRange,
+                 kSmall,
+                 R"({"payload": {"mass": -1}})",
+                 {"payload.mass: must not be negative"}},
+        BadInput{
+            "HugeNumber", ErrorKind::Syntax, kSmall, R"({"payload": {"mass": 1e999}})", {"payload.mass", "overflow"}},
+        BadInput{"HugeNumberInArray", ErrorKind::Syntax,
+                 kSmall,
+                 R"({"payload": {"com": [0, -1e999, 0]}})",
+                 {"payload.com[1]", "overflow"}},
+        BadInput{"SyntaxError", ErrorKind::Syntax,
+                 kSmall,
+                 "{\"margins\": {\"tom1\": -5,}}",
+                 {"margins", "parse error at line 1"}},
+        BadInput{"MarginsOrder", ErrorKind::OutOfRange,
+                 kSmall,
+                 R"({"margins": {"tom1": -600, "tom2": -10}})",
+                 {"margins: tom2"}},
+        BadInput{"ContactNamesLength", ErrorKind::WrongType,
+                 kSmall,
+                 R"({"support_polygon": [[0.3, 0, -0.15], [-0.2, 0.25, -0.15], [-0.2, -0.25, -0.15]],
+                     "contact_names": ["a", "b"]})",
+                 {"contact_names: has 2 names for 3 contacts"}},
+        BadInput{"ContactNamesWithoutContacts", ErrorKind::Structure,
+                 kSmall,
+                 R"({"contact_names": ["a", "b", "c"]})",
+                 {"contact_names: names the contacts"}},
+        BadInput{"GainsLength", ErrorKind::WrongType,
+                 kSmall,
+                 R"({"joint_gains": [0.001, 0.001]})",
+                 {"joint_gains: 2 values for 3 arm joints"}},
+        BadInput{"ZeroRateLimit", ErrorKind::OutOfRange,
+                 kSmall,
+                 R"({"joint_rate_limits": 0})",
+                 {"joint_rate_limits: must be positive"}},
+        BadInput{"LimitsLength", ErrorKind::WrongType,
+                 kSmall,
+                 R"({"joint_limits": [[-1, 1]]})",
+                 {"joint_limits: 1 entries for 3 arm joints"}},
+        BadInput{"TwoWheels", ErrorKind::NoSupportPolygon,
+                 kSmall,
+                 R"({"wheels": {"links": ["front_left_wheel", "rear_left_wheel"]}})",
+                 {"wheels.links"}},
+        BadInput{"WheelWithoutRadius", ErrorKind::Structure,
+                 kSmall,
+                 R"({"wheels": {"links": ["battery", "front_left_wheel", "rear_left_wheel"]}})",
+                 {"wheels.links[0]", "battery", "wheels.radius"}},
+        BadInput{"TooFewPolygonPoints", ErrorKind::NoSupportPolygon,
+                 kSmall,
+                 R"({"support_polygon": [[0, 0, 0], [1, 0, 0]]})",
+                 {"support_polygon: needs at least 3"}},
+        BadInput{
+            "NonConvexPolygon", ErrorKind::NoSupportPolygon,
+            kSmall,
+            R"({"support_polygon": [[-0.3, -0.3, 0], [0, -0.1, 0], [0.3, -0.3, 0], [0, 0.3, 0]]})",
+            {"support_polygon: ", "not strictly convex"}},
+        BadInput{
+            "ClockwisePolygon", ErrorKind::NoSupportPolygon,
+            kSmall,
+            R"({"support_polygon": [[0.3, 0.3, 0], [0.3, -0.3, 0], [-0.3, -0.3, 0], [-0.3, 0.3, 0]]})",
+            {"support_polygon: ", "counterclockwise"}},
+        BadInput{"PlatformOnTheArm", ErrorKind::Structure,
+                 kSmall,
+                 R"({"platform_link": "link2"})",
+                 {"platform_link", "joint2"}}),
+    [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
+
+TEST(Errors, MissingProfileNamesTheProfile) {
+  LoadOptions options;
+  options.urdfPath = smallWmm();
+  options.profilePath = testModel("small_wmm/absent.profile.json");
+  try {
+    (void)loadRobot(options);
+    FAIL() << "loaded without an error";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.file(), options.profilePath);
+    EXPECT_TRUE(contains(e.what(), "cannot open")) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace tipover::loader_test
