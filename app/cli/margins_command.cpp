@@ -7,13 +7,13 @@
 #include <numbers>
 #include <string>
 
+#include "tipover/core/geometry.hpp"
 #include "tipover/core/margins.hpp"
 #include "tipover/io/margins_json.hpp"
 
 namespace tipover {
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr int kLabelWidth = 40;
 constexpr int kCellWidth = 24;
 
@@ -119,8 +119,8 @@ std::string quantityTable(const Model& model, const State& state, const MarginOp
   text += line(model, {"turning radius right at " + speed + " m/s (m)", false, 1.0, anyRadius},
                m.turningRadiusRight);
   text += line(model,
-               {"slope at heading " + shortNumber(state.heading / kDegree) + "° (°)", true,
-                1.0 / kDegree, "none up to 90"},
+               {"slope at heading " + shortNumber(degrees(state.heading)) + "° (°)", true,
+                degrees(1.0), "none up to 90"},
                m.slopeAtHeading);
   return text;
 }
@@ -129,19 +129,19 @@ std::string quantityTable(const Model& model, const State& state, const MarginOp
 std::string slopeTable(const Model& model, const Margins& m) {
   std::string text = "\nSlope from flat ground by heading (°; heading 0 faces uphill):\n";
   text += header("heading");
-  const Row row{"", true, 1.0 / kDegree, "none up to 90"};
+  const Row row{"", true, degrees(1.0), "none up to 90"};
   const std::size_t count = m.slopeHeadings.size();
   const std::size_t step = count % 24 == 0 ? count / 24 : 1;
   for (std::size_t k = 0; k < count; k += step) {
     text +=
-        line(model, {shortNumber(m.slopeHeadings[k] / kDegree) + "°", true, row.scale, row.beyond},
+        line(model, {shortNumber(degrees(m.slopeHeadings[k])) + "°", true, row.scale, row.beyond},
              m.slopeByHeading[k]);
   }
   std::string worst = padded("worst heading", kLabelWidth);
   for (int k = 0; k < kMarginThresholdCount; ++k) {
     const Margin& margin = m.worstSlope[k];
     const std::string at = margin.status == MarginStatus::Bounded
-                               ? " at " + shortNumber(m.worstHeading[k] / kDegree) + "°"
+                               ? " at " + shortNumber(degrees(m.worstHeading[k])) + "°"
                                : "";
     worst += padded(cell(model, row, margin) + at, kCellWidth);
   }

@@ -1,3 +1,4 @@
+#include "tipover/core/geometry.hpp"
 #include "tipover/widgets/panels.hpp"
 
 #include "tipover/widgets/studio_document.hpp"
@@ -23,7 +24,6 @@ namespace tipover::studio {
 
 namespace {
 
-constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 constexpr int kSliderStepsPerUnit = 10;  // slider resolution: 0.1° or 0.1 mm
 constexpr double kSliderStepTolerance = 1e-6;  // in slider steps
 
@@ -94,7 +94,7 @@ void JointPanel::rebuild() {
     const ArmJoint& joint = model.joints()[i];
     const bool revolute = joint.type == JointType::Revolute;
     Row row;
-    row.displayPerSi = revolute ? kDegreesPerRadian : 1000.0;
+    row.displayPerSi = revolute ? degrees(1.0) : 1000.0;
     const QString unit = revolute ? QStringLiteral(" °") : QStringLiteral(" mm");
     const double lower = displayLimit(joint.lowerLimit, revolute ? -2 * 3.14159265358979 : -2.0) * row.displayPerSi;
     const double upper = displayLimit(joint.upperLimit, revolute ? 2 * 3.14159265358979 : 2.0) * row.displayPerSi;
@@ -196,8 +196,8 @@ MotionPanel::MotionPanel(StudioDocument* document, QWidget* parent) : QWidget(pa
   heading_ = makeBox(-360, 360, 5, 2, " °", tr("φ_m: the vehicle's yaw on the slope; 0 with a positive slope faces uphill."));
   groundForm->addRow(tr("slope θ_m"), slope_);
   groundForm->addRow(tr("heading φ_m"), heading_);
-  bind(slope_, [](State& s, double v) { s.slope = v / kDegreesPerRadian; });
-  bind(heading_, [](State& s, double v) { s.heading = v / kDegreesPerRadian; });
+  bind(slope_, [](State& s, double v) { s.slope = radians(v); });
+  bind(heading_, [](State& s, double v) { s.heading = radians(v); });
   layout->addWidget(ground);
 
   auto* payload = new QGroupBox(tr("Payload and tool"));
@@ -235,8 +235,8 @@ void MotionPanel::showState() {
     toolForce_[k]->setValue(s.toolWrench[k]);
     toolMoment_[k]->setValue(s.toolWrench[3 + k]);
   }
-  slope_->setValue(s.slope * kDegreesPerRadian);
-  heading_->setValue(s.heading * kDegreesPerRadian);
+  slope_->setValue(degrees(s.slope));
+  heading_->setValue(degrees(s.heading));
   payloadMass_->setValue(s.payload.mass);
   showing_ = false;
 }

@@ -1,3 +1,4 @@
+#include "tipover/core/geometry.hpp"
 #include "tipover/widgets/report_models.hpp"
 
 #include "tipover/scene/scene.hpp"
@@ -10,7 +11,6 @@ namespace tipover::studio {
 
 namespace {
 
-constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
 QString number(double value, int decimals) { return QString::number(value, 'f', decimals); }
 
@@ -178,7 +178,7 @@ void SuggestionModel::onEvaluated() {
   rows.push_back({tr("TOM_max (N·m)"), s.tomMax, s.expectedTomMax, 2, false});
   for (int i = 0; i < model.jointCount(); ++i) {
     const bool revolute = model.joints()[static_cast<std::size_t>(i)].type == JointType::Revolute;
-    const double scale = revolute ? kDegreesPerRadian : 1000.0;
+    const double scale = revolute ? degrees(1.0) : 1000.0;
     const QString unit = revolute ? QStringLiteral("°/s") : QStringLiteral("mm/s");
     const double delta = i < s.jointRates.size() ? s.jointRates[i] : 0.0;
     rows.push_back({tr("q̇ %1 (%2)").arg(QString::fromStdString(model.joints()[static_cast<std::size_t>(i)].name), unit),

@@ -1,3 +1,4 @@
+#include "tipover/core/geometry.hpp"
 #include "tipover/io/margins_json.hpp"
 
 #include <cmath>
@@ -10,7 +11,6 @@
 namespace tipover {
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 // How one quantity is named in a reason, and the unit and scale of its numbers.
 struct Quantity {
@@ -68,7 +68,7 @@ Json setJson(const Model& model, const Quantity& quantity, const MarginSet& set)
 // The curve as parallel arrays per threshold; a sample that is not bounded is null.
 Json slopeCurveJson(const Model& model, const Margins& margins) {
   Json headings = Json::array();
-  for (const double heading : margins.slopeHeadings) headings.push_back(heading / kDegree);
+  for (const double heading : margins.slopeHeadings) headings.push_back(degrees(heading));
   Json result = {{"heading_deg", headings}};
   for (int k = 0; k < kMarginThresholdCount; ++k) {
     Json status = Json::array(), slope = Json::array(), axis = Json::array();
@@ -76,7 +76,7 @@ Json slopeCurveJson(const Model& model, const Margins& margins) {
       const Margin& margin = set[k];
       const bool bounded = margin.status == MarginStatus::Bounded;
       status.push_back(toString(margin.status));
-      slope.push_back(bounded ? Json(margin.value / kDegree) : Json(nullptr));
+      slope.push_back(bounded ? Json(degrees(margin.value)) : Json(nullptr));
       axis.push_back(bounded ? Json(model.axisName(margin.axis)) : Json(nullptr));
     }
     result[toString(static_cast<MarginThreshold>(k))] = {
@@ -96,8 +96,8 @@ std::string marginsJson(const Model& model, const MarginOptions& options, const 
   const Quantity yaw{upTo("change of yaw rate", options.yawRateRange, "rad/s"), "rad/s", 1.0, here};
   const Quantity radius{upTo("yaw rate", options.yawRateRange, "rad/s") + " at this speed", "m",
                         1.0, "driving straight at this speed"};
-  const Quantity slopeHere{"steepening up to 90°", "°", 1.0 / kDegree, here};
-  const Quantity slope{"slope up to 90°", "°", 1.0 / kDegree, "on flat ground"};
+  const Quantity slopeHere{"steepening up to 90°", "°", degrees(1.0), here};
+  const Quantity slope{"slope up to 90°", "°", degrees(1.0), "on flat ground"};
 
   Json axisNames = Json::array();
   for (int i = 0; i < model.axisCount(); ++i) axisNames.push_back(model.axisName(i));
@@ -105,7 +105,7 @@ std::string marginsJson(const Model& model, const MarginOptions& options, const 
   for (int k = 0; k < kMarginThresholdCount; ++k) {
     Json& entry = worst[toString(static_cast<MarginThreshold>(k))];
     entry["heading_deg"] = margins.worstSlope[k].status == MarginStatus::Bounded
-                               ? Json(margins.worstHeading[k] / kDegree)
+                               ? Json(degrees(margins.worstHeading[k]))
                                : Json(nullptr);
   }
   const Vec3 direction = options.toolForceDirection.normalized();
