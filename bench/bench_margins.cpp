@@ -17,7 +17,7 @@ namespace {
 tipover::State workedExample(const tipover::Model& model) {
   constexpr double kDegree = std::numbers::pi / 180.0;
   tipover::State state = tipover::makeState(model);
-  state.q << 15.0 * kDegree, 90.0 * kDegree, model.joints[2].lowerLimit, 0.0, 30.0 * kDegree, 0.0;
+  state.q << 15.0 * kDegree, 90.0 * kDegree, model.joints()[2].lowerLimit, 0.0, 30.0 * kDegree, 0.0;
   state.platform.velocity.x() = 0.2;
   state.platform.acceleration.x() = 0.1;
   state.slope = 5.0 * kDegree;
@@ -31,7 +31,7 @@ void BM_Margins(benchmark::State& bench) {
   const tipover::MarginOptions options;
   tipover::MarginWorkspace ws = tipover::makeMarginWorkspace(model, options);
   for (auto _ : bench) {
-    benchmark::DoNotOptimize(&tipover::computeMargins(model, state, options, ws));
+    benchmark::DoNotOptimize(&tipover::computeMargins(model, tipover::test_support::paperParameters(), state, options, ws));
     benchmark::ClobberMemory();
   }
 }

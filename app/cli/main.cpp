@@ -349,9 +349,9 @@ tipover::LoadedRobot loadForSimulation(const Options& options,
 tipover::Scenario paperScenario(const tipover::LoadedRobot& robot, int caseNumber,
                                 tipover::AvoidanceScheme scheme, double lambda) {
   try {
-    return tipover::paperCase(robot.model, caseNumber, scheme, lambda);
+    return tipover::paperCase(robot.model, robot.parameters, caseNumber, scheme, lambda);
   } catch (const std::invalid_argument& error) {
-    throw tipover::ModelError(robot.urdfPath, "arm", error.what());
+    throw tipover::ModelError(tipover::ErrorKind::Structure, robot.urdfPath, "arm", error.what());
   }
 }
 
@@ -407,11 +407,11 @@ int runSimulate(const Options& options) {
           ? paperScenario(robot, *options.caseNumber,
                           static_cast<tipover::AvoidanceScheme>(*options.scheme),
                           options.lambda.value_or(tipover::kPaperCase1DefaultLambda))
-          : tipover::parseScenarioJson(robot.model, text, fileName);
+          : tipover::parseScenarioJson(robot.model, robot.parameters, text, fileName);
   const TimedSimulation run = runTimed(robot.model, scenario);
   if (!options.csv.empty()) {
     tipover::writeFileAtomically(options.csv,
-                                 tipover::simulationCsv(run.simulation.model, run.simulation.history));
+                                 tipover::simulationCsv(robot.model, run.simulation.history));
   }
   std::cout << (options.json ? tipover::simulationSummaryJson(scenario, run.simulation.summary,
                                                               run.secondsPerStep)
@@ -446,8 +446,8 @@ struct FigureRun {
   tipover::Simulation simulation;
 };
 
-std::string figureCsv(const std::vector<FigureRun>& runs, bool allColumns) {
-  const tipover::Model& model = runs.front().simulation.model;
+std::string figureCsv(const tipover::Model& model, const std::vector<FigureRun>& runs,
+                      bool allColumns) {
   const int n = model.jointCount(), axes = model.axisCount();
   std::vector<tipover::CsvColumn> columns{{"t", runs.front().simulation.history.time, {}}};
   for (const FigureRun& run : runs) {
@@ -484,7 +484,7 @@ int runFigure(const tipover::LoadedRobot& robot, const Options& options) {
     }
   }
   const std::string path = options.csv.empty() ? options.figure + ".csv" : options.csv;
-  tipover::writeFileAtomically(path, figureCsv(runs, !fig5a));
+  tipover::writeFileAtomically(path, figureCsv(robot.model, runs, !fig5a));
   std::cout << "wrote " << path << ": " << runs.front().simulation.history.samples() << " rows\n";
   return 0;
 }
@@ -517,7 +517,7 @@ int runEval(const Options& options) {
   printWarnings(robot);
   const tipover::State state = stateOf(robot, options);
   tipover::Workspace workspace = tipover::makeWorkspace(robot.model);
-  const tipover::Report& report = tipover::evaluate(robot.model, state, workspace);
+  const tipover::Report& report = tipover::evaluate(robot.model, robot.parameters, state, workspace);
   std::cout << tipover::reportJson(robot.model, report,
                                    tipover::criteriaVerdicts(robot.model, report));
   return 0;
@@ -527,7 +527,8 @@ int runMargins(const Options& options) {
   const tipover::LoadedRobot robot = tipover::openRobot(options.robot);
   printWarnings(robot);
   const tipover::State state = stateOf(robot, options);
-  std::cout << tipover::marginsOutput(robot.model, state, options.toolForceDirection, options.json);
+  std::cout << tipover::marginsOutput(robot.model, robot.parameters, state, options.toolForceDirection,
+                                  options.json);
   return 0;
 }
 

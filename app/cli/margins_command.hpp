@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "tipover/core/model.hpp"
+#include "tipover/core/parameters.hpp"
 #include "tipover/core/state.hpp"
 
 namespace tipover {
@@ -41,8 +42,9 @@ inline constexpr std::string_view kMarginsOptions =
 // "x,y,z": three finite numbers, not all zero; nothing otherwise.
 [[nodiscard]] std::optional<Vec3> parseDirection(const std::string& text);
 
-// The margins of `state`, as the table or (json) one JSON object.
-[[nodiscard]] std::string marginsOutput(const Model& model, const State& state,
+// The margins of `state` against `parameters`' margins, as the table or (json) one JSON object.
+[[nodiscard]] std::string marginsOutput(const Model& model, const Parameters& parameters,
+                                        const State& state,
                                         const std::optional<Vec3>& toolForceDirection, bool json);
 
 }  // namespace tipover

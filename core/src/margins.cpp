@@ -14,13 +14,17 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kPi = std::numbers::pi;
 using Thresholds = std::array<double, kMarginThresholdCount>;
 
+// The TOMs do not depend on the parameters; computeTipOverMoments reads only their margins,
+// for a status that is not used here.
+const Parameters kStatusOnly{};
+
 // TOM about every axis of `state` (Eqs. 7–11, 24–33 and 30–31): the steps of evaluate() that
 // the tip-over moments need. The status it sets is not used (traction is not computed).
 void computeToms(const Model& model, const State& state, Workspace& ws) {
   computeArmKinematics(model, state, ws);
   computeArmBaseWrench(model, state, ws);
   computePlatformLoads(model, state, ws);
-  computeTipOverMoments(model, state, ws);
+  computeTipOverMoments(model, kStatusOnly, ws);
 }
 
 // The TOM per axis of the state changed by `edit`, into ws.probeTom.
@@ -310,8 +314,8 @@ MarginWorkspace makeMarginWorkspace(const Model& model, const MarginOptions& opt
   return ws;
 }
 
-const Margins& computeMargins(const Model& model, const State& state, const MarginOptions& options,
-                              MarginWorkspace& ws) {
+const Margins& computeMargins(const Model& model, const Parameters& parameters, const State& state,
+                              const MarginOptions& options, MarginWorkspace& ws) {
   if (ws.tom.size() != static_cast<std::size_t>(model.axisCount()) ||
       ws.probe.q.size() != model.jointCount())
     throw std::invalid_argument("margin workspace: made for another model");
@@ -325,7 +329,7 @@ const Margins& computeMargins(const Model& model, const State& state, const Marg
     throw std::invalid_argument("toolForceDirection: must be a finite, non-zero vector");
 
   Margins& m = ws.margins;
-  m.thresholds = {model.margins.tom2, model.margins.tom1, 0.0};
+  m.thresholds = {parameters.margins.tom2, parameters.margins.tom1, 0.0};
   computeToms(model, state, ws.evaluation);
   ws.tom = ws.evaluation.report.tom;
   m.tomMax = ws.evaluation.report.tomMax;

@@ -2,6 +2,7 @@
 // base plates through the loader, the initial state and the criteria's verdicts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -41,9 +42,9 @@ class AppTest : public ::testing::Test {
 };
 
 void expectPolygon(const Model& model, const std::vector<Vec2>& expected) {
-  ASSERT_EQ(model.polygon.size(), expected.size());
+  ASSERT_EQ(model.polygon().size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
-    EXPECT_LT((model.polygon[i] - expected[i]).norm(), kTolerance) << "vertex " << i;
+    EXPECT_LT((model.polygon()[i] - expected[i]).norm(), kTolerance) << "vertex " << i;
 }
 
 }  // namespace
@@ -115,11 +116,16 @@ TEST_F(AppTest, AModelWithoutAStatesFolderStartsAtRest) {
 
 TEST_F(AppTest, ABasePlateIsSizedFromTheRootsGeometryOrGiven) {
   const std::string urdf = write("box_arm.urdf", armOnBox());
-  EXPECT_THROW((void)openRobot({urdf, "", {}, {}}), NoGroundContactError);
+  try {
+    (void)openRobot({urdf, "", {}, {}});
+    ADD_FAILURE() << "no wheels and no plate";
+  } catch (const ModelError& error) {
+    EXPECT_EQ(error.kind(), ErrorKind::NoSupportPolygon);
+  }
   // Centred under the origin the plate reaches x = ±0.20 and y = ±0.12, at z = −0.05.
   const LoadedRobot automatic = openRobot({urdf, "", {}, BasePlateRequest{}});
   expectPolygon(automatic.model, {{0.20, -0.12}, {0.20, 0.12}, {-0.20, 0.12}, {-0.20, -0.12}});
-  EXPECT_LT((automatic.model.platformToM.translation - Vec3(0, 0, -0.05)).norm(), kTolerance);
+  EXPECT_LT((automatic.model.platformToM().translation - Vec3(0, 0, -0.05)).norm(), kTolerance);
   const LoadedRobot given = openRobot({urdf, "", {}, BasePlateRequest{0.6, 0.5}});
   expectPolygon(given.model, {{0.3, -0.25}, {0.3, 0.25}, {-0.3, 0.25}, {-0.3, -0.25}});
 }
@@ -147,7 +153,7 @@ TEST_F(AppTest, AProfileAsksForABasePlate) {
 TEST(Verdicts, ThePaperRobotAtRestStandsByEveryOtherCriterion) {
   const LoadedRobot robot = openRobot({"paper-wmm", "", {}, {}});
   Workspace ws = makeWorkspace(robot.model);
-  const Report& report = evaluate(robot.model, initialState(robot), ws);
+  const Report& report = evaluate(robot.model, robot.parameters, initialState(robot), ws);
   const std::vector<CriterionVerdict> verdicts = criteriaVerdicts(robot.model, report);
   ASSERT_EQ(verdicts.size(), 6u);
   EXPECT_EQ(verdicts[0].criterion, "tom_max");
@@ -157,9 +163,15 @@ TEST(Verdicts, ThePaperRobotAtRestStandsByEveryOtherCriterion) {
     EXPECT_EQ(verdicts[i].level, VerdictLevel::Good) << verdicts[i].criterion << ": " << verdicts[i].verdict;
 }
 
-TEST(Verdicts, ALiftedWheelAMasslessPlatformAndLostGrip) {
-  Model model;
-  model.platformInertiaAboutAxes = {0.0, 0.0, 0.0};
+TEST_F(AppTest, ALiftedWheelAMasslessPlatformAndLostGrip) {
+  // The box arm with no <inertial> on its base: the platform has no inertia about any axis.
+  std::string urdf = armOnBox();
+  const std::size_t from = urdf.find("<inertial>");
+  urdf.erase(from, urdf.find("</inertial>", from) + std::string("</inertial>").size() - from);
+  const LoadedRobot robot = openRobot({write("massless.urdf", urdf), "", {}, BasePlateRequest{}});
+  const Model& model = robot.model;
+  ASSERT_TRUE(std::all_of(model.platformInertiaAboutAxes().begin(),
+                          model.platformInertiaAboutAxes().end(), [](double i) { return i == 0.0; }));
   Report report;
   report.status = TipOverStatus::Stop;
   report.zmpMargin = -0.01;

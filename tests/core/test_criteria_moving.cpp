@@ -49,7 +49,7 @@ TEST(CriteriaMoving, ZmpIsWhereTheAppliedMomentHasNoInPlanePart) {
     SCOPED_TRACE("case " + std::to_string(k));
     const MovingCase c = randomMovingCase(rng);
     Workspace ws = makeWorkspace(c.model);
-    const Report& report = evaluate(c.model, c.state, ws);
+    const Report& report = evaluate(c.model, defaultParameters(c.model), c.state, ws);
     if (!(-c.applied.force.z() > 1e-3 * c.scale)) continue;  // no normal load: no ZMP
     const Vec3 zmp(report.zmp.x(), report.zmp.y(), 0.0);
     const Wrench atZmp = shiftedTo(c.applied, Vec3::Zero(), zmp);
@@ -57,7 +57,7 @@ TEST(CriteriaMoving, ZmpIsWhereTheAppliedMomentHasNoInPlanePart) {
     EXPECT_NEAR(atZmp.moment.x(), 0.0, tolerance);
     EXPECT_NEAR(atZmp.moment.y(), 0.0, tolerance);
     for (int i = 0; i < c.model.axisCount(); ++i) {
-      EXPECT_NEAR(report.zmpDistance[i], signedDistanceToAxis(c.model.polygon, i, report.zmp),
+      EXPECT_NEAR(report.zmpDistance[i], signedDistanceToAxis(c.model.polygon(), i, report.zmp),
                   1e-9 * (1.0 + zmp.norm()));
     }
   }
@@ -68,8 +68,8 @@ TEST(CriteriaMoving, ZmpIsWhereTheAppliedMomentHasNoInPlanePart) {
 // θ_i = σ_i acos(f̂*_i · l̂_i), σ_i = +1 when f*_i passes inside axis i, and β = min θ_i |f_r|,
 // with f_r and n_r (about the COM) the reference's net applied force and moment.
 double forceAngle(const MovingCase& c, int axis, const Vec3& netMomentAtCom) {
-  const Vec3 a = axisDirection(c.model.polygon, axis);
-  const Vec3 toAxis = axisStart(c.model.polygon, axis) - c.com;
+  const Vec3 a = axisDirection(c.model.polygon(), axis);
+  const Vec3 toAxis = axisStart(c.model.polygon(), axis) - c.com;
   const Vec3 lever = toAxis - toAxis.dot(a) * a;
   const Vec3 f = c.applied.force - c.applied.force.dot(a) * a;
   const Vec3 n = netMomentAtCom.dot(a) * a;
@@ -86,7 +86,7 @@ TEST(CriteriaMoving, ForceAngleUsesTheNetForceAndMomentAtTheCom) {
     SCOPED_TRACE("case " + std::to_string(k));
     const MovingCase c = randomMovingCase(rng);
     Workspace ws = makeWorkspace(c.model);
-    const Report& report = evaluate(c.model, c.state, ws);
+    const Report& report = evaluate(c.model, defaultParameters(c.model), c.state, ws);
     const Vec3 momentAtCom = shiftedTo(c.applied, Vec3::Zero(), c.com).moment;
     // Angles are ratios of loads: their error is the loads' error over the size of the force.
     const double tolerance = kFiniteDifferenceTolerance * c.scale / c.applied.force.norm();
@@ -108,12 +108,12 @@ TEST(CriteriaMoving, MomentHeightUsesThePlatformInertiaAndTheMovingTom) {
     SCOPED_TRACE("case " + std::to_string(k));
     const MovingCase c = randomMovingCase(rng);
     Workspace ws = makeWorkspace(c.model);
-    const Report& report = evaluate(c.model, c.state, ws);
+    const Report& report = evaluate(c.model, defaultParameters(c.model), c.state, ws);
     const BodyInM platform = bodiesInM(c.model, c.state.q, c.state.payload).front();
-    const std::vector<double> tom = tipOverMoments(c.model.polygon, c.applied);
+    const std::vector<double> tom = tipOverMoments(c.model.polygon(), c.applied);
     for (int i = 0; i < c.model.axisCount(); ++i) {
-      const Vec3 a = axisDirection(c.model.polygon, i);
-      const Vec3 d = platform.com - axisStart(c.model.polygon, i);
+      const Vec3 a = axisDirection(c.model.polygon(), i);
+      const Vec3 d = platform.com - axisStart(c.model.polygon(), i);
       const double inertia =
           a.dot(platform.inertia * a) + platform.mass * (d - d.dot(a) * a).squaredNorm();
       const double tolerance = kFiniteDifferenceTolerance * c.scale * (1.0 + inertia);
@@ -130,13 +130,13 @@ TEST(CriteriaMoving, SupportForcesBalanceTheMovingLoadsWithLeastNorm) {
     SCOPED_TRACE("case " + std::to_string(k));
     const MovingCase c = randomMovingCase(rng);
     Workspace ws = makeWorkspace(c.model);
-    const Report& report = evaluate(c.model, c.state, ws);
+    const Report& report = evaluate(c.model, defaultParameters(c.model), c.state, ws);
     const int n = c.model.axisCount();
     Vec3 sums = Vec3::Zero();  // ΣN, Σ y N, Σ x N
     Eigen::MatrixXd affine(n, 3);
     Eigen::VectorXd forces(n);
     for (int j = 0; j < n; ++j) {
-      const Vec2& p = c.model.polygon[j];
+      const Vec2& p = c.model.polygon()[j];
       forces[j] = report.supportForces[j];
       sums += forces[j] * Vec3(1.0, p.y(), p.x());
       affine.row(j) << 1.0, p.x(), p.y();

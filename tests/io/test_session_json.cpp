@@ -111,19 +111,15 @@ TEST(SessionJson, ReadsBackWhatItWrites) {
 }
 
 TEST(SessionJson, TheStateIsWrittenInTheStateFormat) {
-  State state;
-  state.q = Eigen::VectorXd::Constant(2, 0.5);
-  state.qd = state.qdd = Eigen::VectorXd::Zero(2);
+  const LoadedRobot robot = loadRobot({builtinModelUrdf("paper-wmm"), "", {}, {}});
+  State state = makeState(robot.model);
+  state.q[1] = 0.5;
   state.slope = 0.1;
-  Model model;
-  model.joints.resize(2);
-  for (ArmJoint& joint : model.joints) {
-    joint.lowerLimit = -1.0;
-    joint.upperLimit = 1.0;
-  }
-  const State back = parseStateJson(model, stateJson(state), "state");
+  state.payload.mass = 2.0;
+  const State back = parseStateJson(robot.model, stateJson(state), "state");
   EXPECT_EQ(back.q, state.q);
   EXPECT_DOUBLE_EQ(back.slope, 0.1);
+  EXPECT_EQ(back.payload.mass, 2.0);
 }
 
 TEST(SessionJson, ABrokenSessionNamesTheFileAndTheKey) {

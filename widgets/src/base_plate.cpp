@@ -35,8 +35,8 @@ std::optional<QString> writePlateProfile(const BasePlate& plate, const QString& 
   return std::nullopt;
 }
 
-bool platePossible(const LoadOptions& options) {
-  if (!options.profilePath.empty()) return false;
+bool platePossible(const LoadOptions& options, std::optional<ErrorKind> failure) {
+  if (failure != ErrorKind::NoSupportPolygon || !options.profilePath.empty()) return false;
   const QFileInfo urdf(QString::fromStdString(options.urdfPath));
   return !QFileInfo::exists(urdf.path() + "/" + urdf.completeBaseName() + ".profile.json");
 }

@@ -196,7 +196,7 @@ void MainWindow::updateStatus() {
 
 void MainWindow::updateTitle() {
   QString name = tr("no robot");
-  if (document_->hasRobot()) name = QString::fromStdString(document_->model().name);
+  if (document_->hasRobot()) name = QString::fromStdString(document_->model().name());
   if (!sessionPath_.isEmpty()) name += " — " + QFileInfo(sessionPath_).fileName();
   setWindowTitle(tr("%1%2 — Tipover Studio").arg(name, document_->isModified() ? " *" : ""));
 }
@@ -226,7 +226,7 @@ bool MainWindow::openRobot(const RobotRequest& given, bool quiet) {
     return false;
   }
   std::optional<QString> problem = document_->open(options);
-  if (problem && document_->lastOpenNeedsBasePlate() && !options.basePlate && platePossible(options)) {
+  if (problem && !options.basePlate && platePossible(options, document_->lastFailure())) {
     const std::optional<QString> plateProfile = chooseBasePlate(options, *problem, quiet);
     if (!plateProfile) return false;
     options.profilePath = plateProfile->toStdString();
@@ -293,7 +293,10 @@ bool MainWindow::openSession(const QString& path, bool quiet) {
       fail(tr("Cannot open the session's robot"), *problem, quiet);
       return false;
     }
-    document_->setAvoidanceOptions(session.avoidance);
+    Parameters parameters = document_->editedParameters();
+    parameters.scheme = session.avoidance.scheme;
+    parameters.period = session.avoidance.period;
+    document_->setParameters(parameters);
     document_->setState(parseStateJson(document_->model(), session.stateJson.toStdString(), path.toStdString() + " (state)"));
     if (session.camera) robotView_->setCamera(*session.camera);
     if (session.scenario) {
@@ -330,7 +333,7 @@ bool MainWindow::saveSession(const QString& path) {
   Session session;
   session.model = document_->loadOptions();
   session.stateJson = stateToJson(document_->editedState());
-  session.avoidance = document_->avoidanceOptions();
+  session.avoidance = {document_->editedParameters().scheme, document_->editedParameters().period};
   session.camera = robotView_->camera();
   if (const Playback* playback = document_->playback(); playback && !playback->source.isAutoAvoid()) {
     session.scenario = playback->source;
@@ -379,7 +382,7 @@ bool MainWindow::exportScenarioCsv(const QString& path) {
     fail(tr("Cannot export"), tr("No scenario is playing: run a paper case or open a scenario file first."), false);
     return false;
   }
-  return saveFile(path, QByteArray::fromStdString(simulationCsv(playback->simulation.model, playback->simulation.history)));
+  return saveFile(path, QByteArray::fromStdString(simulationCsv(document_->model(), playback->simulation.history)));
 }
 
 bool MainWindow::exportHistoryCsv(const QString& path) { return saveFile(path, sigmaHistory_->csv().toUtf8()); }

@@ -1,3 +1,4 @@
+#include "tipover/core/geometry.hpp"
 #include "tipover/widgets/report_models.hpp"
 
 #include "tipover/scene/scene.hpp"
@@ -10,7 +11,6 @@ namespace tipover::studio {
 
 namespace {
 
-constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
 QString number(double value, int decimals) { return QString::number(value, 'f', decimals); }
 
@@ -76,7 +76,7 @@ double AxesModel::value(int axis, int column) const {
     case TomSafe:
     case TomTriggerBand:
     case TomPastTom1: {
-      const AxisState state = axisState(report.tom[i], document_->model().margins);
+      const AxisState state = marginBand(report.tom[i], document_->parameters().margins);
       return static_cast<int>(state) == column - TomSafe ? report.tom[i] : 0.0;
     }
     default: return 0.0;
@@ -87,7 +87,8 @@ QVariant AxesModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() >= rows_) return {};
   const int axis = index.row();
   const int column = index.column();
-  const AxisState state = axisState(document_->report().tom[static_cast<std::size_t>(axis)], document_->model().margins);
+  const AxisState state =
+      marginBand(document_->report().tom[static_cast<std::size_t>(axis)], document_->parameters().margins);
   if (column >= TomSafe) return role == Qt::DisplayRole || role == kValueRole ? QVariant(value(axis, column)) : QVariant();
   switch (role) {
     case Qt::DisplayRole:
@@ -176,11 +177,11 @@ void SuggestionModel::onEvaluated() {
   rows.push_back({tr("√σ (N·m)"), std::sqrt(s.sigma), std::sqrt(std::max(0.0, s.expectedSigma)), 2, false});
   rows.push_back({tr("TOM_max (N·m)"), s.tomMax, s.expectedTomMax, 2, false});
   for (int i = 0; i < model.jointCount(); ++i) {
-    const bool revolute = model.joints[static_cast<std::size_t>(i)].type == JointType::Revolute;
-    const double scale = revolute ? kDegreesPerRadian : 1000.0;
+    const bool revolute = model.joints()[static_cast<std::size_t>(i)].type == JointType::Revolute;
+    const double scale = revolute ? degrees(1.0) : 1000.0;
     const QString unit = revolute ? QStringLiteral("°/s") : QStringLiteral("mm/s");
     const double delta = i < s.jointRates.size() ? s.jointRates[i] : 0.0;
-    rows.push_back({tr("q̇ %1 (%2)").arg(QString::fromStdString(model.joints[static_cast<std::size_t>(i)].name), unit),
+    rows.push_back({tr("q̇ %1 (%2)").arg(QString::fromStdString(model.joints()[static_cast<std::size_t>(i)].name), unit),
                     state.qd[i] * scale, delta * scale, 3, true});
   }
   const std::array<QString, 3> names{tr("v_x (m/s)"), tr("v_y (m/s)"), tr("ω_z (rad/s)")};

@@ -13,7 +13,7 @@ QByteArray sessionToJson(const Session& session) {
   file.packagePaths = session.model.packagePaths;
   file.basePlate = session.model.basePlate;
   file.stateJson = session.stateJson.toStdString();
-  file.avoidance = session.avoidance;
+  file.avoidance = {session.avoidance.scheme, session.avoidance.period};
   if (session.camera) {
     const Camera& c = *session.camera;
     file.view = SessionView{c.target.cast<double>(), c.yaw, c.pitch, c.distance};
@@ -34,7 +34,8 @@ Session sessionFromJson(const QByteArray& text, const QString& fileName) {
   session.model.packagePaths = file.packagePaths;
   session.model.basePlate = file.basePlate;
   session.stateJson = QByteArray::fromStdString(file.stateJson);
-  session.avoidance = file.avoidance;
+  session.avoidance.scheme = file.avoidance.scheme;
+  session.avoidance.period = file.avoidance.period;
   if (file.view) {
     Camera camera;
     camera.target = file.view->target.cast<float>();

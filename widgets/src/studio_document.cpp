@@ -51,16 +51,21 @@ StudioDocument::~StudioDocument() = default;
 
 std::optional<QString> StudioDocument::open(const LoadOptions& options) {
   const bool wasPlaying = playback_ != nullptr;
-  lastOpenNeedsBasePlate_ = false;
+  lastFailure_.reset();
   try {
     auto loaded = std::make_unique<LoadedRobot>(loadRobot(options));
     QStringList problems;
     State initial = initialStateFor(*loaded, problems);
     initialStateProblems_ = problems;
+    // The new robot's parameters, with the scheme and period the user chose.
+    Parameters parameters = loaded->parameters;
+    parameters.scheme = parameters_.scheme;
+    parameters.period = parameters_.period;
+    parameters.armOptimalRate = parameters_.armOptimalRate;
     cancelSimulation();
     playback_.reset();
-    scenarioRobot_.reset();
     robot_ = std::move(loaded);
+    parameters_ = std::move(parameters);
     loadOptions_ = options;
     initialState_ = initial;
     state_ = initial;
@@ -68,10 +73,8 @@ std::optional<QString> StudioDocument::open(const LoadOptions& options) {
     workspace_ = makeWorkspace(robot_->model);
     avoidance_ = makeAvoidanceWorkspace(robot_->model);
     meshes_ = MeshLibrary();
-  } catch (const NoGroundContactError& error) {
-    lastOpenNeedsBasePlate_ = true;
-    return QString::fromStdString(error.what());
   } catch (const ModelError& error) {
+    lastFailure_ = error.kind();
     return QString::fromStdString(error.what());
   } catch (const std::exception& error) {
     return QString::fromStdString(options.urdfPath) + ": " + QString::fromStdString(error.what());
@@ -114,7 +117,7 @@ void StudioDocument::changeState(const State& state) {
 
 void StudioDocument::setJointPosition(int joint, double value) {
   State s = state_;
-  const ArmJoint& limits = model().joints[joint];
+  const ArmJoint& limits = model().joints()[joint];
   s.q[joint] = std::clamp(value, limits.lowerLimit, limits.upperLimit);
   changeState(s);
 }
@@ -175,8 +178,9 @@ void StudioDocument::setState(const State& state) {
 
 void StudioDocument::resetToInitialState() { changeState(initialState_); }
 
-void StudioDocument::setAvoidanceOptions(const AvoidanceOptions& options) {
-  avoidanceOptions_ = options;
+void StudioDocument::setParameters(const Parameters& parameters) {
+  if (robot_) validateParameters(model(), parameters);
+  parameters_ = parameters;
   if (!robot_) return;
   reevaluate();
   emit evaluated();
@@ -193,7 +197,7 @@ void StudioDocument::applySuggestion() {
   if (!robot_) return;
   const Suggestion& suggestion = avoidance_.suggestion;
   if (suggestion.action == AvoidanceAction::Continue || suggestion.action == AvoidanceAction::Stop) return;
-  advanceState(model(), state_, suggestion, avoidanceOptions_.period, next_);
+  advanceState(model(), parameters(), state_, suggestion, next_);
   // The task's rates and accelerations stay what the user set; q, ξ and φ_m move.
   next_.qd = state_.qd;
   next_.qdd = state_.qdd;
@@ -220,14 +224,15 @@ std::optional<QString> StudioDocument::runScenario(const ScenarioSource& source,
   pending->source = source;
   try {
     if (source.isAutoAvoid()) {
-      pending->scenario = avoidanceScenario(robot_->model, editedState(), avoidanceOptions_, source.autoAvoidSeconds);
+      pending->scenario = avoidanceScenario(robot_->model, parameters_, editedState(), source.autoAvoidSeconds);
     } else if (source.isPaperCase()) {
-      pending->scenario = paperCase(robot_->model, source.paperCase, source.scheme, source.lambda);
+      pending->scenario =
+          paperCase(robot_->model, robot_->parameters, source.paperCase, source.scheme, source.lambda);
     } else {
       const std::string file = source.file.toStdString();
       const std::string text = readInputFile(file);
       if (auto problem = openRobotNamedBy(parseScenarioRobot(text, file), file)) return problem;
-      pending->scenario = parseScenarioJson(robot_->model, text, file);
+      pending->scenario = parseScenarioJson(robot_->model, robot_->parameters, text, file);
     }
   } catch (const InputError& error) {
     return QString::fromStdString(error.what());
@@ -258,12 +263,8 @@ void StudioDocument::showSimulation(std::shared_ptr<Simulation> simulation, doub
   playback->simulation = std::move(*simulation);
   playback->simulationMilliseconds = milliseconds;
   if (!playback_) editedState_ = state_;
-  scenarioRobot_ = std::make_unique<LoadedRobot>(*robot_);
-  scenarioRobot_->model = playback->simulation.model;
   playback->sample = playback->sampleAt(pendingShowTime_);
   playback_ = std::move(playback);
-  workspace_ = makeWorkspace(model());
-  avoidance_ = makeAvoidanceWorkspace(model());
   state_ = recordedState(playback_->scenario, playback_->simulation.history, playback_->sample);
   reevaluate();
   emit scenarioChanged();
@@ -287,9 +288,6 @@ void StudioDocument::showScenarioTime(double seconds) {
 
 void StudioDocument::endPlayback() {
   playback_.reset();
-  scenarioRobot_.reset();
-  workspace_ = makeWorkspace(model());
-  avoidance_ = makeAvoidanceWorkspace(model());
   setModified(true);
   emit scenarioChanged();
 }
@@ -305,11 +303,11 @@ void StudioDocument::leaveScenario() {
 void StudioDocument::reevaluate() {
   QElapsedTimer timer;
   timer.start();
-  evaluate(model(), state_, workspace_);
+  evaluate(model(), parameters(), state_, workspace_);
   computeBodyPoses(model(), state_, workspace_);
   evaluateOnlyMicroseconds_ = static_cast<double>(timer.nsecsElapsed()) / 1000.0;
-  suggestAvoidance(model(), state_, avoidanceOptions_, avoidance_);
-  scene_ = buildScene(robot(), state_, workspace_, sceneOptions_);
+  suggestAvoidance(model(), parameters(), state_, avoidance_);
+  scene_ = buildScene(robot(), parameters(), state_, workspace_, sceneOptions_);
   evaluationMicroseconds_ = static_cast<double>(timer.nsecsElapsed()) / 1000.0;
 }
 

@@ -20,7 +20,7 @@ VerdictLevel statusLevel(TipOverStatus status) {
 }  // namespace
 
 std::vector<CriterionVerdict> criteriaVerdicts(const Model& model, const Report& report) {
-  const auto& inertia = model.platformInertiaAboutAxes;
+  const auto& inertia = model.platformInertiaAboutAxes();
   const bool platformHasInertia =
       std::any_of(inertia.begin(), inertia.end(), [](double i) { return i > 0; });
   const auto lifting = std::count_if(report.supportForces.begin(), report.supportForces.end(),

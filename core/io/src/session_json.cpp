@@ -31,9 +31,9 @@ class SessionReader : strict_json::Reader {
     rejectUnknownKeys(root, "", {"format", "version", "model", "state", "avoidance", "view", "scenario"});
     const Json* format = find(root, "format");
     if (format == nullptr || !format->is_string() || format->get<std::string>() != kFormat)
-      fail("format", std::string("expected \"") + kFormat + "\"");
+      fail(ErrorKind::WrongType, "format", std::string("expected \"") + kFormat + "\"");
     if (const Json* version = find(root, "version"); version && number(*version, "version") != kVersion)
-      fail("version", "expected 1, the only version there is");
+      fail(ErrorKind::WrongType, "version", "expected 1, the only version there is");
     Session session;
     readModel(required(root, "model"), session);
     const Json& state = required(root, "state");
@@ -48,7 +48,7 @@ class SessionReader : strict_json::Reader {
  private:
   const Json& required(const Json& object, const char* key) const {
     const Json* value = find(object, key);
-    if (value == nullptr) fail(key, "is missing");
+    if (value == nullptr) fail(ErrorKind::MissingKey, key, "is missing");
     return *value;
   }
 
@@ -57,10 +57,10 @@ class SessionReader : strict_json::Reader {
     rejectUnknownKeys(model, "model.", {"urdf", "profile", "package_paths", "base_plate"});
     if (const Json* plate = find(model, "base_plate")) session.basePlate = readBasePlate(*plate);
     session.urdf = string(required(model, "urdf"), "model.urdf");
-    if (session.urdf.empty()) fail("model.urdf", "expected the URDF's path");
+    if (session.urdf.empty()) fail(ErrorKind::WrongType, "model.urdf", "expected the URDF's path");
     if (const Json* profile = find(model, "profile")) session.profile = string(*profile, "model.profile");
     if (const Json* paths = find(model, "package_paths")) {
-      if (!paths->is_array()) fail("model.package_paths", "expected an array of folders");
+      if (!paths->is_array()) fail(ErrorKind::WrongType, "model.package_paths", "expected an array of folders");
       for (std::size_t i = 0; i < paths->size(); ++i)
         session.packagePaths.push_back(string((*paths)[i], "model.package_paths[" + std::to_string(i) + "]"));
     }
@@ -78,23 +78,23 @@ class SessionReader : strict_json::Reader {
 
   double side(const Json& value, const std::string& key) const {
     const double metres = number(value, key);
-    if (!(metres > 0.0)) fail(key, "expected a positive side in metres");
+    if (!(metres > 0.0)) fail(ErrorKind::OutOfRange, key, "expected a positive side in metres");
     return metres;
   }
 
   AvoidanceScheme scheme(const Json& value, const std::string& key) const {
     const double k = number(value, key);
-    if (k != 1 && k != 2 && k != 3) fail(key, "expected 1, 2 or 3");
+    if (k != 1 && k != 2 && k != 3) fail(ErrorKind::OutOfRange, key, "expected 1, 2 or 3");
     return static_cast<AvoidanceScheme>(static_cast<int>(k));
   }
 
-  void readAvoidance(const Json& avoidance, AvoidanceOptions& options) const {
+  void readAvoidance(const Json& avoidance, SessionAvoidance& options) const {
     requireObject(avoidance, "avoidance");
     rejectUnknownKeys(avoidance, "avoidance.", {"scheme", "period_s"});
     if (const Json* k = find(avoidance, "scheme")) options.scheme = scheme(*k, "avoidance.scheme");
     if (const Json* period = find(avoidance, "period_s")) {
       options.period = number(*period, "avoidance.period_s");
-      if (!(options.period > 0.0)) fail("avoidance.period_s", "expected a positive number of seconds");
+      if (!(options.period > 0.0)) fail(ErrorKind::WrongType, "avoidance.period_s", "expected a positive number of seconds");
     }
   }
 
@@ -107,7 +107,7 @@ class SessionReader : strict_json::Reader {
     if (const Json* pitch = find(view, "pitch")) result.pitch = number(*pitch, "view.pitch");
     if (const Json* distance = find(view, "distance")) {
       result.distance = number(*distance, "view.distance");
-      if (!(*result.distance > 0.0)) fail("view.distance", "expected a positive distance");
+      if (!(*result.distance > 0.0)) fail(ErrorKind::WrongType, "view.distance", "expected a positive distance");
     }
     return result;
   }
@@ -119,15 +119,15 @@ class SessionReader : strict_json::Reader {
     if (const Json* time = find(scenario, "time_s")) result.time = number(*time, "scenario.time_s");
     if (const Json* file = find(scenario, "file")) {
       result.file = string(*file, "scenario.file");
-      if (result.file.empty()) fail("scenario.file", "expected the scenario file's path");
-      if (find(scenario, "paper_case")) fail("scenario.file", "give either file or paper_case, not both");
+      if (result.file.empty()) fail(ErrorKind::WrongType, "scenario.file", "expected the scenario file's path");
+      if (find(scenario, "paper_case")) fail(ErrorKind::WrongType, "scenario.file", "give either file or paper_case, not both");
       const std::filesystem::path folder = std::filesystem::path(fileName_).parent_path();
       result.file = (folder / result.file).lexically_normal().string();
       return result;
     }
     const double paperCase = number(required(scenario, "paper_case"), "scenario.paper_case");
     if (paperCase != 1 && paperCase != 2 && paperCase != 3 && paperCase != 4)
-      fail("scenario.paper_case", "expected 1, 2, 3 or 4");
+      fail(ErrorKind::WrongType, "scenario.paper_case", "expected 1, 2, 3 or 4");
     result.paperCase = static_cast<int>(paperCase);
     result.scheme = scheme(required(scenario, "scheme"), "scenario.scheme");
     if (const Json* lambda = find(scenario, "lambda")) result.lambda = number(*lambda, "scenario.lambda");

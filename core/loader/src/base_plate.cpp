@@ -95,27 +95,15 @@ LoadedRobot standInRobot(const detail::UrdfRobot& robot, std::optional<detail::P
   if (!profile) profile.emplace().file = robot.file;
   profile->supportPolygon = std::vector<Vec3>{{1, -1, 0}, {1, 1, 0}, {-1, 1, 0}, {-1, -1, 0}};
   profile->frameM = Pose{};
-  LoadedRobot probe;
-  probe.urdfPath = robot.file;
-  detail::buildRobot(robot, std::move(profile), probe);
-  return probe;
+  return detail::buildRobot(robot, std::move(profile), {}, robot.file, "");
 }
 
-// The profile to use: the one asked for, else <stem>.profile.json beside the URDF if present.
-std::string profilePathFor(const LoadOptions& options) {
-  if (!options.profilePath.empty()) return options.profilePath;
-  const std::filesystem::path urdf(options.urdfPath);
-  const std::filesystem::path beside =
-      urdf.parent_path() / (urdf.stem().string() + ".profile.json");
-  std::error_code error;
-  return std::filesystem::is_regular_file(beside, error) ? beside.string() : std::string();
-}
+}  // namespace
 
-// Replaces the profile's ground contacts by the plate asked for, and says so in `result`.
-void standOnPlate(const detail::UrdfRobot& robot, std::optional<detail::Profile>& profile,
-                  const BasePlateRequest& request, LoadedRobot& result) {
+std::string detail::standOnPlate(const UrdfRobot& robot, std::optional<Profile>& profile,
+                                 const BasePlateRequest& request) {
   if (profile && (profile->wheels || profile->supportPolygon)) {
-    throw ModelError(profile->file, profile->wheels ? "wheels" : "support_polygon",
+    throw ModelError(ErrorKind::Structure, profile->file, profile->wheels ? "wheels" : "support_polygon",
                      "give either a base plate or the robot's ground contacts, not both");
   }
   BasePlate plate = basePlateFor(standInRobot(robot, profile));
@@ -123,24 +111,21 @@ void standOnPlate(const detail::UrdfRobot& robot, std::optional<detail::Profile>
   if (request.depth) plate.depth = *request.depth;
   if (!profile) profile.emplace().file = robot.file;
   profile->supportPolygon = plateCorners(plate);
-  result.detected.push_back("base plate: " + number(plate.width) + " × " + number(plate.depth) +
-                            " m at z = " + number(plate.height) + " m under '" +
-                            robot.links[static_cast<std::size_t>(robot.root)].name + "'" +
-                            (request.width && request.depth ? "" : ", sized from its geometry"));
+  return "base plate: " + number(plate.width) + " × " + number(plate.depth) + " m at z = " +
+         number(plate.height) + " m under '" + robot.links[static_cast<std::size_t>(robot.root)].name +
+         "'" + (request.width && request.depth ? "" : ", sized from its geometry");
 }
-
-}  // namespace
 
 BasePlate basePlateFor(const LoadedRobot& robot) {
   const Model& model = robot.model;
   // Platform links are placed in frame M, the arm root's links in its own frame.
-  const Pose armRootInM{model.armRootRotation, model.originR};
+  const Pose armRootInM{model.armRootRotation(), model.originR()};
   Bounds bounds;
   for (const LinkDescription& link : robot.description.links) {
     if (link.body != kPlatformBody && link.body != kArmRootBody) continue;
     const Pose linkInM =
         link.body == kPlatformBody ? link.poseInBody : armRootInM.compose(link.poseInBody);
-    const Pose linkInPlatform = model.platformToM.compose(linkInM);
+    const Pose linkInPlatform = model.platformToM().compose(linkInM);
     for (const VisualGeometry& visual : link.visuals) addVisual(visual, linkInPlatform, bounds);
   }
   if (bounds.empty()) return {};
@@ -166,20 +151,6 @@ std::vector<Vec3> plateCorners(const BasePlate& plate) {
 std::string plateProfileJson(const BasePlate& plate) {
   return "{\n  \"base_plate\": {\"width\": " + number(plate.width) +
          ", \"depth\": " + number(plate.depth) + "}\n}\n";
-}
-
-LoadedRobot loadRobot(const LoadOptions& options) {
-  LoadedRobot result;
-  result.urdfPath = options.urdfPath;
-  detail::UrdfRobot robot = detail::readUrdf(options, result.warnings);
-  result.profilePath = profilePathFor(options);
-  std::optional<detail::Profile> profile;
-  if (!result.profilePath.empty()) profile = detail::readProfile(result.profilePath, robot);
-  std::optional<BasePlateRequest> plate = options.basePlate;
-  if (!plate && profile) plate = profile->basePlate;
-  if (plate) standOnPlate(robot, profile, *plate, result);
-  detail::buildRobot(std::move(robot), std::move(profile), result);
-  return result;
 }
 
 }  // namespace tipover

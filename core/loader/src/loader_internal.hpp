@@ -93,9 +93,16 @@ struct Profile {
 // Reads a profile; link and joint names are checked against `robot`. Throws ModelError.
 Profile readProfile(const std::string& path, const UrdfRobot& robot);
 
-// Builds the model and the description of `robot` with `profile` into `result`. Throws
+// Builds the model, its parameters and the description of `robot` with `profile`. Throws
 // ModelError.
-void buildRobot(UrdfRobot robot, std::optional<Profile> profile, LoadedRobot& result);
+LoadedRobot buildRobot(UrdfRobot robot, std::optional<Profile> profile,
+                       std::vector<LoadWarning> warnings, const std::string& urdfPath,
+                       std::string profilePath);
+
+// Replaces the profile's ground contacts by the plate asked for (sized from a stand-in build
+// of `robot`); returns the sentence for `detected`. Throws ModelError.
+std::string standOnPlate(const UrdfRobot& robot, std::optional<Profile>& profile,
+                         const BasePlateRequest& request);
 
 // The file name without its folder, for messages that name a second file.
 std::string fileName(const std::string& path);

@@ -24,9 +24,9 @@ namespace tipover::studio {
 // the file, or nothing on success.
 [[nodiscard]] std::optional<QString> writePlateProfile(const BasePlate& plate, const QString& path);
 
-// A load that failed with NoGroundContactError would be fixed by a plate: no profile was
-// given or lies beside the URDF.
-[[nodiscard]] bool platePossible(const LoadOptions& options);
+// A failed load a plate would fix: the URDF has no support polygon (ModelError kind
+// NoSupportPolygon: no wheels reach the ground) and no profile was given or lies beside it.
+[[nodiscard]] bool platePossible(const LoadOptions& options, std::optional<ErrorKind> failure);
 
 // Asks to stand a robot without wheels on a base plate: one sentence saying why, the plate's
 // width and depth (pre-filled with the suggestion), its height, and where the profile goes.

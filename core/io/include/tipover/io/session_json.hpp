@@ -43,13 +43,19 @@ struct SessionScenario {
   double time = 0.0;  // s, the instant shown
 };
 
+// The avoidance panel's scheme and control period.
+struct SessionAvoidance {
+  AvoidanceScheme scheme = AvoidanceScheme::ArmAndPlatform;
+  double period = 1e-3;  // s
+};
+
 struct Session {
   std::string urdf;  // a URDF path or a built-in model's name
   std::string profile;
   std::vector<std::string> packagePaths;
   std::optional<BasePlateRequest> basePlate;  // as LoadOptions::basePlate
   std::string stateJson = "{}";  // the "state" object as JSON text, for parseStateJson
-  AvoidanceOptions avoidance;    // scheme and period from the file, the rest default
+  SessionAvoidance avoidance;
   std::optional<SessionView> view;
   std::optional<SessionScenario> scenario;
 };
