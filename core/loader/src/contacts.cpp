@@ -78,7 +78,8 @@ void RobotBuilder::detectWheels(const Vec3& down) {
     candidateLinks.push_back(j.child);
   }
   const std::string profileHint =
-      "; name them (wheels) or give a support_polygon in " + profileForHints();
+      "; name them (wheels), give a support_polygon in " + profileForHints() +
+      ", or stand the robot on a base plate (--base-plate)";
   if (candidates.empty()) {
     throw ModelError(
         ErrorKind::NoSupportPolygon, urdfFile(), "wheels",
