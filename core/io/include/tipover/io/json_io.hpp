@@ -34,17 +34,8 @@ class InputError : public std::runtime_error {
   std::string key_;
 };
 
-// A state file is one JSON object; every key is optional and an unknown key is an error:
-//   "q", "qd", "qdd"   one number per arm joint, in the model's joint order
-//                      (rad, rad/s, rad/s²; m, m/s, m/s² for a prismatic joint)
-//   "platform"         {"velocity": [v_x, v_y, ω_z], "acceleration": [...]}: the motion of
-//                      O_M, components in frame M (m/s, rad/s; m/s², rad/s²)
-//   "slope_deg"        θ_m, degrees
-//   "heading_deg"      φ_m, degrees; 0 with a positive slope faces uphill
-//   "payload"          {"mass": kg, "com": [x, y, z]}, com in the tool link's frame (m)
-//   "tool_wrench"      [f_x, f_y, f_z, n_x, n_y, n_z]: the environment on the tool, tool link
-//                      frame, about its origin (N, N·m)
-// A key left out is zero, except a payload key, which takes the model's default payload.
+// A state file (docs/state-format.md: its keys, units and frames) for `model`. A key left out
+// is zero, except the payload, which takes the model's default payload.
 // Throws InputError naming `fileName` and the key (q[3], platform.velocity[2], ...) for
 // malformed JSON, an unknown or repeated key, a wrong type or length, a number that is not
 // finite, a joint past its limits or a negative mass.
