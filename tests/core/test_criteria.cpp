@@ -2,6 +2,7 @@
 // forces (balance, least norm, the lever rule), TOM_opt, ΔTOM and σ, force-angle and
 // moment-height at rest in closed form, and Algorithm 1's status on each side of its margins.
 #include "support/checks.hpp"
+#include "support/random_cases.hpp"
 #include "support/random_model.hpp"
 #include "support/reference.hpp"
 #include "tipover/core/evaluate.hpp"
@@ -69,13 +70,9 @@ Model withBoxPlatformOnRectangle(ModelDescription model, const Vec3& boxSize, co
 // The ZMP is where the applied moment has no in-plane part: with N = −F_z,
 // zmp = (M_y, −M_x)/N; then TOM_i = −N d_i(zmp) (second formulation of Eq. 30).
 TEST(Criteria, ZmpIsASecondFormulationOfTheTom) {
-  Rng rng(4001);
-  for (int c = 0; c < kCases; ++c) {
-    SCOPED_TRACE("case " + std::to_string(c));
-    const Model model = randomModel(rng);
-    const State state = randomMovingState(model, rng);
-    Workspace workspace = makeWorkspace(model);
-    const Report& report = evaluate(model, defaultParameters(model), state, workspace);
+  forEachRandomCase(4001, kCases, [](Rng& rng) {
+    const auto [model, state, workspace] = evaluatedCase(rng, randomMovingState);
+    const Report& report = workspace.report;
 
     const double normal = -report.appliedForce.z();
     const double scale = report.appliedMoment.norm() + std::abs(normal);
@@ -92,26 +89,22 @@ TEST(Criteria, ZmpIsASecondFormulationOfTheTom) {
     for (double d : distance) tomFromZmp.push_back(-normal * d);
     EXPECT_TRUE(allNear(tomFromZmp, report.tom, kRelativeTolerance * scale * (1.0 + zmp.norm())))
         << "TOM = -N d(zmp)";
-  }
+  });
 }
 
 // At rest the ZMP is the COM projected along gravity: c_xy − c_z g_xy / g_z, and the normal
 // load is M |g_z|.
 TEST(Criteria, ZmpAtRestIsTheComProjectedAlongGravity) {
-  Rng rng(4002);
-  for (int c = 0; c < kCases; ++c) {
-    SCOPED_TRACE("case " + std::to_string(c));
-    const Model model = randomModel(rng);
-    const State state = randomStateAtRestOnSlope(model, rng);
-    Workspace workspace = makeWorkspace(model);
-    const Report& report = evaluate(model, defaultParameters(model), state, workspace);
+  forEachRandomCase(4002, kCases, [](Rng& rng) {
+    const auto [model, state, workspace] = evaluatedCase(rng, randomStateAtRestOnSlope);
+    const Report& report = workspace.report;
 
     const AtRest rest = atRest(model, state);
     const Vec2 zmp = rest.com.head<2>() - rest.com.z() * rest.gravity.head<2>() / rest.gravity.z();
     EXPECT_TRUE(allNear(zmp, report.zmp, kRelativeTolerance * (1.0 + zmp.norm()))) << "zmp";
     EXPECT_NEAR(report.normalForce, -rest.mass * rest.gravity.z(),
                 kRelativeTolerance * rest.mass * kGravity);
-  }
+  });
 }
 
 // The support forces of a rigid chassis on equal springs: the least-norm N with Σ N_j = N,
@@ -188,13 +181,9 @@ TEST(Criteria, RectangleAtRestFollowsTheLeverRule) {
 // Eqs. 34–35 at rest: TOM_opt,i = −N d_i(centroid) with N = M|g_z| and the area centroid,
 // ΔTOM = TOM − TOM_opt with TOM in closed form, σ = ½ Σ ΔTOM²; TOM_max and its axis.
 TEST(Criteria, TomOptDeltaTomSigmaAndTomMaxAtRest) {
-  Rng rng(4005);
-  for (int c = 0; c < kCases; ++c) {
-    SCOPED_TRACE("case " + std::to_string(c));
-    const Model model = randomModel(rng);
-    const State state = randomStateAtRestOnSlope(model, rng);
-    Workspace workspace = makeWorkspace(model);
-    const Report& report = evaluate(model, defaultParameters(model), state, workspace);
+  forEachRandomCase(4005, kCases, [](Rng& rng) {
+    const auto [model, state, workspace] = evaluatedCase(rng, randomStateAtRestOnSlope);
+    const Report& report = workspace.report;
 
     const Vec2 centroid = areaCentroid(model.polygon());
     EXPECT_TRUE(allNear(centroid, model.polygonCentroid(), 1e-12)) << "polygonCentroid";
@@ -218,20 +207,16 @@ TEST(Criteria, TomOptDeltaTomSigmaAndTomMaxAtRest) {
     const auto largest = std::max_element(tom.begin(), tom.end());
     EXPECT_NEAR(report.tomMax, *largest, kRelativeTolerance * scale) << "tomMax";
     EXPECT_EQ(report.tomMaxAxis, static_cast<int>(largest - tom.begin()));
-  }
+  });
 }
 
 // Force-angle at rest on flat ground: f_r is the weight, θ_i the angle between gravity and
 // the perpendicular from the COM to axis i, atan2(d_i, h) (negative past the axis); the
 // measure is min θ_i · W.
 TEST(Criteria, ForceAngleAtRestOnFlatGround) {
-  Rng rng(4006);
-  for (int c = 0; c < kCases; ++c) {
-    SCOPED_TRACE("case " + std::to_string(c));
-    const Model model = randomModel(rng);
-    const State state = randomStateAtRest(model, rng);
-    Workspace workspace = makeWorkspace(model);
-    const Report& report = evaluate(model, defaultParameters(model), state, workspace);
+  forEachRandomCase(4006, kCases, [](Rng& rng) {
+    const auto [model, state, workspace] = evaluatedCase(rng, randomStateAtRest);
+    const Report& report = workspace.report;
 
     const AtRest rest = atRest(model, state);
     std::vector<double> angle;
@@ -242,7 +227,7 @@ TEST(Criteria, ForceAngleAtRestOnFlatGround) {
     EXPECT_TRUE(allNear(angle, report.forceAngle, kRelativeTolerance)) << "forceAngle";
     EXPECT_NEAR(report.forceAngleMeasure, *std::min_element(angle.begin(), angle.end()) * weight,
                 kRelativeTolerance * weight);
-  }
+  });
 }
 
 // Moment-height at rest on flat ground with a box platform aligned with M: α_i = I_i (−TOM_i),

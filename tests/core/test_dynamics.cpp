@@ -3,6 +3,7 @@
 // inertial acceleration, angular velocity and angular acceleration taken by finite
 // differences of the tests' own forward kinematics along the state's trajectory.
 #include "support/checks.hpp"
+#include "support/random_cases.hpp"
 #include "support/random_model.hpp"
 #include "support/reference.hpp"
 #include "tipover/core/evaluate.hpp"
@@ -77,117 +78,89 @@ TEST(DynamicsReference, FirstJointRotationMatchesItsAxis) {
 }
 
 // Each moving case: the reference motions and the report.
-struct MovingCase {
-  Model model;
-  State state;
-  std::vector<BodyMotion> motions;
-  double tolerance = 0.0;
-};
-
-MovingCase randomMovingCase(Rng& rng) {
-  MovingCase movingCase{randomModel(rng), {}, {}, 0.0};
-  movingCase.state = randomMovingState(movingCase.model, rng);
-  movingCase.motions = motionsByFiniteDifferences(movingCase.model, movingCase.state, kStep);
-  movingCase.tolerance = kFiniteDifferenceTolerance *
-                         loadScale(movingCase.model, movingCase.state, movingCase.motions);
-  return movingCase;
-}
-
 // Eq. 29: what the arm subtree exerts on the platform about O_R is its gravity plus the
 // tool wrench minus the rate of change of its momentum, i.e. the d'Alembert sum.
 TEST(Dynamics, BaseWrenchIsTheArmSubtreeDalembertSum) {
-  Rng rng(2003);
-  for (int c = 0; c < kCases; ++c) {
-    SCOPED_TRACE("case " + std::to_string(c));
-    const MovingCase mc = randomMovingCase(rng);
-    Workspace workspace = makeWorkspace(mc.model);
-    const Report& report = evaluate(mc.model, defaultParameters(mc.model), mc.state, workspace);
+  forEachRandomCase(2003, kCases, [](Rng& rng) {
+    const MovingCase mc = randomMovingCase(rng, kStep);
+    const double tolerance = kFiniteDifferenceTolerance * mc.scale;
+    const Report& report = mc.report();
 
-    const Wrench expected = appliedLoadsAbout(mc.model, mc.state, mc.motions,
-                                              BodySelection::ArmSubtree, mc.model.originR());
-    EXPECT_TRUE(allNear(expected.force, report.baseForce, mc.tolerance)) << "baseForce";
-    EXPECT_TRUE(allNear(expected.moment, report.baseMoment, mc.tolerance)) << "baseMoment";
-  }
+    const Wrench expected = appliedLoadsAbout(mc.model(), mc.state(), mc.motions,
+                                              BodySelection::ArmSubtree, mc.model().originR());
+    EXPECT_TRUE(allNear(expected.force, report.baseForce, tolerance)) << "baseForce";
+    EXPECT_TRUE(allNear(expected.moment, report.baseMoment, tolerance)) << "baseMoment";
+  });
 }
 
 // Eq. 29 as a momentum balance, a second formulation: the base wrench is the subtree's
 // gravity plus the tool wrench minus L̇ (force) and minus Ḣ about the inertial point where
 // O_R is at this instant (moment), L and H differentiated numerically.
 TEST(Dynamics, BaseWrenchIsGravityAndToolWrenchMinusMomentumRate) {
-  Rng rng(2007);
-  for (int c = 0; c < kCases; ++c) {
-    SCOPED_TRACE("case " + std::to_string(c));
-    const MovingCase mc = randomMovingCase(rng);
-    Workspace workspace = makeWorkspace(mc.model);
-    const Report& report = evaluate(mc.model, defaultParameters(mc.model), mc.state, workspace);
+  forEachRandomCase(2007, kCases, [](Rng& rng) {
+    const MovingCase mc = randomMovingCase(rng, kStep);
+    const double tolerance = kFiniteDifferenceTolerance * mc.scale;
+    const Report& report = mc.report();
 
-    const Vec3& originR = mc.model.originR();
+    const Vec3& originR = mc.model().originR();
     const std::vector<BodyMotion> still(mc.motions.size());
     const Wrench gravityAndTool =
-        appliedLoadsAbout(mc.model, mc.state, still, BodySelection::ArmSubtree, originR);
-    const Wrench momentumRate = armMomentumRateAbout(mc.model, mc.state, originR, kStep);
+        appliedLoadsAbout(mc.model(), mc.state(), still, BodySelection::ArmSubtree, originR);
+    const Wrench momentumRate = armMomentumRateAbout(mc.model(), mc.state(), originR, kStep);
     EXPECT_TRUE(allNear(Vec3(gravityAndTool.force - momentumRate.force), report.baseForce,
-                        mc.tolerance))
+                        tolerance))
         << "baseForce";
     EXPECT_TRUE(allNear(Vec3(gravityAndTool.moment - momentumRate.moment), report.baseMoment,
-                        mc.tolerance))
+                        tolerance))
         << "baseMoment";
-  }
+  });
 }
 
 // Eq. 33: the platform's own gravity and d'Alembert loads about O_M.
 TEST(Dynamics, PlatformLoadsAreThePlatformDalembertLoads) {
-  Rng rng(2004);
-  for (int c = 0; c < kCases; ++c) {
-    SCOPED_TRACE("case " + std::to_string(c));
-    const MovingCase mc = randomMovingCase(rng);
-    Workspace workspace = makeWorkspace(mc.model);
-    const Report& report = evaluate(mc.model, defaultParameters(mc.model), mc.state, workspace);
+  forEachRandomCase(2004, kCases, [](Rng& rng) {
+    const MovingCase mc = randomMovingCase(rng, kStep);
+    const double tolerance = kFiniteDifferenceTolerance * mc.scale;
+    const Report& report = mc.report();
 
-    const Wrench expected = appliedLoadsAbout(mc.model, mc.state, mc.motions,
+    const Wrench expected = appliedLoadsAbout(mc.model(), mc.state(), mc.motions,
                                               BodySelection::PlatformOnly, Vec3::Zero());
-    EXPECT_TRUE(allNear(expected.force, report.platformForce, mc.tolerance)) << "platformForce";
-    EXPECT_TRUE(allNear(expected.moment, report.platformMoment, mc.tolerance))
+    EXPECT_TRUE(allNear(expected.force, report.platformForce, tolerance)) << "platformForce";
+    EXPECT_TRUE(allNear(expected.moment, report.platformMoment, tolerance))
         << "platformMoment";
-  }
+  });
 }
 
 // Eqs. 30–31: the applied loads are the sum over every body (platform included) and the tool
 // wrench; TOM_i is their moment about axis i.
 TEST(Dynamics, AppliedLoadsAndTomAreTheSumOverAllBodies) {
-  Rng rng(2005);
-  for (int c = 0; c < kCases; ++c) {
-    SCOPED_TRACE("case " + std::to_string(c));
-    const MovingCase mc = randomMovingCase(rng);
-    Workspace workspace = makeWorkspace(mc.model);
-    const Report& report = evaluate(mc.model, defaultParameters(mc.model), mc.state, workspace);
+  forEachRandomCase(2005, kCases, [](Rng& rng) {
+    const MovingCase mc = randomMovingCase(rng, kStep);
+    const double tolerance = kFiniteDifferenceTolerance * mc.scale;
+    const Report& report = mc.report();
 
     const Wrench expected =
-        appliedLoadsAbout(mc.model, mc.state, mc.motions, BodySelection::All, Vec3::Zero());
-    EXPECT_TRUE(allNear(expected.force, report.appliedForce, mc.tolerance)) << "appliedForce";
-    EXPECT_TRUE(allNear(expected.moment, report.appliedMoment, mc.tolerance))
+        appliedLoadsAbout(mc.model(), mc.state(), mc.motions, BodySelection::All, Vec3::Zero());
+    EXPECT_TRUE(allNear(expected.force, report.appliedForce, tolerance)) << "appliedForce";
+    EXPECT_TRUE(allNear(expected.moment, report.appliedMoment, tolerance))
         << "appliedMoment";
-    EXPECT_TRUE(allNear(tipOverMoments(mc.model.polygon(), expected), report.tom, mc.tolerance))
+    EXPECT_TRUE(allNear(tipOverMoments(mc.model().polygon(), expected), report.tom, tolerance))
         << "TOM";
-  }
+  });
 }
 
 // Mass and COM do not depend on the motion: the reference's sums at the state's q.
 TEST(Dynamics, MassAndComOfAMovingRobot) {
-  Rng rng(2006);
-  for (int c = 0; c < kCases; ++c) {
-    SCOPED_TRACE("case " + std::to_string(c));
-    const Model model = randomModel(rng);
-    const State state = randomMovingState(model, rng);
-    Workspace workspace = makeWorkspace(model);
-    const Report& report = evaluate(model, defaultParameters(model), state, workspace);
+  forEachRandomCase(2006, kCases, [](Rng& rng) {
+    const auto [model, state, workspace] = evaluatedCase(rng, randomMovingState);
+    const Report& report = workspace.report;
 
     const std::vector<BodyInM> bodies = bodiesInM(model, state.q, state.payload);
     const double mass = totalMass(bodies);
     const Vec3 com = centerOfMass(bodies);
     EXPECT_NEAR(report.mass, mass, kRelativeTolerance * mass);
     EXPECT_TRUE(allNear(com, report.com, kRelativeTolerance * (1.0 + com.norm()))) << "COM";
-  }
+  });
 }
 
 }  // namespace
