@@ -6,7 +6,7 @@
 //   tipover margins  --model ... --state FILE|-|initial [--tool-force-direction x,y,z] [--json]
 //   tipover simulate (--case N --scheme K [--lambda L] | --scenario FILE|-) [--model ...]
 //                    [--csv PATH] [--json]
-//   tipover paper    table3 [--json] | fig5a [--csv PATH] | fig6 [--csv PATH]  [--model ...]
+//   tipover paper    table3 [--json] | fig5a | fig5 | fig6 [--csv PATH]  [--model ...]
 // Exit codes: 0 success, 2 bad usage or an unusable input file, 1 an unexpected failure.
 #include <charconv>
 #include <chrono>
@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fig5_command.hpp"
 #include "margins_command.hpp"
 #include "model_text.hpp"
 #include "tipover/app/robot.hpp"
@@ -120,12 +121,12 @@ constexpr std::string_view kSimulateHelp =
     "  --scenario FILE|-    a scenario file (docs/scenario-format.md); its \"robot\" names\n"
     "                       the model unless --model is given\n"
     "  --csv PATH           write one row per step: t, q1.., qd1.., v_x, v_y, w_z, tom_1..,\n"
-    "                       dtom_1.., sigma, sqrt_sigma, support_1.., status\n"
+    "                       dtom_1.., sigma, sqrt_sigma, support_1.., tau_1.., status\n"
     "  --json               print the summary as one JSON object\n";
 constexpr std::string_view kHelpOption = "  -h, --help           show this help\n";
 
 constexpr std::string_view kPaperUsage =
-    "Usage: tipover paper table3 [--json] | fig5a [--csv PATH] | fig6 [--csv PATH]\n"
+    "Usage: tipover paper table3 [--json] | fig5a | fig5 | fig6 [--csv PATH]\n"
     "                     [--model PATH|NAME] [--profile PATH] [--package-path DIR]...\n";
 constexpr std::string_view kPaperHelp =
     "\n"
@@ -135,6 +136,8 @@ constexpr std::string_view kPaperHelp =
     "           paper's (--json: one JSON object)\n"
     "  fig5a    the CSV behind Fig. 5(a): TOM of axis 1 (TOA12) against t for each lambda\n"
     "           of case 1 (default file fig5a.csv)\n"
+    "  fig5     the CSV behind Fig. 5(b)-(h): drive torques per wheel, joint torques, q, qd\n"
+    "           for case 1 (lambda 0.2) and case 2 schemes 1 and 2 (default file fig5.csv)\n"
     "  fig6     the CSV behind Fig. 6: TOM, delta TOM, support forces, q, qd and\n"
     "           sqrt(sigma) against t for case 3 schemes 1 and 2 and case 4 scheme 3\n"
     "           (default file fig6.csv)\n"
@@ -166,7 +169,7 @@ struct Options {
   std::string scenario;
   std::string csv;
   // paper
-  std::string figure;  // table3, fig5a, fig6
+  std::string figure;  // table3, fig5a, fig5, fig6
 };
 
 // The value of "--name VALUE" or "--name=VALUE" at args[i], advancing i past it; nothing
@@ -236,11 +239,12 @@ void checkSimulateOptions(const Options& options, std::string_view usage) {
 
 // The checks of paper's options once all are read.
 void checkPaperOptions(const Options& options, std::string_view usage) {
-  if (options.figure.empty()) throw UsageError("say which: table3, fig5a or fig6", usage);
-  if (options.figure != "table3" && options.figure != "fig5a" && options.figure != "fig6")
-    throw UsageError("unknown '" + options.figure + "' (table3, fig5a or fig6)", usage);
+  if (options.figure.empty()) throw UsageError("say which: table3, fig5a, fig5 or fig6", usage);
+  if (options.figure != "table3" && options.figure != "fig5a" && options.figure != "fig5" &&
+      options.figure != "fig6")
+    throw UsageError("unknown '" + options.figure + "' (table3, fig5a, fig5 or fig6)", usage);
   if (options.figure == "table3" && !options.csv.empty())
-    throw UsageError("table3 prints its table; --csv belongs to fig5a and fig6", usage);
+    throw UsageError("table3 prints its table; --csv belongs to the figures", usage);
   if (options.figure != "table3" && options.json)
     throw UsageError("--json belongs to table3", usage);
 }
@@ -489,8 +493,18 @@ int runFigure(const tipover::LoadedRobot& robot, const Options& options) {
   return 0;
 }
 
+int runFig5(const tipover::LoadedRobot& robot, const Options& options) {
+  const auto scenarioOf = [&](int caseNumber, tipover::AvoidanceScheme scheme) {
+    return paperScenario(robot, caseNumber, scheme, tipover::kPaperCase1DefaultLambda);
+  };
+  const std::string path = options.csv.empty() ? "fig5.csv" : options.csv;
+  std::cout << tipover::writeFig5(robot.model, scenarioOf, path);
+  return 0;
+}
+
 int runPaper(const Options& options) {
   const tipover::LoadedRobot robot = loadForSimulation(options, {}, "");
+  if (options.figure == "fig5") return runFig5(robot, options);
   return options.figure == "table3" ? runTable3(robot, options.json) : runFigure(robot, options);
 }
 

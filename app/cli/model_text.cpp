@@ -97,6 +97,7 @@ std::string modelText(const LoadedRobot& robot, const MassProperties& unloaded) 
   summary.addRow({"Platform link", model.platformLink()});
   summary.addRow({"Arm root link", model.armRootLink()});
   summary.addRow({"Tool link", model.toolLink()});
+  summary.addRow({"Drive", tipover::toString(model.drive())});
   summary.addRow({"Frame M", "xyz " + vector(model.platformToM().translation, 4) + " m, rpy " +
                                  vector(rollPitchYaw(model.platformToM().rotation), 4) +
                                  " rad  (in " + model.platformLink() + ")"});

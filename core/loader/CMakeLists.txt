@@ -15,6 +15,8 @@ add_library(tipover_loader STATIC
   src/profile.cpp
   src/robot_builder.cpp
   src/contacts.cpp
+  src/drive.cpp
+  src/ground_points.cpp
   src/assembly.cpp
   src/urdf_reader.cpp
 )

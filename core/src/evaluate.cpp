@@ -91,6 +91,7 @@ Workspace makeWorkspace(const Model& model) {
                         &r.momentHeight, &r.supportForces}) {
     perAxis->assign(axes, 0.0);
   }
+  r.jointTorque.assign(static_cast<size_t>(model.jointCount()), 0.0);
   return ws;
 }
 
@@ -217,6 +218,11 @@ void computeArmBaseWrench(const Model& model, const State& state, Workspace& ws)
 
   // Eq. 29: the arm's wrench on the platform is −w, here about O_R in frame R (parallel to M).
   Report& r = ws.report;
+  // Joint torques: the wrench on body i along its axis, z of the axis-aligned frame (Eq. 28).
+  for (int i = 1; i <= last; ++i) {
+    const bool revolute = model.joints()[static_cast<size_t>(i - 1)].type == JointType::Revolute;
+    r.jointTorque[static_cast<size_t>(i - 1)] = revolute ? ws.jointMoment[i].z() : ws.jointForce[i].z();
+  }
   r.baseForce = -(model.armRootRotation() * ws.jointForce[0]);
   r.baseMoment = -(model.armRootRotation() * ws.jointMoment[0]);
 }

@@ -8,6 +8,22 @@
 #include "tipover/core/geometry.hpp"
 
 namespace tipover {
+
+const char* toString(DriveType drive) {
+  switch (drive) {
+    case DriveType::Differential: return "differential";
+    case DriveType::SkidSteer: return "skid_steer";
+    case DriveType::Omnidirectional: return "omnidirectional";
+    case DriveType::Ackermann: return "ackermann";
+    case DriveType::Unknown: break;
+  }
+  return "unknown";
+}
+
+CommandableVelocities commandableVelocities(DriveType drive) {
+  const bool lateral = drive == DriveType::Omnidirectional || drive == DriveType::Unknown;
+  return {true, lateral, true};
+}
 namespace {
 
 // Inertia about a point displaced by d from the COM (parallel-axis theorem).

@@ -186,6 +186,7 @@ class Simulator {
     history_.tom.setZero(axes, columns);
     history_.deltaTom.setZero(axes, columns);
     history_.supportForces.setZero(axes, columns);
+    history_.jointTorque.setZero(n_, columns);
     history_.tomMax.assign(samples, 0.0);
     history_.sigma.assign(samples, 0.0);
     history_.sqrtSigma.assign(samples, 0.0);
@@ -326,6 +327,7 @@ class Simulator {
       history_.deltaTom(i, c) = report.deltaTom[a];
       history_.supportForces(i, c) = report.supportForces[a];
     }
+    for (int i = 0; i < n_; ++i) history_.jointTorque(i, c) = report.jointTorque[static_cast<std::size_t>(i)];
     history_.tomMax[s] = report.tomMax;
     history_.sigma[s] = report.sigma;
     history_.sqrtSigma[s] = std::sqrt(report.sigma);

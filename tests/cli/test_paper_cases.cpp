@@ -112,6 +112,7 @@ TEST_F(PaperCli, EveryCsvRowIsWithinTheModelsLimits) {
   columns.push_back("sigma");
   columns.push_back("sqrt_sigma");
   for (int i = 1; i <= 4; ++i) columns.push_back("support_" + std::to_string(i));
+  for (int i = 1; i <= 6; ++i) columns.push_back("tau_" + std::to_string(i));
   columns.push_back("status");
 
   for (const char* arguments : {"--case 2 --scheme 2", "--case 3 --scheme 2", "--case 4 --scheme 3",
@@ -251,6 +252,19 @@ TEST_F(PaperCli, FiguresAreWrittenAsCsv) {
   EXPECT_EQ(header5, "t,tom_1_lambda_0,tom_1_lambda_0.05,tom_1_lambda_0.1,tom_1_lambda_0.15,tom_1_lambda_0.2");
   EXPECT_EQ(splitCsvLine(header6).size(), 1u + 3u * (4 + 4 + 4 + 6 + 6 + 1));
   EXPECT_EQ(header6.rfind("t,case3_scheme1_tom_1,", 0), 0u);
+
+  // Fig. 5(b)-(h): per run 4 drive torques, 6 joint torques, q and qd; 2 s at 1 ms.
+  const fs::path fig5 = dir_ / "fig5.csv";
+  ASSERT_EQ(run("paper fig5 --csv '" + fig5.string() + "'").exitCode, 0);
+  std::ifstream in(fig5);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(splitCsvLine(header).size(), 1u + 3u * (4 + 6 + 6 + 6));
+  EXPECT_EQ(header.rfind("t,case1_drive_1,case1_drive_2,case1_drive_3,case1_drive_4,case1_tau_1,", 0), 0u);
+  EXPECT_NE(header.find(",case2_scheme2_qd6"), std::string::npos);
+  int rows = 0;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 2001);
 }
 
 TEST_F(PaperCli, SimulateUsageMistakesExitTwo) {

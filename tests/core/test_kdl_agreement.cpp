@@ -49,21 +49,6 @@ KdlResult kdlInverseDynamics(const Model& model, const State& state, const Vec3&
   return result;
 }
 
-// Ours: the joint torque is the transmitted wrench projected on the joint axis (moment for
-// a revolute joint, force for a prismatic one), both in the body's axis-aligned frame B_i.
-Eigen::VectorXd ourJointTorques(const Model& model, const Workspace& ws) {
-  Eigen::VectorXd torques(model.jointCount());
-  for (int i = 0; i < model.jointCount(); ++i) {
-    const ArmJoint& joint = model.joints()[i];
-    const Vec3 axisInB =
-        model.axisAlignedJoints()[i].axisFrameInLink.transpose() * joint.axis.normalized();
-    const Vec3& transmitted =
-        joint.type == JointType::Revolute ? ws.jointMoment[i + 1] : ws.jointForce[i + 1];
-    torques[i] = axisInB.dot(transmitted);
-  }
-  return torques;
-}
-
 void expectRelativelyClose(const Eigen::VectorXd& kdl, const Eigen::VectorXd& ours,
                            const std::string& what) {
   EXPECT_LE((kdl - ours).norm(), kRelativeTolerance * ours.norm())
@@ -80,7 +65,10 @@ void expectAgreement(const Model& model, State state, const std::string& label) 
   // KDL gives what the platform exerts on the arm; the report holds the arm on the platform.
   expectRelativelyClose(kdl.platformForceOnArm, -ws.report.baseForce, label + ": base force");
   expectRelativelyClose(kdl.platformMomentOnArm, -ws.report.baseMoment, label + ": base moment");
-  expectRelativelyClose(kdl.jointTorques, ourJointTorques(model, ws), label + ": joint torques");
+  // The report's joint torques (evaluate's, the moment or force along each joint axis).
+  const Eigen::VectorXd ours =
+      Eigen::Map<const Eigen::VectorXd>(ws.report.jointTorque.data(), model.jointCount());
+  expectRelativelyClose(kdl.jointTorques, ours, label + ": joint torques");
 }
 
 TEST(KdlAgreement, PaperRobotOnAStaticPlatform) {

@@ -89,10 +89,7 @@ TEST(Statics, SlopedGroundRandomModelsGiveTheMomentOfGravityInM) {
   for (int c = 0; c < kCases; ++c) {
     SCOPED_TRACE("case " + std::to_string(c));
     const Model model = randomModel(rng);
-    State state = randomStateAtRest(model, rng);
-    state.slope = uniform(rng, -0.4, 0.4);
-    state.heading = uniform(rng, -std::numbers::pi, std::numbers::pi);
-    expectStaticsMatch(model, state);
+    expectStaticsMatch(model, randomStateAtRestOnASlope(model, rng));
   }
 }
 

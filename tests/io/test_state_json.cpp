@@ -268,8 +268,9 @@ TEST(ModelJson, DescribesTheRobotWithoutPayload) {
 
   EXPECT_EQ(keysOf(json), (std::set<std::string>{"mass", "com", "platform_link", "arm_root_link",
                                                  "joints", "tool_link", "frame_M", "frame_R",
-                                                 "wheels", "polygon", "contact_names", "detected",
-                                                 "warnings", "initial_state"}));
+                                                 "drive", "wheels", "polygon", "contact_names",
+                                                 "detected", "warnings", "initial_state"}));
+  EXPECT_EQ(json["drive"], toString(robot.model.drive()));
   EXPECT_TRUE(json["initial_state"].is_null());
   EXPECT_EQ(Json::parse(modelJson(robot, "states/q0-rest.json"))["initial_state"], "states/q0-rest.json");
   // Mass and COM by hand at q = 0 (all rotations identity): the shoulder body sits 0.1 above
@@ -349,6 +350,7 @@ TEST(ReportJson, WritesEveryFieldOfTheReport) {
   report.tractionForce = Vec2(3.0, -4.0);
   report.normalForce = 460.0;
   report.tractionOk = false;
+  report.jointTorque = {12.5, -3.0};
   const Json json = Json::parse(reportJson(model, report));
 
   EXPECT_EQ(keysOf(json),
@@ -357,7 +359,21 @@ TEST(ReportJson, WritesEveryFieldOfTheReport) {
                 "tom_max",       "tom_max_axis", "delta_tom",      "sigma",        "status",
                 "status_reason", "zmp",          "force_angle",    "mhs",          "support_forces",
                 "traction_ok",   "zmp_distance", "traction_force", "normal_force", "tom_opt",
-                "axis_names"}));
+                "axis_names",    "joint_torques"}));
+  ASSERT_EQ(json["joint_torques"].size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Json& torque = json["joint_torques"][i];
+    EXPECT_EQ(torque["name"], model.joints()[i].name);
+    EXPECT_EQ(torque["torque"].get<double>(), report.jointTorque[i]);
+    const double limit = model.joints()[i].effortLimit;
+    if (std::isfinite(limit)) {
+      EXPECT_EQ(torque["limit"].get<double>(), limit);
+      EXPECT_DOUBLE_EQ(torque["ratio"].get<double>(), std::abs(report.jointTorque[i]) / limit);
+    } else {
+      EXPECT_TRUE(torque["limit"].is_null());
+      EXPECT_TRUE(torque["ratio"].is_null());
+    }
+  }
   EXPECT_EQ(json["axis_names"], Json({"TOA12", "TOA23", "TOA34", "TOA41"}));
   EXPECT_EQ(json["mass"].get<double>(), 48.5);
   expectVector(json["com"], report.com);

@@ -46,13 +46,15 @@ TEST(SmallWmm, DetectsPlatformWheelsArmAndTool) {
   EXPECT_TRUE(robot.profilePath.empty());
   EXPECT_TRUE(robot.warnings.empty()) << robot.warnings.front().message;
 
-  ASSERT_EQ(robot.detected.size(), 5u);
-  const std::vector<std::string> subjects{"platform:", "wheels:", "arm:", "tool:", "frame M:"};
+  ASSERT_EQ(robot.detected.size(), 6u);
+  const std::vector<std::string> subjects{"platform:", "contacts:", "drive:", "arm:", "tool:",
+                                          "frame M:"};
   for (std::size_t i = 0; i < subjects.size(); ++i) {
     EXPECT_EQ(robot.detected[i].rfind(subjects[i], 0), 0u) << robot.detected[i];
   }
   EXPECT_TRUE(contains(robot.detected[1], "front_left_wheel")) << robot.detected[1];
-  EXPECT_TRUE(contains(robot.detected[2], "'joint1', 'joint2', 'joint3'")) << robot.detected[2];
+  EXPECT_TRUE(contains(robot.detected[2], "skid_steer")) << robot.detected[2];
+  EXPECT_TRUE(contains(robot.detected[3], "'joint1', 'joint2', 'joint3'")) << robot.detected[3];
 }
 
 TEST(SmallWmm, TotalMassAndComAreTheSumOverLinks) {

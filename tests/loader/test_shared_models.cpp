@@ -24,6 +24,7 @@ struct SharedModel {
   std::string name;
   std::string urdf;     // relative to the shared models folder
   std::string profile;  // relative to tests/models; empty: detected
+  bool local = false;   // urdf relative to tests/models (the project's own test robots)
 };
 
 void PrintTo(const SharedModel& model, std::ostream* out) { *out << model.name; }
@@ -73,11 +74,12 @@ std::map<std::string, Frame> linkFrames(const urdf::ModelInterface& model) {
 class SharedModels : public ::testing::TestWithParam<SharedModel> {
  protected:
   void SetUp() override {
-    if (!fs::is_directory(sharedModelsDir())) {
+    if (!GetParam().local && !fs::is_directory(sharedModelsDir())) {
       GTEST_SKIP() << "no shared models folder at " << sharedModelsDir()
                    << " (../shared/models beside the checkout)";
     }
-    urdfPath_ = sharedModelsDir() + "/" + GetParam().urdf;
+    urdfPath_ = (GetParam().local ? std::string(TIPOVER_TEST_MODELS_DIR) : sharedModelsDir()) + "/" +
+                GetParam().urdf;
     if (!fs::exists(urdfPath_)) GTEST_SKIP() << urdfPath_ << " is absent";
     LoadOptions options;
     options.urdfPath = urdfPath_;
@@ -170,7 +172,9 @@ TEST_P(SharedModels, EveryMeshResolves) {
       EXPECT_TRUE(fs::is_regular_file(visual.meshPath)) << visual.meshPath;
     }
   }
-  EXPECT_GT(meshes, 0);
+  if (!GetParam().local) {
+    EXPECT_GT(meshes, 0);
+  }
   for (const LoadWarning& w : robot_->warnings)
     EXPECT_FALSE(w.message.find("not found") != std::string::npos) << w.message;
 }
@@ -185,6 +189,15 @@ INSTANTIATE_TEST_SUITE_P(
         SharedModel{"ur10", "ur5_ur10/ur_description/urdf/ur10.urdf", "shared/ur10.profile.json"},
         SharedModel{"panda", "panda/example-robot-data/robots/panda_description/urdf/panda.urdf",
                     "shared/panda.profile.json"}),
+    [](const ::testing::TestParamInfo<SharedModel>& info) { return info.param.name; });
+
+// The project's own mobile bases (tests/models/mobile_bases), detected without a profile.
+INSTANTIATE_TEST_SUITE_P(
+    MobileBases, SharedModels,
+    ::testing::Values(SharedModel{"diff_casters", "mobile_bases/diff_casters.urdf", "", true},
+                      SharedModel{"mesh_base", "mobile_bases/mesh_base.urdf", "", true},
+                      SharedModel{"skid_six", "mobile_bases/skid_six.urdf", "", true},
+                      SharedModel{"omni_base", "mobile_bases/omni_base.urdf", "", true}),
     [](const ::testing::TestParamInfo<SharedModel>& info) { return info.param.name; });
 
 // The Husky without a profile: wheels, arm and polygon found from the URDF alone.

@@ -285,6 +285,13 @@ State randomStateAtRest(const Model& model, Rng& rng) {
   return state;
 }
 
+State randomStateAtRestOnASlope(const Model& model, Rng& rng) {
+  State state = randomStateAtRest(model, rng);
+  state.slope = uniform(rng, -0.4, 0.4);
+  state.heading = uniform(rng, -std::numbers::pi, std::numbers::pi);
+  return state;
+}
+
 State randomMovingState(const Model& model, Rng& rng) {
   State state = randomStateAtRest(model, rng);
   for (int i = 0; i < model.jointCount(); ++i) {

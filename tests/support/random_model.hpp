@@ -41,6 +41,8 @@ struct SymmetricModel {
 // A random configuration (inside the joint limits) and payload, at rest on flat ground with
 // no tool wrench.
 [[nodiscard]] State randomStateAtRest(const Model& model, Rng& rng);
+// As randomStateAtRest, on a slope of ±0.4 rad at a random heading.
+[[nodiscard]] State randomStateAtRestOnASlope(const Model& model, Rng& rng);
 
 // A random configuration, joint rates and accelerations, a moving, turning platform, a
 // random slope and heading, payload and tool wrench.

@@ -209,9 +209,10 @@ class StudioScenarioTest : public QObject {
     const QStringList lines = QString::fromUtf8(file.readAll()).split('\n', Qt::SkipEmptyParts);
     QCOMPARE(static_cast<int>(lines.size()), h.samples() + 1);
     QCOMPARE(lines[0], QString("t,q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6,v_x,v_y,w_z,tom_1,tom_2,tom_3,tom_4,"
-                               "dtom_1,dtom_2,dtom_3,dtom_4,sigma,sqrt_sigma,support_1,support_2,support_3,support_4,status"));
+                               "dtom_1,dtom_2,dtom_3,dtom_4,sigma,sqrt_sigma,support_1,support_2,support_3,support_4,"
+                               "tau_1,tau_2,tau_3,tau_4,tau_5,tau_6,status"));
     const QStringList last = lines.last().split(',');
-    QCOMPARE(last.size(), 31);
+    QCOMPARE(last.size(), 37);
     const int k = h.samples() - 1;
     QCOMPARE(last[0].toDouble(), h.time[k]);
     for (int j = 0; j < 6; ++j) QCOMPARE(last[1 + j].toDouble(), h.q(j, k));
@@ -220,10 +221,11 @@ class StudioScenarioTest : public QObject {
     QVERIFY(std::abs(last[13].toDouble() - 0.04 * 0.1 * h.time[k]) < 1e-12);
     for (int i = 0; i < 4; ++i) QCOMPARE(last[16 + i].toDouble(), h.tom(i, k));
     QCOMPARE(last[24].toDouble(), h.sigma[k]);
+    for (int j = 0; j < 6; ++j) QCOMPARE(last[30 + j].toDouble(), h.jointTorque(j, k));
     // Algorithm 1's verdict for TOM_max against the margins.
     const TipOverMargins& margins = run.scenario.parameters.margins;
     const double tomMax = *std::max_element(h.tom.col(k).begin(), h.tom.col(k).end());
-    QCOMPARE(last[30], QString(tomMax > margins.tom1 ? "stop" : tomMax >= margins.tom2 ? "avoiding" : "safe"));
+    QCOMPARE(last[36], QString(tomMax > margins.tom1 ? "stop" : tomMax >= margins.tom2 ? "avoiding" : "safe"));
 
     // Nothing to export in live editing: an error, no file.
     window.document()->leaveScenario();

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <nlohmann/json.hpp>
@@ -31,6 +32,20 @@ Json joint(const ArmJoint& joint) {
           {"upper", limit(joint.upperLimit)},
           {"velocity", limit(joint.velocityLimit)},
           {"effort", limit(joint.effortLimit)}};
+}
+
+// Each arm joint's torque (N·m) or force (N) with its effort limit and |τ| / limit.
+Json jointTorques(const Model& model, const Report& report) {
+  Json result = Json::array();
+  for (std::size_t i = 0; i < std::min(model.joints().size(), report.jointTorque.size()); ++i) {
+    const double torque = report.jointTorque[i], effort = model.joints()[i].effortLimit;
+    const bool limited = std::isfinite(effort) && effort > 0.0;
+    result.push_back({{"name", model.joints()[i].name},
+                      {"torque", torque},
+                      {"limit", limit(effort)},
+                      {"ratio", limited ? Json(std::abs(torque) / effort) : Json(nullptr)}});
+  }
+  return result;
 }
 
 Json perAxis(const std::vector<double>& values, double measure) {
@@ -147,6 +162,7 @@ std::string modelJson(const LoadedRobot& robot, const std::string& initialState)
       {"tool_link", model.toolLink()},
       {"frame_M", pose(model.platformToM().translation, rollPitchYaw(model.platformToM().rotation))},
       {"frame_R", pose(model.originR(), Vec3::Zero())},  // R is parallel to M (Eq. 1)
+      {"drive", toString(model.drive())},
       {"wheels", wheels},
       {"polygon", polygon},
       {"contact_names", contactNames},
@@ -199,6 +215,7 @@ std::string reportJson(const Model& model, const Report& report,
       {"traction_force", array(report.tractionForce)},
       {"normal_force", report.normalForce},
       {"tom_opt", array(report.tomOpt)},
+      {"joint_torques", jointTorques(model, report)},
   };
   if (!verdicts.empty()) {
     Json list = Json::array();

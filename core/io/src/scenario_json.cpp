@@ -289,6 +289,7 @@ std::string simulationCsv(const Model& model, const SimulationHistory& history) 
   columns.push_back({"sigma", history.sigma, {}});
   columns.push_back({"sqrt_sigma", history.sqrtSigma, {}});
   appendRowColumns(columns, "support_", history.supportForces.topRows(axes));
+  appendRowColumns(columns, "tau_", history.jointTorque.topRows(n));
   CsvColumn status{"status", {}, {}};
   for (TipOverStatus s : history.status) status.text.emplace_back(toString(s));
   columns.push_back(std::move(status));

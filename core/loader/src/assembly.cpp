@@ -20,6 +20,7 @@ BuiltRobot RobotBuilder::build() {
   computeLinkPoses();
   choosePlatform();
   chooseContacts();
+  chooseDrive();
   chooseArm();
   assignBodies();
   checkContactsRideOnPlatform();

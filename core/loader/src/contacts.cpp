@@ -4,13 +4,15 @@
 #include <cmath>
 #include <limits>
 
+#include "ground_points.hpp"
 #include "robot_builder.hpp"
 #include "tipover/core/geometry.hpp"
 
 namespace tipover::detail {
 namespace {
 
-constexpr double kGroundBand = 0.02;  // m: wheels whose lowest point is this close to the lowest one
+constexpr double kGroundBand = 0.02;  // m: contacts this close to the lowest one touch the ground
+constexpr double kFlatBand = 1e-3;    // m: a body's points this close to its lowest are its contacts
 
 Contact contactAt(std::string link, double radius, const Vec3& point) {
   Contact contact;
@@ -57,7 +59,7 @@ void RobotBuilder::chooseContacts() {
     orderContactsCounterclockwise();
     return;
   }
-  detectWheels(down);
+  detectContacts();
 }
 
 // The profile's contact_names, in the order its wheels or support_polygon list the contacts.
@@ -66,48 +68,140 @@ void RobotBuilder::nameContactsFromProfile() {
   for (std::size_t i = 0; i < contacts_.size(); ++i) contacts_[i].name = (*profile_->contactNames)[i];
 }
 
-// Wheels: links on continuous joints whose lowest point is near the lowest of them all.
-void RobotBuilder::detectWheels(const Vec3& down) {
-  std::vector<Contact> candidates;
-  std::vector<int> candidateLinks;
-  for (const UrdfJoint& j : robot_.joints) {
-    if (j.kind != UrdfJointKind::Continuous || !link(j.child).roundRadius) continue;
-    const double radius = *link(j.child).roundRadius;
-    candidates.push_back(
-        contactAt(link(j.child).name, radius, inPlatform(j.child).translation + radius * down));
-    candidateLinks.push_back(j.child);
+namespace {
+
+// A continuous or revolute joint is crossed towards the ground when what hangs below it moves
+// by at most `budget` more such joints and nothing else (a swivel carries one wheel joint).
+bool passiveBelow(const UrdfRobot& robot, int linkIndex, int budget) {
+  for (int j : robot.links[linkIndex].childJoints) {
+    const UrdfJoint& joint = robot.joints[j];
+    if (joint.kind == UrdfJointKind::Fixed) {
+      if (!passiveBelow(robot, joint.child, budget)) return false;
+    } else if (joint.kind == UrdfJointKind::Continuous || joint.kind == UrdfJointKind::Revolute) {
+      if (budget == 0 || !passiveBelow(robot, joint.child, budget - 1)) return false;
+    } else {
+      return false;
+    }
+  }
+  return true;
+}
+
+const char* shapeName(VisualGeometry::Kind kind) {
+  switch (kind) {
+    case VisualGeometry::Kind::Mesh: return "mesh";
+    case VisualGeometry::Kind::Box: return "box";
+    case VisualGeometry::Kind::Cylinder: return "cylinder";
+    case VisualGeometry::Kind::Sphere: return "sphere";
+  }
+  return "shape";
+}
+
+}  // namespace
+
+// Links that may touch the ground: the platform, what is fixed to it, and what hangs below a
+// wheel (continuous, axis not vertical), a swivel (continuous, vertical) or a steering joint
+// (revolute, vertical, carrying a wheel), each with the joints above it.
+void RobotBuilder::collectGroundLinks(int linkIndex, GroundPath path, std::vector<GroundPath>& out) {
+  path.link = linkIndex;
+  out.push_back(path);
+  for (int j : link(linkIndex).childJoints) {
+    const UrdfJoint& source = joint(j);
+    GroundPath below = path;
+    if (source.kind != UrdfJointKind::Fixed) {
+      const bool rotates =
+          source.kind == UrdfJointKind::Continuous || source.kind == UrdfJointKind::Revolute;
+      if (!rotates || !passiveBelow(robot_, source.child, path.wheel < 0 ? 1 : 0)) continue;
+      const Vec3 axis = inPlatform(source.child).rotation * source.axis.normalized();
+      const bool vertical = std::abs(axis.z()) > 0.9;
+      if (source.kind == UrdfJointKind::Revolute && !vertical) continue;
+      if (vertical && (path.swivel >= 0 || path.wheel >= 0)) continue;
+      (vertical ? below.swivel : below.wheel) = j;
+      below.joints.push_back(j);
+    }
+    collectGroundLinks(source.child, below, out);
+  }
+}
+
+// Contacts: the lowest points of the collision geometry (visual when a link has none) of
+// every link that may touch the ground, where they lie within kGroundBand of the lowest.
+void RobotBuilder::detectContacts() {
+  std::vector<GroundPath> paths;
+  collectGroundLinks(robot_.root, GroundPath{}, paths);  // a wheel on the arm is refused later
+  struct Candidate {
+    Contact contact;
+    const GroundPath* path;
+  };
+  std::vector<Candidate> candidates;
+  for (const GroundPath& path : paths) {
+    const UrdfLink& l = link(path.link);
+    const Pose frame = inPlatform(path.link);
+    for (const VisualGeometry& shape : l.collisions.empty() ? l.visuals : l.collisions) {
+      for (const Vec3& point : lowestPoints(shape, frame, kFlatBand)) {
+        // A round wheel's radius as written; otherwise its origin's height above the contact.
+        const bool round = shape.kind == VisualGeometry::Kind::Cylinder ||
+                           shape.kind == VisualGeometry::Kind::Sphere;
+        Contact c = contactAt(l.name, round ? shape.radius : frame.translation.z() - point.z(), point);
+        c.source = groundSource(path, shapeName(shape.kind));
+        candidates.push_back({c, &path});
+      }
+    }
+  }
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Candidate& c : candidates) lowest = std::min(lowest, c.contact.point.z());
+  bool wheelOnGround = false;
+  for (const Candidate& c : candidates) {
+    if (c.contact.point.z() > lowest + kGroundBand) continue;
+    const bool repeated = std::any_of(contacts_.begin(), contacts_.end(), [&](const Contact& other) {
+      return (other.point - c.contact.point).head<2>().norm() < kFlatBand;
+    });
+    if (repeated) continue;
+    contacts_.push_back(c.contact);
+    wheelLinks_.push_back(c.path->link);
+    for (int j : c.path->joints) groundJoints_.push_back(j);
+    wheelOnGround = wheelOnGround || c.path->wheel >= 0;
   }
   const std::string profileHint =
       "; name them (wheels), give a support_polygon in " + profileForHints() +
       ", or stand the robot on a base plate (--base-plate)";
-  if (candidates.empty()) {
-    throw ModelError(
-        ErrorKind::NoSupportPolygon, urdfFile(), "wheels",
-        "no continuous joint carries a link with a cylinder or sphere to roll on" + profileHint);
-  }
-  double lowest = std::numeric_limits<double>::infinity();
-  for (const Contact& c : candidates) lowest = std::min(lowest, c.point.z());
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    if (candidates[i].point.z() <= lowest + kGroundBand) {
-      contacts_.push_back(candidates[i]);
-      wheelLinks_.push_back(candidateLinks[i]);
-    }
+  if (!wheelOnGround) {
+    throw ModelError(ErrorKind::NoSupportPolygon, urdfFile(), "wheels",
+                     "no link on a continuous joint reaches the ground" + profileHint);
   }
   if (contacts_.size() < 3) {
     throw ModelError(ErrorKind::NoSupportPolygon, urdfFile(), "wheels",
                      std::to_string(contacts_.size()) +
-                         " wheel(s) reach the ground, a support polygon needs 3" + profileHint);
+                         " contact(s) reach the ground, a support polygon needs 3" + profileHint);
   }
   polygonFile_ = urdfFile();
   polygonElement_ = "wheels";
   orderContactsCounterclockwise();
-  std::string sentence = "wheels: " + std::to_string(contacts_.size()) +
-                         " links on continuous joints reach the ground:";
+  std::string sentence = "contacts: " + std::to_string(contacts_.size()) + " points reach the ground:";
   for (std::size_t i = 0; i < contacts_.size(); ++i) {
-    sentence += (i == 0 ? " " : ", ") + inQuotes(contacts_[i].link) + " (radius " +
-                formatted(contacts_[i].radius) + " m)";
+    sentence += (i == 0 ? " " : ", ") + inQuotes(contacts_[i].link) + " at " +
+                formatted(contacts_[i].point) + " (" + contacts_[i].source + ")";
   }
   noteDetected(sentence);
+}
+
+// Where a contact comes from, for `detected`.
+std::string RobotBuilder::groundSource(const GroundPath& path, const char* shape) const {
+  std::string source;
+  if (path.wheel >= 0 && path.swivel >= 0 && joint(path.swivel).kind == UrdfJointKind::Revolute) {
+    source = "steered wheel on " + inQuotes(joint(path.wheel).name) + ", steering joint " +
+             inQuotes(joint(path.swivel).name) + " at its current angle";
+  } else if (path.wheel >= 0 && path.swivel >= 0) {
+    source = "caster wheel on " + inQuotes(joint(path.wheel).name) + " below swivel " +
+             inQuotes(joint(path.swivel).name) + ", at its current offset";
+  } else if (path.wheel >= 0) {
+    source = "wheel on continuous joint " + inQuotes(joint(path.wheel).name);
+  } else if (path.swivel >= 0) {
+    source = "caster on swivel " + inQuotes(joint(path.swivel).name) + ", at its current offset";
+  } else if (path.link == platform_) {
+    source = "the platform's own geometry";
+  } else {
+    source = "fixed to the platform";
+  }
+  return source + ", " + shape;
 }
 
 // Sorted counterclockwise by angle about their mean, seen from above in frame M's axes,

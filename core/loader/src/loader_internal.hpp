@@ -33,6 +33,7 @@ struct UrdfLink {
   bool hasInertial = false;
   RigidBodyInertia inertia;  // in the link frame
   std::vector<VisualGeometry> visuals;
+  std::vector<VisualGeometry> collisions;  // <collision> shapes (rgba unused)
   std::optional<double> roundRadius;  // of the first cylinder or sphere (visual or collision)
   int parentJoint = -1;
   std::vector<int> childJoints;  // in document order
@@ -77,6 +78,7 @@ struct Profile {
   std::optional<std::string> toolLink;
   std::optional<WheelsEntry> wheels;
   std::optional<std::vector<Vec3>> supportPolygon;
+  std::optional<DriveType> drive;
   std::optional<std::vector<std::string>> contactNames;  // in the order wheels/support_polygon list
   std::optional<Pose> frameM;
   std::optional<Payload> payload;

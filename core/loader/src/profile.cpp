@@ -282,6 +282,17 @@ void readRoles(const Json& root, const ProfileReader& read, Profile& profile) {
     }
   }
   if (root.contains("tool_link")) profile.toolLink = read.linkName(root["tool_link"], "tool_link");
+  if (root.contains("drive")) {
+    const std::string drive = read.text(root["drive"], "drive");
+    for (DriveType type : {DriveType::Differential, DriveType::SkidSteer,
+                           DriveType::Omnidirectional, DriveType::Ackermann}) {
+      if (drive == toString(type)) profile.drive = type;
+    }
+    if (!profile.drive) {
+      read.fail(ErrorKind::OutOfRange, "drive",
+                "'" + drive + "' is no drive type (differential, skid_steer, omnidirectional, ackermann)");
+    }
+  }
 }
 
 void readContactNames(const Json& names, const ProfileReader& read, Profile& profile) {
@@ -426,7 +437,7 @@ Profile readProfile(const std::string& path, const UrdfRobot& robot) {
   const Json root = parseJson(path);
   const ProfileReader read(path, robot);
   read.requireKeys(root, "",
-                   {"platform_link", "arm_joints", "tool_link", "wheels", "support_polygon",
+                   {"platform_link", "arm_joints", "tool_link", "drive", "wheels", "support_polygon",
                     "contact_names", "frame_M", "payload", "margins", "joint_gains", "platform_gains",
                     "joint_limits", "joint_rate_limits", "platform_velocity_limits", "terrain",
                     "base_plate"});

@@ -111,7 +111,8 @@ void RobotBuilder::detectArm() {
   std::vector<int> path;
   const auto moves = [&](int j) {
     return isActuated(joint(j).kind) &&
-           std::find(wheelLinks_.begin(), wheelLinks_.end(), joint(j).child) == wheelLinks_.end();
+           std::find(wheelLinks_.begin(), wheelLinks_.end(), joint(j).child) == wheelLinks_.end() &&
+           std::find(groundJoints_.begin(), groundJoints_.end(), j) == groundJoints_.end();
   };
   std::function<void(int)> visit = [&](int linkIndex) {
     // A link carrying two or more moving joints is a gripper's palm (its fingers) or a

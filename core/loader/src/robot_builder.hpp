@@ -27,6 +27,15 @@ struct Contact {
   Vec3 point = Vec3::Zero();
   bool onHull = true;  // a corner of the support polygon
   std::string name;    // the profile's contact_names entry; empty: numbered in polygon order
+  std::string source;  // detected contacts: what touches (wheel, caster, the platform) and its shape
+};
+
+// A link that may touch the ground and the joints between it and the platform.
+struct GroundPath {
+  int link = -1;
+  int wheel = -1;   // the continuous joint it rolls on (axis not vertical), or -1
+  int swivel = -1;  // the vertical joint above it (a caster's swivel, a steering joint), or -1
+  std::vector<int> joints;
 };
 
 // What loadRobot returns, but the model as a description still to be checked.
@@ -78,10 +87,15 @@ class RobotBuilder {
   // contacts.cpp
   void chooseContacts();
   void nameContactsFromProfile();
-  void detectWheels(const Vec3& down);
+  void collectGroundLinks(int linkIndex, GroundPath path, std::vector<GroundPath>& out);
+  void detectContacts();
+  std::string groundSource(const GroundPath& path, const char* shape) const;
   void orderContactsCounterclockwise();
   void markHullCorners(const Mat3& mAxes);
   void chooseFrameM();
+
+  // drive.cpp
+  void chooseDrive();
 
   // assembly.cpp
   Pose bodyFrame(int body) const;
@@ -106,6 +120,7 @@ class RobotBuilder {
   std::vector<int> bodyOf_;        // per link
   std::vector<Contact> contacts_;  // polygon order
   std::vector<int> wheelLinks_;    // parallel to contacts_, empty for an explicit polygon
+  std::vector<int> groundJoints_;  // joints between the platform and detected contacts
   std::string polygonFile_;
   std::string polygonElement_;
   Pose platformToM_;

@@ -118,6 +118,32 @@ void checkInertia(const UrdfLink& link, const std::string& file,
   }
 }
 
+// One <visual> or <collision> geometry, placed in the link frame.
+VisualGeometry toShape(const urdf::Geometry& geometry, const urdf::Pose& origin,
+                       const std::string& file, const std::string& element) {
+  VisualGeometry shape;
+  shape.origin = toPose(origin, file, element);
+  if (const auto* mesh = dynamic_cast<const urdf::Mesh*>(&geometry)) {
+    shape.kind = VisualGeometry::Kind::Mesh;
+    shape.meshUri = mesh->filename;
+    shape.meshScale = Vec3(mesh->scale.x, mesh->scale.y, mesh->scale.z);
+  } else if (const auto* box = dynamic_cast<const urdf::Box*>(&geometry)) {
+    shape.kind = VisualGeometry::Kind::Box;
+    shape.size = Vec3(box->dim.x, box->dim.y, box->dim.z);
+  } else if (const auto* cylinder = dynamic_cast<const urdf::Cylinder*>(&geometry)) {
+    shape.kind = VisualGeometry::Kind::Cylinder;
+    shape.radius = cylinder->radius;
+    shape.length = cylinder->length;
+  } else if (const auto* sphere = dynamic_cast<const urdf::Sphere*>(&geometry)) {
+    shape.kind = VisualGeometry::Kind::Sphere;
+    shape.radius = sphere->radius;
+  }
+  requireFinite(file, element, "geometry",
+                {shape.size.x(), shape.size.y(), shape.size.z(), shape.radius, shape.length,
+                 shape.meshScale.x(), shape.meshScale.y(), shape.meshScale.z()});
+  return shape;
+}
+
 UrdfLink toLink(const urdf::Link& source, const urdf::ModelInterface& model,
                 const std::string& file) {
   UrdfLink link;
@@ -142,30 +168,10 @@ UrdfLink toLink(const urdf::Link& source, const urdf::ModelInterface& model,
     link.inertia = principal.expressedIn(toPose(inertial->origin, file, element + ": <inertial>"));
   }
 
-  // Visual shapes, with the named materials of the robot resolved.
+  // Visual shapes, with the named materials of the robot resolved; collision shapes.
   for (const auto& visual : source.visual_array) {
     if (!visual || !visual->geometry) continue;
-    VisualGeometry shape;
-    shape.origin = toPose(visual->origin, file, element + ": <visual>");
-    const urdf::Geometry& geometry = *visual->geometry;
-    if (const auto* mesh = dynamic_cast<const urdf::Mesh*>(&geometry)) {
-      shape.kind = VisualGeometry::Kind::Mesh;
-      shape.meshUri = mesh->filename;
-      shape.meshScale = Vec3(mesh->scale.x, mesh->scale.y, mesh->scale.z);
-    } else if (const auto* box = dynamic_cast<const urdf::Box*>(&geometry)) {
-      shape.kind = VisualGeometry::Kind::Box;
-      shape.size = Vec3(box->dim.x, box->dim.y, box->dim.z);
-    } else if (const auto* cylinder = dynamic_cast<const urdf::Cylinder*>(&geometry)) {
-      shape.kind = VisualGeometry::Kind::Cylinder;
-      shape.radius = cylinder->radius;
-      shape.length = cylinder->length;
-    } else if (const auto* sphere = dynamic_cast<const urdf::Sphere*>(&geometry)) {
-      shape.kind = VisualGeometry::Kind::Sphere;
-      shape.radius = sphere->radius;
-    }
-    requireFinite(file, element, "<visual> geometry",
-                  {shape.size.x(), shape.size.y(), shape.size.z(), shape.radius, shape.length,
-                   shape.meshScale.x(), shape.meshScale.y(), shape.meshScale.z()});
+    VisualGeometry shape = toShape(*visual->geometry, visual->origin, file, element + ": <visual>");
     urdf::MaterialConstSharedPtr material = visual->material;
     if (!visual->material_name.empty()) {
       if (auto named = model.getMaterial(visual->material_name)) material = named;
@@ -178,6 +184,11 @@ UrdfLink toLink(const urdf::Link& source, const urdf::ModelInterface& model,
                                    material->color.a);
     }
     link.visuals.push_back(shape);
+  }
+  for (const auto& collision : source.collision_array) {
+    if (!collision || !collision->geometry) continue;
+    link.collisions.push_back(
+        toShape(*collision->geometry, collision->origin, file, element + ": <collision>"));
   }
 
   // The radius a wheel touches the ground with: its first cylinder or sphere.
@@ -306,7 +317,8 @@ UrdfRobot readUrdf(const LoadOptions& options, std::vector<LoadWarning>& warning
   // Mesh files: a missing one is drawn as nothing, reported once.
   std::set<std::string> reported;
   for (UrdfLink& link : robot.links) {
-    for (VisualGeometry& shape : link.visuals) {
+    for (auto* shapes : {&link.visuals, &link.collisions})
+    for (VisualGeometry& shape : *shapes) {
       if (shape.kind != VisualGeometry::Kind::Mesh) continue;
       shape.meshPath = resolveMeshPath(shape.meshUri, file, options.packagePaths);
       if (shape.meshPath.empty() && reported.insert(shape.meshUri).second) {

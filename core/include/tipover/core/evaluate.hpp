@@ -84,6 +84,11 @@ struct Report {
   // loads, i.e. a rigid chassis on equal springs. Negative means that contact would lift.
   std::vector<double> supportForces;
 
+  // The drive torque (revolute, N·m) or force (prismatic, N) of each arm joint, in state
+  // order: the component along the joint axis of the moment (force) the parent body exerts on
+  // body i (Eq. 28's n_i · z_i, or f_i · z_i), gravity and inertia included.
+  std::vector<double> jointTorque;
+
   // Wheel–terrain interaction (Eqs. 15–23, Algorithm 1 step 3).
   Vec2 tractionForce = Vec2::Zero();  // in-plane force the wheels must transmit, frame M, N
   double normalForce = 0.0;           // total normal force the ground supplies, N

@@ -78,6 +78,18 @@ struct Payload {
   Vec3 com = Vec3::Zero();
 };
 
+// How the platform drives, which says which platform velocities ξ = [v_x, v_y, ω_z] (frame M)
+// it can command: a differential, skid-steer or Ackermann drive has no v_y (Ackermann turns
+// only while it moves), an omnidirectional (mecanum, omni-wheel) drive commands all three.
+// Unknown (an explicit support polygon, no wheels) is treated as omnidirectional.
+enum class DriveType { Unknown, Differential, SkidSteer, Omnidirectional, Ackermann };
+[[nodiscard]] const char* toString(DriveType drive);  // "differential", "skid_steer", ...
+// Which of v_x, v_y, ω_z the drive can change (the avoidance may change only those).
+struct CommandableVelocities {
+  bool vx = true, vy = true, wz = true;
+};
+[[nodiscard]] CommandableVelocities commandableVelocities(DriveType drive);
+
 // What a robot is, as the loader (or a test) writes it down: a platform body and a serial
 // arm on it. Links that are not moved by an arm joint are merged into the rigid body they
 // ride on. A Model is made from it once (Model's constructor checks it); the description is
@@ -103,6 +115,7 @@ struct ModelDescription {
   std::vector<std::string> contactNames;  // a short name per polygon vertex; empty: 1, 2, ...
 
   Payload defaultPayload;
+  DriveType drive = DriveType::Unknown;
 };
 
 // The robot as the evaluation sees it, immutable once made. The accessors named as
@@ -142,6 +155,7 @@ class Model {
   [[nodiscard]] const std::vector<Vec2>& polygon() const { return d_.polygon; }
   [[nodiscard]] const std::vector<std::string>& contactNames() const { return d_.contactNames; }
   [[nodiscard]] const Payload& defaultPayload() const { return d_.defaultPayload; }
+  [[nodiscard]] DriveType drive() const { return d_.drive; }
 
   // Derived from the polygon.
   [[nodiscard]] const Vec2& polygonCentroid() const { return polygonCentroid_; }  // area centroid

@@ -123,6 +123,7 @@ struct SimulationHistory {
   std::vector<double> heading;              // φ_m, rad (integrated from ω_z)
   Eigen::MatrixXd tom, deltaTom;            // axes × samples, N·m
   Eigen::MatrixXd supportForces;            // contacts × samples, N
+  Eigen::MatrixXd jointTorque;              // joints × samples: Report::jointTorque, N·m or N
   std::vector<double> tomMax, sigma, sqrtSigma;  // N·m, N²·m², N·m
   std::vector<TipOverStatus> status;
   std::vector<AvoidanceAction> action;      // Continue when the scheme is None

@@ -38,10 +38,10 @@ struct ScenarioRobot {
 
 // One row per recorded instant, comma separated, with a header line of the column names
 //   t, q1 … qn, qd1 … qn, v_x, v_y, w_z, tom_1 … tom_m, dtom_1 … dtom_m, sigma, sqrt_sigma,
-//   support_1 … support_m, status
+//   support_1 … support_m, tau_1 … tau_n, status
 // (n arm joints in the model's order, m polygon axes: tom_i is axis i − 1, from polygon vertex
-// i − 1 to i; support_i the contact at vertex i − 1). Units: s, rad or m, rad/s or m/s, m/s,
-// m/s, rad/s, N·m, N·m, N²·m², N·m, N; status is safe, avoiding or stop. Numbers are written
+// i − 1 to i; support_i the contact at vertex i − 1; tau_i joint i's torque or force). Units:
+// s, rad or m, rad/s or m/s, m/s, m/s, rad/s, N·m, N·m, N²·m², N·m, N, N·m or N; status is safe, avoiding or stop. Numbers are written
 // in the shortest form that reads back to the same double.
 [[nodiscard]] std::string simulationCsv(const Model& model, const SimulationHistory& history);
 
