@@ -7,6 +7,7 @@ add_library(tipover_core STATIC
   src/state.cpp
   src/evaluate.cpp
   src/avoidance.cpp
+  src/avoidance_plan.cpp
   src/margins.cpp
   src/simulate.cpp
   src/paper_cases.cpp

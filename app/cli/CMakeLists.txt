@@ -3,6 +3,7 @@ add_executable(tipover
   main.cpp
   model_text.cpp
   margins_command.cpp
+  suggest_command.cpp
 )
 target_link_libraries(tipover PRIVATE tipover_io)
 target_link_libraries(tipover PRIVATE tipover_warnings)

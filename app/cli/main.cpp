@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "margins_command.hpp"
+#include "suggest_command.hpp"
 #include "model_text.hpp"
 #include "tipover/core/evaluate.hpp"
 #include "tipover/io/json_io.hpp"
@@ -47,6 +48,7 @@ constexpr std::string_view kMainUsage =
     "  simulate  run one of the paper's cases, or a scenario file, in closed loop with the\n"
     "            tip-over avoidance; print a summary, write every step as CSV\n"
     "  paper     reproduce the paper's Table 3 and the data of its Figs. 5(a) and 6\n"
+    "  suggest   the avoidance suggestion for one state, verified against doing nothing\n"
     "\n"
     "Run 'tipover <command> --help' for its options.\n";
 
@@ -560,7 +562,18 @@ int runMargins(const Options& options) {
 
 int main(int argc, char** argv) {
   try {
-    const Options options = parseOptions(std::vector<std::string>(argv + 1, argv + argc));
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    if (!args.empty() && args[0] == "suggest") {
+      return tipover::runSuggest({args.begin() + 1, args.end()}, [](const std::string& model, const std::string& profile,
+                                                                     const std::vector<std::string>& packagePaths) {
+        Options options;
+        options.model = model;
+        options.profile = profile;
+        options.packagePaths = packagePaths;
+        return load(options);
+      });
+    }
+    const Options options = parseOptions(args);
     if (options.help) {
       printHelp(options);
       return 0;

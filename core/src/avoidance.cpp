@@ -36,18 +36,20 @@ void evaluateDeltaTom(const Model& model, const Parameters& parameters, const St
   for (int i = 0; i < model.axisCount(); ++i) deltaTom[i] = ws.report.deltaTom[i];
 }
 
-// The joint rates the Eq. 36 step adds to qd, limited: |qd + Δq̇| within the velocity limit,
-// q + (qd + Δq̇)·Δt within the position limits, a limit already broken by qd not made worse.
+// The change of the joint rates to the Eq. 36 command (qd − held) − k ∂σ/∂q, limited:
+// |qd + Δq̇| within the velocity limit, q + (qd + Δq̇)·Δt within the position limits, a
+// limit already broken by qd not made worse.
 void limitedArmStep(const Model& model, const Parameters& parameters, const State& state,
-                    const Eigen::VectorXd& gradient, Eigen::VectorXd& step) {
+                    const Eigen::VectorXd& held, const Eigen::VectorXd& gradient,
+                    Eigen::VectorXd& step) {
   const double period = parameters.period;
   for (int i = 0; i < model.jointCount(); ++i) {
     const ArmJoint& joint = model.joints()[i];
-    const double taskRate = state.qd[i];
-    const double low = std::min(std::max(-joint.velocityLimit, (joint.lowerLimit - state.q[i]) / period), taskRate);
-    const double high = std::max(std::min(joint.velocityLimit, (joint.upperLimit - state.q[i]) / period), taskRate);
-    const double wanted = taskRate - parameters.jointGains[i] * gradient[i];  // Eq. 36
-    step[i] = std::clamp(wanted, low, high) - taskRate;
+    const double rate = state.qd[i];
+    const double low = std::min(std::max(-joint.velocityLimit, (joint.lowerLimit - state.q[i]) / period), rate);
+    const double high = std::max(std::min(joint.velocityLimit, (joint.upperLimit - state.q[i]) / period), rate);
+    const double wanted = rate - held[i] - parameters.jointGains[i] * gradient[i];  // Eq. 36
+    step[i] = std::clamp(wanted, low, high) - rate;
   }
 }
 
@@ -57,10 +59,14 @@ void limitedArmStep(const Model& model, const Parameters& parameters, const Stat
 // acceleration). We take the implicit (backward Euler) step of the same flow on σ's
 // Gauss–Newton model, Δξ = −K Δt (g + JᵀJ Δξ), i.e. Δξ = −(I + Δt K JᵀJ)⁻¹ Δt K g: equal to
 // the explicit step while Δt K JᵀJ ≪ I, never overshooting otherwise (docs/theory.md).
+// A component the platform step may not change (Parameters::platformStepAxes) has its gain
+// zeroed, so the solve keeps it at zero; the acceleration over the period, ξ̇ + Δξ/Δt, is
+// then clamped to the acceleration limits (or to |ξ̇| where the task already passes them).
 Vec3 limitedPlatformStep(const Parameters& limits, const State& state,
                          const Eigen::Matrix<double, Eigen::Dynamic, 3>& jacobian, const Vec3& gradient) {
   const double period = limits.period;
-  const Mat3 gainTimesPeriod = (limits.platformGains * period).asDiagonal();
+  const Vec3 gains = limits.platformGains.cwiseProduct(platformStepMask(limits.platformStepAxes));
+  const Mat3 gainTimesPeriod = (gains * period).asDiagonal();
   const Mat3 system = Mat3::Identity() + gainTimesPeriod * (jacobian.transpose() * jacobian);
   const Vec3 wanted = -system.partialPivLu().solve(gainTimesPeriod * gradient);
 
@@ -71,6 +77,9 @@ Vec3 limitedPlatformStep(const Parameters& limits, const State& state,
     const double low = std::min(limits.platformVelocityMin[k], taskVelocity[k]);
     const double high = std::max(limits.platformVelocityMax[k], taskVelocity[k]);
     step[k] = std::clamp(taskVelocity[k] + wanted[k], low, high) - taskVelocity[k];
+    const double task = motion.acceleration[k];
+    const double bound = std::max(limits.platformAccelerationLimit[k], std::abs(task));
+    step[k] = (std::clamp(task + step[k] / period, -bound, bound) - task) * period;
   }
   return step;
 }
@@ -83,6 +92,7 @@ const char* toString(AvoidanceAction action) {
     case AvoidanceAction::AdjustArm: return "adjust arm";
     case AvoidanceAction::AdjustPlatform: return "adjust platform velocity";
     case AvoidanceAction::Stop: return "stop";
+    case AvoidanceAction::AdjustArmAndPlatform: return "adjust arm and platform velocity";
   }
   return "unknown";
 }
@@ -98,6 +108,8 @@ const char* toString(AvoidanceReason reason) {
       return "the arm is in its optimal configuration: changing the platform's velocity";
     case AvoidanceReason::ArmOptimalSchemeHoldsPlatform:
       return "the arm is in its optimal configuration, and the scheme does not change the platform's velocity";
+    case AvoidanceReason::ArmAndPlatform:
+      return "adjusting the arm and the platform's velocity together (scheme 3)";
   }
   return "unknown";
 }
@@ -109,11 +121,19 @@ AvoidanceWorkspace makeAvoidanceWorkspace(const Model& model) {
   ws.evaluation = makeWorkspace(model);
   ws.probe = makeState(model);
   ws.next = makeState(model);
+  ws.without = makeState(model);
+  ws.along = makeState(model);
+  ws.held = Eigen::VectorXd::Zero(joints);
+  ws.fullArmStep = Eigen::VectorXd::Zero(joints);
+  ws.tomWithout = Eigen::VectorXd::Zero(axes);
+  ws.step = Eigen::VectorXd::Zero(joints + 3);
+  ws.reshape = Eigen::MatrixXd::Zero(joints + 3, 4);
   ws.deltaTomJacobianQ = Eigen::MatrixXd::Zero(axes, joints);
   ws.deltaTomJacobianXi = Eigen::Matrix<double, Eigen::Dynamic, 3>::Zero(axes, 3);
   ws.deltaTom = Eigen::VectorXd::Zero(axes);
   ws.deltaTomPlus = Eigen::VectorXd::Zero(axes);
   ws.armStep = Eigen::VectorXd::Zero(joints);
+  ws.zeroRates = Eigen::VectorXd::Zero(joints);
   ws.suggestion.jointRates = Eigen::VectorXd::Zero(joints);
   ws.suggestion.sigmaGradientQ = Eigen::VectorXd::Zero(joints);
   return ws;
@@ -175,18 +195,32 @@ void computeSigmaGradients(const Model& model, const Parameters& parameters, con
 
 const Suggestion& suggestAvoidance(const Model& model, const Parameters& parameters,
                                    const State& state, AvoidanceWorkspace& ws) {
+  ws.held.setZero();
+  return suggestAvoidance(model, parameters, state, ws.held, ws);
+}
+
+const Suggestion& suggestAvoidance(const Model& model, const Parameters& parameters,
+                                   const State& state, const Eigen::VectorXd& heldAvoidance,
+                                   AvoidanceWorkspace& ws) {
   computeSigmaGradients(model, parameters, state, ws);
+  if (heldAvoidance.size() != model.jointCount()) {
+    throw std::invalid_argument("suggestAvoidance: " + std::to_string(heldAvoidance.size()) +
+                                " held avoidance rates, the model has " +
+                                std::to_string(model.jointCount()) + " joints");
+  }
   Suggestion& s = ws.suggestion;
 
   // Algorithm 1, line 9: the arm is optimal when its limited step can hardly lower σ.
-  limitedArmStep(model, parameters, state, s.sigmaGradientQ, ws.armStep);
+  limitedArmStep(model, parameters, state, heldAvoidance, s.sigmaGradientQ, ws.armStep);
   s.armDecreaseRate = -s.sigmaGradientQ.dot(ws.armStep);
   s.armOptimal = s.armDecreaseRate < parameters.armOptimalRate * s.sigma;
 
-  // Algorithm 1: traction and TOM_1 stop, below TOM_2 the task goes on, inside the band
-  // the arm first and the platform only once the arm is optimal.
-  s.jointRates.setZero();
-  s.platformVelocityChange.setZero();
+  // Algorithm 1: traction and TOM_1 stop, below TOM_2 the task goes on, inside the band the
+  // arm (scheme 2), the arm and the platform together (scheme 3), or, sequentially, the arm
+  // first and the platform only once the arm is optimal.
+  ws.fullArmStep.setZero();
+  Vec3 platformStep = Vec3::Zero();
+  const bool scheme3 = parameters.scheme == AvoidanceScheme::ArmAndPlatform;
   if (s.status == TipOverStatus::Stop) {
     s.action = AvoidanceAction::Stop;
     s.reason = s.statusReason == StatusReason::TractionLacking ? AvoidanceReason::TractionLacking
@@ -197,51 +231,22 @@ const Suggestion& suggestAvoidance(const Model& model, const Parameters& paramet
   } else if (parameters.scheme == AvoidanceScheme::None) {
     s.action = AvoidanceAction::Continue;
     s.reason = AvoidanceReason::SchemeHoldsArm;
-  } else if (!s.armOptimal || parameters.scheme == AvoidanceScheme::ArmAdjustment) {
+  } else if (scheme3 && !parameters.sequential) {
+    s.action = AvoidanceAction::AdjustArmAndPlatform;
+    s.reason = AvoidanceReason::ArmAndPlatform;
+    ws.fullArmStep = ws.armStep;
+    platformStep = limitedPlatformStep(parameters, state, ws.deltaTomJacobianXi, s.sigmaGradientXi);
+  } else if (!s.armOptimal || !scheme3) {
     s.action = AvoidanceAction::AdjustArm;
     s.reason = s.armOptimal ? AvoidanceReason::ArmOptimalSchemeHoldsPlatform : AvoidanceReason::ArmNotOptimal;
-    s.jointRates = ws.armStep;
+    ws.fullArmStep = ws.armStep;
   } else {
     s.action = AvoidanceAction::AdjustPlatform;
     s.reason = AvoidanceReason::ArmOptimal;
-    s.platformVelocityChange =
-        limitedPlatformStep(parameters, state, ws.deltaTomJacobianXi, s.sigmaGradientXi);
+    platformStep = limitedPlatformStep(parameters, state, ws.deltaTomJacobianXi, s.sigmaGradientXi);
   }
-  s.platformAcceleration = s.platformVelocityChange / parameters.period;
-
-  // What one period of following the suggestion gives, re-evaluated.
-  advanceState(model, parameters, state, s, ws.next);
-  const Report& next = evaluate(model, parameters, ws.next, ws.evaluation);
-  s.expectedSigma = next.sigma;
-  s.expectedTomMax = next.tomMax;
-  s.expectedStatus = next.status;
+  verifyPlan(model, parameters, state, platformStep, ws);
   return s;
-}
-
-void advanceState(const Model& model, const Parameters& parameters, const State& state,
-                  const Suggestion& suggestion, State& next) {
-  const double period = parameters.period;
-  next.qd = state.qd + suggestion.jointRates;
-  for (int i = 0; i < model.jointCount(); ++i) {
-    // The step was limited to reach a position limit at most; the clamp removes rounding.
-    const ArmJoint& joint = model.joints()[i];
-    const double q = state.q[i];
-    next.q[i] = std::clamp(q + next.qd[i] * period, std::min(joint.lowerLimit, q), std::max(joint.upperLimit, q));
-  }
-  next.qdd = state.qdd;
-  const PlatformMotion& motion = state.platform;
-  for (int k = 0; k < 3; ++k) {
-    const double taskVelocity = motion.velocity[k] + motion.acceleration[k] * period;
-    next.platform.velocity[k] =
-        std::clamp(taskVelocity + suggestion.platformVelocityChange[k],
-                   std::min(parameters.platformVelocityMin[k], taskVelocity),
-                   std::max(parameters.platformVelocityMax[k], taskVelocity));
-  }
-  next.platform.acceleration = motion.acceleration + suggestion.platformAcceleration;
-  next.slope = state.slope;
-  next.heading = state.heading + motion.velocity.z() * period;
-  next.payload = state.payload;
-  next.toolWrench = state.toolWrench;
 }
 
 }  // namespace tipover

@@ -66,6 +66,24 @@ const char* toString(AvoidanceScheme scheme) {
   return "unknown";
 }
 
+const char* toString(PlatformStepAxes axes) {
+  switch (axes) {
+    case PlatformStepAxes::Forward: return "forward";
+    case PlatformStepAxes::ForwardAndYaw: return "forward_and_yaw";
+    case PlatformStepAxes::All: return "all";
+  }
+  return "unknown";
+}
+
+Vec3 platformStepMask(PlatformStepAxes axes) {
+  switch (axes) {
+    case PlatformStepAxes::Forward: return Vec3(1.0, 0.0, 0.0);
+    case PlatformStepAxes::ForwardAndYaw: return Vec3(1.0, 0.0, 1.0);
+    case PlatformStepAxes::All: return Vec3(1.0, 1.0, 1.0);
+  }
+  return Vec3::Zero();
+}
+
 Parameters defaultParameters(const Model& model) {
   Parameters parameters;
   parameters.jointGains.assign(static_cast<std::size_t>(model.jointCount()), kDefaultJointGain);
@@ -91,6 +109,13 @@ void validateParameters(const Model& model, const Parameters& parameters) {
   if (p.armOptimalRate < 0.0) fail(ErrorKind::OutOfRange, "avoidance.arm_optimal_rate", "is negative");
   if (!(p.avoidanceAccelerationLimit > 0.0)) {
     fail(ErrorKind::OutOfRange, "avoidance.acceleration_limit", "must be positive");
+  }
+  requireFinite(p.platformAccelerationLimit, "platform_acceleration_limits");
+  if (!(p.platformAccelerationLimit.array() > 0.0).all()) {
+    fail(ErrorKind::OutOfRange, "platform_acceleration_limits", "must be positive");
+  }
+  if (!std::isfinite(p.horizon) || p.horizon < 0.0) {
+    fail(ErrorKind::OutOfRange, "horizon", "must be a finite number >= 0");
   }
 }
 

@@ -268,8 +268,10 @@ class Simulator {
       probe_.heading = heading_;
       const Suggestion& suggestion = suggestAvoidance(model_, parameters_, probe_, avoidance_);
       action = suggestion.action;
-      if (action == AvoidanceAction::AdjustArm) avoidanceTarget_ = suggestion.jointRates;
-      if (action == AvoidanceAction::AdjustPlatform) velocityChange = suggestion.platformVelocityChange;
+      const bool arm = action == AvoidanceAction::AdjustArm || action == AvoidanceAction::AdjustArmAndPlatform;
+      if (arm) avoidanceTarget_ = suggestion.jointRates;
+      if (action == AvoidanceAction::AdjustPlatform || action == AvoidanceAction::AdjustArmAndPlatform)
+        velocityChange = suggestion.platformVelocityChange;
     }
     // The avoidance's joint rates ramp towards what it asks for at a bounded acceleration.
     const double maxChange = parameters_.avoidanceAccelerationLimit * dt_;

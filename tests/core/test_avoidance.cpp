@@ -170,6 +170,7 @@ TEST(AvoidanceArm, StepLowersSigmaToFirstOrder) {
   for (const double period : {1e-3, 1e-4}) {
     SCOPED_TRACE("period " + std::to_string(period));
     Parameters options = test_support::paperParameters();
+    options.sequential = true;  // Algorithm 1 read strictly sequentially
     options.period = period;
     AvoidanceWorkspace ws = makeAvoidanceWorkspace(model);
     const Suggestion& s = suggestAvoidance(model, options, state, ws);
@@ -182,8 +183,9 @@ TEST(AvoidanceArm, StepLowersSigmaToFirstOrder) {
     }
     EXPECT_NEAR(s.armDecreaseRate, freeRate, 1e-12 * freeRate);
 
+    // The limited Eq. 36 step itself (ws.armStep), before the check reshapes or shortens it.
     State moved = state;
-    moved.q += s.jointRates * period;
+    moved.q += ws.armStep * period;
     const double decrease = sigma - sigmaOf(model, moved);
     EXPECT_GT(decrease, 0.0);
     const double mismatch = std::abs(decrease / (freeRate * period) - 1.0);
@@ -331,6 +333,7 @@ TEST(AvoidanceSchemes, EachSchemeMovesWhatItMay) {
   const State state = paperCase3(model);
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(model);
   Parameters options = test_support::paperParameters();
+  options.sequential = true;  // Algorithm 1 read strictly sequentially
 
   options.scheme = AvoidanceScheme::None;
   const Suggestion held = suggestAvoidance(model, options, state, ws);
@@ -379,12 +382,22 @@ TEST(AvoidanceSchemes, EachSchemeMovesWhatItMay) {
 // a = g·(c_xy − centroid)/c_z, c the system COM from the reference. The step solves the
 // same balance with the yaw acceleration free and a regularisation of (k_m Δt)⁻¹ against
 // JᵀJ ≈ 1e10, so it meets the closed form to better than 1e-3.
+// Algorithm 1 read sequentially, the platform free in v_x, v_y and ω_z and no acceleration
+// limit: the platform step of Eq. 36 alone.
+Parameters freePlatform() {
+  Parameters options = test_support::paperParameters();
+  options.sequential = true;
+  options.platformStepAxes = PlatformStepAxes::All;
+  options.platformAccelerationLimit = Vec3::Constant(1e3);
+  return options;
+}
+
 TEST(AvoidancePlatform, StepAcceleratesTowardsTheBalancedZmp) {
   const Model& model = test_support::paperRobot();
   const Model pinned = squeezedPaperRobot(model, 0.0);
   const State state = paperCase3(pinned);
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(pinned);
-  const Suggestion& s = suggestAvoidance(pinned, test_support::paperParameters(), state, ws);
+  const Suggestion& s = suggestAvoidance(pinned, freePlatform(), state, ws);
   ASSERT_EQ(s.action, AvoidanceAction::AdjustPlatform);
 
   const Vec3 com = centerOfMass(bodiesInM(pinned, state.q, state.payload));
@@ -400,7 +413,7 @@ TEST(AvoidancePlatform, VelocityStaysWithinItsLimits) {
   State state = paperCase3(pinned);
   // The balancing step asks for +1.4 m/s² forward and +0.5 m/s² to the left; start just
   // short of both limits.
-  const Parameters& options = test_support::paperParameters();
+  const Parameters options = freePlatform();
   state.platform.velocity << options.platformVelocityMax.x() - 1e-4,
       options.platformVelocityMax.y() - 1e-4, 0.0;
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(pinned);
@@ -425,10 +438,11 @@ TEST(AvoidanceSchemes, ArmFirstThenPlatformOnceTheArmIsOptimal) {
   State state = start;
   State next = makeState(squeezed);
   Parameters options = test_support::paperParameters();
+  options.sequential = true;  // Algorithm 1 read strictly sequentially
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(squeezed);
 
   int switchStep = -1;
-  for (int step = 0; step < 500 && switchStep < 0; ++step) {
+  for (int step = 0; step < 20000 && switchStep < 0; ++step) {
     const Suggestion& s = suggestAvoidance(squeezed, options, state, ws);
     ASSERT_EQ(s.status, TipOverStatus::Avoiding) << "step " << step;
     if (s.action == AvoidanceAction::AdjustPlatform) {
@@ -461,6 +475,7 @@ TEST(AvoidanceWorkspaceUse, SuggestingAllocatesNothing) {
   const Model pinned = squeezedPaperRobot(model, 0.0);
   const State state = paperCase3(model);
   Parameters options = test_support::paperParameters();
+  options.sequential = true;  // Algorithm 1 read strictly sequentially
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(model);
   AvoidanceWorkspace pinnedWs = makeAvoidanceWorkspace(pinned);
   State next = makeState(model);

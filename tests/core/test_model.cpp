@@ -172,14 +172,16 @@ TEST(ParametersBesideTheModel, OverridingOneChangesTheVerdictNotTheModel) {
   Parameters arm = profile;
   arm.scheme = AvoidanceScheme::ArmAdjustment;
   AvoidanceWorkspace avoidance = makeAvoidanceWorkspace(model);
-  const Suggestion base = suggestAvoidance(model, arm, state, avoidance);
-  ASSERT_EQ(base.action, AvoidanceAction::AdjustArm);
-  ASSERT_NE(base.jointRates[0], 0.0);
+  // The limited Eq. 36 step (armStep, before the check shortens it) follows the gain.
+  ASSERT_EQ(suggestAvoidance(model, arm, state, avoidance).action, AvoidanceAction::AdjustArm);
+  const Eigen::VectorXd base = avoidance.armStep;
+  ASSERT_NE(base[0], 0.0);
   Parameters stronger = arm;
   stronger.jointGains[0] *= 2.0;
-  const Suggestion& doubled = suggestAvoidance(model, stronger, state, avoidance);
-  EXPECT_NEAR(doubled.jointRates[0], 2.0 * base.jointRates[0], 1e-12 * std::abs(base.jointRates[0]));
-  for (int j = 1; j < model.jointCount(); ++j) EXPECT_EQ(doubled.jointRates[j], base.jointRates[j]) << j;
+  suggestAvoidance(model, stronger, state, avoidance);
+  const Eigen::VectorXd& doubled = avoidance.armStep;
+  EXPECT_NEAR(doubled[0], 2.0 * base[0], 1e-12 * std::abs(base[0]));
+  for (int j = 1; j < model.jointCount(); ++j) EXPECT_EQ(doubled[j], base[j]) << j;
 
   // The model is the same object with the same numbers throughout.
   EXPECT_EQ(&model, &test_support::paperRobot());

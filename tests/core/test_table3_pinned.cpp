@@ -20,11 +20,12 @@ struct PinnedRow {
   double rmsSqrtSigma;    // N·m
 };
 
-// `tipover paper table3 --json`, December 2026.
+// `tipover paper table3 --json`, December 2026, after issue 9 (the verified plan; scheme 3
+// steps the arm and v_x together).
 constexpr PinnedRow kPinned[] = {
     {3, AvoidanceScheme::None, 101.67749638313967, -412.99140061686046, 108.58769531614145},
-    {3, AvoidanceScheme::ArmAdjustment, 114.38794465395586, -402.9607598214669, 89.22074279457149},
-    {4, AvoidanceScheme::ArmAndPlatform, 114.38794465395586, -402.9607598214669, 89.22074279457149},
+    {3, AvoidanceScheme::ArmAdjustment, 114.13602406655525, -403.2126960252774, 108.49413006115373},
+    {4, AvoidanceScheme::ArmAndPlatform, 94.25758716297275, -420.4113312126211, 96.65301892592592},
 };
 
 // The runs integrate 2000 steps; a rounding-level change in the arithmetic may move the last

@@ -167,7 +167,8 @@ class StudioScenarioTest : public QObject {
     QVERIFY(window.timeline()->isPlaying());
     window.timeline()->pause();
 
-    // The same run by hand: the arm holds the edited q, ξ stays, scheme 3 at the 1 ms period.
+    // The same run by hand: the arm holds the edited q, ξ stays, scheme 3 at the 1 ms period,
+    // no ramp on the avoidance's rates.
     const LoadedRobot robot = loadRobot({builtinModelUrdf("paper-wmm"), "", {}});
     Scenario scenario;
     scenario.initial = edited;
@@ -175,7 +176,6 @@ class StudioScenarioTest : public QObject {
     scenario.duration = 1.0;
     scenario.parameters = robot.parameters;
     scenario.parameters.scheme = AvoidanceScheme::ArmAndPlatform;
-    scenario.parameters.avoidanceAccelerationLimit = 2.0;
     const Simulation expected = simulate(robot.model, scenario);
     const SimulationHistory& h = document->playback()->simulation.history;
     QCOMPARE(h.samples(), 1001);

@@ -134,7 +134,8 @@ class StudioWindowTest : public QObject {
     CoreTruth truth = truthFor(before);
     const Suggestion& suggestion =
         suggestAvoidance(truth.robot.model, document->parameters(), before, truth.avoidance);
-    QVERIFY(suggestion.action == AvoidanceAction::AdjustArm);
+    QVERIFY(suggestion.action == AvoidanceAction::AdjustArm ||
+            suggestion.action == AvoidanceAction::AdjustArmAndPlatform);
     const double period = document->parameters().period;
     document->applySuggestion();
     // q moves by the task's rate plus the suggestion's over one period; the rates set stay.
@@ -143,7 +144,7 @@ class StudioWindowTest : public QObject {
       QVERIFY(std::abs(after.q[i] - (before.q[i] + (before.qd[i] + suggestion.jointRates[i]) * period)) < 1e-15);
     }
     QCOMPARE(after.qd, before.qd);
-    QVERIFY(after.platform.velocity == before.platform.velocity);
+    QVERIFY(after.platform.velocity == before.platform.velocity + suggestion.platformVelocityChange);
     QCOMPARE(document->report().sigma, truthFor(after).ws.report.sigma);
   }
 

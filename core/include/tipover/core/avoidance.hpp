@@ -19,13 +19,15 @@
 
 namespace tipover {
 
-// What the suggestion asks for. Only AdjustArm moves the joints and only AdjustPlatform
-// changes the platform's velocity (Algorithm 1's either/or); Continue and Stop move nothing.
+// What the suggestion asks for. AdjustArm moves the joints, AdjustPlatform changes the
+// platform's velocity, AdjustArmAndPlatform both (scheme 3 by default); Continue and Stop
+// move nothing.
 enum class AvoidanceAction {
   Continue,        // go on with the task unchanged
-  AdjustArm,       // add jointRates to the task's joint rates (Algorithm 1, line 11)
+  AdjustArm,       // add jointRates to the joint rates (Algorithm 1, line 11)
   AdjustPlatform,  // add platformVelocityChange to the platform's velocity (line 10)
   Stop,            // stop request (lines 15, 17): traction lacking or TOM_max > TOM_1
+  AdjustArmAndPlatform,  // both, every period (the paper's case 4, scheme 3)
 };
 [[nodiscard]] const char* toString(AvoidanceAction action);
 
@@ -39,6 +41,7 @@ enum class AvoidanceReason {
   ArmOptimal,           // inside the band, the arm is optimal: change the platform's velocity (line 10)
   ArmOptimalSchemeHoldsPlatform,  // inside the band, the arm is optimal and scheme 2 may not
                                   // touch the platform: the arm keeps its (small) step
+  ArmAndPlatform,  // inside the band, scheme 3: the arm and the platform step together
 };
 [[nodiscard]] const char* toString(AvoidanceReason reason);
 
@@ -58,17 +61,21 @@ struct Suggestion {
   AvoidanceReason reason = AvoidanceReason::MarginAboveTom2;
   bool armOptimal = false;  // the arm test of Algorithm 1, line 9 (Parameters::armOptimalRate)
 
-  // Δq̇: the joint rates Eq. 36 adds to the task's rates state.qd for the next period, after
-  // the limits: |qd + Δq̇| stays within each joint's velocity limit and q + (qd + Δq̇)·Δt
-  // within its position limits; where the task's own rate already goes past a limit, Δq̇
-  // never adds to it. So a joint at a limit gets no rate further out. Zero unless action is
-  // AdjustArm.
+  // Δq̇: what the joint rates change by for the next period, from the state's rates state.qd
+  // (the command held now) to the Eq. 36 command (state.qd − held) − k ∂σ/∂q, where `held`
+  // is the avoidance rate already in state.qd (zero unless the caller passes it), after the
+  // limits (|qd + Δq̇| within each joint's velocity limit, q + (qd + Δq̇)·Δt within its
+  // position limits; where the state's own rate already goes past a limit, Δq̇ never adds to
+  // it) and scaled by stepScale. Zero unless the action moves the arm.
   Eigen::VectorXd jointRates;
   // Δξ: the change Eq. 36 adds to the platform's velocity over the period, on top of the
   // task's own ξ + ξ̇·Δt, after the limits ξ_min ≤ ξ + ξ̇·Δt + Δξ ≤ ξ_max (where the task
   // already goes past a limit, Δξ never adds to it).
-  // Zero unless action is AdjustPlatform. The platform's acceleration over the period then is
-  // state.platform.acceleration + platformAcceleration.
+  // Only the components Parameters::platformStepAxes allows, with the acceleration over the
+  // period within Parameters::platformAccelerationLimit (one the task already passes is not
+  // made worse), scaled by stepScale. Zero unless the action moves the platform. The
+  // platform's acceleration over the period then is state.platform.acceleration +
+  // platformAcceleration.
   Vec3 platformVelocityChange = Vec3::Zero();  // m/s, m/s, rad/s
   Vec3 platformAcceleration = Vec3::Zero();    // Δξ / Δt: m/s², m/s², rad/s²
 
@@ -85,25 +92,52 @@ struct Suggestion {
   // computed with the arm step whether or not the action applies it.
   double armDecreaseRate = 0.0;
 
-  // At the state advanced by one period with the suggestion followed (advanceState), fully
-  // re-evaluated.
+  // The verified plan (docs/theory.md, "The verified plan"): the fraction of the limited
+  // Eq. 36 step kept, 1 the whole step, 0 none (doing nothing). It is the largest of 1, the
+  // linear estimate and its halvings for which, against holding the current command
+  // (the same period with jointRates and platformVelocityChange zero), TOM_max one period on
+  // is not higher, σ one period on is not above the larger of σ now and σ without, and,
+  // for a horizon H > 0, the highest TOM_max along H is not higher.
+  double stepScale = 0.0;
+
+  // At the state advanced by one period with the suggestion followed (advanceState, in
+  // AvoidanceWorkspace::next), fully re-evaluated.
   double expectedSigma = 0.0;
   double expectedTomMax = 0.0;
   TipOverStatus expectedStatus = TipOverStatus::Safe;  // e.g. Stop if the change would ask
                                                        // for more traction than the ground has
+  // The same period holding the current command (AvoidanceWorkspace::without).
+  double withoutSigma = 0.0;
+  double withoutTomMax = 0.0;
+  // Along the horizon (Parameters::horizon > 0; otherwise the one period's values): the
+  // highest TOM_max and the σ at its end, with the plan and without it (planStateAt).
+  double horizonTomMax = 0.0;
+  double horizonSigma = 0.0;
+  double horizonTomMaxWithout = 0.0;
+  double horizonSigmaWithout = 0.0;
 };
 
 // Buffers sized once for a model. Read `suggestion`; the rest is scratch.
 struct AvoidanceWorkspace {
   Workspace evaluation;   // evaluations of the state and of the probes
   State probe;            // the state with one variable perturbed
-  State next;             // the state advanced by one period
+  State next;             // the state advanced by one period with the suggestion
+  State without;          // the same period holding the current command
+  State along;            // a state along the horizon
+  Eigen::VectorXd held;   // the avoidance rate already in state.qd (see suggestAvoidance)
+  Eigen::VectorXd fullArmStep;  // the limited step before stepScale
+  Eigen::VectorXd tomWithout;   // TOM per axis one period on, without the step
+  // The step's components (joint rates, then ξ) and, for reshaping it, the Eq. 36 step, a
+  // probe, the highest axis' rise and σ's gradient per unit of each component.
+  Eigen::VectorXd step;
+  Eigen::MatrixXd reshape;
   // ∂ΔTOM/∂q (n_axes × n_joints) and ∂ΔTOM/∂ξ_next (n_axes × 3), by central differences.
   Eigen::MatrixXd deltaTomJacobianQ;
   Eigen::Matrix<double, Eigen::Dynamic, 3> deltaTomJacobianXi;
   Eigen::VectorXd deltaTom;      // ΔTOM at the state
   Eigen::VectorXd deltaTomPlus;  // ΔTOM at a probe
-  Eigen::VectorXd armStep;       // the arm's limited Δq̇, whether applied or not
+  Eigen::VectorXd armStep;       // the arm's limited Eq. 36 Δq̇, before the check
+  Eigen::VectorXd zeroRates;     // zero, one per joint
   Suggestion suggestion;
 };
 
@@ -115,17 +149,39 @@ struct AvoidanceWorkspace {
 void computeSigmaGradients(const Model& model, const Parameters& parameters, const State& state,
                            AvoidanceWorkspace& ws);
 
-// Algorithm 1 for one state: the status, the action, the limited Eq. 36 step and the σ and
-// TOM_max expected one period later. Returns ws.suggestion.
+// Algorithm 1 for one state, as a verified plan: the status, the action, the limited Eq. 36
+// step scaled by the check (stepScale), and the σ and TOM_max one period on (ws.next) and
+// along the horizon, with and without it. Every caller (CLI, GUI, simulator) uses this
+// function. Returns ws.suggestion.
 const Suggestion& suggestAvoidance(const Model& model, const Parameters& parameters,
                                    const State& state, AvoidanceWorkspace& ws);
+// As above, `heldAvoidance` (one per joint) being the part of state.qd that earlier
+// suggestions added (the simulator's closed loop): the Eq. 36 command replaces it.
+const Suggestion& suggestAvoidance(const Model& model, const Parameters& parameters,
+                                   const State& state, const Eigen::VectorXd& heldAvoidance,
+                                   AvoidanceWorkspace& ws);
 
-// The state one period later with the suggestion followed and the task's rates and
-// accelerations held: q + (qd + Δq̇)·Δt, qd + Δq̇, qdd; ξ + ξ̇·Δt + Δξ, ξ̇ + Δξ/Δt; heading
-// + ω_z·Δt; slope, payload and tool wrench unchanged. q and ξ stay within their limits
-// (one the task is already past is not made worse); Δt is parameters.period. `next` must be
-// sized for the model (makeState).
+// The check suggestAvoidance ends with: from the limited step (ws.fullArmStep and
+// `platformStep`), the step scale and everything Suggestion lists after it, ws.next and
+// ws.without. Exposed for the tests; the callers use suggestAvoidance.
+void verifyPlan(const Model& model, const Parameters& parameters, const State& state,
+                const Vec3& platformStep, AvoidanceWorkspace& ws);
+
+// The state one period later with the suggestion followed: q + (qd + Δq̇)·Δt, qd + Δq̇,
+// qdd (the state one period on, once the rate is reached: the task's accelerations); ξ + ξ̇·Δt + Δξ, ξ̇ + Δξ/Δt;
+// heading + ω_z·Δt; slope, payload and tool wrench unchanged. q and ξ stay within their
+// limits (one the task is already past is not made worse); Δt is parameters.period. `next`
+// must be sized for the model (makeState). Applying a suggestion is this function: it gives
+// exactly the state the suggestion predicted.
 void advanceState(const Model& model, const Parameters& parameters, const State& state,
                   const Suggestion& suggestion, State& next);
+
+// The state at `time` (>= one period) along the plan: the first period as advanceState,
+// then the commanded joint rates held (q̈ = 0) and the platform's velocity going on at the
+// state's acceleration ξ̇ within ξ_min … ξ_max; heading + ω_z·t. With jointRates and
+// platformVelocityChange zero it is holding the current command.
+void planStateAt(const Model& model, const Parameters& parameters, const State& state,
+                 const Eigen::VectorXd& jointRates, const Vec3& platformVelocityChange,
+                 double time, State& out);
 
 }  // namespace tipover

@@ -19,8 +19,9 @@ inline constexpr double kPaperCase1DefaultLambda = 0.2;
 // q0 = [π/12, π/2, −2π/3, 0, π/6, 0]): t ∈ [0, 2] s at the 1 ms planning cycle, flat ground,
 // a 1 kg payload at the model's default payload point; the scenario's parameters are
 // `parameters` with k_i = 1e-4, k_m = [0.2, 0.2, 0.6], μ = 0.02, TOM_1 = −10 N·m,
-// TOM_2 = −600 N·m, the scheme, a 1 ms period and the avoidance's joint rates ramping at
-// 2 rad/s² (not in the paper, see docs/theory.md); the limits and the rest are `parameters'`.
+// TOM_2 = −600 N·m, the scheme, a 1 ms period, the platform step on v_x only (case 4) and
+// the avoidance's joint rates ramping at 2 rad/s² (not in the paper, see docs/theory.md);
+// the limits and the rest are `parameters'`.
 //   1: v_x = 0.04 λ t, the arm holds q0;
 //   2: v_x = 0.1 m/s on a 5° slope (facing uphill), the tool follows the circle of radius
 //      5 cm at ω = π/2 rad/s, translated to start where the tool is at q0;
@@ -34,9 +35,8 @@ inline constexpr double kPaperCase1DefaultLambda = 0.2;
 // Not the paper's: the avoidance run from one state (Tipover Studio's "auto-avoid"). The arm
 // holds the state's q, the platform keeps the state's velocity (no acceleration), on the
 // state's slope and heading with its payload and tool wrench, under `parameters` (the
-// scheme, the time step — their period —, the margins, gains and the arm-optimal rate) but
-// for the avoidance's joint rates, which ramp at 2 rad/s² as in the paper's cases. The
-// state's joint rates and accelerations are not part of the task.
+// scheme, the time step — their period —, the margins, gains, limits and the arm-optimal
+// rate). The state's joint rates and accelerations are not part of the task.
 [[nodiscard]] Scenario avoidanceScenario(const Model& model, const Parameters& parameters,
                                          const State& from, double duration);
 

@@ -25,9 +25,22 @@ struct TerrainParameters {
 };
 
 // The paper's schemes (Section V.A): 1 the arm is held, 2 the arm is adjusted by Eq. 36,
-// 3 the arm and then the platform's velocity, as Algorithm 1 orders them.
+// 3 the arm and the platform's velocity together every period (case 4 as the paper ran it;
+// Parameters::sequential gives Algorithm 1's strictly sequential reading).
 enum class AvoidanceScheme { None = 1, ArmAdjustment = 2, ArmAndPlatform = 3 };
 [[nodiscard]] const char* toString(AvoidanceScheme scheme);
+
+// Which components of ξ = [v_x, v_y, ω_z] the avoidance's platform step may change: the case
+// or the drive decides. The model has no drive type yet; the profile's "platform_step" key
+// (or a scenario) sets it. Case 4 of the paper changes v_x only.
+enum class PlatformStepAxes {
+  Forward,        // v_x only (the paper's case 4)
+  ForwardAndYaw,  // v_x and ω_z (a differential drive)
+  All,            // v_x, v_y and ω_z (a holonomic base)
+};
+[[nodiscard]] const char* toString(PlatformStepAxes axes);
+// 1 for each component of ξ the step may change, 0 for the others.
+[[nodiscard]] Vec3 platformStepMask(PlatformStepAxes axes);
 
 inline constexpr double kDefaultJointGain = 1e-4;  // k_i when the profile gives none
 
@@ -37,6 +50,18 @@ struct Parameters {
   Vec3 platformGains = Vec3(0.2, 0.2, 0.6);           // k_m = [k_x, k_y, k_z] (Eq. 36)
   Vec3 platformVelocityMin = Vec3(-0.4, -0.4, -0.8);  // ξ_min: [v_x, v_y, ω_z], m/s and rad/s
   Vec3 platformVelocityMax = Vec3(0.4, 0.4, 0.8);     // ξ_max
+  // The platform's acceleration the avoidance may command, |ξ̇| per component (m/s², m/s²,
+  // rad/s²): 1 m/s² is a tenth of g and a sixth of what a traction coefficient of 0.6 allows;
+  // not from the paper, which gives none (docs/theory.md, "The verified plan").
+  Vec3 platformAccelerationLimit = Vec3(1.0, 1.0, 2.0);
+  PlatformStepAxes platformStepAxes = PlatformStepAxes::ForwardAndYaw;
+  // Scheme 3: false (default) steps the arm and the platform together every period, as the
+  // paper's case 4 ran; true applies Algorithm 1 literally: the platform only once the arm is
+  // optimal (line 9), the arm otherwise.
+  bool sequential = false;
+  // How far the suggestion's check looks ahead, s: 0 checks the one period; H > 0 also holds
+  // the plan's command for H and compares it with holding the current command.
+  double horizon = 0.0;
   TerrainParameters terrain;
   AvoidanceScheme scheme = AvoidanceScheme::ArmAndPlatform;
   double period = 1e-3;  // Δt, s: one control period, the simulator's step (the paper's 1 ms)
@@ -44,10 +69,10 @@ struct Parameters {
   // limited step would lower σ at a rate below armOptimalRate · σ, i.e. by less than this
   // fraction of σ per second (1/s). See docs/theory.md.
   double armOptimalRate = 0.05;
-  // How fast the joint rates the avoidance adds may change in a simulation (rad/s², m/s² for
-  // a prismatic joint): they ramp towards each suggestion instead of stepping to it.
-  // Infinite: they step, as Eq. 36 literally has it (docs/theory.md says why that fails at
-  // 1 kHz).
+  // An option, off (infinite) by default: how fast the joint rates the avoidance adds may
+  // change in a simulation (rad/s², m/s² for a prismatic joint), ramping towards each
+  // suggestion. The suggestion's own check (suggestAvoidance) already keeps each step from
+  // raising TOM_max; the paper has no ramp.
   double avoidanceAccelerationLimit = std::numeric_limits<double>::infinity();
 };
 
@@ -56,8 +81,8 @@ struct Parameters {
 
 // Checks `parameters` against `model`: one finite, non-negative gain per joint, finite
 // non-negative platform gains, ξ_min <= ξ_max, finite TOM_2 < TOM_1, μ >= 0, a positive
-// traction coefficient, a positive finite period, a non-negative arm-optimal rate and a
-// positive acceleration limit. Throws DescriptionError naming the key as the profile and
+// traction coefficient, a positive finite period, a non-negative arm-optimal rate, a
+// positive acceleration limit, positive platform acceleration limits and a finite horizon >= 0. Throws DescriptionError naming the key as the profile and
 // scenario files spell it (joint_gains[2], margins, period, ...).
 void validateParameters(const Model& model, const Parameters& parameters);
 

@@ -1,0 +1,67 @@
+// `tipover suggest` as a user runs it: its next_state, fed to `tipover eval`, gives the
+// predicted numbers; the plan is no worse than next_state_without; bad input is one line.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "support/cli_fixture.hpp"
+
+namespace tipover {
+namespace {
+
+using Json = nlohmann::json;
+using test_support::CliRun;
+
+class SuggestCli : public test_support::CliFixture {
+ protected:
+  std::string example() const {
+    return std::string(TIPOVER_SOURCE_MODELS_DIR) + "/paper-wmm/states/slope5-uphill-pushing.json";
+  }
+};
+
+TEST_F(SuggestCli, NextStateEvaluatesToThePrediction) {
+  for (const std::string scheme : {"2", "3"}) {
+    SCOPED_TRACE("scheme " + scheme);
+    const CliRun result = run("suggest --model paper-wmm --state '" + example() + "' --scheme " + scheme + " --json");
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const Json s = Json::parse(result.out);
+    EXPECT_EQ(s["status"], "avoiding");
+    for (const char* which : {"next_state", "next_state_without"}) {
+      const CliRun eval = run("eval --model paper-wmm --state -", s[which].dump());
+      ASSERT_EQ(eval.exitCode, 0) << eval.err;
+      const Json report = Json::parse(eval.out);
+      const Json& predicted = s[std::string(which) == "next_state" ? "predicted" : "predicted_without"];
+      const double sigma = predicted["sigma"], tomMax = predicted["tom_max"];
+      EXPECT_NEAR(report["sigma"].get<double>(), sigma, 1e-9 * std::abs(sigma)) << which;
+      EXPECT_NEAR(report["tom_max"].get<double>(), tomMax, 1e-9 * std::abs(tomMax)) << which;
+    }
+    EXPECT_LE(s["predicted"]["tom_max"].get<double>(), s["predicted_without"]["tom_max"].get<double>());
+    EXPECT_LE(s["horizon"]["tom_max"].get<double>(), s["horizon"]["tom_max_without"].get<double>());
+    EXPECT_EQ(s["horizon"]["seconds"], 0.2);
+  }
+}
+
+TEST_F(SuggestCli, BadInputIsOneLineNamingTheKey) {
+  const std::string state = "--state '" + example() + "'";
+  const struct {
+    std::string arguments, key;
+  } cases[] = {
+      {"--model paper-wmm " + state + " --horizon 0", "--horizon"},
+      {"--model paper-wmm " + state + " --horizon nan", "--horizon"},
+      {"--model paper-wmm " + state + " --horizon -1", "--horizon"},
+      {"--model paper-wmm " + state + " --scheme 4", "--scheme"},
+      {"--model paper-wmm --state -", "q[1]"},
+  };
+  for (const auto& c : cases) {
+    const CliRun result = run("suggest " + c.arguments, R"({"q": [0, 99, 0, 0, 0, 0]})");
+    EXPECT_EQ(result.exitCode, 2) << c.arguments;
+    EXPECT_NE(result.err.find(c.key), std::string::npos) << result.err;
+    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+    EXPECT_EQ(result.out, "");
+  }
+}
+
+}  // namespace
+}  // namespace tipover
