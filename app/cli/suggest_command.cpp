@@ -6,6 +6,7 @@
 #include <iostream>
 #include <optional>
 
+#include "tipover/app/robot.hpp"
 #include "tipover/core/avoidance.hpp"
 #include "tipover/io/json_io.hpp"
 #include "tipover/io/suggestion_json.hpp"
@@ -114,13 +115,17 @@ std::string suggestionText(const Parameters& parameters, const AvoidanceWorkspac
 
 }  // namespace
 
-int runSuggest(const std::vector<std::string>& args, const RobotLoader& load) {
+int runSuggest(const std::vector<std::string>& args) {
   const SuggestOptions o = parse(args);
   if (o.help) {
     std::cout << kSuggestUsage << kSuggestHelp;
     return 0;
   }
-  const LoadedRobot robot = load(o.model, o.profile, o.packagePaths);
+  RobotRequest request;
+  request.model = o.model;
+  request.profile = o.profile;
+  request.packagePaths = o.packagePaths;
+  const LoadedRobot robot = openRobot(request);
   const State state = readStateFile(robot.model, o.state);
   Parameters parameters = robot.parameters;
   if (o.scheme) parameters.scheme = static_cast<AvoidanceScheme>(*o.scheme);

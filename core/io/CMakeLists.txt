@@ -9,6 +9,9 @@ add_library(tipover_io STATIC
   src/strict_json.cpp
   src/scenario_json.cpp
   src/suggestion_json.cpp
+  src/file_io.cpp
+  src/csv.cpp
+  src/session_json.cpp
 )
 target_include_directories(tipover_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tipover_io

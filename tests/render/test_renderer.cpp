@@ -109,7 +109,7 @@ class RendererTest : public ::testing::Test {
   }
 
   OffscreenContext context_;
-  LoadedRobot robot_ = loadRobot({builtinModelUrdf("paper-wmm"), "", {}});
+  LoadedRobot robot_ = loadRobot({builtinModelUrdf("paper-wmm"), "", {}, {}});
   State state_;
   Workspace ws_;
   MeshLibrary meshes_;
@@ -177,7 +177,7 @@ TEST(SharedModelRendering, HuskyUr5DrawsItsColladaMeshes) {
   OffscreenContext context;
   if (!context.valid()) GTEST_SKIP() << "OSMesa could not create an OpenGL 2.1 context";
 
-  const LoadedRobot robot = loadRobot({urdf.string(), "", {root.string()}});
+  const LoadedRobot robot = loadRobot({urdf.string(), "", {root.string()}, {}});
   const State state = makeState(robot.model);
   Workspace ws = makeWorkspace(robot.model);
   evaluate(robot.model, robot.parameters, state, ws);

@@ -40,7 +40,7 @@ struct CoreRun {
 };
 
 CoreRun simulateHere(int caseNumber, AvoidanceScheme scheme, double lambda = kPaperCase1DefaultLambda) {
-  CoreRun run{loadRobot({builtinModelUrdf("paper-wmm"), "", {}}), {}, {}};
+  CoreRun run{loadRobot({builtinModelUrdf("paper-wmm"), "", {}, {}}), {}, {}};
   run.scenario = paperCase(run.robot.model, run.robot.parameters, caseNumber, scheme, lambda);
   run.simulation = simulate(run.robot.model, run.scenario);
   return run;
@@ -169,7 +169,7 @@ class StudioScenarioTest : public QObject {
 
     // The same run by hand: the arm holds the edited q, ξ stays, scheme 3 at the 1 ms period,
     // no ramp on the avoidance's rates.
-    const LoadedRobot robot = loadRobot({builtinModelUrdf("paper-wmm"), "", {}});
+    const LoadedRobot robot = loadRobot({builtinModelUrdf("paper-wmm"), "", {}, {}});
     Scenario scenario;
     scenario.initial = edited;
     scenario.platform.segments = {{0.0, Vec3(0.1, 0.0, 0.0), Vec3::Zero()}};

@@ -1,5 +1,6 @@
 #include "tipover/widgets/studio_document.hpp"
 
+#include "tipover/app/robot.hpp"
 #include "tipover/io/json_io.hpp"
 #include "tipover/core/paper_cases.hpp"
 #include "tipover/core/simulate.hpp"
@@ -13,15 +14,13 @@ namespace tipover::studio {
 
 namespace {
 
-// The paper robot ships its q0 as states/q0-rest.json; other models start from makeState.
-State initialStateFor(const LoadedRobot& robot) {
-  const std::filesystem::path q0 = std::filesystem::path(robot.urdfPath).parent_path() / "states" / "q0-rest.json";
-  if (std::filesystem::is_regular_file(q0)) {
-    try {
-      return readStateFile(robot.model, q0.string());
-    } catch (const InputError&) {
-      // A q0 file that does not fit this model is ignored: the model's rest state is used.
-    }
+// The app layer's initial state; a q0 file that does not fit this model is ignored (the
+// model's rest state is used) and named in the warnings.
+State initialStateFor(const LoadedRobot& robot, QStringList& problems) {
+  try {
+    return initialState(robot);
+  } catch (const InputError& error) {
+    problems << QString::fromStdString(error.what());
   }
   return makeState(robot.model);
 }
@@ -55,7 +54,9 @@ std::optional<QString> StudioDocument::open(const LoadOptions& options) {
   lastFailure_.reset();
   try {
     auto loaded = std::make_unique<LoadedRobot>(loadRobot(options));
-    State initial = initialStateFor(*loaded);
+    QStringList problems;
+    State initial = initialStateFor(*loaded, problems);
+    initialStateProblems_ = problems;
     // The new robot's parameters, with the scheme and period the user chose.
     Parameters parameters = loaded->parameters;
     parameters.scheme = parameters_.scheme;
@@ -93,6 +94,7 @@ QStringList StudioDocument::warnings() const {
     lines << QString::fromStdString(warning.file + ": " + warning.element + ": " + warning.message);
   }
   for (const std::string& problem : meshes_.problems()) lines << QString::fromStdString(problem);
+  lines << initialStateProblems_;
   return lines;
 }
 
@@ -205,15 +207,14 @@ void StudioDocument::applySuggestion() {
 
 std::optional<QString> StudioDocument::openRobotNamedBy(const ScenarioRobot& named, const std::string& file) {
   if (named.model.empty()) return std::nullopt;
-  std::error_code ignored;
   LoadOptions options;
-  options.urdfPath = std::filesystem::is_regular_file(named.model, ignored) ? named.model : builtinModelUrdf(named.model);
-  if (options.urdfPath.empty()) {
-    return QString::fromStdString(file + ": robot.model: \"" + named.model + "\" is no file and no built-in model");
+  try {
+    options = simulationLoadOptions({}, named, file);
+  } catch (const ModelError& error) {
+    return QString::fromStdString(error.what());
   }
+  std::error_code ignored;
   if (std::filesystem::equivalent(options.urdfPath, loadOptions_.urdfPath, ignored)) return std::nullopt;
-  options.profilePath = named.profile;
-  options.packagePaths = named.packagePaths;
   return open(options);
 }
 

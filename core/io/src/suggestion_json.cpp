@@ -1,7 +1,8 @@
 #include "tipover/io/suggestion_json.hpp"
 
+#include "tipover/io/session_json.hpp"
+
 #include "readable_json.hpp"
-#include "tipover/core/geometry.hpp"
 
 namespace tipover {
 namespace {
@@ -14,27 +15,12 @@ Json array(const Eigen::VectorXd& values) {
 
 Json array(const Vec3& values) { return Json::array({values[0], values[1], values[2]}); }
 
-Json stateValue(const State& state) {
-  Json out;
-  out["q"] = array(state.q);
-  out["qd"] = array(state.qd);
-  out["qdd"] = array(state.qdd);
-  out["platform"] = {{"velocity", array(state.platform.velocity)},
-                     {"acceleration", array(state.platform.acceleration)}};
-  out["slope_deg"] = degrees(state.slope);
-  out["heading_deg"] = degrees(state.heading);
-  out["payload"] = {{"mass", state.payload.mass}, {"com", array(state.payload.com)}};
-  Json wrench = Json::array();
-  for (int k = 0; k < 6; ++k) wrench.push_back(state.toolWrench[k]);
-  out["tool_wrench"] = wrench;
-  return out;
-}
+// A state as the state file spells it (stateJson, the session's writer).
+Json stateValue(const State& state) { return Json::parse(stateJson(state)); }
 
 Json prediction(double sigma, double tomMax) { return {{"sigma", sigma}, {"tom_max", tomMax}}; }
 
 }  // namespace
-
-std::string stateJson(const State& state) { return readableJson(stateValue(state)); }
 
 std::string suggestionJson(const Parameters& parameters, const AvoidanceWorkspace& ws) {
   const Suggestion& s = ws.suggestion;

@@ -180,14 +180,11 @@ std::string profilePathFor(const LoadOptions& options) {
 }  // namespace
 }  // namespace detail
 
-LoadedRobot loadRobot(const LoadOptions& options) {
-  std::vector<LoadWarning> warnings;
-  detail::UrdfRobot robot = detail::readUrdf(options, warnings);
-  std::string profilePath = detail::profilePathFor(options);
-  std::optional<detail::Profile> profile;
-  if (!profilePath.empty()) profile = detail::readProfile(profilePath, robot);
-  detail::RobotBuilder builder(std::move(robot), std::move(profile), warnings);
-  detail::BuiltRobot built = builder.build();
+LoadedRobot detail::buildRobot(UrdfRobot robot, std::optional<Profile> profile,
+                               std::vector<LoadWarning> warnings, const std::string& urdfPath,
+                               std::string profilePath) {
+  RobotBuilder builder(std::move(robot), std::move(profile), warnings);
+  BuiltRobot built = builder.build();
   try {
     LoadedRobot result{Model(std::move(built.model))};
     validateParameters(result.model, built.parameters);
@@ -195,12 +192,27 @@ LoadedRobot loadRobot(const LoadOptions& options) {
     result.description = std::move(built.drawing);
     result.warnings = std::move(warnings);
     result.detected = std::move(built.detected);
-    result.urdfPath = options.urdfPath;
+    result.urdfPath = urdfPath;
     result.profilePath = std::move(profilePath);
     return result;
   } catch (const DescriptionError& error) {
     throw builder.refused(error);
   }
+}
+
+LoadedRobot loadRobot(const LoadOptions& options) {
+  std::vector<LoadWarning> warnings;
+  detail::UrdfRobot robot = detail::readUrdf(options, warnings);
+  std::string profilePath = detail::profilePathFor(options);
+  std::optional<detail::Profile> profile;
+  if (!profilePath.empty()) profile = detail::readProfile(profilePath, robot);
+  std::optional<BasePlateRequest> plate = options.basePlate;
+  if (!plate && profile) plate = profile->basePlate;
+  const std::string onPlate = plate ? detail::standOnPlate(robot, profile, *plate) : std::string();
+  LoadedRobot result = detail::buildRobot(std::move(robot), std::move(profile), std::move(warnings),
+                                          options.urdfPath, std::move(profilePath));
+  if (!onPlate.empty()) result.detected.insert(result.detected.begin(), onPlate);
+  return result;
 }
 
 }  // namespace tipover

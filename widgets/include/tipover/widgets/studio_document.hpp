@@ -50,8 +50,8 @@ class StudioDocument : public QObject {
   // The state live editing returns to: state() in live editing, the state edited before the
   // scenario while one plays.
   [[nodiscard]] const State& editedState() const { return playback_ ? editedState_ : state_; }
-  // The state "Reset to q0" returns to: states/q0-rest.json beside the URDF when present
-  // (the paper robot's q0), else makeState(model).
+  // The state "Reset to q0" returns to: the app layer's initialState() (states/q0-rest.json
+  // beside the URDF when present, the paper robot's q0), else makeState(model).
   [[nodiscard]] const State& initialState() const { return initialState_; }
   [[nodiscard]] const Report& report() const { return workspace_.report; }
   [[nodiscard]] const Suggestion& suggestion() const { return avoidance_.suggestion; }
@@ -147,6 +147,7 @@ class StudioDocument : public QObject {
   State editedState_;
   LoadOptions loadOptions_;
   std::optional<ErrorKind> lastFailure_;
+  QStringList initialStateProblems_;
   State state_;
   State initialState_;
   State next_;

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "tipover/core/errors.hpp"
 #include "tipover/core/evaluate.hpp"
@@ -33,17 +34,8 @@ class InputError : public std::runtime_error {
   std::string key_;
 };
 
-// A state file is one JSON object; every key is optional and an unknown key is an error:
-//   "q", "qd", "qdd"   one number per arm joint, in the model's joint order
-//                      (rad, rad/s, rad/s²; m, m/s, m/s² for a prismatic joint)
-//   "platform"         {"velocity": [v_x, v_y, ω_z], "acceleration": [...]}: the motion of
-//                      O_M, components in frame M (m/s, rad/s; m/s², rad/s²)
-//   "slope_deg"        θ_m, degrees
-//   "heading_deg"      φ_m, degrees; 0 with a positive slope faces uphill
-//   "payload"          {"mass": kg, "com": [x, y, z]}, com in the tool link's frame (m)
-//   "tool_wrench"      [f_x, f_y, f_z, n_x, n_y, n_z]: the environment on the tool, tool link
-//                      frame, about its origin (N, N·m)
-// A key left out is zero, except a payload key, which takes the model's default payload.
+// A state file (docs/state-format.md: its keys, units and frames) for `model`. A key left out
+// is zero, except the payload, which takes the model's default payload.
 // Throws InputError naming `fileName` and the key (q[3], platform.velocity[2], ...) for
 // malformed JSON, an unknown or repeated key, a wrong type or length, a number that is not
 // finite, a joint past its limits or a negative mass.
@@ -68,13 +60,30 @@ struct MassProperties {
 [[nodiscard]] Vec3 rollPitchYaw(const Mat3& rotation);
 
 // `tipover model --json`: mass, com, platform_link, arm_root_link, joints, tool_link, frame_M,
-// frame_R, wheels, polygon, detected, warnings. Poses are {"xyz": [...], "rpy": [...]};
-// an unbounded limit is null. Indented JSON text ending in a newline.
-[[nodiscard]] std::string modelJson(const LoadedRobot& robot);
+// frame_R, wheels, polygon, detected, warnings and initial_state (`initialState`, null when
+// empty). Poses are {"xyz": [...], "rpy": [...]}; an unbounded limit is null. Indented JSON
+// text ending in a newline.
+[[nodiscard]] std::string modelJson(const LoadedRobot& robot, const std::string& initialState = "");
+
+// How a verdict reads: good, caution (Algorithm 1 avoiding), bad, or undefined (the
+// criterion does not apply).
+enum class VerdictLevel { Good, Caution, Bad, Undefined };
+// "good", "caution", "bad", "undefined".
+[[nodiscard]] const char* toString(VerdictLevel level);
+
+// What one criterion says of a report (decided by the app layer, tipover/app/verdicts.hpp):
+// criterion "tom_max", "zmp", ...; verdict a few words ("inside the polygon").
+struct CriterionVerdict {
+  std::string criterion;
+  std::string verdict;
+  VerdictLevel level = VerdictLevel::Undefined;
+};
 
 // `tipover eval`: the report of one evaluation, with each axis of the support polygon as its
-// two contact points (axis i runs from polygon[i] to polygon[(i + 1) % n]). Indented JSON
+// two contact points (axis i runs from polygon[i] to polygon[(i + 1) % n]), and, when given,
+// the criteria's verdicts as "verdicts": [{"criterion", "verdict", "level"}]. Indented JSON
 // text ending in a newline.
-[[nodiscard]] std::string reportJson(const Model& model, const Report& report);
+[[nodiscard]] std::string reportJson(const Model& model, const Report& report,
+                                     const std::vector<CriterionVerdict>& verdicts = {});
 
 }  // namespace tipover

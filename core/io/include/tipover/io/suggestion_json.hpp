@@ -1,5 +1,5 @@
-// `tipover suggest`'s JSON: a state as the state file has it (tipover eval reads it back) and
-// a suggestion with its plan.
+// `tipover suggest`'s JSON: a suggestion with its plan; its states as the state file has
+// them (tipover eval reads them back).
 #pragma once
 
 #include <string>
@@ -10,10 +10,6 @@
 #include "tipover/core/state.hpp"
 
 namespace tipover {
-
-// A state as the state file spells it (json_io.hpp): q, qd, qdd, platform, slope_deg,
-// heading_deg, payload, tool_wrench. Indented JSON text ending in a newline.
-[[nodiscard]] std::string stateJson(const State& state);
 
 // status, status_reason, action, reason, step_scale, the command (joint_rates_change,
 // joint_rates, platform_velocity_change, platform_velocity), next_state and
