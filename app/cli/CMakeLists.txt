@@ -4,6 +4,7 @@ add_executable(tipover
   model_text.cpp
   margins_command.cpp
   fig5_command.cpp
+  suggest_command.cpp
 )
 target_link_libraries(tipover PRIVATE tipover_app)
 target_link_libraries(tipover PRIVATE tipover_warnings)

@@ -22,6 +22,7 @@
 
 #include "fig5_command.hpp"
 #include "margins_command.hpp"
+#include "suggest_command.hpp"
 #include "model_text.hpp"
 #include "tipover/app/robot.hpp"
 #include "tipover/app/verdicts.hpp"
@@ -52,6 +53,7 @@ constexpr std::string_view kMainUsage =
     "  simulate  run one of the paper's cases, or a scenario file, in closed loop with the\n"
     "            tip-over avoidance; print a summary, write every step as CSV\n"
     "  paper     reproduce the paper's Table 3 and the data of its Figs. 5(a) and 6\n"
+    "  suggest   the avoidance suggestion for one state, verified against doing nothing\n"
     "\n"
     "Run 'tipover <command> --help' for its options.\n";
 
@@ -543,7 +545,11 @@ int runMargins(const Options& options) {
 
 int main(int argc, char** argv) {
   try {
-    const Options options = parseOptions(std::vector<std::string>(argv + 1, argv + argc));
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    if (!args.empty() && args[0] == "suggest") {
+      return tipover::runSuggest({args.begin() + 1, args.end()});
+    }
+    const Options options = parseOptions(args);
     if (options.help) {
       printHelp(options);
       return 0;

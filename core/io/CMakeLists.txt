@@ -8,6 +8,7 @@ add_library(tipover_io STATIC
   src/state_json.cpp
   src/strict_json.cpp
   src/scenario_json.cpp
+  src/suggestion_json.cpp
   src/file_io.cpp
   src/csv.cpp
   src/session_json.cpp
