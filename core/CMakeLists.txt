@@ -6,6 +6,10 @@ add_library(tipover_core STATIC
   src/avoidance.cpp
   src/margins.cpp
   src/simulate.cpp
+  src/rate_solver.cpp
+  src/parallel.cpp
+  src/sweep.cpp
+  src/position_ik.cpp
   src/paper_cases.cpp
 )
 target_include_directories(tipover_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

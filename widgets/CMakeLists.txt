@@ -1,9 +1,11 @@
 # The parts of Tipover Studio's window, each its own target, arrows one way:
 #   scene/   tipover_scene    what the 3D view draws, built from a report (no Qt, no GL)
 #   render/  tipover_render   the OpenGL renderer and the meshes it draws (assimp)
+#   picture/ tipover_picture  a map as PNG or SVG (Qt Gui and Svg only), for the CLI
 #   .        tipover_widgets  the Qt panels, views and the main window
 add_subdirectory(scene)
 add_subdirectory(render)
+add_subdirectory(picture)
 
 find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Charts OpenGL OpenGLWidgets Svg)
 

@@ -3,8 +3,11 @@ add_executable(tipover
   main.cpp
   model_text.cpp
   margins_command.cpp
+  sweep_commands.cpp
+  batch_command.cpp
+  progress.cpp
 )
-target_link_libraries(tipover PRIVATE tipover_io)
+target_link_libraries(tipover PRIVATE tipover_io tipover_picture)
 target_link_libraries(tipover PRIVATE tipover_warnings)
 install(TARGETS tipover RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 tipover_man_page(tipover SUBCOMMANDS

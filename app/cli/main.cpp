@@ -6,6 +6,8 @@
 //   tipover simulate (--case N --scheme K [--lambda L] | --scenario FILE|-) [--model ...]
 //                    [--csv PATH] [--json]
 //   tipover paper    table3 [--json] | fig5a [--csv PATH] | fig6 [--csv PATH]  [--model ...]
+//   tipover map      --spec FILE [--csv PATH] [--png PATH] [--svg PATH] [--shard I/N --out PART]
+//   tipover batch    --scenarios LIST [--shard I/N] [--out PATH]   (and 'map merge', 'batch merge')
 // Exit codes: 0 success, 2 bad usage or an unusable input file, 1 an unexpected failure.
 #include <charconv>
 #include <chrono>
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "margins_command.hpp"
+#include "sweep_commands.hpp"
 #include "model_text.hpp"
 #include "tipover/core/evaluate.hpp"
 #include "tipover/io/json_io.hpp"
@@ -47,6 +50,9 @@ constexpr std::string_view kMainUsage =
     "  simulate  run one of the paper's cases, or a scenario file, in closed loop with the\n"
     "            tip-over avoidance; print a summary, write every step as CSV\n"
     "  paper     reproduce the paper's Table 3 and the data of its Figs. 5(a) and 6\n"
+    "  map       stability maps: sweep a state over one or two parameters (CSV, PNG, SVG),\n"
+    "            in shards, merged\n"
+    "  batch     simulate a list of scenarios, one JSON line each, in shards, merged\n"
     "\n"
     "Run 'tipover <command> --help' for its options.\n";
 
@@ -557,8 +563,29 @@ int runMargins(const Options& options) {
 
 }  // namespace
 
+// map and batch parse their own options (sweep_commands.hpp).
+int runSweepCommand(const std::vector<std::string>& args) {
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  const bool isMap = args[0] == "map";
+  for (const std::string& arg : rest) {
+    if (arg != "--help" && arg != "-h") continue;
+    std::cout << (isMap ? tipover::mapHelp() : tipover::batchHelp());
+    return 0;
+  }
+  const tipover::RobotLoader load = [](const tipover::ScenarioRobot& named) {
+    return loadForSimulation(Options{}, named);
+  };
+  try {
+    return isMap ? tipover::runMapCommand(rest, load) : tipover::runBatchCommand(rest, load);
+  } catch (const tipover::UsageProblem& problem) {
+    throw UsageError(problem.problem, problem.usage);
+  }
+}
+
 int main(int argc, char** argv) {
   try {
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    if (!args.empty() && (args[0] == "map" || args[0] == "batch")) return runSweepCommand(args);
     const Options options = parseOptions(std::vector<std::string>(argv + 1, argv + argc));
     if (options.help) {
       printHelp(options);

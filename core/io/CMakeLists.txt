@@ -8,6 +8,11 @@ add_library(tipover_io STATIC
   src/state_json.cpp
   src/strict_json.cpp
   src/scenario_json.cpp
+  src/map_spec_json.cpp
+  src/map_json.cpp
+  src/map_parts.cpp
+  src/parts.cpp
+  src/batch_json.cpp
 )
 target_include_directories(tipover_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tipover_io

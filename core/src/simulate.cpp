@@ -1,18 +1,17 @@
 #include "tipover/core/simulate.hpp"
 
-#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "tipover/core/rate_solver.hpp"
+
 namespace tipover {
 namespace {
 
 constexpr long kMaxSteps = 10'000'000;
-
-using PositionJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic>;
 
 std::string indexed(const std::string& name, std::size_t index) {
   return name + "[" + std::to_string(index) + "]";
@@ -76,49 +75,6 @@ class JointTrajectory {
  private:
   const Eigen::VectorXd& initial_;
   const ArmTask& task_;
-};
-
-// Damped least squares with a preferred rate and box bounds: minimizes
-// |J u − v|² + λ² |u − preferred|² over the joints not held at a bound; a joint whose solution
-// passes its bound is held there and the others are solved again.
-class RateSolver {
- public:
-  explicit RateSolver(int joints) : free_(joints) {}
-
-  void solve(const PositionJacobian& jacobian, const Vec3& velocity, double damping,
-             const Eigen::VectorXd& preferred, const Eigen::VectorXd& lower,
-             const Eigen::VectorXd& upper, Eigen::VectorXd& rates) {
-    const int n = static_cast<int>(preferred.size());
-    free_.setOnes();
-    rates = preferred.cwiseMax(lower).cwiseMin(upper);
-    for (int pass = 0; pass <= n; ++pass) {
-      Mat3 normal = damping * damping * Mat3::Identity();
-      Vec3 residual = velocity;
-      for (int i = 0; i < n; ++i) {
-        if (free_[i] != 0.0) {
-          normal.noalias() += jacobian.col(i) * jacobian.col(i).transpose();
-          residual -= jacobian.col(i) * preferred[i];
-        } else {
-          residual -= jacobian.col(i) * rates[i];
-        }
-      }
-      const Vec3 multiplier = normal.ldlt().solve(residual);
-      bool clamped = false;
-      for (int i = 0; i < n; ++i) {
-        if (free_[i] == 0.0) continue;
-        rates[i] = preferred[i] + jacobian.col(i).dot(multiplier);
-        if (rates[i] < lower[i] || rates[i] > upper[i]) {
-          rates[i] = std::clamp(rates[i], lower[i], upper[i]);
-          free_[i] = 0.0;
-          clamped = true;
-        }
-      }
-      if (!clamped) return;
-    }
-  }
-
- private:
-  Eigen::VectorXd free_;  // 1 for a joint still solved for, 0 for one held at a bound
 };
 
 // The closed loop of one scenario; every buffer is sized in the constructor.

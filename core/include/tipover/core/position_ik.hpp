@@ -1,0 +1,47 @@
+// Position inverse kinematics of the tool link's origin, for one target at a time (a map's
+// tool axes): damped least squares iterated from a start configuration, the arm's redundancy
+// resolved by a pull towards that start in the task's null space (until the tool is within
+// pullRadius of the target), joints kept within their position limits. Deterministic: the answer depends only on the start and the target.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "tipover/core/evaluate.hpp"
+#include "tipover/core/model.hpp"
+#include "tipover/core/rate_solver.hpp"
+#include "tipover/core/state.hpp"
+
+namespace tipover {
+
+struct PositionIkOptions {
+  double tolerance = 1e-6;    // m: converged when |target − tool| is below it
+  int maxIterations = 200;    // then the target counts as unreachable
+  double damping = 0.01;      // λ of the damped least squares, m per rad
+  double maxStep = 0.05;      // m: the largest move of the tool asked for in one iteration
+  double startPull = 0.2;     // per iteration: how strongly the joints return towards the start
+  // The pull stops within this distance of the target (m): with it, the damping would leave
+  // a small offset; without it the last iterations converge to the tolerance.
+  double pullRadius = 1e-3;
+};
+
+// Buffers of solvePositionIk, sized once for a model.
+struct PositionIkWorkspace {
+  explicit PositionIkWorkspace(const Model& model);
+  Workspace evaluation;
+  State probe;
+  RateSolver solver;
+  PositionJacobian jacobian;
+  Eigen::VectorXd step, preferred, lower, upper;
+};
+
+// The tool link origin in frame R (origin O_R, axes parallel to M) at joint positions q.
+[[nodiscard]] Vec3 toolPositionInR(const Model& model, const Eigen::VectorXd& q,
+                                   PositionIkWorkspace& ws);
+
+// Joint positions, from `start` (within the limits), that put the tool link's origin at
+// `target` (frame R). Writes them to `q` and returns true when |target − tool| < tolerance;
+// false (q the last iterate) when the target is out of reach within the limits.
+bool solvePositionIk(const Model& model, const Eigen::VectorXd& start, const Vec3& target,
+                     const PositionIkOptions& options, PositionIkWorkspace& ws, Eigen::VectorXd& q);
+
+}  // namespace tipover

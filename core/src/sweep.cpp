@@ -1,0 +1,196 @@
+#include "tipover/core/sweep.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace tipover {
+namespace {
+
+bool isToolAxis(SweepParameter parameter) {
+  return parameter == SweepParameter::ToolX || parameter == SweepParameter::ToolY ||
+         parameter == SweepParameter::ToolZ;
+}
+
+// Sets one non-tool parameter of `state`.
+void setParameter(const SweepAxis& axis, double value, State& state) {
+  switch (axis.parameter) {
+    case SweepParameter::JointPosition: state.q[axis.joint] = value; break;
+    case SweepParameter::PayloadMass: state.payload.mass = value; break;
+    case SweepParameter::Slope: state.slope = value; break;
+    case SweepParameter::Heading: state.heading = value; break;
+    case SweepParameter::Speed: state.platform.velocity.x() = value; break;
+    case SweepParameter::Acceleration: state.platform.acceleration.x() = value; break;
+    case SweepParameter::LateralAcceleration: state.platform.acceleration.y() = value; break;
+    case SweepParameter::YawRate: state.platform.velocity.z() = value; break;
+    case SweepParameter::ToolX:
+    case SweepParameter::ToolY:
+    case SweepParameter::ToolZ: break;
+  }
+}
+
+int toolCoordinate(SweepParameter parameter) {
+  return parameter == SweepParameter::ToolX ? 0 : parameter == SweepParameter::ToolY ? 1 : 2;
+}
+
+void clearCell(SweepResult& result, Eigen::Index c) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto s = static_cast<std::size_t>(c);
+  result.reached[s] = 0;
+  result.tomMax[s] = result.sigma[s] = result.torqueRatio[s] = nan;
+  result.tomMaxAxis[s] = result.torqueJoint[s] = -1;
+  result.status[s] = TipOverStatus::Safe;
+  result.torque.col(c).setConstant(nan);
+  result.marginChange.col(c).setConstant(nan);
+  result.marginStatus.col(c).setConstant(static_cast<int>(MarginStatus::Undefined));
+}
+
+void storeTorques(const Model& model, const Workspace& ws, SweepResult& result, Eigen::Index c) {
+  const auto s = static_cast<std::size_t>(c);
+  result.torqueRatio[s] = 0.0;
+  result.torqueJoint[s] = -1;
+  for (int i = 0; i < model.jointCount(); ++i) {
+    const ArmJoint& joint = model.joints[static_cast<std::size_t>(i)];
+    const auto body = static_cast<std::size_t>(i + 1);
+    // Body i+1's joint frame has z along the joint axis: the actuator's share of the wrench.
+    const double torque = joint.type == JointType::Revolute ? ws.jointMoment[body].z()
+                                                            : ws.jointForce[body].z();
+    result.torque(i, c) = torque;
+    if (!std::isfinite(joint.effortLimit) || joint.effortLimit <= 0.0) continue;
+    const double ratio = std::abs(torque) / joint.effortLimit;
+    if (ratio > result.torqueRatio[s]) {
+      result.torqueRatio[s] = ratio;
+      result.torqueJoint[s] = i;
+    }
+  }
+}
+
+void storeMargins(const Margins& margins, SweepResult& result, Eigen::Index c) {
+  for (int m = 0; m < kCellMarginCount; ++m) {
+    const MarginSet& set = cellMargin(margins, m);
+    for (int t = 0; t < kMarginThresholdCount; ++t) {
+      const Margin& margin = set[static_cast<std::size_t>(t)];
+      const int row = kMarginThresholdCount * m + t;
+      result.marginStatus(row, c) = static_cast<int>(margin.status);
+      result.marginChange(row, c) = margin.status == MarginStatus::Bounded
+                                        ? margin.change
+                                        : std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+}
+
+}  // namespace
+
+long cellCount(const SweepSpec& spec) {
+  long cells = 1;
+  for (const SweepAxis& axis : spec.axes) cells *= static_cast<long>(axis.values.size());
+  return spec.axes.empty() ? 0 : cells;
+}
+
+bool hasToolAxis(const SweepSpec& spec) {
+  for (const SweepAxis& axis : spec.axes)
+    if (isToolAxis(axis.parameter)) return true;
+  return false;
+}
+
+const MarginSet& cellMargin(const Margins& margins, int index) {
+  const MarginSet* sets[kCellMarginCount] = {
+      &margins.payloadMass,       &margins.toolForce,         &margins.accelerationForward,
+      &margins.accelerationBackward, &margins.accelerationLeft, &margins.accelerationRight,
+      &margins.yawRateLeft,       &margins.yawRateRight,      &margins.slopeAtHeading,
+      &margins.worstSlope};
+  return *sets[index];
+}
+
+SweepResult makeSweepResult(int joints, bool margins, long first, long count) {
+  SweepResult result;
+  result.first = first;
+  result.count = count;
+  const auto cells = static_cast<std::size_t>(count);
+  const int n = joints;
+  result.reached.assign(cells, 0);
+  result.tomMax.assign(cells, 0.0);
+  result.sigma.assign(cells, 0.0);
+  result.tomMaxAxis.assign(cells, -1);
+  result.status.assign(cells, TipOverStatus::Safe);
+  result.q.setZero(n, count);
+  result.torque.setZero(n, count);
+  result.torqueRatio.assign(cells, 0.0);
+  result.torqueJoint.assign(cells, -1);
+  const int marginRows = margins ? kCellMarginCount * kMarginThresholdCount : 0;
+  result.marginChange.setZero(marginRows, count);
+  result.marginStatus.setZero(marginRows, count);
+  return result;
+}
+
+SweepWorkspace::SweepWorkspace(const Model& model, const SweepSpec& spec)
+    : evaluation(makeWorkspace(model)),
+      margins(makeMarginWorkspace(model, spec.marginOptions)),
+      ik(model),
+      state(spec.base) {
+  if (spec.base.q.size() != model.jointCount())
+    throw std::invalid_argument("base state: sized for another model");
+  baseTool = toolPositionInR(model, spec.base.q, ik);
+}
+
+bool cellState(const Model& model, const SweepSpec& spec, long cell, SweepWorkspace& ws,
+               State& state) {
+  state = spec.base;
+  Vec3 target = ws.baseTool;
+  long rest = cell;
+  for (const SweepAxis& axis : spec.axes) {
+    const long size = static_cast<long>(axis.values.size());
+    const double value = axis.values[static_cast<std::size_t>(rest % size)];
+    rest /= size;
+    if (isToolAxis(axis.parameter)) {
+      target[toolCoordinate(axis.parameter)] = value;
+    } else {
+      setParameter(axis, value, state);
+    }
+  }
+  if (!hasToolAxis(spec)) return true;
+  return solvePositionIk(model, spec.base.q, target, spec.ik, ws.ik, state.q);
+}
+
+void computeCell(const Model& model, const SweepSpec& spec, long cell, SweepWorkspace& ws,
+                 SweepResult& result) {
+  const Eigen::Index c = cell - result.first;
+  const auto s = static_cast<std::size_t>(c);
+  const bool reached = cellState(model, spec, cell, ws, ws.state);
+  result.q.col(c) = ws.state.q;
+  if (!reached) {
+    clearCell(result, c);
+    return;
+  }
+  validateState(model, ws.state);
+  const Report& report = evaluate(model, ws.state, ws.evaluation);
+  result.reached[s] = 1;
+  result.tomMax[s] = report.tomMax;
+  result.tomMaxAxis[s] = report.tomMaxAxis;
+  result.status[s] = report.status;
+  result.sigma[s] = report.sigma;
+  storeTorques(model, ws.evaluation, result, c);
+  if (spec.margins) storeMargins(computeMargins(model, ws.state, spec.marginOptions, ws.margins), result, c);
+}
+
+bool runSweep(const Model& model, const SweepSpec& spec, int workers, SweepResult& result,
+              RunControl* control) {
+  const int count = workerCount(workers, result.count);
+  std::vector<SweepWorkspace> workspaces;
+  workspaces.reserve(static_cast<std::size_t>(count));
+  for (int w = 0; w < count; ++w) workspaces.emplace_back(model, spec);
+  const auto body = [&](int worker, long item) {
+    computeCell(model, spec, result.first + item, workspaces[static_cast<std::size_t>(worker)], result);
+  };
+  return parallelFor(result.count, count, body, control);
+}
+
+CellRange shardRange(long cells, int index, int shards) {
+  if (shards <= 0 || index < 0 || index >= shards)
+    throw std::invalid_argument("shard: needs 0 <= I < N");
+  const long first = cells * index / shards;
+  const long last = cells * (index + 1) / shards;
+  return {first, last - first};
+}
+
+}  // namespace tipover

@@ -1,0 +1,11 @@
+# tipover_picture: a map's heat map (or curve) as PNG or SVG, drawn with QPainter. Links only
+# Qt6::Gui and Qt6::Svg, so that the CLI can draw without the widgets.
+find_package(Qt6 6.2 REQUIRED COMPONENTS Gui Svg)
+
+add_library(tipover_picture STATIC
+  include/tipover/picture/heat_map.hpp
+  src/heat_map.cpp
+  src/heat_map_parts.cpp
+)
+target_include_directories(tipover_picture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(tipover_picture PRIVATE Qt6::Gui Qt6::Svg tipover_warnings)
