@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace tipover {
 namespace {
@@ -162,7 +163,6 @@ void computeCell(const Model& model, const SweepSpec& spec, long cell, SweepWork
     clearCell(result, c);
     return;
   }
-  validateState(model, ws.state);
   const Report& report = evaluate(model, ws.state, ws.evaluation);
   result.reached[s] = 1;
   result.tomMax[s] = report.tomMax;
@@ -173,8 +173,31 @@ void computeCell(const Model& model, const SweepSpec& spec, long cell, SweepWork
   if (spec.margins) storeMargins(computeMargins(model, ws.state, spec.marginOptions, ws.margins), result, c);
 }
 
+void validateSweep(const Model& model, const SweepSpec& spec) {
+  validateState(model, spec.base);
+  if (spec.axes.empty() || spec.axes.size() > 2) throw std::invalid_argument("axes: one or two");
+  for (std::size_t a = 0; a < spec.axes.size(); ++a) {
+    const SweepAxis& axis = spec.axes[a];
+    const std::string name = "axes[" + std::to_string(a) + "]";
+    if (axis.values.empty()) throw std::invalid_argument(name + ": no values");
+    if (axis.parameter == SweepParameter::JointPosition && (axis.joint < 0 || axis.joint >= model.jointCount()))
+      throw std::invalid_argument(name + ": no such joint");
+    // Each parameter enters the state alone, so its two ends bound every cell's value.
+    for (const double value : {axis.values.front(), axis.values.back()}) {
+      State state = spec.base;
+      setParameter(axis, value, state);
+      try {
+        validateState(model, state);
+      } catch (const std::invalid_argument& error) {
+        throw std::invalid_argument(name + ": " + error.what());
+      }
+    }
+  }
+}
+
 bool runSweep(const Model& model, const SweepSpec& spec, int workers, SweepResult& result,
               RunControl* control) {
+  validateSweep(model, spec);
   const int count = workerCount(workers, result.count);
   std::vector<SweepWorkspace> workspaces;
   workspaces.reserve(static_cast<std::size_t>(count));

@@ -9,6 +9,7 @@ tipover_add_test(test_avoidance SOURCES test_avoidance.cpp LIBS tipover_core tip
 tipover_add_test(test_simulate SOURCES test_simulate.cpp LIBS tipover_core tipover_allocation_counter)
 tipover_add_test(test_margins SOURCES test_margins.cpp LIBS tipover_core tipover_allocation_counter)
 tipover_add_test(test_table3_pinned SOURCES test_table3_pinned.cpp LIBS tipover_core)
+tipover_add_test(test_sweep SOURCES test_sweep.cpp LIBS tipover_core tipover_allocation_counter)
 
 # Our Newton–Euler against orocos KDL's, where KDL is installed.
 if(TARGET tipover_kdl_arm)

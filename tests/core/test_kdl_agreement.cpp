@@ -15,7 +15,9 @@
 
 #include "support/kdl_arm.hpp"
 #include "support/random_model.hpp"
+#include "support/reference.hpp"
 #include "tipover/core/evaluate.hpp"
+#include "tipover/core/sweep.hpp"
 #include "tipover/loader/loader.hpp"
 
 namespace tipover {
@@ -102,6 +104,32 @@ TEST(KdlAgreement, RandomArmsOnAStaticPlatform) {
     const Model model = test::randomModel(rng);
     expectAgreement(model, test::randomMovingState(model, rng),
                     "random arm, trial " + std::to_string(trial));
+  }
+}
+
+// A map's joint torques (sweep.hpp) are KDL's, cell by cell, along the payload and the slope.
+TEST(KdlAgreement, MapCellTorques) {
+  const std::string urdf = builtinModelUrdf("paper-wmm");
+  ASSERT_FALSE(urdf.empty()) << "the built-in model paper-wmm was not found";
+  LoadOptions options;
+  options.urdfPath = urdf;
+  const Model model = loadRobot(options).model;
+  test::Rng rng(1010);
+  for (int trial = 0; trial < 20; ++trial) {
+    SweepSpec spec;
+    spec.base = test::randomMovingState(model, rng);
+    spec.base.platform = PlatformMotion{};
+    spec.axes = {{SweepParameter::PayloadMass, -1, {0.0, 4.0, 15.0}},
+                 {SweepParameter::Slope, -1, {0.0, 0.2, 0.5}}};
+    SweepResult result = makeSweepResult(model.jointCount(), false, 0, cellCount(spec));
+    ASSERT_TRUE(runSweep(model, spec, 1, result));
+    SweepWorkspace ws(model, spec);
+    for (long c = 0; c < result.count; ++c) {
+      ASSERT_TRUE(cellState(model, spec, c, ws, ws.state));
+      const KdlResult kdl = kdlInverseDynamics(model, ws.state, test::gravityInM(ws.state.slope, ws.state.heading));
+      expectRelativelyClose(kdl.jointTorques, result.torque.col(c),
+                            "trial " + std::to_string(trial) + ", cell " + std::to_string(c));
+    }
   }
 }
 

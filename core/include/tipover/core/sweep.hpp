@@ -90,12 +90,17 @@ struct SweepWorkspace {
 bool cellState(const Model& model, const SweepSpec& spec, long cell, SweepWorkspace& ws,
                State& state);
 
-// Computes cell k into column k − result.first of `result`.
+// Computes cell k into column k − result.first of `result`; the spec must pass validateSweep.
 void computeCell(const Model& model, const SweepSpec& spec, long cell, SweepWorkspace& ws,
                  SweepResult& result);
 
+// Checks the spec against the model: the base state is valid, one or two axes, and every
+// value of every axis keeps the state valid (joint limits, a payload mass >= 0). Throws
+// std::invalid_argument naming the axis.
+void validateSweep(const Model& model, const SweepSpec& spec);
+
 // Every cell of `result`'s block on `workers` threads (0: one per hardware thread), each with
-// its own workspace. False when `control` cancelled the run.
+// its own workspace, after validateSweep. False when `control` cancelled the run.
 bool runSweep(const Model& model, const SweepSpec& spec, int workers, SweepResult& result,
               RunControl* control = nullptr);
 
