@@ -7,5 +7,6 @@ add_executable(tipover-bench
   bench_avoidance.cpp
   bench_margins.cpp
   bench_simulate.cpp
+  bench_sweep.cpp
 )
 target_link_libraries(tipover-bench PRIVATE tipover_test_support tipover_kdl_arm benchmark::benchmark tipover_warnings)
