@@ -16,7 +16,8 @@ constexpr double kDegree = std::numbers::pi / 180.0;
 
 std::vector<double> range(double from, double to, int count) {
   std::vector<double> values(static_cast<std::size_t>(count));
-  for (int k = 0; k < count; ++k) values[static_cast<std::size_t>(k)] = from + (to - from) * k / (count - 1);
+  for (int k = 0; k < count; ++k)
+    values[static_cast<std::size_t>(k)] = from + (to - from) * k / (count - 1);
   return values;
 }
 
@@ -29,16 +30,17 @@ tipover::State q0(const tipover::Model& model) {
 
 void runMap(benchmark::State& bench, const tipover::SweepSpec& spec) {
   const tipover::Model& model = tipover::test_support::paperRobot();
-  tipover::SweepResult result = tipover::makeSweepResult(model.jointCount(), false, 0, tipover::cellCount(spec));
+  tipover::SweepResult result =
+      tipover::makeSweepResult(model.jointCount(), false, 0, tipover::cellCount(spec));
   const int workers = static_cast<int>(bench.range(0));
   for (auto _ : bench) {
     benchmark::DoNotOptimize(tipover::runSweep(model, spec, workers, result));
     benchmark::ClobberMemory();
   }
   bench.counters["workers"] = tipover::workerCount(workers, result.count);
-  bench.counters["per_cell_ns"] = benchmark::Counter(static_cast<double>(result.count),
-                                                     benchmark::Counter::kIsIterationInvariantRate |
-                                                         benchmark::Counter::kInvert);
+  bench.counters["per_cell_ns"] = benchmark::Counter(
+      static_cast<double>(result.count),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void BM_Map100x100PayloadSlope(benchmark::State& bench) {

@@ -52,11 +52,13 @@ int runBatch(const SweepOptions& options, const RobotLoader& load) {
     const auto s = static_cast<std::size_t>(item);
     const Scenario& scenario = work.scenarios[s];
     const SimulationSummary summary = simulate(*work.models[s], scenario).summary;
-    lines[s] = batchSummaryLine(range.first + item, entries[static_cast<std::size_t>(range.first + item)].written,
+    lines[s] = batchSummaryLine(range.first + item,
+                                entries[static_cast<std::size_t>(range.first + item)].written,
                                 scenario, summary);
   };
   parallelFor(range.count, workerCount(options.threads, range.count), body, &control);
-  const std::string text = batchPartJsonl(batchFingerprint(listText, texts), shard, items, range.first, lines);
+  const std::string text =
+      batchPartJsonl(batchFingerprint(listText, texts), shard, items, range.first, lines);
   if (options.out.empty()) {
     std::cout << text;
   } else {

@@ -29,25 +29,36 @@ SweepOptions parseSweepOptions(const std::vector<std::string>& args, const char*
   };
   for (; i < args.size(); ++i) {
     const std::string& arg = args[i];
-    if (arg == "--quiet") options.quiet = true;
-    else if (arg == inputOption) options.input = value(arg);
-    else if (arg == "--csv") options.csv = value(arg);
-    else if (arg == "--png") options.png = value(arg);
-    else if (arg == "--svg") options.svg = value(arg);
-    else if (arg == "--out") options.out = value(arg);
-    else if (arg == "--shard") options.shard = parseShard(value(arg), "--shard");
+    if (arg == "--quiet")
+      options.quiet = true;
+    else if (arg == inputOption)
+      options.input = value(arg);
+    else if (arg == "--csv")
+      options.csv = value(arg);
+    else if (arg == "--png")
+      options.png = value(arg);
+    else if (arg == "--svg")
+      options.svg = value(arg);
+    else if (arg == "--out")
+      options.out = value(arg);
+    else if (arg == "--shard")
+      options.shard = parseShard(value(arg), "--shard");
     else if (arg == "--threads") {
       const std::string text = value(arg);
-      if (text.empty() || text.size() > 4 || text.find_first_not_of("0123456789") != std::string::npos)
+      if (text.empty() || text.size() > 4 ||
+          text.find_first_not_of("0123456789") != std::string::npos)
         throw UsageProblem{"--threads: '" + text + "' is not a whole number", usage};
       options.threads = std::stoi(text);
-    } else if (options.merge && arg.rfind("-", 0) != 0) options.parts.push_back(arg);
-    else throw UsageProblem{"unknown argument '" + arg + "'", usage};
+    } else if (options.merge && arg.rfind("-", 0) != 0)
+      options.parts.push_back(arg);
+    else
+      throw UsageProblem{"unknown argument '" + arg + "'", usage};
   }
   if (options.merge && options.parts.empty()) throw UsageProblem{"merge: no parts given", usage};
   if (options.merge && (!options.input.empty() || options.shard))
     throw UsageProblem{std::string("merge takes parts, not ") + inputOption + " or --shard", usage};
-  if (!options.merge && options.input.empty()) throw UsageProblem{std::string(inputOption) + " is required", usage};
+  if (!options.merge && options.input.empty())
+    throw UsageProblem{std::string(inputOption) + " is required", usage};
   return options;
 }
 
@@ -88,14 +99,19 @@ HeatMap heatMapOf(const MapLayout& layout, const SweepResult& result) {
     map.marked = map.marked && std::isfinite(map.markY);
   }
   map.markLabel = "base state";
-  const auto level = [](double v) { char t[32]; std::snprintf(t, sizeof t, "%g", v); return std::string(t); };
+  const auto level = [](double v) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%g", v);
+    return std::string(t);
+  };
   map.levels = {{layout.tom2, "TOM_2 = " + level(layout.tom2) + " N·m (avoidance)"},
                 {layout.tom1, "TOM_1 = " + level(layout.tom1) + " N·m (stop)"},
                 {0.0, "0 (tipping)"}};
   return map;
 }
 
-void writeMapOutputs(const SweepOptions& options, const MapLayout& layout, const SweepResult& result) {
+void writeMapOutputs(const SweepOptions& options, const MapLayout& layout,
+                     const SweepResult& result) {
   // Everything is made before anything is written, and each file is written atomically.
   const std::string csv = options.csv.empty() ? "" : mapCsv(layout, result);
   const std::string png = options.png.empty() ? "" : heatMapPng(heatMapOf(layout, result));
@@ -127,18 +143,21 @@ int runMap(const SweepOptions& options, const RobotLoader& load) {
   const std::string text = readInputFile(options.input);
   const ScenarioRobot robotName = parseMapRobot(text, options.input);
   const LoadedRobot robot = load(robotName);
-  const MapSpec spec = parseMapSpec(robot.model, robot.model.name.empty() ? robotName.model : robot.model.name,
-                                    text, options.input);
+  const MapSpec spec =
+      parseMapSpec(robot.model, robot.model.name.empty() ? robotName.model : robot.model.name, text,
+                   options.input);
   const Shard shard = options.shard.value_or(Shard{});
   const CellRange range = shardRange(cellCount(spec.sweep), shard.index, shard.count);
-  SweepResult result = makeSweepResult(robot.model.jointCount(), spec.sweep.margins, range.first, range.count);
+  SweepResult result =
+      makeSweepResult(robot.model.jointCount(), spec.sweep.margins, range.first, range.count);
   ProgressBar bar("cells", options.quiet);
   RunControl control;
   control.progress = [&bar](long done, long total) { bar.update(done, total); };
   const auto start = std::chrono::steady_clock::now();
   runSweep(robot.model, spec.sweep, options.threads, result, &control);
   const double elapsed = seconds(start);
-  if (!options.out.empty()) writeFileAtomically(options.out, mapPartJsonl(spec.layout, shard, result));
+  if (!options.out.empty())
+    writeFileAtomically(options.out, mapPartJsonl(spec.layout, shard, result));
   if (!options.shard) writeMapOutputs(options, spec.layout, result);
   char timing[96];
   std::snprintf(timing, sizeof timing, "computed in %.3f s (%.2f µs per cell)\n", elapsed,
@@ -159,9 +178,12 @@ int mergeMap(const SweepOptions& options) {
 int runMapCommand(const std::vector<std::string>& args, const RobotLoader& load) {
   const SweepOptions options = parseSweepOptions(args, "--spec", kMapUsage);
   if (options.shard && (!options.csv.empty() || !options.png.empty() || !options.svg.empty()))
-    throw UsageProblem{"--shard writes a part (--out); merge the parts for --csv, --png, --svg", kMapUsage};
-  if (options.shard && options.out.empty()) throw UsageProblem{"--shard needs --out PART.jsonl", kMapUsage};
-  if (options.merge && !options.out.empty()) throw UsageProblem{"merge writes --csv, --png, --svg, not --out", kMapUsage};
+    throw UsageProblem{"--shard writes a part (--out); merge the parts for --csv, --png, --svg",
+                       kMapUsage};
+  if (options.shard && options.out.empty())
+    throw UsageProblem{"--shard needs --out PART.jsonl", kMapUsage};
+  if (options.merge && !options.out.empty())
+    throw UsageProblem{"merge writes --csv, --png, --svg, not --out", kMapUsage};
   return options.merge ? mergeMap(options) : runMap(options, load);
 }
 

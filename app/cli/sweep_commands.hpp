@@ -18,7 +18,8 @@ namespace tipover {
 using RobotLoader = std::function<LoadedRobot(const ScenarioRobot&)>;
 
 inline constexpr std::string_view kMapUsage =
-    "Usage: tipover map --spec FILE [--csv PATH] [--png PATH] [--svg PATH] [--threads N] [--quiet]\n"
+    "Usage: tipover map --spec FILE [--csv PATH] [--png PATH] [--svg PATH] [--threads N] "
+    "[--quiet]\n"
     "       tipover map --spec FILE --shard I/N --out PART.jsonl [--threads N] [--quiet]\n"
     "       tipover map merge PART.jsonl... [--csv PATH] [--png PATH] [--svg PATH]\n";
 inline constexpr std::string_view kBatchUsage =
@@ -47,7 +48,7 @@ struct SweepOptions {
   std::string input;               // --spec or --scenarios
   std::string csv, png, svg, out;
   std::optional<Shard> shard;
-  int threads = 0;                 // 0: one per hardware thread
+  int threads = 0;  // 0: one per hardware thread
   bool quiet = false;
 };
 [[nodiscard]] SweepOptions parseSweepOptions(const std::vector<std::string>& args,

@@ -21,7 +21,8 @@ Vec3 toolPositionInR(const Model& model, const Eigen::VectorXd& q, PositionIkWor
 }
 
 bool solvePositionIk(const Model& model, const Eigen::VectorXd& start, const Vec3& target,
-                     const PositionIkOptions& options, PositionIkWorkspace& ws, Eigen::VectorXd& q) {
+                     const PositionIkOptions& options, PositionIkWorkspace& ws,
+                     Eigen::VectorXd& q) {
   q = start;
   for (int iteration = 0; iteration <= options.maxIterations; ++iteration) {
     Vec3 error = target - toolPositionInR(model, q, ws);

@@ -16,17 +16,34 @@ bool isToolAxis(SweepParameter parameter) {
 // Sets one non-tool parameter of `state`.
 void setParameter(const SweepAxis& axis, double value, State& state) {
   switch (axis.parameter) {
-    case SweepParameter::JointPosition: state.q[axis.joint] = value; break;
-    case SweepParameter::PayloadMass: state.payload.mass = value; break;
-    case SweepParameter::Slope: state.slope = value; break;
-    case SweepParameter::Heading: state.heading = value; break;
-    case SweepParameter::Speed: state.platform.velocity.x() = value; break;
-    case SweepParameter::Acceleration: state.platform.acceleration.x() = value; break;
-    case SweepParameter::LateralAcceleration: state.platform.acceleration.y() = value; break;
-    case SweepParameter::YawRate: state.platform.velocity.z() = value; break;
+    case SweepParameter::JointPosition:
+      state.q[axis.joint] = value;
+      break;
+    case SweepParameter::PayloadMass:
+      state.payload.mass = value;
+      break;
+    case SweepParameter::Slope:
+      state.slope = value;
+      break;
+    case SweepParameter::Heading:
+      state.heading = value;
+      break;
+    case SweepParameter::Speed:
+      state.platform.velocity.x() = value;
+      break;
+    case SweepParameter::Acceleration:
+      state.platform.acceleration.x() = value;
+      break;
+    case SweepParameter::LateralAcceleration:
+      state.platform.acceleration.y() = value;
+      break;
+    case SweepParameter::YawRate:
+      state.platform.velocity.z() = value;
+      break;
     case SweepParameter::ToolX:
     case SweepParameter::ToolY:
-    case SweepParameter::ToolZ: break;
+    case SweepParameter::ToolZ:
+      break;
   }
 }
 
@@ -54,8 +71,8 @@ void storeTorques(const Model& model, const Workspace& ws, SweepResult& result, 
     const ArmJoint& joint = model.joints[static_cast<std::size_t>(i)];
     const auto body = static_cast<std::size_t>(i + 1);
     // Body i+1's joint frame has z along the joint axis: the actuator's share of the wrench.
-    const double torque = joint.type == JointType::Revolute ? ws.jointMoment[body].z()
-                                                            : ws.jointForce[body].z();
+    const double torque =
+        joint.type == JointType::Revolute ? ws.jointMoment[body].z() : ws.jointForce[body].z();
     result.torque(i, c) = torque;
     if (!std::isfinite(joint.effortLimit) || joint.effortLimit <= 0.0) continue;
     const double ratio = std::abs(torque) / joint.effortLimit;
@@ -96,10 +113,11 @@ bool hasToolAxis(const SweepSpec& spec) {
 
 const MarginSet& cellMargin(const Margins& margins, int index) {
   const MarginSet* sets[kCellMarginCount] = {
-      &margins.payloadMass,       &margins.toolForce,         &margins.accelerationForward,
-      &margins.accelerationBackward, &margins.accelerationLeft, &margins.accelerationRight,
-      &margins.yawRateLeft,       &margins.yawRateRight,      &margins.slopeAtHeading,
-      &margins.worstSlope};
+      &margins.payloadMass,         &margins.toolForce,
+      &margins.accelerationForward, &margins.accelerationBackward,
+      &margins.accelerationLeft,    &margins.accelerationRight,
+      &margins.yawRateLeft,         &margins.yawRateRight,
+      &margins.slopeAtHeading,      &margins.worstSlope};
   return *sets[index];
 }
 
@@ -170,7 +188,8 @@ void computeCell(const Model& model, const SweepSpec& spec, long cell, SweepWork
   result.status[s] = report.status;
   result.sigma[s] = report.sigma;
   storeTorques(model, ws.evaluation, result, c);
-  if (spec.margins) storeMargins(computeMargins(model, ws.state, spec.marginOptions, ws.margins), result, c);
+  if (spec.margins)
+    storeMargins(computeMargins(model, ws.state, spec.marginOptions, ws.margins), result, c);
 }
 
 void validateSweep(const Model& model, const SweepSpec& spec) {
@@ -180,7 +199,8 @@ void validateSweep(const Model& model, const SweepSpec& spec) {
     const SweepAxis& axis = spec.axes[a];
     const std::string name = "axes[" + std::to_string(a) + "]";
     if (axis.values.empty()) throw std::invalid_argument(name + ": no values");
-    if (axis.parameter == SweepParameter::JointPosition && (axis.joint < 0 || axis.joint >= model.jointCount()))
+    if (axis.parameter == SweepParameter::JointPosition &&
+        (axis.joint < 0 || axis.joint >= model.jointCount()))
       throw std::invalid_argument(name + ": no such joint");
     // Each parameter enters the state alone, so its two ends bound every cell's value.
     for (const double value : {axis.values.front(), axis.values.back()}) {
@@ -203,7 +223,8 @@ bool runSweep(const Model& model, const SweepSpec& spec, int workers, SweepResul
   workspaces.reserve(static_cast<std::size_t>(count));
   for (int w = 0; w < count; ++w) workspaces.emplace_back(model, spec);
   const auto body = [&](int worker, long item) {
-    computeCell(model, spec, result.first + item, workspaces[static_cast<std::size_t>(worker)], result);
+    computeCell(model, spec, result.first + item, workspaces[static_cast<std::size_t>(worker)],
+                result);
   };
   return parallelFor(result.count, count, body, control);
 }

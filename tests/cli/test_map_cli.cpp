@@ -3,17 +3,15 @@
 // batch of 20 scenarios; a cell equals `tipover eval` of its state; bad specs, bad shards and
 // mismatched parts are one line naming the key, exit 2, and a refused merge writes nothing.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "support/cli_fixture.hpp"
 
@@ -39,7 +37,8 @@ class MapCli : public test_support::CliFixture {
  protected:
   // Runs `command` in the scratch folder with `tipover` as $T; returns the exit status.
   int shell(const std::string& command) const {
-    const std::string line = "cd '" + dir_.string() + "' && T='" + TIPOVER_CLI_PATH + "' && " + command;
+    const std::string line =
+        "cd '" + dir_.string() + "' && T='" + TIPOVER_CLI_PATH + "' && " + command;
     const int status = std::system(line.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
@@ -49,18 +48,25 @@ class MapCli : public test_support::CliFixture {
   void expectRefused(const std::string& arguments, const std::string& key) const {
     const CliRun result = run(arguments);
     EXPECT_EQ(result.exitCode, 2) << arguments << "\n" << result.err;
-    EXPECT_NE(result.err.find(key), std::string::npos) << "expected '" << key << "' in: " << result.err;
+    EXPECT_NE(result.err.find(key), std::string::npos)
+        << "expected '" << key << "' in: " << result.err;
     EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << "not one line: " << result.err;
   }
 };
 
 TEST_F(MapCli, FourShardsThroughXargsMergeToTheUnshardedRun) {
   write("spec.json", spec(kPayloadSlope, R"(, "outputs": {"margins": true})"));
-  ASSERT_EQ(shell("$T map --spec spec.json --csv whole.csv --png whole.png --svg whole.svg --quiet > /dev/null"), 0);
-  ASSERT_EQ(shell("printf '0\\n1\\n2\\n3\\n' | xargs -P 2 -I{} $T map --spec spec.json --shard {}/4 "
-                  "--out part-{}.jsonl --quiet > /dev/null"), 0);
-  ASSERT_EQ(shell("$T map merge part-2.jsonl part-0.jsonl part-3.jsonl part-1.jsonl --csv merged.csv "
-                  "--png merged.png --svg merged.svg > /dev/null"), 0);
+  ASSERT_EQ(shell("$T map --spec spec.json --csv whole.csv --png whole.png --svg whole.svg --quiet "
+                  "> /dev/null"),
+            0);
+  ASSERT_EQ(
+      shell("printf '0\\n1\\n2\\n3\\n' | xargs -P 2 -I{} $T map --spec spec.json --shard {}/4 "
+            "--out part-{}.jsonl --quiet > /dev/null"),
+      0);
+  ASSERT_EQ(
+      shell("$T map merge part-2.jsonl part-0.jsonl part-3.jsonl part-1.jsonl --csv merged.csv "
+            "--png merged.png --svg merged.svg > /dev/null"),
+      0);
   const std::string whole = readText(dir_ / "whole.csv");
   EXPECT_EQ(std::count(whole.begin(), whole.end(), '\n'), 1 + 9 * 13);
   EXPECT_EQ(whole, readText(dir_ / "merged.csv"));
@@ -80,8 +86,8 @@ TEST_F(MapCli, ACellIsWhatEvalSaysOfItsState) {
   std::stringstream cells(row);
   for (std::string field; std::getline(cells, field, ',');) fields.push_back(field);
   ASSERT_EQ(fields[0], "40");
-  EXPECT_EQ(fields[2], "10");   // payload_mass_kg
-  EXPECT_EQ(fields[4], "10");   // slope_deg
+  EXPECT_EQ(fields[2], "10");  // payload_mass_kg
+  EXPECT_EQ(fields[4], "10");  // slope_deg
   const CliRun eval = run("eval --model paper-wmm --state -",
                           std::string("{") + kQ0 + R"(, "platform": {"velocity": [0.2, 0.0, 0.0]},
                           "slope_deg": 10, "payload": {"mass": 10, "com": [0, 0, 0.05]}})");
@@ -94,13 +100,16 @@ TEST_F(MapCli, ACellIsWhatEvalSaysOfItsState) {
 
 TEST_F(MapCli, BadSpecsAreOneLineNamingTheKey) {
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {R"({"parameter": "gravity", "from": 0, "to": 1, "count": 3})", "axes[0].parameter: unknown parameter 'gravity'"},
+      {R"({"parameter": "gravity", "from": 0, "to": 1, "count": 3})",
+       "axes[0].parameter: unknown parameter 'gravity'"},
       {R"({"parameter": "slope", "from": 5, "to": 5, "count": 3})", "axes[0].to: empty range"},
       {R"({"parameter": "slope", "from": 10, "to": 0, "count": 3})", "axes[0].to: reversed range"},
       {R"({"parameter": "slope", "from": 0, "to": 10, "step": 0})", "axes[0].step: a step of 0"},
       {R"({"parameter": "slope", "from": 0, "to": 10, "count": 1})", "axes[0].count"},
-      {R"({"parameter": "joint", "joint": "joint_9", "from": 0, "to": 10, "count": 3})", "axes[0].joint"},
-      {R"({"parameter": "joint", "joint": "joint_2", "from": 0, "to": 150, "count": 3})", "axes[0].to"},
+      {R"({"parameter": "joint", "joint": "joint_9", "from": 0, "to": 10, "count": 3})",
+       "axes[0].joint"},
+      {R"({"parameter": "joint", "joint": "joint_2", "from": 0, "to": 150, "count": 3})",
+       "axes[0].to"},
       {R"({"parameter": "slope", "from": 0, "to": 10, "count": 3, "colour": 1})", "axes[0].colour"},
   };
   for (const auto& [axis, key] : cases) {
@@ -119,13 +128,16 @@ TEST_F(MapCli, MergingPartsOfTwoSpecsIsRefusedAndWritesNothing) {
                           {"parameter": "slope", "from": 0, "to": 31, "step": 2.5})"));
   ASSERT_EQ(shell("$T map --spec a.json --shard 0/2 --out a0.jsonl --quiet > /dev/null && "
                   "$T map --spec a.json --shard 1/2 --out a1.jsonl --quiet > /dev/null && "
-                  "$T map --spec b.json --shard 1/2 --out b1.jsonl --quiet > /dev/null"), 0);
+                  "$T map --spec b.json --shard 1/2 --out b1.jsonl --quiet > /dev/null"),
+            0);
   write("old.csv", "kept\n");
   expectRefused("map merge '" + file("a0.jsonl") + "' '" + file("b1.jsonl") + "' --csv '" +
                     file("old.csv") + "' --png '" + file("new.png") + "'",
                 "b1.jsonl: fingerprint: a part of another spec");
-  expectRefused("map merge '" + file("a0.jsonl") + "' --csv '" + file("new.csv") + "'", "shard 1 of 2 is missing");
-  expectRefused("map merge '" + file("a0.jsonl") + "' '" + file("a0.jsonl") + "' --csv '" + file("new.csv") + "'",
+  expectRefused("map merge '" + file("a0.jsonl") + "' --csv '" + file("new.csv") + "'",
+                "shard 1 of 2 is missing");
+  expectRefused("map merge '" + file("a0.jsonl") + "' '" + file("a0.jsonl") + "' --csv '" +
+                    file("new.csv") + "'",
                 "shard: shard 0 is also");
   EXPECT_EQ(readText(dir_ / "old.csv"), "kept\n");
   EXPECT_FALSE(fs::exists(dir_ / "new.png"));
@@ -151,8 +163,12 @@ TEST_F(MapCli, ABatchOfTwentyInFourShardsMergesToTheUnshardedRun) {
   write("list.txt", list);
   ASSERT_EQ(shell("$T batch --scenarios list.txt --out whole.jsonl --quiet"), 0);
   ASSERT_EQ(shell("printf '0\\n1\\n2\\n3\\n' | xargs -P 2 -I{} $T batch --scenarios list.txt "
-                  "--shard {}/4 --out part-{}.jsonl --quiet"), 0);
-  ASSERT_EQ(shell("$T batch merge part-3.jsonl part-1.jsonl part-0.jsonl part-2.jsonl --out merged.jsonl"), 0);
+                  "--shard {}/4 --out part-{}.jsonl --quiet"),
+            0);
+  ASSERT_EQ(
+      shell(
+          "$T batch merge part-3.jsonl part-1.jsonl part-0.jsonl part-2.jsonl --out merged.jsonl"),
+      0);
   const std::string whole = readText(dir_ / "whole.jsonl");
   EXPECT_EQ(std::count(whole.begin(), whole.end(), '\n'), 21);
   EXPECT_EQ(whole, readText(dir_ / "merged.jsonl"));
@@ -167,7 +183,8 @@ TEST_F(MapCli, ABatchOfTwentyInFourShardsMergesToTheUnshardedRun) {
   write("s7.json", "{}");  // the list now names another batch
   ASSERT_EQ(shell("$T batch --scenarios list.txt --shard 1/4 --out other-1.jsonl --quiet"), 0);
   expectRefused("batch merge '" + file("part-0.jsonl") + "' '" + file("other-1.jsonl") + "' '" +
-                    file("part-2.jsonl") + "' '" + file("part-3.jsonl") + "' --out '" + file("m.jsonl") + "'",
+                    file("part-2.jsonl") + "' '" + file("part-3.jsonl") + "' --out '" +
+                    file("m.jsonl") + "'",
                 "fingerprint");
   EXPECT_FALSE(fs::exists(dir_ / "m.jsonl"));
 }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "support/kdl_arm.hpp"
+#include "support/paper_robot.hpp"
 #include "support/random_model.hpp"
 #include "support/reference.hpp"
 #include "tipover/core/evaluate.hpp"
@@ -109,11 +110,7 @@ TEST(KdlAgreement, RandomArmsOnAStaticPlatform) {
 
 // A map's joint torques (sweep.hpp) are KDL's, cell by cell, along the payload and the slope.
 TEST(KdlAgreement, MapCellTorques) {
-  const std::string urdf = builtinModelUrdf("paper-wmm");
-  ASSERT_FALSE(urdf.empty()) << "the built-in model paper-wmm was not found";
-  LoadOptions options;
-  options.urdfPath = urdf;
-  const Model model = loadRobot(options).model;
+  const Model& model = test_support::paperRobot();
   test::Rng rng(1010);
   for (int trial = 0; trial < 20; ++trial) {
     SweepSpec spec;

@@ -67,7 +67,8 @@ TEST(Sweep, EveryParameterSetsWhatItNames) {
       {SweepParameter::Heading, [](State& s, double v) { s.heading = v; }},
       {SweepParameter::Speed, [](State& s, double v) { s.platform.velocity.x() = v; }},
       {SweepParameter::Acceleration, [](State& s, double v) { s.platform.acceleration.x() = v; }},
-      {SweepParameter::LateralAcceleration, [](State& s, double v) { s.platform.acceleration.y() = v; }},
+      {SweepParameter::LateralAcceleration,
+       [](State& s, double v) { s.platform.acceleration.y() = v; }},
       {SweepParameter::YawRate, [](State& s, double v) { s.platform.velocity.z() = v; }},
       {SweepParameter::JointPosition, [](State& s, double v) { s.q[1] = v; }},
   };
@@ -113,12 +114,14 @@ TEST(Sweep, ToolCellsPutTheToolOnTheTarget) {
       EXPECT_LE(state.q[i], model.joints[static_cast<std::size_t>(i)].upperLimit);
     }
     computeBodyPoses(model, state, ws);
-    EXPECT_LT((ws.toolPose.translation - model.originR - target).norm(), spec.ik.tolerance) << "cell " << c;
+    EXPECT_LT((ws.toolPose.translation - model.originR - target).norm(), spec.ik.tolerance)
+        << "cell " << c;
     expectCellIsEvaluation(model, result, c, state);
   }
   // 0.8 m above O_R every x within reach is reached from q0; near the base and low down the
   // elbow's ±120° keeps the tool out (the forearm cannot fold closer than 0.34 m).
-  for (long i = 0; i < 4; ++i) EXPECT_EQ(result.reached[static_cast<std::size_t>(i + 10)], 1) << "x " << i;
+  for (long i = 0; i < 4; ++i)
+    EXPECT_EQ(result.reached[static_cast<std::size_t>(i + 10)], 1) << "x " << i;
   EXPECT_GE(reached, 5);
   // 1.5 m ahead is beyond the TX60's reach: marked, never a number.
   for (long j = 0; j < 3; ++j) EXPECT_EQ(result.reached[static_cast<std::size_t>(4 + 5 * j)], 0);
@@ -148,7 +151,11 @@ TEST(Sweep, ShardsAndThreadsChangeNoNumber) {
           EXPECT_TRUE(whole.torque.col(range.first + k) == part.torque.col(k));
           EXPECT_TRUE(whole.marginChange.col(range.first + k)
                           .cwiseEqual(part.marginChange.col(k))
-                          .select(1, whole.marginChange.col(range.first + k).array().isNaN().cast<double>().matrix())
+                          .select(1, whole.marginChange.col(range.first + k)
+                                         .array()
+                                         .isNaN()
+                                         .cast<double>()
+                                         .matrix())
                           .isOnes());
         }
         EXPECT_TRUE(whole.q.col(range.first + k) == part.q.col(k));
@@ -175,7 +182,8 @@ TEST(Sweep, ShardRangesCoverTheCellsOnce) {
 }
 
 TEST(Sweep, ACellAllocatesNothing) {
-  if (!test_support::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting unavailable";
+  if (!test_support::allocationCountingAvailable())
+    GTEST_SKIP() << "allocation counting unavailable";
   const Model& model = test_support::paperRobot();
   SweepSpec spec;
   spec.base = q0State(model);

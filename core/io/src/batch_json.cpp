@@ -19,7 +19,8 @@ std::vector<BatchEntry> parseScenarioList(const std::string& text, const std::st
   std::size_t start = 0;
   while (start < text.size()) {
     const std::size_t end = text.find('\n', start);
-    std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    std::string line =
+        text.substr(start, end == std::string::npos ? std::string::npos : end - start);
     start = end == std::string::npos ? text.size() : end + 1;
     line.erase(0, line.find_first_not_of(" \t\r"));
     line.erase(line.find_last_not_of(" \t\r") + 1);
@@ -31,7 +32,8 @@ std::vector<BatchEntry> parseScenarioList(const std::string& text, const std::st
   return entries;
 }
 
-std::string batchFingerprint(const std::string& listText, const std::vector<std::string>& scenarioTexts) {
+std::string batchFingerprint(const std::string& listText,
+                             const std::vector<std::string>& scenarioTexts) {
   std::string text = listText;
   for (const std::string& scenario : scenarioTexts) {
     text += '\0';
@@ -48,17 +50,22 @@ std::string batchSummaryLine(long index, const std::string& written, const Scena
   return line.dump() + "\n";
 }
 
-std::string batchPartJsonl(const std::string& fingerprint, const Shard& shard, long items, long first,
-                           const std::vector<std::string>& lines) {
+std::string batchPartJsonl(const std::string& fingerprint, const Shard& shard, long items,
+                           long first, const std::vector<std::string>& lines) {
   const long count = static_cast<long>(lines.size());
-  std::string text = parts::headerJson(kKind, {fingerprint, shard.index, shard.count, items, first, count}).dump() + "\n";
+  std::string text =
+      parts::headerJson(kKind, {fingerprint, shard.index, shard.count, items, first, count})
+          .dump() +
+      "\n";
   for (const std::string& line : lines) text += line;
   return text;
 }
 
-std::string mergeBatchParts(const std::vector<std::string>& texts, const std::vector<std::string>& files) {
+std::string mergeBatchParts(const std::vector<std::string>& texts,
+                            const std::vector<std::string>& files) {
   std::vector<parts::Part> split;
-  for (std::size_t p = 0; p < texts.size(); ++p) split.push_back(parts::split(texts[p], files[p], kKind));
+  for (std::size_t p = 0; p < texts.size(); ++p)
+    split.push_back(parts::split(texts[p], files[p], kKind));
   const std::vector<std::size_t> order = parts::order(split, files);
   std::vector<std::string> lines;
   for (const std::size_t p : order) {
@@ -67,7 +74,8 @@ std::string mergeBatchParts(const std::vector<std::string>& texts, const std::ve
       const std::string& line = split[p].lines[static_cast<std::size_t>(k)];
       const parts::Json item = parts::line(line, files[p], k + 2);
       if (!item.is_object() || item.value("index", -1L) != h.first + k)
-        throw InputError(files[p], "line " + std::to_string(k + 2), "expected index " + std::to_string(h.first + k));
+        throw InputError(files[p], "line " + std::to_string(k + 2),
+                         "expected index " + std::to_string(h.first + k));
       lines.push_back(line + "\n");
     }
   }

@@ -1,8 +1,8 @@
+#include "tipover/io/map_json.hpp"
+
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
-
-#include "tipover/io/map_json.hpp"
 
 namespace tipover {
 namespace {
@@ -11,10 +11,11 @@ using Json = nlohmann::ordered_json;
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 constexpr const char* kCellMarginNames[kCellMarginCount] = {
-    "payload_mass_kg",          "tool_force_n",           "acceleration_forward_m_s2",
-    "acceleration_backward_m_s2", "acceleration_left_m_s2", "acceleration_right_m_s2",
-    "yaw_rate_left_rad_s",      "yaw_rate_right_rad_s",   "slope_at_heading_deg",
-    "worst_slope_deg"};
+    "payload_mass_kg",           "tool_force_n",
+    "acceleration_forward_m_s2", "acceleration_backward_m_s2",
+    "acceleration_left_m_s2",    "acceleration_right_m_s2",
+    "yaw_rate_left_rad_s",       "yaw_rate_right_rad_s",
+    "slope_at_heading_deg",      "worst_slope_deg"};
 constexpr const char* kThresholdNames[kMarginThresholdCount] = {"avoidance", "stop", "tipping"};
 
 // A number as the CSV writes it; NaN (no value) as an empty field.
@@ -25,7 +26,8 @@ void add(std::string& csv, double value) {
 
 void addHeader(std::string& csv, const MapLayout& layout) {
   csv += "cell";
-  for (std::size_t a = 0; a < layout.axes.size(); ++a) csv += std::string(a == 0 ? ",i," : ",j,") + layout.axes[a].column;
+  for (std::size_t a = 0; a < layout.axes.size(); ++a)
+    csv += std::string(a == 0 ? ",i," : ",j,") + layout.axes[a].column;
   csv += ",reached,tom_max,tom_max_axis,status,sigma,torque_ratio_max,torque_ratio_joint";
   for (const std::string& joint : layout.jointNames) csv += ",torque_" + joint;
   if (layout.ik) {
@@ -34,7 +36,8 @@ void addHeader(std::string& csv, const MapLayout& layout) {
   }
   if (layout.margins) {
     for (const char* margin : kCellMarginNames)
-      for (const char* threshold : kThresholdNames) csv += std::string(",") + margin + "_" + threshold;
+      for (const char* threshold : kThresholdNames)
+        csv += std::string(",") + margin + "_" + threshold;
   }
   csv += '\n';
 }
@@ -75,7 +78,8 @@ void addRow(std::string& csv, const MapLayout& layout, const SweepResult& result
   add(csv, result.sigma[s]);
   add(csv, result.torqueRatio[s]);
   csv += ',';
-  if (result.torqueJoint[s] >= 0) csv += layout.jointNames[static_cast<std::size_t>(result.torqueJoint[s])];
+  if (result.torqueJoint[s] >= 0)
+    csv += layout.jointNames[static_cast<std::size_t>(result.torqueJoint[s])];
   for (Eigen::Index i = 0; i < result.torque.rows(); ++i) add(csv, result.torque(i, c));
   if (layout.ik) {
     for (Eigen::Index i = 0; i < result.q.rows(); ++i) {

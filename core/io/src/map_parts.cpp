@@ -18,14 +18,22 @@ Json number(double value) { return std::isnan(value) ? Json(nullptr) : Json(valu
 Json layoutJson(const MapLayout& layout) {
   Json axes = Json::array();
   for (const MapAxisLayout& axis : layout.axes) {
-    axes.push_back({{"parameter", axis.parameter}, {"joint", axis.joint}, {"unit", axis.unit},
-                    {"label", axis.label}, {"column", axis.column}, {"values", axis.values},
+    axes.push_back({{"parameter", axis.parameter},
+                    {"joint", axis.joint},
+                    {"unit", axis.unit},
+                    {"label", axis.label},
+                    {"column", axis.column},
+                    {"values", axis.values},
                     {"base", axis.base}});
   }
-  return {{"robot", layout.robot},       {"axes", axes},
-          {"axis_names", layout.axisNames}, {"joint_names", layout.jointNames},
-          {"joint_revolute", layout.jointRevolute}, {"tom1", layout.tom1},
-          {"tom2", layout.tom2},         {"ik", layout.ik},
+  return {{"robot", layout.robot},
+          {"axes", axes},
+          {"axis_names", layout.axisNames},
+          {"joint_names", layout.jointNames},
+          {"joint_revolute", layout.jointRevolute},
+          {"tom1", layout.tom1},
+          {"tom2", layout.tom2},
+          {"ik", layout.ik},
           {"margins", layout.margins}};
 }
 
@@ -36,16 +44,21 @@ Json cellJson(const SweepResult& result, Eigen::Index c) {
     for (Eigen::Index r = 0; r < m.rows(); ++r) values.push_back(number(m(r, c)));
     return values;
   };
-  Json cell = {{"cell", result.first + c},        {"reached", result.reached[s] != 0},
-               {"tom_max", number(result.tomMax[s])}, {"tom_max_axis", result.tomMaxAxis[s]},
-               {"status", static_cast<int>(result.status[s])}, {"sigma", number(result.sigma[s])},
-               {"q", column(result.q)},            {"torque", column(result.torque)},
+  Json cell = {{"cell", result.first + c},
+               {"reached", result.reached[s] != 0},
+               {"tom_max", number(result.tomMax[s])},
+               {"tom_max_axis", result.tomMaxAxis[s]},
+               {"status", static_cast<int>(result.status[s])},
+               {"sigma", number(result.sigma[s])},
+               {"q", column(result.q)},
+               {"torque", column(result.torque)},
                {"torque_ratio", number(result.torqueRatio[s])},
                {"torque_joint", result.torqueJoint[s]}};
   if (result.marginChange.rows() > 0) {
     cell["margin_change"] = column(result.marginChange);
     Json status = Json::array();
-    for (Eigen::Index r = 0; r < result.marginStatus.rows(); ++r) status.push_back(result.marginStatus(r, c));
+    for (Eigen::Index r = 0; r < result.marginStatus.rows(); ++r)
+      status.push_back(result.marginStatus(r, c));
     cell["margin_status"] = status;
   }
   return cell;
@@ -104,7 +117,8 @@ class PartReader {
   }
 
   void cell(const Json& json, long expected, SweepResult& result, const std::string& where) const {
-    if (get<long>(json, "cell", where) != expected) fail(where + "cell", "expected cell " + std::to_string(expected));
+    if (get<long>(json, "cell", where) != expected)
+      fail(where + "cell", "expected cell " + std::to_string(expected));
     const Eigen::Index c = expected - result.first;
     const auto s = static_cast<std::size_t>(c);
     result.reached[s] = get<bool>(json, "reached", where) ? 1 : 0;
@@ -117,17 +131,23 @@ class PartReader {
     column(get<Json>(json, "q", where), result.q, c, where + "q");
     column(get<Json>(json, "torque", where), result.torque, c, where + "torque");
     if (result.marginChange.rows() == 0) return;
-    column(get<Json>(json, "margin_change", where), result.marginChange, c, where + "margin_change");
+    column(get<Json>(json, "margin_change", where), result.marginChange, c,
+           where + "margin_change");
     const Json status = get<Json>(json, "margin_status", where);
-    if (!status.is_array() || static_cast<Eigen::Index>(status.size()) != result.marginStatus.rows())
+    if (!status.is_array() ||
+        static_cast<Eigen::Index>(status.size()) != result.marginStatus.rows())
       fail(where + "margin_status", "has the wrong length");
-    for (Eigen::Index r = 0; r < result.marginStatus.rows(); ++r) result.marginStatus(r, c) = status[static_cast<std::size_t>(r)].get<int>();
+    for (Eigen::Index r = 0; r < result.marginStatus.rows(); ++r)
+      result.marginStatus(r, c) = status[static_cast<std::size_t>(r)].get<int>();
   }
 
  private:
-  void column(const Json& values, Eigen::MatrixXd& m, Eigen::Index c, const std::string& key) const {
-    if (!values.is_array() || static_cast<Eigen::Index>(values.size()) != m.rows()) fail(key, "has the wrong length");
-    for (Eigen::Index r = 0; r < m.rows(); ++r) m(r, c) = value(values[static_cast<std::size_t>(r)]);
+  void column(const Json& values, Eigen::MatrixXd& m, Eigen::Index c,
+              const std::string& key) const {
+    if (!values.is_array() || static_cast<Eigen::Index>(values.size()) != m.rows())
+      fail(key, "has the wrong length");
+    for (Eigen::Index r = 0; r < m.rows(); ++r)
+      m(r, c) = value(values[static_cast<std::size_t>(r)]);
   }
 
   std::string file_;
@@ -144,9 +164,11 @@ std::string mapPartJsonl(const MapLayout& layout, const Shard& shard, const Swee
   return text;
 }
 
-MergedMap mergeMapParts(const std::vector<std::string>& texts, const std::vector<std::string>& files) {
+MergedMap mergeMapParts(const std::vector<std::string>& texts,
+                        const std::vector<std::string>& files) {
   std::vector<parts::Part> split;
-  for (std::size_t p = 0; p < texts.size(); ++p) split.push_back(parts::split(texts[p], files[p], kKind));
+  for (std::size_t p = 0; p < texts.size(); ++p)
+    split.push_back(parts::split(texts[p], files[p], kKind));
   const std::vector<std::size_t> order = parts::order(split, files);
   MergedMap merged;
   merged.layout = PartReader(files[0]).layout(split[0].header);

@@ -42,7 +42,8 @@ constexpr ParameterInfo kParameters[] = {
 
 std::string parameterNames() {
   std::string names;
-  for (const ParameterInfo& info : kParameters) names += std::string(names.empty() ? "" : ", ") + info.name;
+  for (const ParameterInfo& info : kParameters)
+    names += std::string(names.empty() ? "" : ", ") + info.name;
   return names;
 }
 
@@ -55,7 +56,8 @@ std::string columnUnit(const std::string& unit) {
 
 class MapSpecReader : strict_json::Reader {
  public:
-  MapSpecReader(const Model& model, std::string fileName) : Reader(std::move(fileName)), model_(model) {}
+  MapSpecReader(const Model& model, std::string fileName)
+      : Reader(std::move(fileName)), model_(model) {}
 
   MapSpec read(const strict_json::Json& root, const std::string& robotName) const {
     if (!root.is_object()) fail("", "expected a JSON object, got " + describe(root));
@@ -73,12 +75,14 @@ class MapSpecReader : strict_json::Reader {
       requireObject(*outputs, "outputs");
       rejectUnknownKeys(*outputs, "outputs.", {"margins"});
       if (const strict_json::Json* margins = find(*outputs, "margins")) {
-        if (!margins->is_boolean()) fail("outputs.margins", "expected true or false, got " + describe(*margins));
+        if (!margins->is_boolean())
+          fail("outputs.margins", "expected true or false, got " + describe(*margins));
         spec.sweep.margins = margins->get<bool>();
       }
     }
     if (cellCount(spec.sweep) > kMaxCells)
-      fail("axes", std::to_string(cellCount(spec.sweep)) + " cells; at most " + std::to_string(kMaxCells));
+      fail("axes",
+           std::to_string(cellCount(spec.sweep)) + " cells; at most " + std::to_string(kMaxCells));
     fillLayout(root, robotName, spec);
     return spec;
   }
@@ -92,7 +96,8 @@ class MapSpecReader : strict_json::Reader {
       if (fs::path(path).is_relative()) path = (fs::path(fileName_).parent_path() / path).string();
       return readStateFile(model_, path);
     }
-    if (!value->is_object()) fail("base_state", "expected a state file or a state object, got " + describe(*value));
+    if (!value->is_object())
+      fail("base_state", "expected a state file or a state object, got " + describe(*value));
     try {
       return parseStateJson(model_, value->dump(), fileName_);
     } catch (const InputError& error) {
@@ -104,11 +109,13 @@ class MapSpecReader : strict_json::Reader {
 
   const ParameterInfo& parameterInfo(const strict_json::Json& axis, const std::string& key) const {
     const strict_json::Json* parameter = find(axis, "parameter");
-    if (parameter == nullptr) fail(key + ".parameter", "missing (one of: " + parameterNames() + ")");
+    if (parameter == nullptr)
+      fail(key + ".parameter", "missing (one of: " + parameterNames() + ")");
     const std::string name = string(*parameter, key + ".parameter");
     for (const ParameterInfo& info : kParameters)
       if (name == info.name) return info;
-    fail(key + ".parameter", "unknown parameter '" + name + "' (expected one of: " + parameterNames() + ")");
+    fail(key + ".parameter",
+         "unknown parameter '" + name + "' (expected one of: " + parameterNames() + ")");
   }
 
   int jointOf(const strict_json::Json& axis, const std::string& key, bool isJoint) const {
@@ -132,7 +139,9 @@ class MapSpecReader : strict_json::Reader {
     if (to == nullptr) fail(key + ".to", "missing");
     const double a = number(*from, key + ".from"), b = number(*to, key + ".to");
     if (a == b) fail(key + ".to", "empty range: from and to are both " + describe(*to));
-    if (a > b) fail(key + ".to", "reversed range: to " + describe(*to) + " is below from " + describe(*from));
+    if (a > b)
+      fail(key + ".to",
+           "reversed range: to " + describe(*to) + " is below from " + describe(*from));
     const strict_json::Json* step = find(axis, "step");
     const strict_json::Json* count = find(axis, "count");
     if ((step == nullptr) == (count == nullptr)) fail(key, "give either step or count");
@@ -143,7 +152,8 @@ class MapSpecReader : strict_json::Reader {
       if (delta == 0.0) fail(key + ".step", "a step of 0");
       if (delta < 0.0) fail(key + ".step", "must be positive, got " + describe(*step));
       const double steps = std::floor((b - a) / delta * (1.0 + 1e-12));
-      if (steps >= kMaxCells) fail(key + ".step", "too small: more than " + std::to_string(kMaxCells) + " values");
+      if (steps >= kMaxCells)
+        fail(key + ".step", "too small: more than " + std::to_string(kMaxCells) + " values");
       n = static_cast<long>(steps) + 1;
     } else {
       if (!count->is_number_integer() || count->get<long>() < 2)
@@ -154,16 +164,21 @@ class MapSpecReader : strict_json::Reader {
     }
     if (n < 2) fail(key + ".step", "larger than the range: one value only");
     std::vector<double> result(static_cast<std::size_t>(n));
-    for (long k = 0; k < n; ++k) result[static_cast<std::size_t>(k)] = k == n - 1 && count ? b : a + delta * static_cast<double>(k);
+    for (long k = 0; k < n; ++k)
+      result[static_cast<std::size_t>(k)] =
+          k == n - 1 && count ? b : a + delta * static_cast<double>(k);
     return result;
   }
 
-  void checkRange(const SweepAxis& axis, const std::string& key, const std::vector<double>& shown) const {
+  void checkRange(const SweepAxis& axis, const std::string& key,
+                  const std::vector<double>& shown) const {
     const double low = axis.values.front(), high = axis.values.back();
     if (axis.parameter == SweepParameter::JointPosition) {
       const ArmJoint& joint = model_.joints[static_cast<std::size_t>(axis.joint)];
-      if (low < joint.lowerLimit) fail(key + ".from", describe(shown.front()) + " is below the joint's lower limit");
-      if (high > joint.upperLimit) fail(key + ".to", describe(shown.back()) + " is above the joint's upper limit");
+      if (low < joint.lowerLimit)
+        fail(key + ".from", describe(shown.front()) + " is below the joint's lower limit");
+      if (high > joint.upperLimit)
+        fail(key + ".to", describe(shown.back()) + " is above the joint's upper limit");
     }
     if (axis.parameter == SweepParameter::PayloadMass && low < 0.0)
       fail(key + ".from", "a negative payload mass");
@@ -193,7 +208,8 @@ class MapSpecReader : strict_json::Reader {
       }
       layout.label = joint.name + " (" + layout.unit + ")";
     }
-    layout.column = (layout.joint.empty() ? layout.parameter : layout.joint) + "_" + columnUnit(layout.unit);
+    layout.column =
+        (layout.joint.empty() ? layout.parameter : layout.joint) + "_" + columnUnit(layout.unit);
     layout.values = values(axis, key);
     for (const double value : layout.values) sweepAxis.values.push_back(value * toSi);
     checkRange(sweepAxis, key, layout.values);
@@ -204,26 +220,37 @@ class MapSpecReader : strict_json::Reader {
 
   double baseValue(const SweepAxis& axis, const State& base) const {
     switch (axis.parameter) {
-      case SweepParameter::JointPosition: return base.q[axis.joint];
-      case SweepParameter::PayloadMass: return base.payload.mass;
-      case SweepParameter::Slope: return base.slope;
-      case SweepParameter::Heading: return base.heading;
-      case SweepParameter::Speed: return base.platform.velocity.x();
-      case SweepParameter::Acceleration: return base.platform.acceleration.x();
-      case SweepParameter::LateralAcceleration: return base.platform.acceleration.y();
-      case SweepParameter::YawRate: return base.platform.velocity.z();
+      case SweepParameter::JointPosition:
+        return base.q[axis.joint];
+      case SweepParameter::PayloadMass:
+        return base.payload.mass;
+      case SweepParameter::Slope:
+        return base.slope;
+      case SweepParameter::Heading:
+        return base.heading;
+      case SweepParameter::Speed:
+        return base.platform.velocity.x();
+      case SweepParameter::Acceleration:
+        return base.platform.acceleration.x();
+      case SweepParameter::LateralAcceleration:
+        return base.platform.acceleration.y();
+      case SweepParameter::YawRate:
+        return base.platform.velocity.z();
       case SweepParameter::ToolX:
       case SweepParameter::ToolY:
       case SweepParameter::ToolZ: {
         PositionIkWorkspace ik(model_);
-        const int k = axis.parameter == SweepParameter::ToolX ? 0 : axis.parameter == SweepParameter::ToolY ? 1 : 2;
+        const int k = axis.parameter == SweepParameter::ToolX   ? 0
+                      : axis.parameter == SweepParameter::ToolY ? 1
+                                                                : 2;
         return toolPositionInR(model_, base.q, ik)[k];
       }
     }
     return 0.0;
   }
 
-  void fillLayout(const strict_json::Json& root, const std::string& robotName, MapSpec& spec) const {
+  void fillLayout(const strict_json::Json& root, const std::string& robotName,
+                  MapSpec& spec) const {
     MapLayout& layout = spec.layout;
     layout.robot = robotName;
     for (int i = 0; i < model_.axisCount(); ++i) layout.axisNames.push_back(model_.axisName(i));
@@ -248,9 +275,11 @@ class MapSpecReader : strict_json::Reader {
     numbers.insert(numbers.end(), base.qdd.begin(), base.qdd.end());
     numbers.insert(numbers.end(), base.toolWrench.begin(), base.toolWrench.end());
     for (int k = 0; k < 3; ++k)
-      numbers.insert(numbers.end(), {base.platform.velocity[k], base.platform.acceleration[k], base.payload.com[k]});
-    numbers.insert(numbers.end(), {base.slope, base.heading, base.payload.mass, model_.platform.mass,
-                                   model_.armRoot.mass, layout.tom1, layout.tom2});
+      numbers.insert(numbers.end(), {base.platform.velocity[k], base.platform.acceleration[k],
+                                     base.payload.com[k]});
+    numbers.insert(numbers.end(),
+                   {base.slope, base.heading, base.payload.mass, model_.platform.mass,
+                    model_.armRoot.mass, layout.tom1, layout.tom2});
     for (const RigidBodyInertia& body : model_.armBodies) numbers.push_back(body.mass);
     for (const double x : numbers) {
       text += ',';

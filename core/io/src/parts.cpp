@@ -1,10 +1,10 @@
 #include "parts.hpp"
 
+#include <cstdio>
+
 #include "tipover/core/sweep.hpp"
 #include "tipover/io/json_io.hpp"
 #include "tipover/io/shard.hpp"
-
-#include <cstdio>
 
 namespace tipover::parts {
 namespace {
@@ -46,7 +46,8 @@ Part split(const std::string& text, const std::string& file, const char* kind) {
   long number = 0;
   while (start < text.size()) {
     const std::size_t end = text.find('\n', start);
-    std::string item = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    std::string item =
+        text.substr(start, end == std::string::npos ? std::string::npos : end - start);
     start = end == std::string::npos ? text.size() : end + 1;
     if (++number > 1) {
       part.lines.push_back(std::move(item));
@@ -67,7 +68,8 @@ Part split(const std::string& text, const std::string& file, const char* kind) {
   return part;
 }
 
-std::vector<std::size_t> order(const std::vector<Part>& parts, const std::vector<std::string>& files) {
+std::vector<std::size_t> order(const std::vector<Part>& parts,
+                               const std::vector<std::string>& files) {
   if (parts.empty()) throw InputError("merge", "", "no parts given");
   const Header& first = parts[0].fields;
   if (first.shards < 1) throw InputError(files[0], "shards", "must be at least 1");
@@ -75,26 +77,33 @@ std::vector<std::size_t> order(const std::vector<Part>& parts, const std::vector
   for (std::size_t p = 0; p < parts.size(); ++p) {
     const Header& h = parts[p].fields;
     if (h.fingerprint != first.fingerprint)
-      throw InputError(files[p], "fingerprint", "a part of another spec (" + h.fingerprint + ", while " +
-                                                    files[0] + " has " + first.fingerprint + ")");
+      throw InputError(files[p], "fingerprint",
+                       "a part of another spec (" + h.fingerprint + ", while " + files[0] +
+                           " has " + first.fingerprint + ")");
     if (h.shards != first.shards || h.items != first.items)
-      throw InputError(files[p], "shards", "a part of " + std::to_string(h.shards) + " shards, while " +
-                                               files[0] + " is of " + std::to_string(first.shards));
+      throw InputError(files[p], "shards",
+                       "a part of " + std::to_string(h.shards) + " shards, while " + files[0] +
+                           " is of " + std::to_string(first.shards));
     if (h.shard < 0 || h.shard >= h.shards) throw InputError(files[p], "shard", "not below shards");
     long& slot = owner[static_cast<std::size_t>(h.shard)];
     if (slot >= 0)
-      throw InputError(files[p], "shard", "shard " + std::to_string(h.shard) + " is also " +
-                                              files[static_cast<std::size_t>(slot)]);
+      throw InputError(
+          files[p], "shard",
+          "shard " + std::to_string(h.shard) + " is also " + files[static_cast<std::size_t>(slot)]);
     slot = static_cast<long>(p);
     const CellRange range = shardRange(h.items, h.shard, h.shards);
     if (h.first != range.first || h.count != range.count ||
         static_cast<long>(parts[p].lines.size()) != range.count)
-      throw InputError(files[p], "count", "expected " + std::to_string(range.count) + " lines after the header: the part is incomplete");
+      throw InputError(files[p], "count",
+                       "expected " + std::to_string(range.count) +
+                           " lines after the header: the part is incomplete");
   }
   std::vector<std::size_t> result;
   for (int s = 0; s < first.shards; ++s) {
     if (owner[static_cast<std::size_t>(s)] < 0)
-      throw InputError(files[0], "shard", "shard " + std::to_string(s) + " of " + std::to_string(first.shards) + " is missing");
+      throw InputError(
+          files[0], "shard",
+          "shard " + std::to_string(s) + " of " + std::to_string(first.shards) + " is missing");
     result.push_back(static_cast<std::size_t>(owner[static_cast<std::size_t>(s)]));
   }
   return result;
@@ -107,15 +116,19 @@ namespace tipover {
 Shard parseShard(const std::string& text, const std::string& option) {
   const std::size_t slash = text.find('/');
   const auto whole = [&](const std::string& part, long& value) {
-    if (part.empty() || part.size() > 9 || part.find_first_not_of("0123456789") != std::string::npos) return false;
+    if (part.empty() || part.size() > 9 ||
+        part.find_first_not_of("0123456789") != std::string::npos)
+      return false;
     value = std::stol(part);
     return true;
   };
   long index = 0, count = 0;
-  if (slash == std::string::npos || !whole(text.substr(0, slash), index) || !whole(text.substr(slash + 1), count))
+  if (slash == std::string::npos || !whole(text.substr(0, slash), index) ||
+      !whole(text.substr(slash + 1), count))
     throw InputError(option, "", "'" + text + "' is not I/N (shard I of N, 0 <= I < N)");
   if (count < 1) throw InputError(option, "", "'" + text + "': N must be at least 1");
-  if (index >= count) throw InputError(option, "", "'" + text + "': shard I must be below N (0 <= I < N)");
+  if (index >= count)
+    throw InputError(option, "", "'" + text + "': shard I must be below N (0 <= I < N)");
   return {static_cast<int>(index), static_cast<int>(count)};
 }
 

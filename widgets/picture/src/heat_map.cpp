@@ -63,7 +63,9 @@ void drawAxes(QPainter& p, const Frame& f, const HeatMap& map) {
     const QPointF at = f.at(t, f.y0);
     p.drawLine(at, at + QPointF(0, 6));
     const QString label = tickText(t);
-    p.drawText(QPointF(at.x() - metrics.horizontalAdvance(label) / 2, at.y() + 8 + metrics.ascent()), label);
+    p.drawText(
+        QPointF(at.x() - metrics.horizontalAdvance(label) / 2, at.y() + 8 + metrics.ascent()),
+        label);
   }
   const QPointF xLabelAt(f.plot.center().x() - metrics.horizontalAdvance(text(map.xLabel)) / 2,
                          f.plot.bottom() + 30 + metrics.ascent());
@@ -72,7 +74,9 @@ void drawAxes(QPainter& p, const Frame& f, const HeatMap& map) {
     const QPointF at = f.at(f.x0, t);
     p.drawLine(at, at - QPointF(6, 0));
     const QString label = tickText(t);
-    p.drawText(QPointF(at.x() - 10 - metrics.horizontalAdvance(label), at.y() + metrics.ascent() / 2 - 1), label);
+    p.drawText(
+        QPointF(at.x() - 10 - metrics.horizontalAdvance(label), at.y() + metrics.ascent() / 2 - 1),
+        label);
   }
   p.save();
   const QString yLabel = text(map.y.empty() ? map.valueLabel : map.yLabel);
@@ -90,7 +94,8 @@ void drawCells(QPainter& p, const Frame& f, const HeatMap& map, const Range& ran
       const double v = map.values[i + nx * j];
       const QPointF a = f.at(edge(map.x, i), edge(map.y, j + 1));
       const QPointF b = f.at(edge(map.x, i + 1), edge(map.y, j));
-      p.fillRect(QRectF(a, b), std::isfinite(v) ? picture::colourAt(range.fraction(v)) : QColor(200, 200, 200));
+      p.fillRect(QRectF(a, b),
+                 std::isfinite(v) ? picture::colourAt(range.fraction(v)) : QColor(200, 200, 200));
     }
   }
   p.setRenderHint(QPainter::Antialiasing, true);
@@ -144,8 +149,10 @@ void drawCurve(QPainter& p, const Frame& f, const HeatMap& map) {
       drawing = false;
       continue;
     }
-    if (drawing) path.lineTo(f.at(map.x[i], v));
-    else path.moveTo(f.at(map.x[i], v));
+    if (drawing)
+      path.lineTo(f.at(map.x[i], v));
+    else
+      path.moveTo(f.at(map.x[i], v));
     drawing = true;
   }
   p.drawPath(path);
@@ -205,7 +212,8 @@ void paint(QPainter& p, const HeatMap& map) {
     drawCurve(p, f, map);
   } else {
     drawCells(p, f, map, range);
-    drawColourBar(p, QRectF(f.plot.right() + 60, f.plot.top() + 20, 26, f.plot.height() - 20), map, range);
+    drawColourBar(p, QRectF(f.plot.right() + 60, f.plot.top() + 20, 26, f.plot.height() - 20), map,
+                  range);
   }
   drawMark(p, f, map);
   drawAxes(p, f, map);

@@ -23,8 +23,8 @@ std::vector<double> niceTicks(double low, double high, int wanted) {
 }
 
 QColor colourAt(double t) {
-  static constexpr std::array<std::array<double, 3>, 5> kStops = {{
-      {49, 54, 149}, {116, 173, 209}, {255, 255, 191}, {244, 109, 67}, {165, 0, 38}}};
+  static constexpr std::array<std::array<double, 3>, 5> kStops = {
+      {{49, 54, 149}, {116, 173, 209}, {255, 255, 191}, {244, 109, 67}, {165, 0, 38}}};
   t = std::clamp(t, 0.0, 1.0) * (kStops.size() - 1);
   const auto k = std::min(static_cast<std::size_t>(t), kStops.size() - 2);
   const double f = t - static_cast<double>(k);
@@ -62,12 +62,14 @@ std::vector<QLineF> contourSegments(const HeatMap& map, double level) {
     for (std::size_t i = 0; i + 1 < nx; ++i) {
       const std::array<double, 4> xs = {map.x[i], map.x[i + 1], map.x[i + 1], map.x[i]};
       const std::array<double, 4> ys = {map.y[j], map.y[j], map.y[j + 1], map.y[j + 1]};
-      const std::array<double, 4> vs = {value(i, j), value(i + 1, j), value(i + 1, j + 1), value(i, j + 1)};
+      const std::array<double, 4> vs = {value(i, j), value(i + 1, j), value(i + 1, j + 1),
+                                        value(i, j + 1)};
       if (!std::all_of(vs.begin(), vs.end(), [](double v) { return std::isfinite(v); })) continue;
       std::vector<QPointF> points;
       for (std::size_t e = 0; e < 4; ++e) {
         const std::size_t f = (e + 1) % 4;
-        if ((vs[e] < level) != (vs[f] < level)) points.push_back(cross(xs[e], ys[e], vs[e], xs[f], ys[f], vs[f]));
+        if ((vs[e] < level) != (vs[f] < level))
+          points.push_back(cross(xs[e], ys[e], vs[e], xs[f], ys[f], vs[f]));
       }
       if (points.size() == 2) segments.emplace_back(points[0], points[1]);
       if (points.size() == 4) {  // a saddle: pair the crossings by the centre's side

@@ -1,7 +1,8 @@
 // Position inverse kinematics of the tool link's origin, for one target at a time (a map's
 // tool axes): damped least squares iterated from a start configuration, the arm's redundancy
 // resolved by a pull towards that start in the task's null space (until the tool is within
-// pullRadius of the target), joints kept within their position limits. Deterministic: the answer depends only on the start and the target.
+// pullRadius of the target), joints kept within their position limits. Deterministic: the answer
+// depends only on the start and the target.
 #pragma once
 
 #include <Eigen/Core>
@@ -14,11 +15,11 @@
 namespace tipover {
 
 struct PositionIkOptions {
-  double tolerance = 1e-6;    // m: converged when |target − tool| is below it
-  int maxIterations = 200;    // then the target counts as unreachable
-  double damping = 0.01;      // λ of the damped least squares, m per rad
-  double maxStep = 0.05;      // m: the largest move of the tool asked for in one iteration
-  double startPull = 0.2;     // per iteration: how strongly the joints return towards the start
+  double tolerance = 1e-6;  // m: converged when |target − tool| is below it
+  int maxIterations = 200;  // then the target counts as unreachable
+  double damping = 0.01;    // λ of the damped least squares, m per rad
+  double maxStep = 0.05;    // m: the largest move of the tool asked for in one iteration
+  double startPull = 0.2;   // per iteration: how strongly the joints return towards the start
   // The pull stops within this distance of the target (m): with it, the damping would leave
   // a small offset; without it the last iterations converge to the tolerance.
   double pullRadius = 1e-3;

@@ -59,7 +59,7 @@ inline constexpr int kCellMarginCount = 10;
 struct SweepResult {
   long first = 0;
   long count = 0;
-  std::vector<char> reached;  // 0: a tool target the IK cannot reach (nothing else is set)
+  std::vector<char> reached;          // 0: a tool target the IK cannot reach (nothing else is set)
   std::vector<double> tomMax, sigma;  // N·m, N²·m²
   std::vector<int> tomMaxAxis;
   std::vector<TipOverStatus> status;
@@ -68,7 +68,7 @@ struct SweepResult {
   std::vector<double> torqueRatio;  // max over joints of |torque| / effort limit (0: no limits)
   std::vector<int> torqueJoint;     // the joint of that maximum
   // margins: (kCellMarginCount · 3) × cells, row 3 m + t is cellMargin(m)[t]
-  Eigen::MatrixXd marginChange;           // Margin::change; NaN when not Bounded
+  Eigen::MatrixXd marginChange;  // Margin::change; NaN when not Bounded
   Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic> marginStatus;  // MarginStatus
 };
 

@@ -25,7 +25,8 @@ struct BatchEntry {
 [[nodiscard]] std::string batchFingerprint(const std::string& listText,
                                            const std::vector<std::string>& scenarioTexts);
 
-// {"index", "file" (as the list writes it), then simulationSummaryJson's keys without the timing} on one line.
+// {"index", "file" (as the list writes it), then simulationSummaryJson's keys without the timing}
+// on one line.
 [[nodiscard]] std::string batchSummaryLine(long index, const std::string& written,
                                            const Scenario& scenario,
                                            const SimulationSummary& summary);

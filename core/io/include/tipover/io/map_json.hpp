@@ -23,7 +23,7 @@ struct MapAxisLayout {
   std::string label;      // for a picture: "payload mass (kg)"
   std::string column;     // the CSV column: "payload_mass_kg"
   std::vector<double> values;
-  double base = 0.0;      // the base state's value
+  double base = 0.0;  // the base state's value
 };
 
 // Everything the outputs need beside the cells: no model is needed to write them, so a merge
@@ -31,13 +31,13 @@ struct MapAxisLayout {
 struct MapLayout {
   std::string robot;  // the model's name
   std::vector<MapAxisLayout> axes;
-  std::vector<std::string> axisNames;   // TOA12, ...
+  std::vector<std::string> axisNames;  // TOA12, ...
   std::vector<std::string> jointNames;
   std::vector<bool> jointRevolute;
-  double tom1 = 0.0, tom2 = 0.0;        // N·m
-  bool ik = false;                      // tool axes: q per cell in the CSV
+  double tom1 = 0.0, tom2 = 0.0;  // N·m
+  bool ik = false;                // tool axes: q per cell in the CSV
   bool margins = false;
-  std::string fingerprint;              // 16 hex digits of the spec, base state and model
+  std::string fingerprint;  // 16 hex digits of the spec, base state and model
   [[nodiscard]] long cells() const;
 };
 

@@ -16,13 +16,13 @@ struct HeatMapLevel {
 
 struct HeatMap {
   std::string title;
-  std::string xLabel, yLabel;  // the parameters with their units
-  std::string valueLabel;      // the colour bar's (or the curve's) quantity and unit
-  std::vector<double> x;       // cell centres along x, increasing
-  std::vector<double> y;       // along y; empty for a map over one parameter
-  std::vector<double> values;  // x fastest: values[i + x.size() * j]; NaN: no value
+  std::string xLabel, yLabel;        // the parameters with their units
+  std::string valueLabel;            // the colour bar's (or the curve's) quantity and unit
+  std::vector<double> x;             // cell centres along x, increasing
+  std::vector<double> y;             // along y; empty for a map over one parameter
+  std::vector<double> values;        // x fastest: values[i + x.size() * j]; NaN: no value
   std::vector<HeatMapLevel> levels;  // drawn as contours (dashed, solid, bold in turn)
-  bool marked = false;         // mark the point (markX, markY): the base state
+  bool marked = false;               // mark the point (markX, markY): the base state
   double markX = 0.0, markY = 0.0;
   std::string markLabel;
 };
