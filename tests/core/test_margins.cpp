@@ -32,8 +32,13 @@ using Move = std::function<State(double)>;
 
 class MarginCheck {
  public:
-  MarginCheck(const Model& model, const State& state, const Margins& margins)
-      : model_(model), state_(state), margins_(margins), ws_(makeWorkspace(model)) {}
+  MarginCheck(const Model& model, const Parameters& parameters, const State& state,
+              const Margins& margins)
+      : model_(model),
+        parameters_(parameters),
+        state_(state),
+        margins_(margins),
+        ws_(makeWorkspace(model)) {}
 
   // Every threshold of `set` along `move`, searched up to `range`.
   void check(const MarginSet& set, const Move& move, double range, const std::string& what) {
@@ -63,12 +68,12 @@ class MarginCheck {
   const std::array<int, 4>& counts() const { return counts_; }
 
  private:
-  double tomMax(const State& state) { return evaluate(model_, state, ws_).tomMax; }
+  double tomMax(const State& state) { return evaluate(model_, parameters_, state, ws_).tomMax; }
 
   void checkBounded(const Margin& margin, double t, const Move& move, double range) {
     EXPECT_GT(margin.change, 0.0);
     EXPECT_LE(margin.change, range);
-    const Report& at = evaluate(model_, move(margin.change), ws_);
+    const Report& at = evaluate(model_, parameters_, move(margin.change), ws_);
     EXPECT_NEAR(at.tomMax, t, kTomTolerance);
     ASSERT_GE(margin.axis, 0);
     EXPECT_NEAR(at.tom[margin.axis], t, kTomTolerance) << "axis " << margin.axis;
@@ -84,6 +89,7 @@ class MarginCheck {
   }
 
   const Model& model_;
+  const Parameters& parameters_;
   const State& state_;
   const Margins& margins_;
   Workspace ws_;
@@ -91,11 +97,11 @@ class MarginCheck {
 };
 
 // The margins that are the state moved along one quantity, checked one by one.
-std::array<int, 4> checkAllMargins(const Model& model, const State& state,
-                                   const MarginOptions& options) {
+std::array<int, 4> checkAllMargins(const Model& model, const Parameters& parameters,
+                                   const State& state, const MarginOptions& options) {
   MarginWorkspace ws = makeMarginWorkspace(model, options);
-  const Margins& m = computeMargins(model, state, options, ws);
-  MarginCheck check(model, state, m);
+  const Margins& m = computeMargins(model, parameters, state, options, ws);
+  MarginCheck check(model, parameters, state, m);
   const auto moved = [&state](auto edit) {
     return [&state, edit](double x) {
       State s = state;
@@ -151,9 +157,10 @@ std::array<int, 4> checkAllMargins(const Model& model, const State& state,
 }
 
 // The worst heading is no better than any sampled one, and is reached where it says.
-void checkWorstSlope(const Model& model, const State& state, const MarginOptions& options) {
+void checkWorstSlope(const Model& model, const Parameters& parameters, const State& state,
+                     const MarginOptions& options) {
   MarginWorkspace ws = makeMarginWorkspace(model, options);
-  const Margins& m = computeMargins(model, state, options, ws);
+  const Margins& m = computeMargins(model, parameters, state, options, ws);
   Workspace eval = makeWorkspace(model);
   for (int k = 0; k < kMarginThresholdCount; ++k) {
     const Margin& worst = m.worstSlope[k];
@@ -171,37 +178,39 @@ void checkWorstSlope(const Model& model, const State& state, const MarginOptions
     State s = state;
     s.slope = worst.value;
     s.heading = m.worstHeading[k];
-    EXPECT_NEAR(evaluate(model, s, eval).tomMax, m.thresholds[k], kTomTolerance);
+    EXPECT_NEAR(evaluate(model, parameters, s, eval).tomMax, m.thresholds[k], kTomTolerance);
     EXPECT_GE(m.worstHeading[k], 0.0);
     EXPECT_LT(m.worstHeading[k], 2.0 * kPi);
   }
 }
 
-// The model's own margins, and margins placed just above this state's TOM_max so that most
+// The robot's own margins, and margins placed just above this state's TOM_max so that most
 // margins are bounded.
-std::vector<Model> withThresholds(const Model& model, const State& state) {
+std::vector<Parameters> withThresholds(const Model& model, const Parameters& parameters,
+                                       const State& state) {
   Workspace ws = makeWorkspace(model);
-  const double tomMax = evaluate(model, state, ws).tomMax;
-  std::vector<Model> models{model};
+  const double tomMax = evaluate(model, parameters, state, ws).tomMax;
+  std::vector<Parameters> sets{parameters};
   if (tomMax < 0.0) {
-    models.push_back(model);
-    models.back().margins = {0.3 * tomMax, 0.7 * tomMax};
+    sets.push_back(parameters);
+    sets.back().margins = {0.3 * tomMax, 0.7 * tomMax};
   }
-  return models;
+  return sets;
 }
 
-std::array<int, 4> checkRandomStates(const Model& model, std::uint64_t seed, int states) {
+std::array<int, 4> checkRandomStates(const Model& model, const Parameters& parameters,
+                                     std::uint64_t seed, int states) {
   Rng rng(seed);
   std::array<int, 4> total{};
   const MarginOptions options;
   for (int j = 0; j < states; ++j) {
     const State state =
         j % 3 == 0 ? test::randomStateAtRest(model, rng) : test::randomMovingState(model, rng);
-    for (const Model& thresholds : withThresholds(model, state)) {
+    for (const Parameters& thresholds : withThresholds(model, parameters, state)) {
       SCOPED_TRACE("state " + std::to_string(j) + ", TOM_2 " +
                    std::to_string(thresholds.margins.tom2));
-      const std::array<int, 4> counts = checkAllMargins(thresholds, state, options);
-      checkWorstSlope(thresholds, state, options);
+      const std::array<int, 4> counts = checkAllMargins(model, thresholds, state, options);
+      checkWorstSlope(model, thresholds, state, options);
       for (int k = 0; k < 4; ++k) total[k] += counts[k];
     }
   }
@@ -209,7 +218,7 @@ std::array<int, 4> checkRandomStates(const Model& model, std::uint64_t seed, int
 }
 
 TEST(Margins, PaperRobotRandomStates) {
-  const std::array<int, 4> counts = checkRandomStates(test_support::paperRobot(), 11, 24);
+  const std::array<int, 4> counts = checkRandomStates(test_support::paperRobot(), test_support::paperParameters(), 11, 24);
   // Something was measured, not only passed or out of range.
   EXPECT_GT(counts[static_cast<int>(MarginStatus::Bounded)], 0);
   EXPECT_GT(counts[static_cast<int>(MarginStatus::AlreadyPassed)], 0);
@@ -220,7 +229,8 @@ TEST(Margins, RandomModelsRandomStates) {
   int bounded = 0;
   for (int j = 0; j < 6; ++j) {
     SCOPED_TRACE("model " + std::to_string(j));
-    bounded += checkRandomStates(test::randomModel(rng), 100 + j, 6)[0];
+    const Model model = test::randomModel(rng);
+    bounded += checkRandomStates(model, defaultParameters(model), 100 + j, 6)[0];
   }
   EXPECT_GT(bounded, 0);
 }
@@ -238,7 +248,8 @@ TEST(Margins, SmallTestRobotWithEachProfile) {
        {"", "two_joint_arm.profile.json", "triangle.profile.json", "pentagon.profile.json"}) {
     SCOPED_TRACE(profile);
     const std::string path = *profile ? dir + profile : "";
-    EXPECT_GT(checkRandomStates(loadTestModel(dir + "small_wmm.urdf", path).model, 3, 9)[0], 0);
+    const LoadedRobot robot = loadTestModel(dir + "small_wmm.urdf", path);
+    EXPECT_GT(checkRandomStates(robot.model, robot.parameters, 3, 9)[0], 0);
   }
 }
 
@@ -259,7 +270,7 @@ TEST(Margins, SharedModelsWithASupportPolygon) {
     ASSERT_TRUE(fs::exists(shared / urdf)) << shared / urdf << " is missing";
     const LoadedRobot robot =
         loadTestModel((shared / urdf).string(), profile.empty() ? "" : profiles + profile);
-    EXPECT_GT(checkRandomStates(robot.model, 5, 6)[0], 0);
+    EXPECT_GT(checkRandomStates(robot.model, robot.parameters, 5, 6)[0], 0);
   }
 }
 
@@ -273,7 +284,7 @@ TEST(Margins, ValuesAreTheQuantityAtTheThreshold) {
   state.heading = 0.3;
   const MarginOptions options;
   MarginWorkspace ws = makeMarginWorkspace(model, options);
-  const Margins& m = computeMargins(model, state, options, ws);
+  const Margins& m = computeMargins(model, test_support::paperParameters(), state, options, ws);
   const int tipping = static_cast<int>(MarginThreshold::Tipping);
   const auto expectValue = [&](const MarginSet& set, double x0, double sign) {
     ASSERT_EQ(set[tipping].status, MarginStatus::Bounded);
@@ -303,10 +314,10 @@ TEST(Margins, ValuesAreTheQuantityAtTheThreshold) {
 TEST(Margins, PaperRobotAtRestMatchesTheHandComputedStatics) {
   const Model& model = test_support::paperRobot();
   State state = makeState(model);
-  state.q << kPi / 12, kPi / 2, model.joints[2].lowerLimit, 0.0, kPi / 6, 0.0;
+  state.q << kPi / 12, kPi / 2, model.joints()[2].lowerLimit, 0.0, kPi / 6, 0.0;
   const MarginOptions options;
   MarginWorkspace ws = makeMarginWorkspace(model, options);
-  const Margins& m = computeMargins(model, state, options, ws);
+  const Margins& m = computeMargins(model, test_support::paperParameters(), state, options, ws);
   const int tip = static_cast<int>(MarginThreshold::Tipping);
   const double g = 9.81, cx = 0.05038, cy = 0.01889, cz = 0.35534;
   const double front = 0.255 - cx, rear = 0.255 + cx, left = 0.2375 - cy, right = 0.2375 + cy;
@@ -334,16 +345,16 @@ TEST(Margins, RefusesAWorkspaceOrDirectionItCannotUse) {
   MarginOptions options;
   MarginWorkspace ws = makeMarginWorkspace(model, options);
   options.toolForceDirection = Vec3::Zero();
-  EXPECT_THROW(computeMargins(model, state, options, ws), std::invalid_argument);
+  EXPECT_THROW(computeMargins(model, test_support::paperParameters(), state, options, ws), std::invalid_argument);
   options = MarginOptions{};
   options.headingCount = 36;
-  EXPECT_THROW(computeMargins(model, state, options, ws), std::invalid_argument);
+  EXPECT_THROW(computeMargins(model, test_support::paperParameters(), state, options, ws), std::invalid_argument);
   Rng rng(1);
   const Model other = test::randomModel(rng);
-  EXPECT_THROW(computeMargins(other, makeState(other), MarginOptions{}, ws), std::invalid_argument);
+  EXPECT_THROW(computeMargins(other, defaultParameters(other), makeState(other), MarginOptions{}, ws), std::invalid_argument);
   State shortQ = makeState(model);
   shortQ.q.resize(3);
-  EXPECT_THROW(computeMargins(model, shortQ, MarginOptions{}, ws), std::invalid_argument);
+  EXPECT_THROW(computeMargins(model, test_support::paperParameters(), shortQ, MarginOptions{}, ws), std::invalid_argument);
 }
 
 TEST(Margins, AllocateNothingAfterSetUp) {
@@ -355,7 +366,7 @@ TEST(Margins, AllocateNothingAfterSetUp) {
   const MarginOptions options;
   MarginWorkspace ws = makeMarginWorkspace(model, options);
   const test_support::AllocationCount allocations;
-  for (int k = 0; k < 20; ++k) computeMargins(model, state, options, ws);
+  for (int k = 0; k < 20; ++k) computeMargins(model, test_support::paperParameters(), state, options, ws);
   EXPECT_EQ(allocations.count(), 0);
   const MarginWorkspace another = makeMarginWorkspace(model, options);
   EXPECT_GT(allocations.count(), 0);  // the counter is live

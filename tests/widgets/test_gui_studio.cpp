@@ -41,7 +41,7 @@ CoreTruth truthFor(const State& state) {
   CoreTruth t{loadRobot({builtinModelUrdf("paper-wmm"), "", {}}), state, {}, {}};
   t.ws = makeWorkspace(t.robot.model);
   t.avoidance = makeAvoidanceWorkspace(t.robot.model);
-  evaluate(t.robot.model, t.state, t.ws);
+  evaluate(t.robot.model, t.robot.parameters, t.state, t.ws);
   return t;
 }
 }  // namespace
@@ -69,14 +69,14 @@ class StudioWindowTest : public QObject {
     CoreTruth truth = truthFor(expected);
     QVERIFY(std::abs(document->state().q[1] - expected.q[1]) < 1e-12);
     const Report& report = truth.ws.report;
-    const TipOverMargins& margins = truth.robot.model.margins;
+    const TipOverMargins& margins = truth.robot.parameters.margins;
 
     // TOM bars: one per axis, the core's value, in the set of its state.
     window.tomBars()->refreshNow();
     QCOMPARE(static_cast<int>(report.tom.size()), 4);
     for (int i = 0; i < 4; ++i) {
       QVERIFY2(std::abs(window.tomBars()->barValue(i) - report.tom[i]) < 1e-9, qPrintable(QString::number(i)));
-      QCOMPARE(window.tomBars()->barState(i), axisState(report.tom[i], margins));
+      QCOMPARE(window.tomBars()->barState(i), marginBand(report.tom[i], margins));
     }
 
     // Polygon view: each axis labelled with the core's TOM; the ZMP drawn where the core puts it.
@@ -89,7 +89,7 @@ class StudioWindowTest : public QObject {
     QVERIFY2(atZmp.red() > 180 && atZmp.green() < 80 && atZmp.blue() > 150, qPrintable(atZmp.name()));
 
     // Suggestions: Algorithm 1's answer for the same state.
-    const Suggestion& suggestion = suggestAvoidance(truth.robot.model, expected, document->avoidanceOptions(), truth.avoidance);
+    const Suggestion& suggestion = suggestAvoidance(truth.robot.model, document->parameters(), expected, truth.avoidance);
     QCOMPARE(window.avoidancePanel()->actionLabel()->text(), QString::fromUtf8(toString(suggestion.action)));
     const QAbstractItemModel* table = window.avoidancePanel()->table()->model();
     const auto cell = [](const QAbstractItemModel* model, int row, int column, int role = Qt::DisplayRole) {
@@ -119,7 +119,7 @@ class StudioWindowTest : public QObject {
       QCOMPARE(cell(axes, i, 2, kValueRole).toDouble(), report.tomOpt[i]);
       QCOMPARE(cell(axes, i, 3, kValueRole).toDouble(), report.deltaTom[i]);
       QCOMPARE(cell(axes, i, 4, kValueRole).toDouble(), report.supportForces[i]);
-      const AxisState state = axisState(report.tom[i], margins);
+      const AxisState state = marginBand(report.tom[i], margins);
       QCOMPARE(cell(axes, i, 5).toString(), QStringList({"safe", "avoid", "stop"})[static_cast<int>(state)]);
       QCOMPARE(cell(axes, i, 5, Qt::ToolTipRole).toString(), QString::fromUtf8(toString(state)));
     }
@@ -133,9 +133,9 @@ class StudioWindowTest : public QObject {
     const State before = document->state();
     CoreTruth truth = truthFor(before);
     const Suggestion& suggestion =
-        suggestAvoidance(truth.robot.model, before, document->avoidanceOptions(), truth.avoidance);
+        suggestAvoidance(truth.robot.model, document->parameters(), before, truth.avoidance);
     QVERIFY(suggestion.action == AvoidanceAction::AdjustArm);
-    const double period = document->avoidanceOptions().period;
+    const double period = document->parameters().period;
     document->applySuggestion();
     // q moves by the task's rate plus the suggestion's over one period; the rates set stay.
     const State& after = document->state();
@@ -195,7 +195,7 @@ class StudioWindowTest : public QObject {
     QCOMPARE(s.payload.mass, 20.0);
     const CoreTruth truth = truthFor(s);
     QCOMPARE(window.document()->report().tomMax, truth.ws.report.tomMax);
-    QVERIFY(truth.ws.report.tomMax > truth.robot.model.margins.tom2);
+    QVERIFY(truth.ws.report.tomMax > truth.robot.parameters.margins.tom2);
   }
 
   void historyCsvReadsBackAsRecorded() {
@@ -242,7 +242,7 @@ class StudioWindowTest : public QObject {
     QVERIFY(!window.openModel(path, {}, true));
     QVERIFY2(window.lastError().contains("broken.urdf"), qPrintable(window.lastError()));
     // The paper robot stays open and usable.
-    QCOMPARE(QString::fromStdString(window.document()->model().name), QString("paper-wmm"));
+    QCOMPARE(QString::fromStdString(window.document()->model().name()), QString("paper-wmm"));
     // With the dialog: it opens without blocking and names the file.
     QVERIFY(!window.openModel(path));
     QVERIFY(window.lastError().contains("broken.urdf"));

@@ -21,7 +21,7 @@ Tone sign(bool good) { return good ? Tone::Good : Tone::Bad; }
 std::vector<CriterionRow> criteriaRows(const Model& model, const Report& r) {
   const auto minForce = std::min_element(r.supportForces.begin(), r.supportForces.end());
   const int lifting = static_cast<int>(std::count_if(r.supportForces.begin(), r.supportForces.end(), [](double f) { return f < 0; }));
-  const auto& platformInertia = model.platformInertiaAboutAxes;
+  const auto& platformInertia = model.platformInertiaAboutAxes();
   const bool vehicleHasInertia = std::any_of(platformInertia.begin(), platformInertia.end(), [](double i) { return i > 0; });
   return {
       {tr("TOM_max (ITOMSC)"), tr("%1 N·m on %2").arg(number(r.tomMax, 1), QString::fromStdString(model.axisName(r.tomMaxAxis))),

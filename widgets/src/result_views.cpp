@@ -75,7 +75,7 @@ void PolygonView::refresh() {
 
 QPointF PolygonView::toWidget(const Vec2& p) const {
   if (!document_->hasRobot()) return {};
-  const auto& polygon = document_->model().polygon;
+  const auto& polygon = document_->model().polygon();
   double extent = 0.1;
   for (const Vec2& v : polygon) extent = std::max({extent, std::abs(v.x()), std::abs(v.y())});
   const double scale = 0.29 * std::min(width(), height() - 24) / extent;  // pixels per metre
@@ -102,7 +102,7 @@ void PolygonView::paintEvent(QPaintEvent*) {
 
   // The polygon, then each axis in its state's colour with its TOM.
   QPolygonF outline;
-  for (const Vec2& v : model.polygon) outline << toWidget(v);
+  for (const Vec2& v : model.polygon()) outline << toWidget(v);
   painter.setPen(Qt::NoPen);
   painter.setBrush(QColor(64, 115, 217, 40));
   painter.drawPolygon(outline);
@@ -114,7 +114,7 @@ void PolygonView::paintEvent(QPaintEvent*) {
     const QColor color = toQColor(scene.axisColors[i]);
     painter.setPen(QPen(color, 5, Qt::SolidLine, Qt::RoundCap));
     painter.drawLine(a, b);
-    const Vec2 outward(model.axisDirections[i].y(), -model.axisDirections[i].x());
+    const Vec2 outward(model.axisDirections()[i].y(), -model.axisDirections()[i].x());
     const QPointF labelAt = 0.5 * (a + b) + 26.0 * QPointF(-outward.y(), -outward.x());
     const QString text = QString::fromStdString(model.axisName(i)) + "\n" + axisLabels_.value(i);
     QRectF box(labelAt - QPointF(48, 17), QSizeF(96, 34));
@@ -140,11 +140,11 @@ void PolygonView::paintEvent(QPaintEvent*) {
   }
 
   // Centroid, COM plumb-line foot and ZMP.
-  const QPointF centroid = toWidget(model.polygonCentroid);
+  const QPointF centroid = toWidget(model.polygonCentroid());
   painter.setPen(QPen(QColor(64, 115, 217), 1.5));
   painter.drawLine(centroid + QPointF(-6, 0), centroid + QPointF(6, 0));
   painter.drawLine(centroid + QPointF(0, -6), centroid + QPointF(0, 6));
-  const Pose mInWorld = vehicleInWorld(document_->state());
+  const Pose mInWorld = vehicleInWorld(document_->state().slope, document_->state().heading);
   const Vec3 comFoot = mInWorld.inverse().apply(scene.comOnGround.cast<double>());
   const QPointF com = toWidget(comFoot.head<2>());
   painter.setPen(Qt::NoPen);
@@ -253,7 +253,7 @@ void TomBarsChart::styleBarSets() {
 void TomBarsChart::refreshNow() {
   redraw_.stop();
   if (!document_->hasRobot()) return;
-  const TipOverMargins& margins = document_->model().margins;
+  const TipOverMargins& margins = document_->parameters().margins;
   const int n = axes_->rowCount();
   QStringList names;
   double low = margins.tom2;
@@ -367,10 +367,10 @@ AvoidancePanel::AvoidancePanel(StudioDocument* document, QWidget* parent)
 }
 
 void AvoidancePanel::writeOptions() {
-  AvoidanceOptions options = document_->avoidanceOptions();
-  options.scheme = static_cast<AvoidanceScheme>(scheme_->currentData().toInt());
-  options.period = period_->value() / 1000.0;
-  document_->setAvoidanceOptions(options);
+  Parameters parameters = document_->editedParameters();
+  parameters.scheme = static_cast<AvoidanceScheme>(scheme_->currentData().toInt());
+  parameters.period = period_->value() / 1000.0;
+  document_->setParameters(parameters);
 }
 
 void AvoidancePanel::refresh() {

@@ -17,7 +17,7 @@ class SimulationWorker : public QObject {
 
  public:
   void run(quint64 id, const Model& model, const Scenario& scenario, SimulationControl& control) {
-    const long steps = std::lround(scenario.duration / scenario.timeStep) + 1;
+    const long steps = std::lround(scenario.duration / scenario.parameters.period) + 1;
     control.progressInterval = std::max(1L, steps / kProgressReports);
     control.progress = [this, id](long done, long total) {
       emit progressed(id, static_cast<double>(done) / static_cast<double>(total));

@@ -99,10 +99,11 @@ struct MarginWorkspace {
 
 [[nodiscard]] MarginWorkspace makeMarginWorkspace(const Model& model, const MarginOptions& options);
 
-// All margins of `state` (a valid state, see validateState). Throws std::invalid_argument when
+// All margins of `state` (a valid state, see validateState), against the margins of
+// `parameters`. Throws std::invalid_argument when
 // the workspace or the state was made for another model, the workspace for another heading
 // count, or the tool force direction is zero or not finite.
-const Margins& computeMargins(const Model& model, const State& state, const MarginOptions& options,
-                              MarginWorkspace& ws);
+const Margins& computeMargins(const Model& model, const Parameters& parameters, const State& state,
+                              const MarginOptions& options, MarginWorkspace& ws);
 
 }  // namespace tipover

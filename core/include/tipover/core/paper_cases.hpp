@@ -17,9 +17,10 @@ inline constexpr double kPaperCase1DefaultLambda = 0.2;
 
 // Case `caseNumber` (1 … 4) of Section V.A under `scheme`, for a six-joint arm (the paper's
 // q0 = [π/12, π/2, −2π/3, 0, π/6, 0]): t ∈ [0, 2] s at the 1 ms planning cycle, flat ground,
-// a 1 kg payload at the model's default payload point, k_i = 1e-4, k_m = [0.2, 0.2, 0.6],
-// μ = 0.02, TOM_1 = −10 N·m, TOM_2 = −600 N·m; the limits are the model's; the avoidance's
-// joint rates ramp at 2 rad/s² (not in the paper, see docs/theory.md).
+// a 1 kg payload at the model's default payload point; the scenario's parameters are
+// `parameters` with k_i = 1e-4, k_m = [0.2, 0.2, 0.6], μ = 0.02, TOM_1 = −10 N·m,
+// TOM_2 = −600 N·m, the scheme, a 1 ms period and the avoidance's joint rates ramping at
+// 2 rad/s² (not in the paper, see docs/theory.md); the limits and the rest are `parameters'`.
 //   1: v_x = 0.04 λ t, the arm holds q0;
 //   2: v_x = 0.1 m/s on a 5° slope (facing uphill), the tool follows the circle of radius
 //      5 cm at ω = π/2 rad/s, translated to start where the tool is at q0;
@@ -27,17 +28,17 @@ inline constexpr double kPaperCase1DefaultLambda = 0.2;
 //      case 4 under scheme 3; the two cases are the same task).
 // `lambda` is used by case 1 only. Throws std::invalid_argument for another case number or
 // an arm that does not have six joints.
-[[nodiscard]] Scenario paperCase(const Model& model, int caseNumber, AvoidanceScheme scheme,
-                                 double lambda = kPaperCase1DefaultLambda);
+[[nodiscard]] Scenario paperCase(const Model& model, const Parameters& parameters, int caseNumber,
+                                 AvoidanceScheme scheme, double lambda = kPaperCase1DefaultLambda);
 
 // Not the paper's: the avoidance run from one state (Tipover Studio's "auto-avoid"). The arm
 // holds the state's q, the platform keeps the state's velocity (no acceleration), on the
-// state's slope and heading with its payload and tool wrench; `options` gives the scheme, the
-// time step (its period) and the arm-optimal rate; the model's own margins and gains; the
-// avoidance's joint rates ramp at 2 rad/s² as in the paper's cases. The state's joint rates
-// and accelerations are not part of the task.
-[[nodiscard]] Scenario avoidanceScenario(const Model& model, const State& from,
-                                         const AvoidanceOptions& options, double duration);
+// state's slope and heading with its payload and tool wrench, under `parameters` (the
+// scheme, the time step — their period —, the margins, gains and the arm-optimal rate) but
+// for the avoidance's joint rates, which ramp at 2 rad/s² as in the paper's cases. The
+// state's joint rates and accelerations are not part of the task.
+[[nodiscard]] Scenario avoidanceScenario(const Model& model, const Parameters& parameters,
+                                         const State& from, double duration);
 
 // One row of Table 3 as printed.
 struct PaperTable3Row {
