@@ -23,7 +23,7 @@ std::vector<double> range(double from, double to, int count) {
 
 tipover::State q0(const tipover::Model& model) {
   tipover::State state = tipover::makeState(model);
-  state.q << 15.0 * kDegree, 90.0 * kDegree, model.joints[2].lowerLimit, 0.0, 30.0 * kDegree, 0.0;
+  state.q << 15.0 * kDegree, 90.0 * kDegree, model.joints()[2].lowerLimit, 0.0, 30.0 * kDegree, 0.0;
   state.platform.velocity.x() = 0.2;
   return state;
 }
@@ -34,7 +34,8 @@ void runMap(benchmark::State& bench, const tipover::SweepSpec& spec) {
       tipover::makeSweepResult(model.jointCount(), false, 0, tipover::cellCount(spec));
   const int workers = static_cast<int>(bench.range(0));
   for (auto _ : bench) {
-    benchmark::DoNotOptimize(tipover::runSweep(model, spec, workers, result));
+    benchmark::DoNotOptimize(
+        tipover::runSweep(model, tipover::test_support::paperParameters(), spec, workers, result));
     benchmark::ClobberMemory();
   }
   bench.counters["workers"] = tipover::workerCount(workers, result.count);

@@ -29,7 +29,8 @@ BatchWork prepare(const std::vector<BatchEntry>& entries, const std::vector<std:
     auto it = work.robots.find(key);
     if (it == work.robots.end()) it = work.robots.emplace(key, load(named)).first;
     work.models.push_back(&it->second.model);
-    work.scenarios.push_back(parseScenarioJson(it->second.model, texts[s], entries[s].file));
+    work.scenarios.push_back(
+        parseScenarioJson(it->second.model, it->second.parameters, texts[s], entries[s].file));
   }
   return work;
 }

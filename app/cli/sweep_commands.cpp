@@ -143,9 +143,9 @@ int runMap(const SweepOptions& options, const RobotLoader& load) {
   const std::string text = readInputFile(options.input);
   const ScenarioRobot robotName = parseMapRobot(text, options.input);
   const LoadedRobot robot = load(robotName);
-  const MapSpec spec =
-      parseMapSpec(robot.model, robot.model.name.empty() ? robotName.model : robot.model.name, text,
-                   options.input);
+  const MapSpec spec = parseMapSpec(
+      robot.model, robot.parameters,
+      robot.model.name().empty() ? robotName.model : robot.model.name(), text, options.input);
   const Shard shard = options.shard.value_or(Shard{});
   const CellRange range = shardRange(cellCount(spec.sweep), shard.index, shard.count);
   SweepResult result =
@@ -154,7 +154,7 @@ int runMap(const SweepOptions& options, const RobotLoader& load) {
   RunControl control;
   control.progress = [&bar](long done, long total) { bar.update(done, total); };
   const auto start = std::chrono::steady_clock::now();
-  runSweep(robot.model, spec.sweep, options.threads, result, &control);
+  runSweep(robot.model, robot.parameters, spec.sweep, options.threads, result, &control);
   const double elapsed = seconds(start);
   if (!options.out.empty())
     writeFileAtomically(options.out, mapPartJsonl(spec.layout, shard, result));

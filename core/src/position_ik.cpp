@@ -17,7 +17,7 @@ PositionIkWorkspace::PositionIkWorkspace(const Model& model)
 Vec3 toolPositionInR(const Model& model, const Eigen::VectorXd& q, PositionIkWorkspace& ws) {
   ws.probe.q = q;
   computeBodyPoses(model, ws.probe, ws.evaluation);
-  return ws.evaluation.toolPose.translation - model.originR;
+  return ws.evaluation.toolPose.translation - model.originR();
 }
 
 bool solvePositionIk(const Model& model, const Eigen::VectorXd& start, const Vec3& target,
@@ -32,7 +32,7 @@ bool solvePositionIk(const Model& model, const Eigen::VectorXd& start, const Vec
     if (distance > options.maxStep) error *= options.maxStep / distance;
     toolPositionJacobian(model, ws.evaluation, ws.jacobian);
     for (int i = 0; i < model.jointCount(); ++i) {
-      const ArmJoint& joint = model.joints[static_cast<std::size_t>(i)];
+      const ArmJoint& joint = model.joints()[static_cast<std::size_t>(i)];
       ws.lower[i] = joint.lowerLimit - q[i];
       ws.upper[i] = joint.upperLimit - q[i];
     }
@@ -44,7 +44,7 @@ bool solvePositionIk(const Model& model, const Eigen::VectorXd& start, const Vec
     ws.solver.solve(ws.jacobian, error, options.damping, ws.preferred, ws.lower, ws.upper, ws.step);
     q += ws.step;
     for (int i = 0; i < model.jointCount(); ++i) {
-      const ArmJoint& joint = model.joints[static_cast<std::size_t>(i)];
+      const ArmJoint& joint = model.joints()[static_cast<std::size_t>(i)];
       q[i] = std::clamp(q[i], joint.lowerLimit, joint.upperLimit);
     }
   }

@@ -68,7 +68,7 @@ void storeTorques(const Model& model, const Workspace& ws, SweepResult& result, 
   result.torqueRatio[s] = 0.0;
   result.torqueJoint[s] = -1;
   for (int i = 0; i < model.jointCount(); ++i) {
-    const ArmJoint& joint = model.joints[static_cast<std::size_t>(i)];
+    const ArmJoint& joint = model.joints()[static_cast<std::size_t>(i)];
     const auto body = static_cast<std::size_t>(i + 1);
     // Body i+1's joint frame has z along the joint axis: the actuator's share of the wrench.
     const double torque =
@@ -171,8 +171,8 @@ bool cellState(const Model& model, const SweepSpec& spec, long cell, SweepWorksp
   return solvePositionIk(model, spec.base.q, target, spec.ik, ws.ik, state.q);
 }
 
-void computeCell(const Model& model, const SweepSpec& spec, long cell, SweepWorkspace& ws,
-                 SweepResult& result) {
+void computeCell(const Model& model, const Parameters& parameters, const SweepSpec& spec, long cell,
+                 SweepWorkspace& ws, SweepResult& result) {
   const Eigen::Index c = cell - result.first;
   const auto s = static_cast<std::size_t>(c);
   const bool reached = cellState(model, spec, cell, ws, ws.state);
@@ -181,7 +181,7 @@ void computeCell(const Model& model, const SweepSpec& spec, long cell, SweepWork
     clearCell(result, c);
     return;
   }
-  const Report& report = evaluate(model, ws.state, ws.evaluation);
+  const Report& report = evaluate(model, parameters, ws.state, ws.evaluation);
   result.reached[s] = 1;
   result.tomMax[s] = report.tomMax;
   result.tomMaxAxis[s] = report.tomMaxAxis;
@@ -189,7 +189,8 @@ void computeCell(const Model& model, const SweepSpec& spec, long cell, SweepWork
   result.sigma[s] = report.sigma;
   storeTorques(model, ws.evaluation, result, c);
   if (spec.margins)
-    storeMargins(computeMargins(model, ws.state, spec.marginOptions, ws.margins), result, c);
+    storeMargins(computeMargins(model, parameters, ws.state, spec.marginOptions, ws.margins),
+                 result, c);
 }
 
 void validateSweep(const Model& model, const SweepSpec& spec) {
@@ -215,16 +216,16 @@ void validateSweep(const Model& model, const SweepSpec& spec) {
   }
 }
 
-bool runSweep(const Model& model, const SweepSpec& spec, int workers, SweepResult& result,
-              RunControl* control) {
+bool runSweep(const Model& model, const Parameters& parameters, const SweepSpec& spec, int workers,
+              SweepResult& result, RunControl* control) {
   validateSweep(model, spec);
   const int count = workerCount(workers, result.count);
   std::vector<SweepWorkspace> workspaces;
   workspaces.reserve(static_cast<std::size_t>(count));
   for (int w = 0; w < count; ++w) workspaces.emplace_back(model, spec);
   const auto body = [&](int worker, long item) {
-    computeCell(model, spec, result.first + item, workspaces[static_cast<std::size_t>(worker)],
-                result);
+    computeCell(model, parameters, spec, result.first + item,
+                workspaces[static_cast<std::size_t>(worker)], result);
   };
   return parallelFor(result.count, count, body, control);
 }

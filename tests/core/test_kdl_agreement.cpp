@@ -119,7 +119,7 @@ TEST(KdlAgreement, MapCellTorques) {
     spec.axes = {{SweepParameter::PayloadMass, -1, {0.0, 4.0, 15.0}},
                  {SweepParameter::Slope, -1, {0.0, 0.2, 0.5}}};
     SweepResult result = makeSweepResult(model.jointCount(), false, 0, cellCount(spec));
-    ASSERT_TRUE(runSweep(model, spec, 1, result));
+    ASSERT_TRUE(runSweep(model, test_support::paperParameters(), spec, 1, result));
     SweepWorkspace ws(model, spec);
     for (long c = 0; c < result.count; ++c) {
       ASSERT_TRUE(cellState(model, spec, c, ws, ws.state));

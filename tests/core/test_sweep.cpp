@@ -33,7 +33,7 @@ SweepAxis axis(SweepParameter parameter, std::vector<double> values, int joint =
 void expectCellIsEvaluation(const Model& model, const SweepResult& result, long cell,
                             const State& state) {
   Workspace ws = makeWorkspace(model);
-  const Report& report = evaluate(model, state, ws);
+  const Report& report = evaluate(model, test_support::paperParameters(), state, ws);
   const auto c = static_cast<std::size_t>(cell - result.first);
   ASSERT_EQ(result.reached[c], 1) << "cell " << cell;
   EXPECT_EQ(result.tomMax[c], report.tomMax) << "cell " << cell;
@@ -50,7 +50,7 @@ TEST(Sweep, EveryCellIsTheEvaluationOfItsState) {
                axis(SweepParameter::Slope, {0.0, 10 * kDegree, 25 * kDegree})};
   SweepResult result = makeSweepResult(model.jointCount(), false, 0, cellCount(spec));
   ASSERT_EQ(result.count, 12);
-  ASSERT_TRUE(runSweep(model, spec, 2, result));
+  ASSERT_TRUE(runSweep(model, test_support::paperParameters(), spec, 2, result));
   for (long j = 0; j < 3; ++j) {
     for (long i = 0; i < 4; ++i) {
       State state = q0State(model);
@@ -78,7 +78,7 @@ TEST(Sweep, EveryParameterSetsWhatItNames) {
     spec.base.slope = 5 * kDegree;
     spec.axes = {axis(parameter, {-0.5, 0.1, 0.7}, 1)};
     SweepResult result = makeSweepResult(model.jointCount(), false, 0, 3);
-    ASSERT_TRUE(runSweep(model, spec, 1, result));
+    ASSERT_TRUE(runSweep(model, test_support::paperParameters(), spec, 1, result));
     for (long i = 0; i < 3; ++i) {
       State state = spec.base;
       set(state, spec.axes[0].values[static_cast<std::size_t>(i)]);
@@ -94,10 +94,10 @@ TEST(Sweep, ToolCellsPutTheToolOnTheTarget) {
   spec.axes = {axis(SweepParameter::ToolX, {-0.3, 0.0, 0.2, 0.45, 1.5}),
                axis(SweepParameter::ToolZ, {0.3, 0.6, 0.8})};
   SweepResult result = makeSweepResult(model.jointCount(), false, 0, cellCount(spec));
-  ASSERT_TRUE(runSweep(model, spec, 2, result));
+  ASSERT_TRUE(runSweep(model, test_support::paperParameters(), spec, 2, result));
   Workspace ws = makeWorkspace(model);
   computeBodyPoses(model, spec.base, ws);
-  const Vec3 baseTool = ws.toolPose.translation - model.originR;
+  const Vec3 baseTool = ws.toolPose.translation - model.originR();
   long reached = 0;
   for (long c = 0; c < result.count; ++c) {
     const Vec3 target(spec.axes[0].values[static_cast<std::size_t>(c % 5)], baseTool.y(),
@@ -110,11 +110,11 @@ TEST(Sweep, ToolCellsPutTheToolOnTheTarget) {
     State state = spec.base;
     state.q = result.q.col(c);
     for (int i = 0; i < model.jointCount(); ++i) {
-      EXPECT_GE(state.q[i], model.joints[static_cast<std::size_t>(i)].lowerLimit);
-      EXPECT_LE(state.q[i], model.joints[static_cast<std::size_t>(i)].upperLimit);
+      EXPECT_GE(state.q[i], model.joints()[static_cast<std::size_t>(i)].lowerLimit);
+      EXPECT_LE(state.q[i], model.joints()[static_cast<std::size_t>(i)].upperLimit);
     }
     computeBodyPoses(model, state, ws);
-    EXPECT_LT((ws.toolPose.translation - model.originR - target).norm(), spec.ik.tolerance)
+    EXPECT_LT((ws.toolPose.translation - model.originR() - target).norm(), spec.ik.tolerance)
         << "cell " << c;
     expectCellIsEvaluation(model, result, c, state);
   }
@@ -136,12 +136,12 @@ TEST(Sweep, ShardsAndThreadsChangeNoNumber) {
                axis(SweepParameter::PayloadMass, {0.0, 10.0, 20.0})};
   const long cells = cellCount(spec);
   SweepResult whole = makeSweepResult(model.jointCount(), true, 0, cells);
-  ASSERT_TRUE(runSweep(model, spec, 1, whole));
+  ASSERT_TRUE(runSweep(model, test_support::paperParameters(), spec, 1, whole));
   for (const int shards : {1, 3, 4, 7}) {
     for (int s = 0; s < shards; ++s) {
       const CellRange range = shardRange(cells, s, shards);
       SweepResult part = makeSweepResult(model.jointCount(), true, range.first, range.count);
-      ASSERT_TRUE(runSweep(model, spec, 2, part));
+      ASSERT_TRUE(runSweep(model, test_support::paperParameters(), spec, 2, part));
       for (long k = 0; k < range.count; ++k) {
         const auto w = static_cast<std::size_t>(range.first + k), p = static_cast<std::size_t>(k);
         ASSERT_EQ(whole.reached[w], part.reached[p]);
@@ -191,9 +191,10 @@ TEST(Sweep, ACellAllocatesNothing) {
   spec.axes = {axis(SweepParameter::ToolX, {0.1, 0.3}), axis(SweepParameter::Slope, {0.0, 0.1})};
   SweepResult result = makeSweepResult(model.jointCount(), true, 0, cellCount(spec));
   SweepWorkspace ws(model, spec);
-  computeCell(model, spec, 0, ws, result);
+  computeCell(model, test_support::paperParameters(), spec, 0, ws, result);
   const test_support::AllocationCount count;
-  for (long c = 0; c < result.count; ++c) computeCell(model, spec, c, ws, result);
+  for (long c = 0; c < result.count; ++c)
+    computeCell(model, test_support::paperParameters(), spec, c, ws, result);
   EXPECT_EQ(count.count(), 0);
 }
 

@@ -28,7 +28,8 @@ std::vector<BatchEntry> parseScenarioList(const std::string& text, const std::st
     const std::filesystem::path path(line);
     entries.push_back({line, path.is_relative() ? (folder / path).string() : line});
   }
-  if (entries.empty()) throw InputError(listFile, "", "names no scenario file");
+  if (entries.empty())
+    throw InputError(ErrorKind::MissingKey, listFile, "", "names no scenario file");
   return entries;
 }
 
@@ -74,7 +75,7 @@ std::string mergeBatchParts(const std::vector<std::string>& texts,
       const std::string& line = split[p].lines[static_cast<std::size_t>(k)];
       const parts::Json item = parts::line(line, files[p], k + 2);
       if (!item.is_object() || item.value("index", -1L) != h.first + k)
-        throw InputError(files[p], "line " + std::to_string(k + 2),
+        throw InputError(ErrorKind::Structure, files[p], "line " + std::to_string(k + 2),
                          "expected index " + std::to_string(h.first + k));
       lines.push_back(line + "\n");
     }

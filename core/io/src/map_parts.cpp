@@ -69,18 +69,18 @@ class PartReader {
  public:
   explicit PartReader(std::string file) : file_(std::move(file)) {}
 
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    throw InputError(file_, key, problem);
+  [[noreturn]] void fail(ErrorKind kind, const std::string& key, const std::string& problem) const {
+    throw InputError(kind, file_, key, problem);
   }
 
   template <typename T>
   T get(const Json& object, const char* key, const std::string& where) const {
     const auto it = object.find(key);
-    if (it == object.end()) fail(where + key, "missing");
+    if (it == object.end()) fail(ErrorKind::MissingKey, where + key, "missing");
     try {
       return it->get<T>();
     } catch (const nlohmann::json::exception&) {
-      fail(where + key, "has the wrong type");
+      fail(ErrorKind::WrongType, where + key, "has the wrong type");
     }
   }
 
@@ -112,13 +112,14 @@ class PartReader {
     layout.margins = get<bool>(json, "margins", "layout.");
     layout.fingerprint = get<std::string>(header, "fingerprint", "");
     if (layout.cells() != get<long>(header, "items", ""))
-      fail("layout.axes", "the axes do not make the header's number of cells");
+      fail(ErrorKind::Structure, "layout.axes",
+           "the axes do not make the header's number of cells");
     return layout;
   }
 
   void cell(const Json& json, long expected, SweepResult& result, const std::string& where) const {
     if (get<long>(json, "cell", where) != expected)
-      fail(where + "cell", "expected cell " + std::to_string(expected));
+      fail(ErrorKind::Structure, where + "cell", "expected cell " + std::to_string(expected));
     const Eigen::Index c = expected - result.first;
     const auto s = static_cast<std::size_t>(c);
     result.reached[s] = get<bool>(json, "reached", where) ? 1 : 0;
@@ -136,7 +137,7 @@ class PartReader {
     const Json status = get<Json>(json, "margin_status", where);
     if (!status.is_array() ||
         static_cast<Eigen::Index>(status.size()) != result.marginStatus.rows())
-      fail(where + "margin_status", "has the wrong length");
+      fail(ErrorKind::WrongType, where + "margin_status", "has the wrong length");
     for (Eigen::Index r = 0; r < result.marginStatus.rows(); ++r)
       result.marginStatus(r, c) = status[static_cast<std::size_t>(r)].get<int>();
   }
@@ -145,7 +146,7 @@ class PartReader {
   void column(const Json& values, Eigen::MatrixXd& m, Eigen::Index c,
               const std::string& key) const {
     if (!values.is_array() || static_cast<Eigen::Index>(values.size()) != m.rows())
-      fail(key, "has the wrong length");
+      fail(ErrorKind::WrongType, key, "has the wrong length");
     for (Eigen::Index r = 0; r < m.rows(); ++r)
       m(r, c) = value(values[static_cast<std::size_t>(r)]);
   }

@@ -56,32 +56,36 @@ std::string columnUnit(const std::string& unit) {
 
 class MapSpecReader : strict_json::Reader {
  public:
-  MapSpecReader(const Model& model, std::string fileName)
-      : Reader(std::move(fileName)), model_(model) {}
+  MapSpecReader(const Model& model, const Parameters& parameters, std::string fileName)
+      : Reader(std::move(fileName)), model_(model), parameters_(parameters) {}
 
   MapSpec read(const strict_json::Json& root, const std::string& robotName) const {
-    if (!root.is_object()) fail("", "expected a JSON object, got " + describe(root));
+    if (!root.is_object())
+      fail(ErrorKind::WrongType, "", "expected a JSON object, got " + describe(root));
     rejectUnknownKeys(root, "", {"robot", "base_state", "axes", "outputs"});
     MapSpec spec;
     spec.sweep.base = baseState(find(root, "base_state"));
     const strict_json::Json* axes = find(root, "axes");
-    if (axes == nullptr) fail("axes", "missing: one or two axes");
+    if (axes == nullptr) fail(ErrorKind::MissingKey, "axes", "missing: one or two axes");
     if (!axes->is_array() || axes->empty() || axes->size() > 2)
-      fail("axes", "expected an array of one or two axes, got " + describe(*axes));
+      fail(ErrorKind::WrongType, "axes",
+           "expected an array of one or two axes, got " + describe(*axes));
     for (std::size_t a = 0; a < axes->size(); ++a) readAxis((*axes)[a], a, spec);
     if (spec.sweep.axes.size() == 2 && spec.layout.axes[0].column == spec.layout.axes[1].column)
-      fail("axes[1].parameter", spec.layout.axes[1].column + " is already axes[0]");
+      fail(ErrorKind::Structure, "axes[1].parameter",
+           spec.layout.axes[1].column + " is already axes[0]");
     if (const strict_json::Json* outputs = find(root, "outputs")) {
       requireObject(*outputs, "outputs");
       rejectUnknownKeys(*outputs, "outputs.", {"margins"});
       if (const strict_json::Json* margins = find(*outputs, "margins")) {
         if (!margins->is_boolean())
-          fail("outputs.margins", "expected true or false, got " + describe(*margins));
+          fail(ErrorKind::WrongType, "outputs.margins",
+               "expected true or false, got " + describe(*margins));
         spec.sweep.margins = margins->get<bool>();
       }
     }
     if (cellCount(spec.sweep) > kMaxCells)
-      fail("axes",
+      fail(ErrorKind::OutOfRange, "axes",
            std::to_string(cellCount(spec.sweep)) + " cells; at most " + std::to_string(kMaxCells));
     fillLayout(root, robotName, spec);
     return spec;
@@ -92,17 +96,21 @@ class MapSpecReader : strict_json::Reader {
     if (value == nullptr) return makeState(model_);
     if (value->is_string()) {
       std::string path = value->get<std::string>();
-      if (path.empty()) fail("base_state", "expected a state file or a state object, got \"\"");
+      if (path.empty())
+        fail(ErrorKind::WrongType, "base_state",
+             "expected a state file or a state object, got \"\"");
       if (fs::path(path).is_relative()) path = (fs::path(fileName_).parent_path() / path).string();
       return readStateFile(model_, path);
     }
     if (!value->is_object())
-      fail("base_state", "expected a state file or a state object, got " + describe(*value));
+      fail(ErrorKind::WrongType, "base_state",
+           "expected a state file or a state object, got " + describe(*value));
     try {
       return parseStateJson(model_, value->dump(), fileName_);
     } catch (const InputError& error) {
       const std::string problem = std::string(error.what()).substr(fileName_.size() + 2);
-      throw InputError(fileName_, "base_state" + (error.key().empty() ? "" : "." + error.key()),
+      throw InputError(error.kind(), fileName_,
+                       "base_state" + (error.key().empty() ? "" : "." + error.key()),
                        error.key().empty() ? problem : problem.substr(error.key().size() + 2));
     }
   }
@@ -110,59 +118,67 @@ class MapSpecReader : strict_json::Reader {
   const ParameterInfo& parameterInfo(const strict_json::Json& axis, const std::string& key) const {
     const strict_json::Json* parameter = find(axis, "parameter");
     if (parameter == nullptr)
-      fail(key + ".parameter", "missing (one of: " + parameterNames() + ")");
+      fail(ErrorKind::MissingKey, key + ".parameter", "missing (one of: " + parameterNames() + ")");
     const std::string name = string(*parameter, key + ".parameter");
     for (const ParameterInfo& info : kParameters)
       if (name == info.name) return info;
-    fail(key + ".parameter",
+    fail(ErrorKind::UnknownName, key + ".parameter",
          "unknown parameter '" + name + "' (expected one of: " + parameterNames() + ")");
   }
 
   int jointOf(const strict_json::Json& axis, const std::string& key, bool isJoint) const {
     const strict_json::Json* joint = find(axis, "joint");
     if (!isJoint) {
-      if (joint != nullptr) fail(key + ".joint", "only a \"joint\" axis names a joint");
+      if (joint != nullptr)
+        fail(ErrorKind::Structure, key + ".joint", "only a \"joint\" axis names a joint");
       return -1;
     }
-    if (joint == nullptr) fail(key + ".joint", "missing: which joint");
+    if (joint == nullptr) fail(ErrorKind::MissingKey, key + ".joint", "missing: which joint");
     const std::string name = string(*joint, key + ".joint");
     for (int i = 0; i < model_.jointCount(); ++i)
-      if (model_.joints[static_cast<std::size_t>(i)].name == name) return i;
-    fail(key + ".joint", "the arm has no joint '" + name + "'");
+      if (model_.joints()[static_cast<std::size_t>(i)].name == name) return i;
+    fail(ErrorKind::UnknownName, key + ".joint", "the arm has no joint '" + name + "'");
   }
 
   // The axis's values in the spec's unit, from from/to and step or count.
   std::vector<double> values(const strict_json::Json& axis, const std::string& key) const {
     const strict_json::Json* from = find(axis, "from");
     const strict_json::Json* to = find(axis, "to");
-    if (from == nullptr) fail(key + ".from", "missing");
-    if (to == nullptr) fail(key + ".to", "missing");
+    if (from == nullptr) fail(ErrorKind::MissingKey, key + ".from", "missing");
+    if (to == nullptr) fail(ErrorKind::MissingKey, key + ".to", "missing");
     const double a = number(*from, key + ".from"), b = number(*to, key + ".to");
-    if (a == b) fail(key + ".to", "empty range: from and to are both " + describe(*to));
+    if (a == b)
+      fail(ErrorKind::OutOfRange, key + ".to",
+           "empty range: from and to are both " + describe(*to));
     if (a > b)
-      fail(key + ".to",
+      fail(ErrorKind::OutOfRange, key + ".to",
            "reversed range: to " + describe(*to) + " is below from " + describe(*from));
     const strict_json::Json* step = find(axis, "step");
     const strict_json::Json* count = find(axis, "count");
-    if ((step == nullptr) == (count == nullptr)) fail(key, "give either step or count");
+    if ((step == nullptr) == (count == nullptr))
+      fail(ErrorKind::WrongType, key, "give either step or count");
     long n = 0;
     double delta = 0.0;
     if (step != nullptr) {
       delta = number(*step, key + ".step");
-      if (delta == 0.0) fail(key + ".step", "a step of 0");
-      if (delta < 0.0) fail(key + ".step", "must be positive, got " + describe(*step));
+      if (delta == 0.0) fail(ErrorKind::OutOfRange, key + ".step", "a step of 0");
+      if (delta < 0.0)
+        fail(ErrorKind::OutOfRange, key + ".step", "must be positive, got " + describe(*step));
       const double steps = std::floor((b - a) / delta * (1.0 + 1e-12));
       if (steps >= kMaxCells)
-        fail(key + ".step", "too small: more than " + std::to_string(kMaxCells) + " values");
+        fail(ErrorKind::OutOfRange, key + ".step",
+             "too small: more than " + std::to_string(kMaxCells) + " values");
       n = static_cast<long>(steps) + 1;
     } else {
       if (!count->is_number_integer() || count->get<long>() < 2)
-        fail(key + ".count", "expected a whole number of at least 2, got " + describe(*count));
+        fail(ErrorKind::WrongType, key + ".count",
+             "expected a whole number of at least 2, got " + describe(*count));
       n = count->get<long>();
-      if (n > kMaxCells) fail(key + ".count", "at most " + std::to_string(kMaxCells));
+      if (n > kMaxCells)
+        fail(ErrorKind::OutOfRange, key + ".count", "at most " + std::to_string(kMaxCells));
       delta = (b - a) / static_cast<double>(n - 1);
     }
-    if (n < 2) fail(key + ".step", "larger than the range: one value only");
+    if (n < 2) fail(ErrorKind::OutOfRange, key + ".step", "larger than the range: one value only");
     std::vector<double> result(static_cast<std::size_t>(n));
     for (long k = 0; k < n; ++k)
       result[static_cast<std::size_t>(k)] =
@@ -174,16 +190,19 @@ class MapSpecReader : strict_json::Reader {
                   const std::vector<double>& shown) const {
     const double low = axis.values.front(), high = axis.values.back();
     if (axis.parameter == SweepParameter::JointPosition) {
-      const ArmJoint& joint = model_.joints[static_cast<std::size_t>(axis.joint)];
+      const ArmJoint& joint = model_.joints()[static_cast<std::size_t>(axis.joint)];
       if (low < joint.lowerLimit)
-        fail(key + ".from", describe(shown.front()) + " is below the joint's lower limit");
+        fail(ErrorKind::OutOfRange, key + ".from",
+             describe(shown.front()) + " is below the joint's lower limit");
       if (high > joint.upperLimit)
-        fail(key + ".to", describe(shown.back()) + " is above the joint's upper limit");
+        fail(ErrorKind::OutOfRange, key + ".to",
+             describe(shown.back()) + " is above the joint's upper limit");
     }
     if (axis.parameter == SweepParameter::PayloadMass && low < 0.0)
-      fail(key + ".from", "a negative payload mass");
+      fail(ErrorKind::OutOfRange, key + ".from", "a negative payload mass");
     if (axis.parameter == SweepParameter::Slope && (low < -90.0 * kDegree || high > 90.0 * kDegree))
-      fail(low < -90.0 * kDegree ? key + ".from" : key + ".to", "a slope beyond 90 deg");
+      fail(ErrorKind::OutOfRange, low < -90.0 * kDegree ? key + ".from" : key + ".to",
+           "a slope beyond 90 deg");
   }
 
   void readAxis(const strict_json::Json& axis, std::size_t a, MapSpec& spec) const {
@@ -200,7 +219,7 @@ class MapSpecReader : strict_json::Reader {
     layout.label = std::string(info.label) + " (" + info.unit + ")";
     double toSi = info.toSi;
     if (sweepAxis.joint >= 0) {
-      const ArmJoint& joint = model_.joints[static_cast<std::size_t>(sweepAxis.joint)];
+      const ArmJoint& joint = model_.joints()[static_cast<std::size_t>(sweepAxis.joint)];
       layout.joint = joint.name;
       if (joint.type == JointType::Prismatic) {
         layout.unit = "m";
@@ -254,12 +273,12 @@ class MapSpecReader : strict_json::Reader {
     MapLayout& layout = spec.layout;
     layout.robot = robotName;
     for (int i = 0; i < model_.axisCount(); ++i) layout.axisNames.push_back(model_.axisName(i));
-    for (const ArmJoint& joint : model_.joints) {
+    for (const ArmJoint& joint : model_.joints()) {
       layout.jointNames.push_back(joint.name);
       layout.jointRevolute.push_back(joint.type == JointType::Revolute);
     }
-    layout.tom1 = model_.margins.tom1;
-    layout.tom2 = model_.margins.tom2;
+    layout.tom1 = parameters_.margins.tom1;
+    layout.tom2 = parameters_.margins.tom2;
     layout.ik = hasToolAxis(spec.sweep);
     layout.margins = spec.sweep.margins;
     // The fingerprint: the spec as written (keys sorted), the base state it resolved to and
@@ -278,9 +297,9 @@ class MapSpecReader : strict_json::Reader {
       numbers.insert(numbers.end(), {base.platform.velocity[k], base.platform.acceleration[k],
                                      base.payload.com[k]});
     numbers.insert(numbers.end(),
-                   {base.slope, base.heading, base.payload.mass, model_.platform.mass,
-                    model_.armRoot.mass, layout.tom1, layout.tom2});
-    for (const RigidBodyInertia& body : model_.armBodies) numbers.push_back(body.mass);
+                   {base.slope, base.heading, base.payload.mass, model_.platform().mass,
+                    model_.armRoot().mass, layout.tom1, layout.tom2});
+    for (const RigidBodyInertia& body : model_.armBodies()) numbers.push_back(body.mass);
     for (const double x : numbers) {
       text += ',';
       text += shortestNumber(x);
@@ -289,6 +308,7 @@ class MapSpecReader : strict_json::Reader {
   }
 
   const Model& model_;
+  const Parameters& parameters_;
 };
 
 }  // namespace
@@ -299,9 +319,10 @@ ScenarioRobot parseMapRobot(const std::string& text, const std::string& fileName
   return robot;
 }
 
-MapSpec parseMapSpec(const Model& model, const std::string& robotName, const std::string& text,
-                     const std::string& fileName) {
-  return MapSpecReader(model, fileName).read(strict_json::parse(text, fileName), robotName);
+MapSpec parseMapSpec(const Model& model, const Parameters& parameters, const std::string& robotName,
+                     const std::string& text, const std::string& fileName) {
+  return MapSpecReader(model, parameters, fileName)
+      .read(strict_json::parse(text, fileName), robotName);
 }
 
 }  // namespace tipover

@@ -12,11 +12,12 @@ namespace {
 template <typename T>
 T field(const Json& header, const char* key, const std::string& file) {
   const auto it = header.find(key);
-  if (it == header.end()) throw InputError(file, key, "missing from the part's header");
+  if (it == header.end())
+    throw InputError(ErrorKind::MissingKey, file, key, "missing from the part's header");
   try {
     return it->get<T>();
   } catch (const nlohmann::json::exception&) {
-    throw InputError(file, key, "has the wrong type in the part's header");
+    throw InputError(ErrorKind::WrongType, file, key, "has the wrong type in the part's header");
   }
 }
 
@@ -36,7 +37,8 @@ Json line(const std::string& text, const std::string& file, long number) {
   try {
     return Json::parse(text);
   } catch (const nlohmann::json::exception&) {
-    throw InputError(file, "line " + std::to_string(number), "not a JSON line of a part");
+    throw InputError(ErrorKind::Syntax, file, "line " + std::to_string(number),
+                     "not a JSON line of a part");
   }
 }
 
@@ -55,9 +57,10 @@ Part split(const std::string& text, const std::string& file, const char* kind) {
     }
     part.header = line(item, file, 1);
     if (!part.header.is_object() || !part.header.contains(kind))
-      throw InputError(file, "line 1", std::string("not the header of a ") + kind + " part");
+      throw InputError(ErrorKind::Syntax, file, "line 1",
+                       std::string("not the header of a ") + kind + " part");
   }
-  if (number == 0) throw InputError(file, "", "empty: not a part");
+  if (number == 0) throw InputError(ErrorKind::Syntax, file, "", "empty: not a part");
   Header& h = part.fields;
   h.fingerprint = field<std::string>(part.header, "fingerprint", file);
   h.shard = field<int>(part.header, "shard", file);
@@ -70,31 +73,33 @@ Part split(const std::string& text, const std::string& file, const char* kind) {
 
 std::vector<std::size_t> order(const std::vector<Part>& parts,
                                const std::vector<std::string>& files) {
-  if (parts.empty()) throw InputError("merge", "", "no parts given");
+  if (parts.empty()) throw InputError(ErrorKind::MissingKey, "merge", "", "no parts given");
   const Header& first = parts[0].fields;
-  if (first.shards < 1) throw InputError(files[0], "shards", "must be at least 1");
+  if (first.shards < 1)
+    throw InputError(ErrorKind::OutOfRange, files[0], "shards", "must be at least 1");
   std::vector<long> owner(static_cast<std::size_t>(first.shards), -1);
   for (std::size_t p = 0; p < parts.size(); ++p) {
     const Header& h = parts[p].fields;
     if (h.fingerprint != first.fingerprint)
-      throw InputError(files[p], "fingerprint",
+      throw InputError(ErrorKind::Structure, files[p], "fingerprint",
                        "a part of another spec (" + h.fingerprint + ", while " + files[0] +
                            " has " + first.fingerprint + ")");
     if (h.shards != first.shards || h.items != first.items)
-      throw InputError(files[p], "shards",
+      throw InputError(ErrorKind::Structure, files[p], "shards",
                        "a part of " + std::to_string(h.shards) + " shards, while " + files[0] +
                            " is of " + std::to_string(first.shards));
-    if (h.shard < 0 || h.shard >= h.shards) throw InputError(files[p], "shard", "not below shards");
+    if (h.shard < 0 || h.shard >= h.shards)
+      throw InputError(ErrorKind::OutOfRange, files[p], "shard", "not below shards");
     long& slot = owner[static_cast<std::size_t>(h.shard)];
     if (slot >= 0)
       throw InputError(
-          files[p], "shard",
+          ErrorKind::Structure, files[p], "shard",
           "shard " + std::to_string(h.shard) + " is also " + files[static_cast<std::size_t>(slot)]);
     slot = static_cast<long>(p);
     const CellRange range = shardRange(h.items, h.shard, h.shards);
     if (h.first != range.first || h.count != range.count ||
         static_cast<long>(parts[p].lines.size()) != range.count)
-      throw InputError(files[p], "count",
+      throw InputError(ErrorKind::Structure, files[p], "count",
                        "expected " + std::to_string(range.count) +
                            " lines after the header: the part is incomplete");
   }
@@ -102,7 +107,7 @@ std::vector<std::size_t> order(const std::vector<Part>& parts,
   for (int s = 0; s < first.shards; ++s) {
     if (owner[static_cast<std::size_t>(s)] < 0)
       throw InputError(
-          files[0], "shard",
+          ErrorKind::MissingKey, files[0], "shard",
           "shard " + std::to_string(s) + " of " + std::to_string(first.shards) + " is missing");
     result.push_back(static_cast<std::size_t>(owner[static_cast<std::size_t>(s)]));
   }
@@ -125,10 +130,13 @@ Shard parseShard(const std::string& text, const std::string& option) {
   long index = 0, count = 0;
   if (slash == std::string::npos || !whole(text.substr(0, slash), index) ||
       !whole(text.substr(slash + 1), count))
-    throw InputError(option, "", "'" + text + "' is not I/N (shard I of N, 0 <= I < N)");
-  if (count < 1) throw InputError(option, "", "'" + text + "': N must be at least 1");
+    throw InputError(ErrorKind::Syntax, option, "",
+                     "'" + text + "' is not I/N (shard I of N, 0 <= I < N)");
+  if (count < 1)
+    throw InputError(ErrorKind::OutOfRange, option, "", "'" + text + "': N must be at least 1");
   if (index >= count)
-    throw InputError(option, "", "'" + text + "': shard I must be below N (0 <= I < N)");
+    throw InputError(ErrorKind::OutOfRange, option, "",
+                     "'" + text + "': shard I must be below N (0 <= I < N)");
   return {static_cast<int>(index), static_cast<int>(count)};
 }
 

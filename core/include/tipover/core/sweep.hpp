@@ -15,6 +15,7 @@
 #include "tipover/core/margins.hpp"
 #include "tipover/core/model.hpp"
 #include "tipover/core/parallel.hpp"
+#include "tipover/core/parameters.hpp"
 #include "tipover/core/position_ik.hpp"
 #include "tipover/core/state.hpp"
 
@@ -91,8 +92,8 @@ bool cellState(const Model& model, const SweepSpec& spec, long cell, SweepWorksp
                State& state);
 
 // Computes cell k into column k − result.first of `result`; the spec must pass validateSweep.
-void computeCell(const Model& model, const SweepSpec& spec, long cell, SweepWorkspace& ws,
-                 SweepResult& result);
+void computeCell(const Model& model, const Parameters& parameters, const SweepSpec& spec, long cell,
+                 SweepWorkspace& ws, SweepResult& result);
 
 // Checks the spec against the model: the base state is valid, one or two axes, and every
 // value of every axis keeps the state valid (joint limits, a payload mass >= 0). Throws
@@ -101,8 +102,8 @@ void validateSweep(const Model& model, const SweepSpec& spec);
 
 // Every cell of `result`'s block on `workers` threads (0: one per hardware thread), each with
 // its own workspace, after validateSweep. False when `control` cancelled the run.
-bool runSweep(const Model& model, const SweepSpec& spec, int workers, SweepResult& result,
-              RunControl* control = nullptr);
+bool runSweep(const Model& model, const Parameters& parameters, const SweepSpec& spec, int workers,
+              SweepResult& result, RunControl* control = nullptr);
 
 // Cells [first, first + count) of shard `index` of `shards`: contiguous, deterministic slices.
 struct CellRange {

@@ -49,12 +49,14 @@ struct MapSpec {
 // The "robot" of a spec file (as a scenario's; paper-wmm when absent).
 [[nodiscard]] ScenarioRobot parseMapRobot(const std::string& text, const std::string& fileName);
 
-// A spec for `model` (named `robotName` in the outputs). Throws InputError naming `fileName`
-// and the key: an unknown key or parameter, a joint the arm lacks, a parameter on two axes,
-// an empty or reversed range, a step or count that is not positive, a range past a joint's
-// limits or a negative payload, a base state that does not fit.
-[[nodiscard]] MapSpec parseMapSpec(const Model& model, const std::string& robotName,
-                                   const std::string& text, const std::string& fileName);
+// A spec for `model` and its `parameters` (TOM_1 and TOM_2 for the outputs; named `robotName` in
+// the outputs). Throws InputError naming `fileName` and the key: an unknown key or parameter, a
+// joint the arm lacks, a parameter on two axes, an empty or reversed range, a step or count that is
+// not positive, a range past a joint's limits or a negative payload, a base state that does not
+// fit.
+[[nodiscard]] MapSpec parseMapSpec(const Model& model, const Parameters& parameters,
+                                   const std::string& robotName, const std::string& text,
+                                   const std::string& fileName);
 
 // Every cell as CSV: a header line, then one row per cell in cell order (docs/map-spec.md).
 [[nodiscard]] std::string mapCsv(const MapLayout& layout, const SweepResult& result);
