@@ -1,4 +1,4 @@
-# tipover: the command-line front end (model, eval) over the core, the loader and tipover_io.
+# tipover: the command-line front end (model, eval) over the app layer (tipover_app).
 add_executable(tipover
   main.cpp
   model_text.cpp
@@ -7,7 +7,7 @@ add_executable(tipover
   batch_command.cpp
   progress.cpp
 )
-target_link_libraries(tipover PRIVATE tipover_io tipover_picture)
+target_link_libraries(tipover PRIVATE tipover_app tipover_picture)
 target_link_libraries(tipover PRIVATE tipover_warnings)
 install(TARGETS tipover RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 tipover_man_page(tipover SUBCOMMANDS

@@ -7,6 +7,7 @@
 #include "tipover/core/parallel.hpp"
 #include "tipover/core/sweep.hpp"
 #include "tipover/io/batch_json.hpp"
+#include "tipover/io/file_io.hpp"
 
 namespace tipover {
 namespace {
@@ -27,7 +28,7 @@ BatchWork prepare(const std::vector<BatchEntry>& entries, const std::vector<std:
     std::string key = named.model + '\n' + named.profile;
     for (const std::string& path : named.packagePaths) key += '\n' + path;
     auto it = work.robots.find(key);
-    if (it == work.robots.end()) it = work.robots.emplace(key, load(named)).first;
+    if (it == work.robots.end()) it = work.robots.emplace(key, load(named, entries[s].file)).first;
     work.models.push_back(&it->second.model);
     work.scenarios.push_back(
         parseScenarioJson(it->second.model, it->second.parameters, texts[s], entries[s].file));
@@ -58,6 +59,7 @@ int runBatch(const SweepOptions& options, const RobotLoader& load) {
                                 scenario, summary);
   };
   parallelFor(range.count, workerCount(options.threads, range.count), body, &control);
+  bar.finish();
   const std::string text =
       batchPartJsonl(batchFingerprint(listText, texts), shard, items, range.first, lines);
   if (options.out.empty()) {

@@ -14,7 +14,8 @@ namespace tipover {
 
 inline constexpr std::string_view kMarginsUsage =
     "Usage: tipover margins --model PATH|NAME [--profile PATH] [--package-path DIR]...\n"
-    "                       --state FILE|- [--tool-force-direction x,y,z] [--json]\n";
+    "                       [--base-plate[=WxD]] --state FILE|-|initial\n"
+    "                       [--tool-force-direction x,y,z] [--json]\n";
 inline constexpr std::string_view kMarginsHelp =
     "\n"
     "For the state in FILE ('-': standard input), how far each quantity may change, all else\n"
@@ -30,7 +31,8 @@ inline constexpr std::string_view kMarginsHelp =
     "\n"
     "Options:\n";
 inline constexpr std::string_view kMarginsOptions =
-    "  --state FILE|-       the state file, or '-' for standard input\n"
+    "  --state FILE|-|initial  the state file, '-' for standard input, or 'initial' (as\n"
+    "                       in eval)\n"
     "  --tool-force-direction x,y,z\n"
     "                       the direction of the added tool force, frame M: the force the\n"
     "                       environment applies to the tool (default 0,0,-1: pulling down)\n"

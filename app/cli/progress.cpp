@@ -27,8 +27,12 @@ ProgressBar::ProgressBar(std::string what, bool quiet)
       enabled_(!quiet && isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()) {}
 
-ProgressBar::~ProgressBar() {
+ProgressBar::~ProgressBar() { finish(); }
+
+void ProgressBar::finish() {
   if (shown_) std::fputs("\n", stderr);
+  shown_ = false;
+  enabled_ = false;
 }
 
 void ProgressBar::update(long done, long total) {

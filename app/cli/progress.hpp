@@ -18,6 +18,8 @@ class ProgressBar {
 
   // Shows `done` of `total`; meant as RunControl::progress.
   void update(long done, long total);
+  // Ends the bar's line, so that what is printed next starts on a line of its own.
+  void finish();
 
  private:
   std::string what_;

@@ -10,6 +10,7 @@
 #include "tipover/core/parallel.hpp"
 #include "tipover/core/sweep.hpp"
 #include "tipover/io/batch_json.hpp"
+#include "tipover/io/file_io.hpp"
 #include "tipover/io/map_json.hpp"
 #include "tipover/picture/heat_map.hpp"
 
@@ -141,11 +142,9 @@ std::string mapSummary(const MapLayout& layout, const SweepResult& result) {
 
 int runMap(const SweepOptions& options, const RobotLoader& load) {
   const std::string text = readInputFile(options.input);
-  const ScenarioRobot robotName = parseMapRobot(text, options.input);
-  const LoadedRobot robot = load(robotName);
-  const MapSpec spec = parseMapSpec(
-      robot.model, robot.parameters,
-      robot.model.name().empty() ? robotName.model : robot.model.name(), text, options.input);
+  const LoadedRobot robot = load(parseScenarioRobot(text, options.input), options.input);
+  const MapSpec spec =
+      parseMapSpec(robot.model, robot.parameters, robot.model.name(), text, options.input);
   const Shard shard = options.shard.value_or(Shard{});
   const CellRange range = shardRange(cellCount(spec.sweep), shard.index, shard.count);
   SweepResult result =
@@ -155,6 +154,7 @@ int runMap(const SweepOptions& options, const RobotLoader& load) {
   control.progress = [&bar](long done, long total) { bar.update(done, total); };
   const auto start = std::chrono::steady_clock::now();
   runSweep(robot.model, robot.parameters, spec.sweep, options.threads, result, &control);
+  bar.finish();
   const double elapsed = seconds(start);
   if (!options.out.empty())
     writeFileAtomically(options.out, mapPartJsonl(spec.layout, shard, result));

@@ -14,8 +14,9 @@
 
 namespace tipover {
 
-// Loads the robot a spec or a scenario file names (main.cpp's order and options).
-using RobotLoader = std::function<LoadedRobot(const ScenarioRobot&)>;
+// Loads the robot a spec or a scenario file (named in messages) names: the app layer's
+// simulationLoadOptions, with main.cpp's warnings.
+using RobotLoader = std::function<LoadedRobot(const ScenarioRobot&, const std::string& file)>;
 
 inline constexpr std::string_view kMapUsage =
     "Usage: tipover map --spec FILE [--csv PATH] [--png PATH] [--svg PATH] [--threads N] "

@@ -1,8 +1,9 @@
-// tipover-studio [--model M] [--profile P] [--session S] [--screenshot FILE]
-// Opens the main window on a model (a URDF or a built-in name; paper-wmm by default) or a
-// session. With --screenshot it renders the window once, writes it as PNG and exits; a URDF
-// without wheels or profile then stands on the suggested base plate without asking (one line
-// on stderr says so).
+// tipover-studio [--model M] [--profile P] [--package-path DIR]... [--base-plate[=WxD]]
+//                [--session S] [--screenshot FILE]
+// Opens the main window on a model (the model options as `tipover` takes them,
+// tipover/app/robot.hpp; paper-wmm by default) or a session. With --screenshot it renders
+// the window once, writes it as PNG and exits; a URDF without wheels or profile then stands
+// on the suggested base plate without asking (one line on stderr says so).
 #include "tipover/widgets/main_window.hpp"
 #include "tipover/widgets/studio_document.hpp"
 
@@ -13,16 +14,56 @@
 
 #include <cstdio>
 #include <functional>
+#include <optional>
+#include <stdexcept>
 
-int main(int argc, char** argv) {
-  // OpenGL 2.1 compatibility: what the renderer's GLSL 1.20 needs, and what Mesa's llvmpipe
-  // gives everywhere. Set before the application exists (style.md §12).
+namespace {
+
+// --base-plate=WxD is split off before the parser, which knows only the flag.
+std::optional<QString> takeBasePlateSize(QStringList& arguments) {
+  for (QString& argument : arguments) {
+    if (!argument.startsWith("--base-plate=")) continue;
+    const QString sizes = argument.mid(QString("--base-plate=").size());
+    argument = "--base-plate";
+    return sizes;
+  }
+  return std::nullopt;
+}
+
+// The model options, with the meaning and help text `tipover` gives them.
+void addRobotOptions(QCommandLineParser& parser) {
+  for (const tipover::RobotOption& option : tipover::robotOptions()) {
+    parser.addOption(QCommandLineOption(option.name, option.help, option.valueName));
+  }
+}
+
+// The robot the model options ask for (paper-wmm by default). Throws std::invalid_argument
+// for a base plate size that is not WxD.
+tipover::RobotRequest robotRequest(const QCommandLineParser& parser, const std::optional<QString>& plateSize) {
+  tipover::RobotRequest request{parser.isSet("model") ? parser.value("model").toStdString() : "paper-wmm",
+                                parser.value("profile").toStdString(), {}, {}};
+  for (const QString& path : parser.values("package-path")) request.packagePaths.push_back(path.toStdString());
+  if (parser.isSet("base-plate")) {
+    request.basePlate = plateSize ? tipover::parseBasePlateSize(plateSize->toStdString()) : tipover::BasePlateRequest{};
+  }
+  return request;
+}
+
+// OpenGL 2.1 compatibility: what the renderer's GLSL 1.20 needs, and what Mesa's llvmpipe
+// gives everywhere. Set before the application exists (style.md §12).
+void useOpenGl21() {
   QSurfaceFormat format;
   format.setVersion(2, 1);
   format.setProfile(QSurfaceFormat::CompatibilityProfile);
   format.setDepthBufferSize(24);
   format.setSamples(4);
   QSurfaceFormat::setDefaultFormat(format);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  useOpenGl21();
 
   // Our arguments are read before QApplication takes its own: on X11 it would swallow
   // "--session" as the session manager's option.
@@ -38,12 +79,20 @@ int main(int argc, char** argv) {
   parser.setApplicationDescription("Live tip-over stability of a wheeled mobile manipulator.");
   parser.addHelpOption();
   parser.addVersionOption();
-  const QCommandLineOption model("model", "URDF path or built-in model name (default paper-wmm).", "M");
-  const QCommandLineOption profile("profile", "Robot profile for the URDF (default: beside it, or detected).", "P");
+  addRobotOptions(parser);
   const QCommandLineOption session("session", "Session file to open (model, state, view).", "S");
   const QCommandLineOption screenshot("screenshot", "Render the window once, write it as PNG and exit.", "FILE");
-  parser.addOptions({model, profile, session, screenshot});
+  parser.addOptions({session, screenshot});
+  const std::optional<QString> plateSize = takeBasePlateSize(arguments);
   parser.process(arguments);
+
+  tipover::RobotRequest request;
+  try {
+    request = robotRequest(parser, plateSize);
+  } catch (const std::invalid_argument& error) {
+    std::fprintf(stderr, "tipover-studio: --base-plate: %s\n", error.what());
+    return 2;
+  }
 
   tipover::studio::MainWindow window;
   QObject::connect(&window, &tipover::studio::MainWindow::basePlateAssumed, &window,
@@ -53,7 +102,7 @@ int main(int argc, char** argv) {
   if (parser.isSet(session)) {
     ok = window.openSession(parser.value(session), quiet);
   } else {
-    ok = window.openModel(parser.isSet(model) ? parser.value(model) : QStringLiteral("paper-wmm"), parser.value(profile), quiet);
+    ok = window.openRobot(request, quiet);
   }
   window.show();
 

@@ -1,6 +1,7 @@
 #include "tipover/widgets/sigma_history.hpp"
 
 #include "tipover/core/simulate.hpp"
+#include "tipover/io/csv.hpp"
 #include "tipover/widgets/playback.hpp"
 #include "tipover/widgets/report_models.hpp"
 #include "tipover/widgets/studio_document.hpp"
@@ -12,7 +13,6 @@
 #include <QLabel>
 #include <QLineSeries>
 #include <QPushButton>
-#include <QTextStream>
 #include <QValueAxis>
 #include <QVBoxLayout>
 
@@ -241,21 +241,17 @@ void SigmaHistory::refreshNow() {
 }
 
 QString SigmaHistory::csv() const {
-  QString text;
-  QTextStream out(&text);
+  // Time, √σ, TOM_max and the axes' TOM, as the history model holds them (NaN: an axis the
+  // robot of that instant did not have, written as an empty field).
   const int axes = model_->columnCount() - HistoryModel::FirstTom;
-  out << "time_s,sqrt_sigma_Nm,tom_max_Nm";
-  for (int i = 0; i < axes; ++i) out << ",tom_axis_" << (i + 1) << "_Nm";
-  out << "\n";
+  std::vector<CsvColumn> columns{{"time_s", {}, {}}, {"sqrt_sigma_Nm", {}, {}}, {"tom_max_Nm", {}, {}}};
+  for (int i = 0; i < axes; ++i) columns.push_back({"tom_axis_" + std::to_string(i + 1) + "_Nm", {}, {}});
   for (int row = 0; row < model_->rowCount(); ++row) {
-    out << QString::number(model_->value(row, HistoryModel::Time), 'g', 10);
-    for (int column = HistoryModel::SqrtSigma; column < model_->columnCount(); ++column) {
-      const double v = model_->value(row, column);
-      out << ',' << (std::isnan(v) ? QString() : QString::number(v, 'g', 12));
-    }
-    out << "\n";
+    columns[0].numbers.push_back(model_->value(row, HistoryModel::Time));
+    for (int column = HistoryModel::SqrtSigma; column < model_->columnCount(); ++column)
+      columns[static_cast<std::size_t>(1 + column - HistoryModel::SqrtSigma)].numbers.push_back(model_->value(row, column));
   }
-  return text;
+  return QString::fromStdString(csvText(columns));
 }
 
 }  // namespace tipover::studio

@@ -1,15 +1,17 @@
 #include "tipover/io/map_json.hpp"
 
 #include <cmath>
-#include <nlohmann/json.hpp>
+#include <limits>
+#include <numbers>
 #include <string>
+
+#include "tipover/io/csv.hpp"
 
 namespace tipover {
 namespace {
 
-using Json = nlohmann::ordered_json;
-
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
+constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kCellMarginNames[kCellMarginCount] = {
     "payload_mass_kg",           "tool_force_n",
     "acceleration_forward_m_s2", "acceleration_backward_m_s2",
@@ -18,77 +20,51 @@ constexpr const char* kCellMarginNames[kCellMarginCount] = {
     "slope_at_heading_deg",      "worst_slope_deg"};
 constexpr const char* kThresholdNames[kMarginThresholdCount] = {"avoidance", "stop", "tipping"};
 
-// A number as the CSV writes it; NaN (no value) as an empty field.
-void add(std::string& csv, double value) {
-  csv += ',';
-  if (!std::isnan(value)) csv += shortestNumber(value);
+// A column of one number per cell.
+template <typename Value>
+CsvColumn numbers(const std::string& name, const SweepResult& result, Value value) {
+  CsvColumn column{name, {}, {}};
+  for (Eigen::Index c = 0; c < result.count; ++c) column.numbers.push_back(value(c));
+  return column;
 }
 
-void addHeader(std::string& csv, const MapLayout& layout) {
-  csv += "cell";
-  for (std::size_t a = 0; a < layout.axes.size(); ++a)
-    csv += std::string(a == 0 ? ",i," : ",j,") + layout.axes[a].column;
-  csv += ",reached,tom_max,tom_max_axis,status,sigma,torque_ratio_max,torque_ratio_joint";
-  for (const std::string& joint : layout.jointNames) csv += ",torque_" + joint;
-  if (layout.ik) {
-    for (std::size_t i = 0; i < layout.jointNames.size(); ++i)
-      csv += ",q_" + layout.jointNames[i] + (layout.jointRevolute[i] ? "_deg" : "_m");
-  }
-  if (layout.margins) {
-    for (const char* margin : kCellMarginNames)
-      for (const char* threshold : kThresholdNames)
-        csv += std::string(",") + margin + "_" + threshold;
-  }
-  csv += '\n';
+// A column of one word per cell.
+template <typename Value>
+CsvColumn words(const std::string& name, const SweepResult& result, Value value) {
+  CsvColumn column{name, {}, {}};
+  for (Eigen::Index c = 0; c < result.count; ++c) column.text.push_back(value(c));
+  return column;
 }
 
-void addMargins(std::string& csv, const SweepResult& result, Eigen::Index c) {
+void addAxes(std::vector<CsvColumn>& columns, const MapLayout& layout, const SweepResult& result) {
+  long stride = 1;
+  for (std::size_t a = 0; a < layout.axes.size(); ++a) {
+    const MapAxisLayout& axis = layout.axes[a];
+    const long size = static_cast<long>(axis.values.size());
+    const auto index = [&, stride](Eigen::Index c) { return (result.first + c) / stride % size; };
+    columns.push_back(numbers(a == 0 ? "i" : "j", result, [&, index](Eigen::Index c) {
+      return static_cast<double>(index(c));
+    }));
+    columns.push_back(numbers(axis.column, result, [&, index](Eigen::Index c) {
+      return axis.values[static_cast<std::size_t>(index(c))];
+    }));
+    stride *= size;
+  }
+}
+
+void addMargins(std::vector<CsvColumn>& columns, const SweepResult& result) {
   for (int m = 0; m < kCellMarginCount; ++m) {
     const double scale = m >= 8 ? 1.0 / kDegree : 1.0;  // the slopes in degrees
     for (int t = 0; t < kMarginThresholdCount; ++t) {
       const int row = kMarginThresholdCount * m + t;
-      const auto status = static_cast<MarginStatus>(result.marginStatus(row, c));
-      if (status == MarginStatus::Bounded) {
-        add(csv, result.marginChange(row, c) * scale);
-      } else {
-        csv += std::string(",") + toString(status);
-      }
+      const std::string name = std::string(kCellMarginNames[m]) + "_" + kThresholdNames[t];
+      columns.push_back(words(name, result, [&](Eigen::Index c) {
+        const auto status = static_cast<MarginStatus>(result.marginStatus(row, c));
+        return status == MarginStatus::Bounded ? shortestNumber(result.marginChange(row, c) * scale)
+                                               : std::string(toString(status));
+      }));
     }
   }
-}
-
-void addRow(std::string& csv, const MapLayout& layout, const SweepResult& result, Eigen::Index c) {
-  const auto s = static_cast<std::size_t>(c);
-  const long cell = result.first + c;
-  csv += std::to_string(cell);
-  long rest = cell;
-  for (const MapAxisLayout& axis : layout.axes) {
-    const long size = static_cast<long>(axis.values.size());
-    csv += ',' + std::to_string(rest % size);
-    add(csv, axis.values[static_cast<std::size_t>(rest % size)]);
-    rest /= size;
-  }
-  const bool reached = result.reached[s] != 0;
-  csv += reached ? ",1" : ",0";
-  add(csv, result.tomMax[s]);
-  csv += ',';
-  if (reached) csv += layout.axisNames[static_cast<std::size_t>(result.tomMaxAxis[s])];
-  csv += ',';
-  if (reached) csv += toString(result.status[s]);
-  add(csv, result.sigma[s]);
-  add(csv, result.torqueRatio[s]);
-  csv += ',';
-  if (result.torqueJoint[s] >= 0)
-    csv += layout.jointNames[static_cast<std::size_t>(result.torqueJoint[s])];
-  for (Eigen::Index i = 0; i < result.torque.rows(); ++i) add(csv, result.torque(i, c));
-  if (layout.ik) {
-    for (Eigen::Index i = 0; i < result.q.rows(); ++i) {
-      const double scale = layout.jointRevolute[static_cast<std::size_t>(i)] ? 1.0 / kDegree : 1.0;
-      add(csv, reached ? result.q(i, c) * scale : std::nan(""));
-    }
-  }
-  if (layout.margins) addMargins(csv, result, c);
-  csv += '\n';
 }
 
 }  // namespace
@@ -100,10 +76,50 @@ long MapLayout::cells() const {
 }
 
 std::string mapCsv(const MapLayout& layout, const SweepResult& result) {
-  std::string csv;
-  addHeader(csv, layout);
-  for (Eigen::Index c = 0; c < result.count; ++c) addRow(csv, layout, result, c);
-  return csv;
+  const auto reached = [&](Eigen::Index c) {
+    return result.reached[static_cast<std::size_t>(c)] != 0;
+  };
+  const auto at = [](const auto& values, Eigen::Index c) {
+    return values[static_cast<std::size_t>(c)];
+  };
+  std::vector<CsvColumn> columns;
+  columns.push_back(numbers("cell", result,
+                            [&](Eigen::Index c) { return static_cast<double>(result.first + c); }));
+  addAxes(columns, layout, result);
+  columns.push_back(
+      numbers("reached", result, [&](Eigen::Index c) { return reached(c) ? 1.0 : 0.0; }));
+  columns.push_back(
+      numbers("tom_max", result, [&](Eigen::Index c) { return at(result.tomMax, c); }));
+  columns.push_back(words("tom_max_axis", result, [&](Eigen::Index c) {
+    return reached(c) ? layout.axisNames[static_cast<std::size_t>(at(result.tomMaxAxis, c))]
+                      : std::string();
+  }));
+  columns.push_back(words("status", result, [&](Eigen::Index c) {
+    return reached(c) ? std::string(toString(at(result.status, c))) : std::string();
+  }));
+  columns.push_back(numbers("sigma", result, [&](Eigen::Index c) { return at(result.sigma, c); }));
+  columns.push_back(numbers("torque_ratio_max", result,
+                            [&](Eigen::Index c) { return at(result.torqueRatio, c); }));
+  columns.push_back(words("torque_ratio_joint", result, [&](Eigen::Index c) {
+    const int joint = at(result.torqueJoint, c);
+    return joint >= 0 ? layout.jointNames[static_cast<std::size_t>(joint)] : std::string();
+  }));
+  for (std::size_t i = 0; i < layout.jointNames.size(); ++i) {
+    const auto row = static_cast<Eigen::Index>(i);
+    columns.push_back(numbers("torque_" + layout.jointNames[i], result,
+                              [&, row](Eigen::Index c) { return result.torque(row, c); }));
+  }
+  for (std::size_t i = 0; layout.ik && i < layout.jointNames.size(); ++i) {
+    const auto row = static_cast<Eigen::Index>(i);
+    const bool revolute = layout.jointRevolute[i];
+    columns.push_back(numbers("q_" + layout.jointNames[i] + (revolute ? "_deg" : "_m"), result,
+                              [&, row, revolute](Eigen::Index c) {
+                                return reached(c) ? result.q(row, c) / (revolute ? kDegree : 1.0)
+                                                  : kNan;
+                              }));
+  }
+  if (layout.margins) addMargins(columns, result);
+  return csvText(columns);
 }
 
 }  // namespace tipover

@@ -5,6 +5,7 @@
 
 #include "readable_json.hpp"
 #include "strict_json.hpp"
+#include "tipover/io/csv.hpp"
 #include "tipover/io/map_json.hpp"
 
 namespace tipover {
@@ -312,12 +313,6 @@ class MapSpecReader : strict_json::Reader {
 };
 
 }  // namespace
-
-ScenarioRobot parseMapRobot(const std::string& text, const std::string& fileName) {
-  ScenarioRobot robot = parseScenarioRobot(text, fileName);
-  if (robot.model.empty()) robot.model = "paper-wmm";
-  return robot;
-}
 
 MapSpec parseMapSpec(const Model& model, const Parameters& parameters, const std::string& robotName,
                      const std::string& text, const std::string& fileName) {

@@ -4,10 +4,13 @@
 // It wires the panels to one StudioDocument and does little else.
 #pragma once
 
+#include "tipover/app/robot.hpp"
 #include "tipover/loader/loader.hpp"
 
+#include <QImage>
 #include <QMainWindow>
 #include <QString>
+#include <QStringList>
 
 #include <optional>
 
@@ -41,6 +44,9 @@ class MainWindow : public QMainWindow {
   // suggested plate is taken and basePlateAssumed() says so), written as a per-user profile
   // the robot is then opened with. Cancelling the offer leaves the open robot.
   bool openModel(const QString& model, const QString& profile = {}, bool quiet = false);
+  // The same with the model options of the command line (tipover/app/robot.hpp): its package
+  // paths are searched before the saved ones, and a base plate asked for is used as is.
+  bool openRobot(const RobotRequest& request, bool quiet = false);
   bool openSession(const QString& path, bool quiet = false);
   bool saveSession(const QString& path);
   // Starts simulating a paper case, a scenario file or an auto-avoid run (on the document's
@@ -89,6 +95,7 @@ class MainWindow : public QMainWindow {
   // when cancelled or failed (lastError() says why).
   std::optional<QString> chooseBasePlate(const LoadOptions& options, const QString& loadProblem, bool quiet);
   bool saveFile(const QString& path, const QByteArray& data);
+  bool savePng(const QImage& picture, const QString& path);
 
   void chooseModel();
   void chooseSession();

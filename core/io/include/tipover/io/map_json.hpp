@@ -46,9 +46,6 @@ struct MapSpec {
   MapLayout layout;
 };
 
-// The "robot" of a spec file (as a scenario's; paper-wmm when absent).
-[[nodiscard]] ScenarioRobot parseMapRobot(const std::string& text, const std::string& fileName);
-
 // A spec for `model` and its `parameters` (TOM_1 and TOM_2 for the outputs; named `robotName` in
 // the outputs). Throws InputError naming `fileName` and the key: an unknown key or parameter, a
 // joint the arm lacks, a parameter on two axes, an empty or reversed range, a step or count that is
