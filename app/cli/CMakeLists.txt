@@ -6,6 +6,7 @@ add_executable(tipover
   sweep_commands.cpp
   batch_command.cpp
   progress.cpp
+  fig5_command.cpp
 )
 target_link_libraries(tipover PRIVATE tipover_app tipover_picture)
 target_link_libraries(tipover PRIVATE tipover_warnings)

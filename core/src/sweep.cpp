@@ -63,16 +63,14 @@ void clearCell(SweepResult& result, Eigen::Index c) {
   result.marginStatus.col(c).setConstant(static_cast<int>(MarginStatus::Undefined));
 }
 
-void storeTorques(const Model& model, const Workspace& ws, SweepResult& result, Eigen::Index c) {
+// The core's joint torques (Report::jointTorque) against the effort limits.
+void storeTorques(const Model& model, const Report& report, SweepResult& result, Eigen::Index c) {
   const auto s = static_cast<std::size_t>(c);
   result.torqueRatio[s] = 0.0;
   result.torqueJoint[s] = -1;
   for (int i = 0; i < model.jointCount(); ++i) {
     const ArmJoint& joint = model.joints()[static_cast<std::size_t>(i)];
-    const auto body = static_cast<std::size_t>(i + 1);
-    // Body i+1's joint frame has z along the joint axis: the actuator's share of the wrench.
-    const double torque =
-        joint.type == JointType::Revolute ? ws.jointMoment[body].z() : ws.jointForce[body].z();
+    const double torque = report.jointTorque[static_cast<std::size_t>(i)];
     result.torque(i, c) = torque;
     if (!std::isfinite(joint.effortLimit) || joint.effortLimit <= 0.0) continue;
     const double ratio = std::abs(torque) / joint.effortLimit;
@@ -187,7 +185,7 @@ void computeCell(const Model& model, const Parameters& parameters, const SweepSp
   result.tomMaxAxis[s] = report.tomMaxAxis;
   result.status[s] = report.status;
   result.sigma[s] = report.sigma;
-  storeTorques(model, ws.evaluation, result, c);
+  storeTorques(model, report, result, c);
   if (spec.margins)
     storeMargins(computeMargins(model, parameters, ws.state, spec.marginOptions, ws.margins),
                  result, c);

@@ -65,7 +65,7 @@ struct SweepResult {
   std::vector<int> tomMaxAxis;
   std::vector<TipOverStatus> status;
   Eigen::MatrixXd q;       // joints × cells: the cell's joint positions
-  Eigen::MatrixXd torque;  // joints × cells: joint torque (N·m) or force (N) of the cell's state
+  Eigen::MatrixXd torque;  // joints × cells: Report::jointTorque of the cell (N·m, N)
   std::vector<double> torqueRatio;  // max over joints of |torque| / effort limit (0: no limits)
   std::vector<int> torqueJoint;     // the joint of that maximum
   // margins: (kCellMarginCount · 3) × cells, row 3 m + t is cellMargin(m)[t]
