@@ -3,10 +3,13 @@ add_executable(tipover
   main.cpp
   model_text.cpp
   margins_command.cpp
+  sweep_commands.cpp
+  batch_command.cpp
+  progress.cpp
   fig5_command.cpp
   suggest_command.cpp
 )
-target_link_libraries(tipover PRIVATE tipover_app)
+target_link_libraries(tipover PRIVATE tipover_app tipover_picture)
 target_link_libraries(tipover PRIVATE tipover_warnings)
 install(TARGETS tipover RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 tipover_man_page(tipover SUBCOMMANDS

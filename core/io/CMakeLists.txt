@@ -12,6 +12,11 @@ add_library(tipover_io STATIC
   src/file_io.cpp
   src/csv.cpp
   src/session_json.cpp
+  src/map_spec_json.cpp
+  src/map_json.cpp
+  src/map_parts.cpp
+  src/parts.cpp
+  src/batch_json.cpp
 )
 target_include_directories(tipover_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tipover_io

@@ -4,3 +4,4 @@ tipover_add_cli_test(test_cli SOURCES test_cli.cpp LIBS tipover_io nlohmann_json
 tipover_add_cli_test(test_paper_cases SOURCES test_paper_cases.cpp LIBS tipover_io)
 tipover_add_cli_test(test_margins_cli SOURCES test_margins_cli.cpp LIBS nlohmann_json::nlohmann_json)
 tipover_add_cli_test(test_suggest_cli SOURCES test_suggest_cli.cpp LIBS nlohmann_json::nlohmann_json)
+tipover_add_cli_test(test_map_cli SOURCES test_map_cli.cpp LIBS nlohmann_json::nlohmann_json)
