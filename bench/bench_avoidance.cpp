@@ -6,8 +6,8 @@
 
 #include <numbers>
 
-#include "tipover/core/avoidance.hpp"
 #include "support/paper_robot.hpp"
+#include "tipover/core/avoidance.hpp"
 #include "tipover/core/state.hpp"
 
 namespace {
@@ -24,7 +24,8 @@ void suggestionWithHorizon(benchmark::State& bench, double horizon) {
   tipover::AvoidanceWorkspace ws = tipover::makeAvoidanceWorkspace(model);
   tipover::Parameters parameters = tipover::test_support::paperParameters();
   parameters.horizon = horizon;
-  if (tipover::suggestAvoidance(model, parameters, state, ws).status != tipover::TipOverStatus::Avoiding) {
+  if (tipover::suggestAvoidance(model, parameters, state, ws).status !=
+      tipover::TipOverStatus::Avoiding) {
     bench.SkipWithError("the benchmark state is not inside the avoidance band");
     return;
   }

@@ -3,20 +3,18 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/jntarray.hpp>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "support/kdl_arm.hpp"
 #include "support/paper_robot.hpp"
 #include "tipover/core/evaluate.hpp"
-#include "tipover/loader/loader.hpp"
 #include "tipover/core/state.hpp"
-
-#include <kdl/chainidsolver_recursive_newton_euler.hpp>
-#include <kdl/jntarray.hpp>
-
-#include "support/kdl_arm.hpp"
+#include "tipover/loader/loader.hpp"
 
 namespace {
 

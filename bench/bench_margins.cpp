@@ -31,7 +31,8 @@ void BM_Margins(benchmark::State& bench) {
   const tipover::MarginOptions options;
   tipover::MarginWorkspace ws = tipover::makeMarginWorkspace(model, options);
   for (auto _ : bench) {
-    benchmark::DoNotOptimize(&tipover::computeMargins(model, tipover::test_support::paperParameters(), state, options, ws));
+    benchmark::DoNotOptimize(&tipover::computeMargins(
+        model, tipover::test_support::paperParameters(), state, options, ws));
     benchmark::ClobberMemory();
   }
 }

@@ -10,7 +10,8 @@ namespace {
 
 void simulateCase(benchmark::State& bench, int caseNumber, tipover::AvoidanceScheme scheme) {
   const tipover::Model& model = tipover::test_support::paperRobot();
-  const tipover::Scenario scenario = tipover::paperCase(model, tipover::test_support::paperParameters(), caseNumber, scheme);
+  const tipover::Scenario scenario =
+      tipover::paperCase(model, tipover::test_support::paperParameters(), caseNumber, scheme);
   for (auto _ : bench) {
     const tipover::Simulation simulation = tipover::simulate(model, scenario);
     benchmark::DoNotOptimize(simulation.summary.rmsSqrtSigma);

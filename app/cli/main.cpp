@@ -24,9 +24,9 @@
 
 #include "fig5_command.hpp"
 #include "margins_command.hpp"
+#include "model_text.hpp"
 #include "suggest_command.hpp"
 #include "sweep_commands.hpp"
-#include "model_text.hpp"
 #include "tipover/app/robot.hpp"
 #include "tipover/app/verdicts.hpp"
 #include "tipover/core/evaluate.hpp"
@@ -283,15 +283,16 @@ Options parseOptions(const std::vector<std::string>& args) {
       options.robot.packagePaths.push_back(*packagePath);
     } else if (auto plate = basePlateOption(arg, usage)) {
       options.robot.basePlate = plate;
-    } else if (auto state = isEval || isMargins ? optionValue(args, i, "--state", usage)
-                                                : std::nullopt) {
+    } else if (auto state =
+                   isEval || isMargins ? optionValue(args, i, "--state", usage) : std::nullopt) {
       options.state = *state;
     } else if (auto direction = isMargins ? optionValue(args, i, "--tool-force-direction", usage)
                                           : std::nullopt) {
       options.toolForceDirection = tipover::parseDirection(*direction);
       if (!options.toolForceDirection)
-        throw UsageError("--tool-force-direction: '" + *direction +
-                             "' is not three numbers x,y,z, not all zero", usage);
+        throw UsageError(
+            "--tool-force-direction: '" + *direction + "' is not three numbers x,y,z, not all zero",
+            usage);
     } else if (auto number = isSimulate ? optionValue(args, i, "--case", usage) : std::nullopt) {
       options.caseNumber = numberValue<int>(*number, "--case", usage);
     } else if (auto scheme = isSimulate ? optionValue(args, i, "--scheme", usage) : std::nullopt) {
@@ -300,8 +301,8 @@ Options parseOptions(const std::vector<std::string>& args) {
       options.lambda = numberValue<double>(*lambda, "--lambda", usage);
     } else if (auto file = isSimulate ? optionValue(args, i, "--scenario", usage) : std::nullopt) {
       options.scenario = *file;
-    } else if (auto csv = isSimulate || isPaper ? optionValue(args, i, "--csv", usage)
-                                                : std::nullopt) {
+    } else if (auto csv =
+                   isSimulate || isPaper ? optionValue(args, i, "--csv", usage) : std::nullopt) {
       options.csv = *csv;
     } else {
       throw UsageError("unknown argument '" + arg + "'", usage);
@@ -381,8 +382,8 @@ std::string fixed(double value, int decimals) {
   return text;
 }
 
-std::string summaryText(const tipover::Scenario& scenario, const tipover::SimulationSummary& summary,
-                        double secondsPerStep) {
+std::string summaryText(const tipover::Scenario& scenario,
+                        const tipover::SimulationSummary& summary, double secondsPerStep) {
   std::string text = scenario.name + "\n";
   text += "  duration          " + fixed(summary.duration, 3) + " s, " +
           std::to_string(summary.steps) + " steps\n";
@@ -435,10 +436,11 @@ int runTable3(const tipover::LoadedRobot& robot, bool json) {
     const tipover::SimulationSummary ours = tipover::simulate(robot.model, scenario).summary;
     rows.push_back({paper, ours});
     char line[160];
-    std::snprintf(line, sizeof line, "%-4d %-6d %8.2f %8.2f  %9.2f %9.2f  %8.2f %8.2f     %-4s %s\n",
-                  paper.caseNumber, static_cast<int>(paper.scheme), ours.maxAbsDeltaTom,
-                  paper.maxAbsDeltaTom, ours.tomMax, paper.tomMax, ours.rmsSqrtSigma,
-                  paper.rmsSqrtSigma, yesNo(ours.stable).c_str(), yesNo(paper.stable).c_str());
+    std::snprintf(line, sizeof line,
+                  "%-4d %-6d %8.2f %8.2f  %9.2f %9.2f  %8.2f %8.2f     %-4s %s\n", paper.caseNumber,
+                  static_cast<int>(paper.scheme), ours.maxAbsDeltaTom, paper.maxAbsDeltaTom,
+                  ours.tomMax, paper.tomMax, ours.rmsSqrtSigma, paper.rmsSqrtSigma,
+                  yesNo(ours.stable).c_str(), yesNo(paper.stable).c_str());
     text += line;
   }
   std::cout << (json ? tipover::table3Json(rows) : text);
@@ -476,7 +478,8 @@ int runFigure(const tipover::LoadedRobot& robot, const Options& options) {
   const bool fig5a = options.figure == "fig5a";
   if (fig5a) {
     for (double lambda : tipover::kPaperCase1Lambdas) {
-      const tipover::Scenario scenario = paperScenario(robot, 1, tipover::AvoidanceScheme::None, lambda);
+      const tipover::Scenario scenario =
+          paperScenario(robot, 1, tipover::AvoidanceScheme::None, lambda);
       runs.push_back({"tom_1_lambda_" + tipover::shortestNumber(lambda),
                       tipover::simulate(robot.model, scenario)});
     }
@@ -532,7 +535,8 @@ int runEval(const Options& options) {
   printWarnings(robot);
   const tipover::State state = stateOf(robot, options);
   tipover::Workspace workspace = tipover::makeWorkspace(robot.model);
-  const tipover::Report& report = tipover::evaluate(robot.model, robot.parameters, state, workspace);
+  const tipover::Report& report =
+      tipover::evaluate(robot.model, robot.parameters, state, workspace);
   std::cout << tipover::reportJson(robot.model, report,
                                    tipover::criteriaVerdicts(robot.model, report));
   return 0;
@@ -542,8 +546,8 @@ int runMargins(const Options& options) {
   const tipover::LoadedRobot robot = tipover::openRobot(options.robot);
   printWarnings(robot);
   const tipover::State state = stateOf(robot, options);
-  std::cout << tipover::marginsOutput(robot.model, robot.parameters, state, options.toolForceDirection,
-                                  options.json);
+  std::cout << tipover::marginsOutput(robot.model, robot.parameters, state,
+                                      options.toolForceDirection, options.json);
   return 0;
 }
 
@@ -558,7 +562,8 @@ int runSweepCommand(const std::vector<std::string>& args) {
     std::cout << (isMap ? tipover::mapHelp() : tipover::batchHelp());
     return 0;
   }
-  const tipover::RobotLoader load = [](const tipover::ScenarioRobot& named, const std::string& file) {
+  const tipover::RobotLoader load = [](const tipover::ScenarioRobot& named,
+                                       const std::string& file) {
     return loadForSimulation(Options{}, named, file);
   };
   try {
@@ -571,7 +576,8 @@ int runSweepCommand(const std::vector<std::string>& args) {
 int main(int argc, char** argv) {
   try {
     const std::vector<std::string> args(argv + 1, argv + argc);
-    if (!args.empty() && args[0] == "suggest") return tipover::runSuggest({args.begin() + 1, args.end()});
+    if (!args.empty() && args[0] == "suggest")
+      return tipover::runSuggest({args.begin() + 1, args.end()});
     if (!args.empty() && (args[0] == "map" || args[0] == "batch")) return runSweepCommand(args);
     const Options options = parseOptions(args);
     if (options.help) {

@@ -1,7 +1,5 @@
 #include "model_text.hpp"
 
-#include "tipover/core/geometry.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -11,10 +9,11 @@
 #include <utility>
 #include <vector>
 
+#include "tipover/core/geometry.hpp"
+
 namespace tipover {
 
 namespace {
-
 
 std::string fixed(double value, int decimals) {
   std::ostringstream out;
@@ -136,7 +135,8 @@ std::string modelText(const LoadedRobot& robot, const MassProperties& unloaded) 
   Table polygon({true, false, true, true, false});
   polygon.addRow({"#", "contact", "x", "y", "axis i"});
   for (std::size_t i = 0; i < model.polygon().size(); ++i) {
-    polygon.addRow({std::to_string(i), model.contactName(static_cast<int>(i)), fixed(model.polygon()[i].x(), 4) + " m",
+    polygon.addRow({std::to_string(i), model.contactName(static_cast<int>(i)),
+                    fixed(model.polygon()[i].x(), 4) + " m",
                     fixed(model.polygon()[i].y(), 4) + " m", model.axisName(static_cast<int>(i))});
   }
   text += polygon.render("  ");

@@ -52,7 +52,8 @@ struct SuggestOptions {
 double number(const std::string& text, const std::string& key) {
   double value = 0.0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size()) bad(key, "'" + text + "' is not a number");
+  if (error != std::errc() || end != text.data() + text.size())
+    bad(key, "'" + text + "' is not a number");
   return value;
 }
 
@@ -64,23 +65,34 @@ SuggestOptions parse(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) bad(arg, "needs a value");
       return args[++i];
     };
-    if (arg == "--help" || arg == "-h") o.help = true;
-    else if (arg == "--json") o.json = true;
-    else if (arg == "--sequential") o.sequential = true;
-    else if (arg == "--model") o.model = value();
-    else if (arg == "--profile") o.profile = value();
-    else if (arg == "--package-path") o.packagePaths.push_back(value());
-    else if (arg == "--state") o.state = value();
-    else if (arg == "--scheme") o.scheme = static_cast<int>(number(value(), "--scheme"));
-    else if (arg == "--horizon") o.horizon = number(value(), "--horizon");
-    else bad(arg, "unknown argument");
+    if (arg == "--help" || arg == "-h")
+      o.help = true;
+    else if (arg == "--json")
+      o.json = true;
+    else if (arg == "--sequential")
+      o.sequential = true;
+    else if (arg == "--model")
+      o.model = value();
+    else if (arg == "--profile")
+      o.profile = value();
+    else if (arg == "--package-path")
+      o.packagePaths.push_back(value());
+    else if (arg == "--state")
+      o.state = value();
+    else if (arg == "--scheme")
+      o.scheme = static_cast<int>(number(value(), "--scheme"));
+    else if (arg == "--horizon")
+      o.horizon = number(value(), "--horizon");
+    else
+      bad(arg, "unknown argument");
   }
   if (o.help) return o;
   if (o.model.empty()) bad("--model", "is required");
   if (o.state.empty()) bad("--state", "is required");
   if (o.scheme && (*o.scheme < 1 || *o.scheme > 3))
     bad("--scheme", "1 (arm held), 2 (arm adjustment) or 3 (arm and platform)");
-  if (!(std::isfinite(o.horizon) && o.horizon > 0.0)) bad("--horizon", "must be a finite number > 0");
+  if (!(std::isfinite(o.horizon) && o.horizon > 0.0))
+    bad("--horizon", "must be a finite number > 0");
   return o;
 }
 
@@ -92,24 +104,29 @@ std::string fixed(double value, int decimals) {
 
 std::string vectorText(const Eigen::VectorXd& values, int decimals) {
   std::string text;
-  for (Eigen::Index i = 0; i < values.size(); ++i) text += (i ? ", " : "") + fixed(values[i], decimals);
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    text += (i ? ", " : "") + fixed(values[i], decimals);
   return "[" + text + "]";
 }
 
 std::string suggestionText(const Parameters& parameters, const AvoidanceWorkspace& ws) {
   const Suggestion& s = ws.suggestion;
   std::string text;
-  text += "status          " + std::string(toString(s.status)) + ": " + toString(s.statusReason) + "\n";
+  text +=
+      "status          " + std::string(toString(s.status)) + ": " + toString(s.statusReason) + "\n";
   text += "action          " + std::string(toString(s.action)) + ": " + toString(s.reason) + "\n";
   text += "step scale      " + fixed(s.stepScale, 6) + " of the Eq. 36 step\n";
-  text += "joint rates     " + vectorText(ws.next.qd, 5) + " (change " + vectorText(s.jointRates, 5) + ")\n";
+  text += "joint rates     " + vectorText(ws.next.qd, 5) + " (change " +
+          vectorText(s.jointRates, 5) + ")\n";
   text += "platform        " + vectorText(ws.next.platform.velocity, 5) + " (change " +
           vectorText(s.platformVelocityChange, 5) + ")\n";
-  text += "now             sigma " + fixed(s.sigma, 3) + " N²·m², TOM_max " + fixed(s.tomMax, 3) + " N·m\n";
-  text += "next period     sigma " + fixed(s.expectedSigma, 3) + ", TOM_max " + fixed(s.expectedTomMax, 3) +
-          " (without: " + fixed(s.withoutSigma, 3) + ", " + fixed(s.withoutTomMax, 3) + ")\n";
-  text += "over " + fixed(parameters.horizon, 3) + " s    highest TOM_max " + fixed(s.horizonTomMax, 3) +
-          " (without: " + fixed(s.horizonTomMaxWithout, 3) + ")\n";
+  text += "now             sigma " + fixed(s.sigma, 3) + " N²·m², TOM_max " + fixed(s.tomMax, 3) +
+          " N·m\n";
+  text += "next period     sigma " + fixed(s.expectedSigma, 3) + ", TOM_max " +
+          fixed(s.expectedTomMax, 3) + " (without: " + fixed(s.withoutSigma, 3) + ", " +
+          fixed(s.withoutTomMax, 3) + ")\n";
+  text += "over " + fixed(parameters.horizon, 3) + " s    highest TOM_max " +
+          fixed(s.horizonTomMax, 3) + " (without: " + fixed(s.horizonTomMaxWithout, 3) + ")\n";
   return text;
 }
 

@@ -6,7 +6,6 @@
 #include <string_view>
 #include <vector>
 
-
 namespace tipover {
 
 inline constexpr std::string_view kSuggestUsage =

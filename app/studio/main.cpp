@@ -4,18 +4,17 @@
 // tipover/app/robot.hpp; paper-wmm by default) or a session. With --screenshot it renders
 // the window once, writes it as PNG and exits; a URDF without wheels or profile then stands
 // on the suggested base plate without asking (one line on stderr says so).
-#include "tipover/widgets/main_window.hpp"
-#include "tipover/widgets/studio_document.hpp"
-
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QSurfaceFormat>
 #include <QTimer>
-
 #include <cstdio>
 #include <functional>
 #include <optional>
 #include <stdexcept>
+
+#include "tipover/widgets/main_window.hpp"
+#include "tipover/widgets/studio_document.hpp"
 
 namespace {
 
@@ -39,12 +38,18 @@ void addRobotOptions(QCommandLineParser& parser) {
 
 // The robot the model options ask for (paper-wmm by default). Throws std::invalid_argument
 // for a base plate size that is not WxD.
-tipover::RobotRequest robotRequest(const QCommandLineParser& parser, const std::optional<QString>& plateSize) {
-  tipover::RobotRequest request{parser.isSet("model") ? parser.value("model").toStdString() : "paper-wmm",
-                                parser.value("profile").toStdString(), {}, {}};
-  for (const QString& path : parser.values("package-path")) request.packagePaths.push_back(path.toStdString());
+tipover::RobotRequest robotRequest(const QCommandLineParser& parser,
+                                   const std::optional<QString>& plateSize) {
+  tipover::RobotRequest request{
+      parser.isSet("model") ? parser.value("model").toStdString() : "paper-wmm",
+      parser.value("profile").toStdString(),
+      {},
+      {}};
+  for (const QString& path : parser.values("package-path"))
+    request.packagePaths.push_back(path.toStdString());
   if (parser.isSet("base-plate")) {
-    request.basePlate = plateSize ? tipover::parseBasePlateSize(plateSize->toStdString()) : tipover::BasePlateRequest{};
+    request.basePlate = plateSize ? tipover::parseBasePlateSize(plateSize->toStdString())
+                                  : tipover::BasePlateRequest{};
   }
   return request;
 }
@@ -81,7 +86,8 @@ int main(int argc, char** argv) {
   parser.addVersionOption();
   addRobotOptions(parser);
   const QCommandLineOption session("session", "Session file to open (model, state, view).", "S");
-  const QCommandLineOption screenshot("screenshot", "Render the window once, write it as PNG and exit.", "FILE");
+  const QCommandLineOption screenshot("screenshot",
+                                      "Render the window once, write it as PNG and exit.", "FILE");
   parser.addOptions({session, screenshot});
   const std::optional<QString> plateSize = takeBasePlateSize(arguments);
   parser.process(arguments);
@@ -96,7 +102,9 @@ int main(int argc, char** argv) {
 
   tipover::studio::MainWindow window;
   QObject::connect(&window, &tipover::studio::MainWindow::basePlateAssumed, &window,
-                   [](const QString& sentence) { std::fprintf(stderr, "tipover-studio: %s\n", qPrintable(sentence)); });
+                   [](const QString& sentence) {
+                     std::fprintf(stderr, "tipover-studio: %s\n", qPrintable(sentence));
+                   });
   const bool quiet = parser.isSet(screenshot);
   bool ok = true;
   if (parser.isSet(session)) {
@@ -125,7 +133,8 @@ int main(int argc, char** argv) {
         return;
       }
       if (!window.saveScreenshot(parser.value(screenshot))) {
-        std::fprintf(stderr, "tipover-studio: cannot write %s\n", qPrintable(parser.value(screenshot)));
+        std::fprintf(stderr, "tipover-studio: cannot write %s\n",
+                     qPrintable(parser.value(screenshot)));
         status = 1;
       }
       QApplication::exit(status);

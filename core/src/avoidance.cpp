@@ -46,8 +46,10 @@ void limitedArmStep(const Model& model, const Parameters& parameters, const Stat
   for (int i = 0; i < model.jointCount(); ++i) {
     const ArmJoint& joint = model.joints()[i];
     const double rate = state.qd[i];
-    const double low = std::min(std::max(-joint.velocityLimit, (joint.lowerLimit - state.q[i]) / period), rate);
-    const double high = std::max(std::min(joint.velocityLimit, (joint.upperLimit - state.q[i]) / period), rate);
+    const double low =
+        std::min(std::max(-joint.velocityLimit, (joint.lowerLimit - state.q[i]) / period), rate);
+    const double high =
+        std::max(std::min(joint.velocityLimit, (joint.upperLimit - state.q[i]) / period), rate);
     const double wanted = rate - held[i] - parameters.jointGains[i] * gradient[i];  // Eq. 36
     step[i] = std::clamp(wanted, low, high) - rate;
   }
@@ -63,7 +65,8 @@ void limitedArmStep(const Model& model, const Parameters& parameters, const Stat
 // zeroed, so the solve keeps it at zero; the acceleration over the period, ξ̇ + Δξ/Δt, is
 // then clamped to the acceleration limits (or to |ξ̇| where the task already passes them).
 Vec3 limitedPlatformStep(const Parameters& limits, const State& state,
-                         const Eigen::Matrix<double, Eigen::Dynamic, 3>& jacobian, const Vec3& gradient) {
+                         const Eigen::Matrix<double, Eigen::Dynamic, 3>& jacobian,
+                         const Vec3& gradient) {
   const double period = limits.period;
   const Vec3 gains = limits.platformGains.cwiseProduct(platformStepMask(limits.platformStepAxes));
   const Mat3 gainTimesPeriod = (gains * period).asDiagonal();
@@ -88,26 +91,37 @@ Vec3 limitedPlatformStep(const Parameters& limits, const State& state,
 
 const char* toString(AvoidanceAction action) {
   switch (action) {
-    case AvoidanceAction::Continue: return "continue";
-    case AvoidanceAction::AdjustArm: return "adjust arm";
-    case AvoidanceAction::AdjustPlatform: return "adjust platform velocity";
-    case AvoidanceAction::Stop: return "stop";
-    case AvoidanceAction::AdjustArmAndPlatform: return "adjust arm and platform velocity";
+    case AvoidanceAction::Continue:
+      return "continue";
+    case AvoidanceAction::AdjustArm:
+      return "adjust arm";
+    case AvoidanceAction::AdjustPlatform:
+      return "adjust platform velocity";
+    case AvoidanceAction::Stop:
+      return "stop";
+    case AvoidanceAction::AdjustArmAndPlatform:
+      return "adjust arm and platform velocity";
   }
   return "unknown";
 }
 
 const char* toString(AvoidanceReason reason) {
   switch (reason) {
-    case AvoidanceReason::MarginAboveTom2: return "TOM_max is below TOM_2: nothing to do";
-    case AvoidanceReason::TractionLacking: return "the ground cannot supply the traction needed: stop";
-    case AvoidanceReason::PastTom1: return "TOM_max exceeds TOM_1: stop";
-    case AvoidanceReason::SchemeHoldsArm: return "avoidance is due, but the scheme holds the arm";
-    case AvoidanceReason::ArmNotOptimal: return "the arm can still lower the TOM transfer: adjusting it";
+    case AvoidanceReason::MarginAboveTom2:
+      return "TOM_max is below TOM_2: nothing to do";
+    case AvoidanceReason::TractionLacking:
+      return "the ground cannot supply the traction needed: stop";
+    case AvoidanceReason::PastTom1:
+      return "TOM_max exceeds TOM_1: stop";
+    case AvoidanceReason::SchemeHoldsArm:
+      return "avoidance is due, but the scheme holds the arm";
+    case AvoidanceReason::ArmNotOptimal:
+      return "the arm can still lower the TOM transfer: adjusting it";
     case AvoidanceReason::ArmOptimal:
       return "the arm is in its optimal configuration: changing the platform's velocity";
     case AvoidanceReason::ArmOptimalSchemeHoldsPlatform:
-      return "the arm is in its optimal configuration, and the scheme does not change the platform's velocity";
+      return "the arm is in its optimal configuration, and the scheme does not change the "
+             "platform's velocity";
     case AvoidanceReason::ArmAndPlatform:
       return "adjusting the arm and the platform's velocity together (scheme 3)";
   }
@@ -143,12 +157,11 @@ void computeSigmaGradients(const Model& model, const Parameters& parameters, con
                            AvoidanceWorkspace& ws) {
   requireFits(model, state, ws.evaluation, "computeSigmaGradients");
   if (ws.armStep.size() != model.jointCount() || ws.deltaTom.size() != model.axisCount()) {
-    throw std::invalid_argument("computeSigmaGradients: the avoidance workspace was made for " +
-                                std::to_string(ws.armStep.size()) + " joints and " +
-                                std::to_string(ws.deltaTom.size()) + " axes, the model has " +
-                                std::to_string(model.jointCount()) + " and " +
-                                std::to_string(model.axisCount()) +
-                                "; make it with makeAvoidanceWorkspace");
+    throw std::invalid_argument(
+        "computeSigmaGradients: the avoidance workspace was made for " +
+        std::to_string(ws.armStep.size()) + " joints and " + std::to_string(ws.deltaTom.size()) +
+        " axes, the model has " + std::to_string(model.jointCount()) + " and " +
+        std::to_string(model.axisCount()) + "; make it with makeAvoidanceWorkspace");
   }
   if (static_cast<int>(parameters.jointGains.size()) != model.jointCount()) {
     throw std::invalid_argument("computeSigmaGradients: the parameters have " +
@@ -171,7 +184,8 @@ void computeSigmaGradients(const Model& model, const Parameters& parameters, con
     evaluateDeltaTom(model, parameters, ws.probe, ws.evaluation, ws.deltaTomPlus);
     ws.probe.q[j] = state.q[j] - kJointStep;
     evaluateDeltaTom(model, parameters, ws.probe, ws.evaluation, ws.deltaTomJacobianQ.col(j));
-    ws.deltaTomJacobianQ.col(j) = (ws.deltaTomPlus - ws.deltaTomJacobianQ.col(j)) / (2.0 * kJointStep);
+    ws.deltaTomJacobianQ.col(j) =
+        (ws.deltaTomPlus - ws.deltaTomJacobianQ.col(j)) / (2.0 * kJointStep);
     ws.probe.q[j] = state.q[j];
   }
 
@@ -184,7 +198,8 @@ void computeSigmaGradients(const Model& model, const Parameters& parameters, con
     ws.probe.platform.velocity[k] = state.platform.velocity[k] - velocityStep;
     ws.probe.platform.acceleration[k] = state.platform.acceleration[k] - kPlatformProbeAcceleration;
     evaluateDeltaTom(model, parameters, ws.probe, ws.evaluation, ws.deltaTomJacobianXi.col(k));
-    ws.deltaTomJacobianXi.col(k) = (ws.deltaTomPlus - ws.deltaTomJacobianXi.col(k)) / (2.0 * velocityStep);
+    ws.deltaTomJacobianXi.col(k) =
+        (ws.deltaTomPlus - ws.deltaTomJacobianXi.col(k)) / (2.0 * velocityStep);
     ws.probe.platform.velocity[k] = state.platform.velocity[k];
     ws.probe.platform.acceleration[k] = state.platform.acceleration[k];
   }
@@ -238,7 +253,8 @@ const Suggestion& suggestAvoidance(const Model& model, const Parameters& paramet
     platformStep = limitedPlatformStep(parameters, state, ws.deltaTomJacobianXi, s.sigmaGradientXi);
   } else if (!s.armOptimal || !scheme3) {
     s.action = AvoidanceAction::AdjustArm;
-    s.reason = s.armOptimal ? AvoidanceReason::ArmOptimalSchemeHoldsPlatform : AvoidanceReason::ArmNotOptimal;
+    s.reason = s.armOptimal ? AvoidanceReason::ArmOptimalSchemeHoldsPlatform
+                            : AvoidanceReason::ArmNotOptimal;
     ws.fullArmStep = ws.armStep;
   } else {
     s.action = AvoidanceAction::AdjustPlatform;

@@ -36,9 +36,11 @@ Outcome assess(const Model& model, const Parameters& parameters, const State& st
   for (int i = 0; i < model.axisCount(); ++i) tom[i] = report.tom[static_cast<std::size_t>(i)];
   const double horizon = parameters.horizon;
   if (horizon <= parameters.period) return outcome;
-  const int samples = std::min(kHorizonSamples, static_cast<int>(std::ceil(horizon / parameters.period)));
+  const int samples =
+      std::min(kHorizonSamples, static_cast<int>(std::ceil(horizon / parameters.period)));
   for (int j = 1; j <= samples; ++j) {
-    planStateAt(model, parameters, state, jointRates, platformStep, horizon * j / samples, ws.along);
+    planStateAt(model, parameters, state, jointRates, platformStep, horizon * j / samples,
+                ws.along);
     const Report& along = evaluate(model, parameters, ws.along, ws.evaluation);
     outcome.horizonTomMax = std::max(outcome.horizonTomMax, along.tomMax);
     outcome.horizonSigma = along.sigma;
@@ -58,8 +60,8 @@ void setStep(Suggestion& s, const Eigen::VectorXd& armStep, const Vec3& platform
 // linear in it (the Coriolis terms are quadratic), large against rounding.
 constexpr double kReshapeProbe = 1e-4;
 // How far below zero the reshaped step's first-order rise of the highest axis is put, as a
-// fraction of |∂TOM_m/∂step ⊙ step| (each component's own share): a strict descent, so that the quadratic terms lose to it
-// at some scale of the line search.
+// fraction of |∂TOM_m/∂step ⊙ step| (each component's own share): a strict descent, so that the
+// quadratic terms lose to it at some scale of the line search.
 constexpr double kDescentFraction = 1e-2;
 constexpr int kProjectionPasses = 20;
 
@@ -73,9 +75,9 @@ void toSuggestion(const Eigen::Ref<const Eigen::VectorXd>& step, double scale, i
 
 // Reshapes the step so that, to first order, the highest axis one period on (without the
 // step) falls and σ does not rise: ∂TOM/∂step and ∂σ/∂step by probing the one-period
-// advance along each component the step moves (ws.step in, reshaped, out), then alternating projections onto those
-// half-spaces and the box between zero and the step (which keeps every limit and every
-// component's sign: each still moves against its σ gradient).
+// advance along each component the step moves (ws.step in, reshaped, out), then alternating
+// projections onto those half-spaces and the box between zero and the step (which keeps every limit
+// and every component's sign: each still moves against its σ gradient).
 void reshapeStep(const Model& model, const Parameters& parameters, const State& state,
                  const Outcome& without, AvoidanceWorkspace& ws) {
   const int joints = model.jointCount();
@@ -106,7 +108,8 @@ void reshapeStep(const Model& model, const Parameters& parameters, const State& 
   for (int pass = 0; pass < kProjectionPasses; ++pass) {
     if (const double excess = rise.dot(step) - riseBound; excess > 0.0 && rise.squaredNorm() > 0.0)
       step -= excess / rise.squaredNorm() * rise;
-    if (const double excess = sigmaGradient.dot(step) - sigmaBound; excess > 0.0 && sigmaGradient.squaredNorm() > 0.0)
+    if (const double excess = sigmaGradient.dot(step) - sigmaBound;
+        excess > 0.0 && sigmaGradient.squaredNorm() > 0.0)
       step -= excess / sigmaGradient.squaredNorm() * sigmaGradient;
     step = step.cwiseMax(full.cwiseMin(0.0)).cwiseMin(full.cwiseMax(0.0));
   }
@@ -121,23 +124,24 @@ void advanceState(const Model& model, const Parameters& parameters, const State&
 }
 
 void planStateAt(const Model& model, const Parameters& parameters, const State& state,
-                 const Eigen::VectorXd& jointRates, const Vec3& platformVelocityChange,
-                 double time, State& out) {
+                 const Eigen::VectorXd& jointRates, const Vec3& platformVelocityChange, double time,
+                 State& out) {
   // The first period (advanceState).
   const double period = parameters.period;
   out.qd = state.qd + jointRates;
   for (int i = 0; i < model.jointCount(); ++i) {
     // The step was limited to reach a position limit at most; the clamp removes rounding.
     const ArmJoint& joint = model.joints()[i];
-    out.q[i] = clampLenient(state.q[i] + out.qd[i] * period, joint.lowerLimit, joint.upperLimit, state.q[i]);
+    out.q[i] = clampLenient(state.q[i] + out.qd[i] * period, joint.lowerLimit, joint.upperLimit,
+                            state.q[i]);
   }
   out.qdd = state.qdd;
   const PlatformMotion& motion = state.platform;
   for (int k = 0; k < 3; ++k) {
     const double taskVelocity = motion.velocity[k] + motion.acceleration[k] * period;
-    out.platform.velocity[k] = clampLenient(taskVelocity + platformVelocityChange[k],
-                                            parameters.platformVelocityMin[k],
-                                            parameters.platformVelocityMax[k], taskVelocity);
+    out.platform.velocity[k] =
+        clampLenient(taskVelocity + platformVelocityChange[k], parameters.platformVelocityMin[k],
+                     parameters.platformVelocityMax[k], taskVelocity);
   }
   out.platform.acceleration = motion.acceleration + platformVelocityChange / period;
   out.slope = state.slope;
@@ -149,17 +153,19 @@ void planStateAt(const Model& model, const Parameters& parameters, const State& 
   // After the first period: the commanded rates held, the platform at the state's acceleration.
   for (int i = 0; i < model.jointCount(); ++i) {
     const ArmJoint& joint = model.joints()[i];
-    out.q[i] = clampLenient(out.q[i] + out.qd[i] * rest, joint.lowerLimit, joint.upperLimit, out.q[i]);
+    out.q[i] =
+        clampLenient(out.q[i] + out.qd[i] * rest, joint.lowerLimit, joint.upperLimit, out.q[i]);
   }
   out.qdd.setZero();
   out.heading += out.platform.velocity.z() * rest;
   for (int k = 0; k < 3; ++k) {
     const double from = out.platform.velocity[k];
-    const double velocity = clampLenient(from + state.platform.acceleration[k] * rest,
-                                         parameters.platformVelocityMin[k],
-                                         parameters.platformVelocityMax[k], from);
+    const double velocity =
+        clampLenient(from + state.platform.acceleration[k] * rest,
+                     parameters.platformVelocityMin[k], parameters.platformVelocityMax[k], from);
     out.platform.acceleration[k] = velocity == from + state.platform.acceleration[k] * rest
-                                       ? state.platform.acceleration[k] : 0.0;
+                                       ? state.platform.acceleration[k]
+                                       : 0.0;
     out.platform.velocity[k] = velocity;
   }
 }
@@ -172,7 +178,8 @@ void verifyPlan(const Model& model, const Parameters& parameters, const State& s
   ws.zeroRates.setZero();
   setStep(s, ws.zeroRates, Vec3::Zero(), 0.0, period);
   advanceState(model, parameters, state, s, ws.without);
-  const Outcome without = assess(model, parameters, state, ws.zeroRates, Vec3::Zero(), ws.without, ws, ws.tomWithout);
+  const Outcome without =
+      assess(model, parameters, state, ws.zeroRates, Vec3::Zero(), ws.without, ws, ws.tomWithout);
   s.withoutSigma = without.sigma;
   s.withoutTomMax = without.tomMax;
   s.horizonTomMaxWithout = without.horizonTomMax;

@@ -53,19 +53,26 @@ void jointTransform(const Model::AxisAlignedJoint& aligned, JointType type, doub
 
 const char* toString(TipOverStatus status) {
   switch (status) {
-    case TipOverStatus::Safe: return "safe";
-    case TipOverStatus::Avoiding: return "avoiding";
-    case TipOverStatus::Stop: return "stop";
+    case TipOverStatus::Safe:
+      return "safe";
+    case TipOverStatus::Avoiding:
+      return "avoiding";
+    case TipOverStatus::Stop:
+      return "stop";
   }
   return "unknown";
 }
 
 const char* toString(StatusReason reason) {
   switch (reason) {
-    case StatusReason::MarginAboveTom2: return "TOM_max is below TOM_2: stable with margin";
-    case StatusReason::InsideTriggerBand: return "TOM_max is between TOM_2 and TOM_1: avoidance runs";
-    case StatusReason::PastTom1: return "TOM_max exceeds TOM_1: stop requested";
-    case StatusReason::TractionLacking: return "the ground cannot supply the traction needed: stop requested";
+    case StatusReason::MarginAboveTom2:
+      return "TOM_max is below TOM_2: stable with margin";
+    case StatusReason::InsideTriggerBand:
+      return "TOM_max is between TOM_2 and TOM_1: avoidance runs";
+    case StatusReason::PastTom1:
+      return "TOM_max exceeds TOM_1: stop requested";
+    case StatusReason::TractionLacking:
+      return "the ground cannot supply the traction needed: stop requested";
   }
   return "unknown";
 }
@@ -97,7 +104,8 @@ Workspace makeWorkspace(const Model& model) {
 
 void requireFits(const Model& model, const State& state, const Workspace& ws, const char* caller) {
   const int n = model.jointCount();
-  for (const auto& [vector, name] : {std::pair{&state.q, "q"}, {&state.qd, "qd"}, {&state.qdd, "qdd"}}) {
+  for (const auto& [vector, name] :
+       {std::pair{&state.q, "q"}, {&state.qd, "qd"}, {&state.qdd, "qdd"}}) {
     if (vector->size() != n) {
       throw std::invalid_argument(std::string(caller) + ": " + name + " has " +
                                   std::to_string(vector->size()) + " values, the model has " +
@@ -105,10 +113,10 @@ void requireFits(const Model& model, const State& state, const Workspace& ws, co
     }
   }
   if (ws.joints != n || ws.axes != model.axisCount()) {
-    throw std::invalid_argument(std::string(caller) + ": the workspace was made for " +
-                                std::to_string(ws.joints) + " joints and " + std::to_string(ws.axes) +
-                                " axes, the model has " + std::to_string(n) + " and " +
-                                std::to_string(model.axisCount()) + "; make it with makeWorkspace");
+    throw std::invalid_argument(
+        std::string(caller) + ": the workspace was made for " + std::to_string(ws.joints) +
+        " joints and " + std::to_string(ws.axes) + " axes, the model has " + std::to_string(n) +
+        " and " + std::to_string(model.axisCount()) + "; make it with makeWorkspace");
   }
 }
 
@@ -143,7 +151,7 @@ void computeArmKinematics(const Model& model, const State& state, Workspace& ws)
         rotation.transpose() * (ws.accelMinusG[i - 1] + ws.omegaDot[i - 1].cross(offset) +
                                 omegaParent.cross(omegaParent.cross(offset)));  // Eq. 10
     if (type == JointType::Revolute) {
-      ws.omega[i] = carriedOmega + Vec3(0.0, 0.0, qd);                             // Eq. 7
+      ws.omega[i] = carriedOmega + Vec3(0.0, 0.0, qd);                              // Eq. 7
       ws.omegaDot[i] = carriedOmegaDot + qd * carriedCrossZ + Vec3(0.0, 0.0, qdd);  // Eq. 8
       ws.accelMinusG[i] = originAccel;
     } else {
@@ -162,9 +170,11 @@ void computeBodyPoses(const Model& model, const State& state, Workspace& ws) {
   for (int i = 1; i <= model.jointCount(); ++i) {
     const Model::AxisAlignedJoint& aligned = model.axisAlignedJoints()[i - 1];
     Pose step;
-    jointTransform(aligned, model.joints()[i - 1].type, state.q[i - 1], step.rotation, step.translation);
+    jointTransform(aligned, model.joints()[i - 1].type, state.q[i - 1], step.rotation,
+                   step.translation);
     axisFrame = axisFrame.compose(step);
-    ws.linkPose[i] = {axisFrame.rotation * aligned.axisFrameInLink.transpose(), axisFrame.translation};
+    ws.linkPose[i] = {axisFrame.rotation * aligned.axisFrameInLink.transpose(),
+                      axisFrame.translation};
   }
   ws.toolPose = axisFrame.compose(model.toolInAxisFrame());
 }
@@ -177,12 +187,13 @@ void computeArmBaseWrench(const Model& model, const State& state, Workspace& ws)
   // environment's wrench on the tool (Eq. 26), both in the last body's frame.
   const Pose& tool = model.toolInAxisFrame();
   const Vec3 envForce = tool.rotation * state.toolWrench.head<3>();
-  const Vec3 envMoment = tool.rotation * state.toolWrench.tail<3>() + tool.translation.cross(envForce);
+  const Vec3 envMoment =
+      tool.rotation * state.toolWrench.tail<3>() + tool.translation.cross(envForce);
   const Vec3 payloadCom = tool.apply(state.payload.com);
   const Vec3& w = ws.omega[last];
   const Vec3 payloadForce =
-      state.payload.mass * (ws.accelMinusG[last] + ws.omegaDot[last].cross(payloadCom) +
-                            w.cross(w.cross(payloadCom)));
+      state.payload.mass *
+      (ws.accelMinusG[last] + ws.omegaDot[last].cross(payloadCom) + w.cross(w.cross(payloadCom)));
   Vec3 childForce = payloadForce - envForce;  // what body `last` supplies beyond itself
   Vec3 childMoment = payloadCom.cross(payloadForce) - envMoment;
   double childMass = state.payload.mass;
@@ -196,8 +207,8 @@ void computeArmBaseWrench(const Model& model, const State& state, Workspace& ws)
     const RigidBodyInertia& body = i == 0 ? model.armRoot() : model.axisAlignedJoints()[i - 1].body;
     const Vec3& omega = ws.omega[i];
     const Vec3& omegaDot = ws.omegaDot[i];
-    const Vec3 comAccel =
-        ws.accelMinusG[i] + omegaDot.cross(body.com) + omega.cross(omega.cross(body.com));  // Eq. 11
+    const Vec3 comAccel = ws.accelMinusG[i] + omegaDot.cross(body.com) +
+                          omega.cross(omega.cross(body.com));  // Eq. 11
     const Vec3 inertialForce = body.mass * comAccel;
     const Vec3 inertialMoment =
         body.inertiaAboutCom * omegaDot + omega.cross(body.inertiaAboutCom * omega);
@@ -221,7 +232,8 @@ void computeArmBaseWrench(const Model& model, const State& state, Workspace& ws)
   // Joint torques: the wrench on body i along its axis, z of the axis-aligned frame (Eq. 28).
   for (int i = 1; i <= last; ++i) {
     const bool revolute = model.joints()[static_cast<size_t>(i - 1)].type == JointType::Revolute;
-    r.jointTorque[static_cast<size_t>(i - 1)] = revolute ? ws.jointMoment[i].z() : ws.jointForce[i].z();
+    r.jointTorque[static_cast<size_t>(i - 1)] =
+        revolute ? ws.jointMoment[i].z() : ws.jointForce[i].z();
   }
   r.baseForce = -(model.armRootRotation() * ws.jointForce[0]);
   r.baseMoment = -(model.armRootRotation() * ws.jointMoment[0]);
@@ -234,14 +246,15 @@ void computePlatformLoads(const Model& model, const State& state, Workspace& ws)
 
   // Eq. 33 written out for a rigid platform: gravity and d'Alembert force at its COM, and
   // the d'Alembert moment −(I α + ω × I ω), about O_M.
-  const Vec3 comAccel = platformPointAcceleration(platformOriginAcceleration(motion),
-                                                  motion.velocity.z(), motion.acceleration.z(),
-                                                  platform.com);
+  const Vec3 comAccel =
+      platformPointAcceleration(platformOriginAcceleration(motion), motion.velocity.z(),
+                                motion.acceleration.z(), platform.com);
   const Vec3 omega(0.0, 0.0, motion.velocity.z());
   const Vec3 alpha(0.0, 0.0, motion.acceleration.z());
   r.platformForce = platform.mass * (ws.gravity - comAccel);
-  r.platformMoment = platform.com.cross(r.platformForce) -
-                     (platform.inertiaAboutCom * alpha + omega.cross(platform.inertiaAboutCom * omega));
+  r.platformMoment =
+      platform.com.cross(r.platformForce) -
+      (platform.inertiaAboutCom * alpha + omega.cross(platform.inertiaAboutCom * omega));
 
   // Whole robot with the payload, frame M: the platform and the arm subtree.
   r.mass = platform.mass + ws.subtreeMass[0];
@@ -298,7 +311,8 @@ void computeTipOverMoments(const Model& model, const Parameters& parameters, Wor
   for (int i = 0; i < n; ++i) {
     const Vec2& p = model.polygon()[i];
     const Vec2& o = model.axisDirections()[i];
-    const double tom = o.x() * moment.x() + o.y() * moment.y() - force.z() * (o.x() * p.y() - o.y() * p.x());
+    const double tom =
+        o.x() * moment.x() + o.y() * moment.y() - force.z() * (o.x() * p.y() - o.y() * p.x());
     const Vec2 inward(-o.y(), o.x());
     const double tomOpt = force.z() * inward.dot(model.polygonCentroid() - p);
     r.tom[i] = tom;

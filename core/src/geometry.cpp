@@ -23,12 +23,14 @@ std::optional<PolygonDefect> convexCounterclockwiseDefect(const std::vector<Vec2
     const Vec2& b = polygon[(i + 1) % n];
     const Vec2& c = polygon[(i + 2) % n];
     if ((b - a).norm() < kTurnTolerance) return PolygonDefect{Kind::CoincidentVertices, i};
-    if ((c - b).norm() < kTurnTolerance) return PolygonDefect{Kind::CoincidentVertices, (i + 1) % n};
+    if ((c - b).norm() < kTurnTolerance)
+      return PolygonDefect{Kind::CoincidentVertices, (i + 1) % n};
     if (!turnsLeft(a, b, c)) return PolygonDefect{Kind::NotConvex, (i + 1) % n};
     turning += std::atan2(cross2(b - a, c - b), (b - a).dot(c - b));
   }
   // A polygon that winds more than once turns left everywhere too; its total turn betrays it.
-  if (std::abs(turning - 2.0 * std::numbers::pi) > 1e-6) return PolygonDefect{Kind::WindsMoreThanOnce, 0};
+  if (std::abs(turning - 2.0 * std::numbers::pi) > 1e-6)
+    return PolygonDefect{Kind::WindsMoreThanOnce, 0};
   return std::nullopt;
 }
 
@@ -59,7 +61,8 @@ std::vector<int> convexHull(const std::vector<Vec2>& points) {
   std::vector<int> order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return points[a].x() < points[b].x() || (points[a].x() == points[b].x() && points[a].y() < points[b].y());
+    return points[a].x() < points[b].x() ||
+           (points[a].x() == points[b].x() && points[a].y() < points[b].y());
   });
   if (n < 3) return order;
   // Andrew's monotone chain: the lower hull left to right, then the upper hull back.

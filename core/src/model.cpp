@@ -11,11 +11,16 @@ namespace tipover {
 
 const char* toString(DriveType drive) {
   switch (drive) {
-    case DriveType::Differential: return "differential";
-    case DriveType::SkidSteer: return "skid_steer";
-    case DriveType::Omnidirectional: return "omnidirectional";
-    case DriveType::Ackermann: return "ackermann";
-    case DriveType::Unknown: break;
+    case DriveType::Differential:
+      return "differential";
+    case DriveType::SkidSteer:
+      return "skid_steer";
+    case DriveType::Omnidirectional:
+      return "omnidirectional";
+    case DriveType::Ackermann:
+      return "ackermann";
+    case DriveType::Unknown:
+      break;
   }
   return "unknown";
 }
@@ -39,7 +44,8 @@ void requireFinite(double value, const std::string& element, const std::string& 
   if (!std::isfinite(value)) fail(ErrorKind::OutOfRange, element, what + " is not a finite number");
 }
 
-void requireFinite(const Eigen::MatrixXd& value, const std::string& element, const std::string& what) {
+void requireFinite(const Eigen::MatrixXd& value, const std::string& element,
+                   const std::string& what) {
   if (!value.allFinite()) {
     fail(ErrorKind::OutOfRange, element, what + " has a value that is not a finite number");
   }
@@ -176,7 +182,8 @@ void Model::derivePolygonData() {
                                    platform.mass * (d - d.dot(axis) * axis).squaredNorm();
   }
 
-  // Normal forces N (n) balancing [ΣN, Σ y N, −Σ x N] = b = [N, −M_x, −M_y]: least-norm N = Aᵀ(AAᵀ)⁻¹ b.
+  // Normal forces N (n) balancing [ΣN, Σ y N, −Σ x N] = b = [N, −M_x, −M_y]: least-norm N =
+  // Aᵀ(AAᵀ)⁻¹ b.
   Eigen::Matrix<double, 3, Eigen::Dynamic> balance(3, n);
   for (int j = 0; j < n; ++j) balance.col(j) << 1.0, polygon[j].y(), -polygon[j].x();
   const Mat3 gram = balance * balance.transpose();

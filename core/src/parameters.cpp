@@ -32,7 +32,8 @@ void checkGains(const Model& model, const Parameters& p) {
   }
   for (std::size_t i = 0; i < p.jointGains.size(); ++i) {
     requireFinite(p.jointGains[i], indexed("gains.joints", i));
-    if (p.jointGains[i] < 0.0) fail(ErrorKind::OutOfRange, indexed("gains.joints", i), "is negative");
+    if (p.jointGains[i] < 0.0)
+      fail(ErrorKind::OutOfRange, indexed("gains.joints", i), "is negative");
   }
   requireFinite(p.platformGains, "gains.platform");
   if ((p.platformGains.array() < 0.0).any()) {
@@ -49,7 +50,8 @@ void checkLimitsAndTerrain(const Parameters& p) {
     }
   }
   requireFinite(p.terrain.rollingFriction, "rolling_friction");
-  if (p.terrain.rollingFriction < 0.0) fail(ErrorKind::OutOfRange, "rolling_friction", "is negative");
+  if (p.terrain.rollingFriction < 0.0)
+    fail(ErrorKind::OutOfRange, "rolling_friction", "is negative");
   if (!(p.terrain.tractionCoefficient > 0.0) || !std::isfinite(p.terrain.tractionCoefficient)) {
     fail(ErrorKind::OutOfRange, "terrain.traction_coefficient", "must be positive");
   }
@@ -59,27 +61,36 @@ void checkLimitsAndTerrain(const Parameters& p) {
 
 const char* toString(AvoidanceScheme scheme) {
   switch (scheme) {
-    case AvoidanceScheme::None: return "scheme 1: arm held";
-    case AvoidanceScheme::ArmAdjustment: return "scheme 2: arm adjustment";
-    case AvoidanceScheme::ArmAndPlatform: return "scheme 3: arm, then platform velocity";
+    case AvoidanceScheme::None:
+      return "scheme 1: arm held";
+    case AvoidanceScheme::ArmAdjustment:
+      return "scheme 2: arm adjustment";
+    case AvoidanceScheme::ArmAndPlatform:
+      return "scheme 3: arm, then platform velocity";
   }
   return "unknown";
 }
 
 const char* toString(PlatformStepAxes axes) {
   switch (axes) {
-    case PlatformStepAxes::Forward: return "forward";
-    case PlatformStepAxes::ForwardAndYaw: return "forward_and_yaw";
-    case PlatformStepAxes::All: return "all";
+    case PlatformStepAxes::Forward:
+      return "forward";
+    case PlatformStepAxes::ForwardAndYaw:
+      return "forward_and_yaw";
+    case PlatformStepAxes::All:
+      return "all";
   }
   return "unknown";
 }
 
 Vec3 platformStepMask(PlatformStepAxes axes) {
   switch (axes) {
-    case PlatformStepAxes::Forward: return Vec3(1.0, 0.0, 0.0);
-    case PlatformStepAxes::ForwardAndYaw: return Vec3(1.0, 0.0, 1.0);
-    case PlatformStepAxes::All: return Vec3(1.0, 1.0, 1.0);
+    case PlatformStepAxes::Forward:
+      return Vec3(1.0, 0.0, 0.0);
+    case PlatformStepAxes::ForwardAndYaw:
+      return Vec3(1.0, 0.0, 1.0);
+    case PlatformStepAxes::All:
+      return Vec3(1.0, 1.0, 1.0);
   }
   return Vec3::Zero();
 }
@@ -106,7 +117,8 @@ void validateParameters(const Model& model, const Parameters& parameters) {
   requireFinite(p.period, "time_step");
   if (p.period <= 0.0) fail(ErrorKind::OutOfRange, "time_step", "must be positive");
   requireFinite(p.armOptimalRate, "avoidance.arm_optimal_rate");
-  if (p.armOptimalRate < 0.0) fail(ErrorKind::OutOfRange, "avoidance.arm_optimal_rate", "is negative");
+  if (p.armOptimalRate < 0.0)
+    fail(ErrorKind::OutOfRange, "avoidance.arm_optimal_rate", "is negative");
   if (!(p.avoidanceAccelerationLimit > 0.0)) {
     fail(ErrorKind::OutOfRange, "avoidance.acceleration_limit", "must be positive");
   }

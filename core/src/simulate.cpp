@@ -62,7 +62,8 @@ class JointTrajectory {
     for (const JointWaypoint& waypoint : waypoints) {
       if (time < waypoint.time) {
         const double s = (time - startTime) / (waypoint.time - startTime);
-        const double w = task_.interpolation == JointInterpolation::Linear ? s : s * s * (3.0 - 2.0 * s);
+        const double w =
+            task_.interpolation == JointInterpolation::Linear ? s : s * s * (3.0 - 2.0 * s);
         q = *start + w * (waypoint.q - *start);
         return;
       }
@@ -98,9 +99,9 @@ class Simulator {
     record_.qdd.setZero(n_);
     record_.platform = PlatformMotion{};
     probe_ = record_;
-    for (Eigen::VectorXd* v : {&q_, &rate_, &previousRate_, &nominal_, &previousNominal_,
-                               &preferred_, &lower_, &upper_, &desiredNext_, &zero_,
-                               &avoidanceTarget_, &avoidanceRate_, &avoidanceOffset_}) {
+    for (Eigen::VectorXd* v :
+         {&q_, &rate_, &previousRate_, &nominal_, &previousNominal_, &preferred_, &lower_, &upper_,
+          &desiredNext_, &zero_, &avoidanceTarget_, &avoidanceRate_, &avoidanceOffset_}) {
       v->setZero(n_);
     }
     sizeHistory();
@@ -155,7 +156,8 @@ class Simulator {
   Vec3 toolInR() const { return evaluation_.toolPose.translation - model_.originR(); }
 
   Vec3 clampPlatform(const Vec3& velocity) const {
-    return velocity.cwiseMax(parameters_.platformVelocityMin).cwiseMin(parameters_.platformVelocityMax);
+    return velocity.cwiseMax(parameters_.platformVelocityMin)
+        .cwiseMin(parameters_.platformVelocityMax);
   }
 
   // The rates the joints may take over the next period: within the rate limits and with
@@ -225,9 +227,11 @@ class Simulator {
       probe_.heading = heading_;
       const Suggestion& suggestion = suggestAvoidance(model_, parameters_, probe_, avoidance_);
       action = suggestion.action;
-      const bool arm = action == AvoidanceAction::AdjustArm || action == AvoidanceAction::AdjustArmAndPlatform;
+      const bool arm =
+          action == AvoidanceAction::AdjustArm || action == AvoidanceAction::AdjustArmAndPlatform;
       if (arm) avoidanceTarget_ = suggestion.jointRates;
-      if (action == AvoidanceAction::AdjustPlatform || action == AvoidanceAction::AdjustArmAndPlatform)
+      if (action == AvoidanceAction::AdjustPlatform ||
+          action == AvoidanceAction::AdjustArmAndPlatform)
         velocityChange = suggestion.platformVelocityChange;
     }
     // The avoidance's joint rates ramp towards what it asks for at a bounded acceleration.
@@ -285,7 +289,8 @@ class Simulator {
       history_.deltaTom(i, c) = report.deltaTom[a];
       history_.supportForces(i, c) = report.supportForces[a];
     }
-    for (int i = 0; i < n_; ++i) history_.jointTorque(i, c) = report.jointTorque[static_cast<std::size_t>(i)];
+    for (int i = 0; i < n_; ++i)
+      history_.jointTorque(i, c) = report.jointTorque[static_cast<std::size_t>(i)];
     history_.tomMax[s] = report.tomMax;
     history_.sigma[s] = report.sigma;
     history_.sqrtSigma[s] = std::sqrt(report.sigma);
@@ -314,7 +319,7 @@ class Simulator {
   Eigen::VectorXd avoidanceOffset_;  // Σ avoidanceRate_ · Δt: the joint trajectory's shift
   Eigen::VectorXd avoidanceTarget_;  // the joint rates the avoidance asks for at t_k
   Eigen::VectorXd avoidanceRate_;    // the joint rates it adds, ramped towards the target
-  Vec3 velocity_ = Vec3::Zero();  // ξ at t_k
+  Vec3 velocity_ = Vec3::Zero();     // ξ at t_k
   double heading_ = 0.0;
   Vec3 pathOffset_ = Vec3::Zero();
   Vec3 target_ = Vec3::Zero();
@@ -398,8 +403,9 @@ void validateScenario(const Model& model, const Scenario& scenario) {
     const JointWaypoint& waypoint = arm.waypoints[w];
     requireFinite(waypoint.time, name + ".time");
     if (waypoint.time <= previousTime) {
-      throw std::invalid_argument(name + ".time: must be later than " +
-                                  (w == 0 ? std::string("0 (the initial q)") : "the waypoint before"));
+      throw std::invalid_argument(
+          name + ".time: must be later than " +
+          (w == 0 ? std::string("0 (the initial q)") : "the waypoint before"));
     }
     previousTime = waypoint.time;
     requireJointPositions(model, waypoint.q, name + ".q");
@@ -434,11 +440,11 @@ void validateScenario(const Model& model, const Scenario& scenario) {
   const Parameters& limits = scenario.parameters;
   for (int k = 0; k < 3; ++k) {
     if (start[k] < limits.platformVelocityMin[k] || start[k] > limits.platformVelocityMax[k]) {
-      throw std::invalid_argument(
-          indexed("platform[0].velocity", static_cast<std::size_t>(k)) + ": " +
-          std::to_string(start[k]) + " is outside the platform velocity limits [" +
-          std::to_string(limits.platformVelocityMin[k]) + ", " +
-          std::to_string(limits.platformVelocityMax[k]) + "]");
+      throw std::invalid_argument(indexed("platform[0].velocity", static_cast<std::size_t>(k)) +
+                                  ": " + std::to_string(start[k]) +
+                                  " is outside the platform velocity limits [" +
+                                  std::to_string(limits.platformVelocityMin[k]) + ", " +
+                                  std::to_string(limits.platformVelocityMax[k]) + "]");
     }
   }
 }

@@ -72,8 +72,7 @@ void validateState(const Model& model, const State& state) {
     }
     if (std::abs(state.qd[i]) > joint.velocityLimit) {
       throw std::invalid_argument(jointLabel("qd", i, joint) + ": " +
-                                  describe(state.qd[i], joint, true) +
-                                  " exceeds its rate limit " +
+                                  describe(state.qd[i], joint, true) + " exceeds its rate limit " +
                                   describe(joint.velocityLimit, joint, true));
     }
   }

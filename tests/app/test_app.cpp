@@ -29,7 +29,8 @@ class AppTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("tipover_app_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("tipover_app_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -89,8 +90,9 @@ TEST(SimulationRobot, AnUnknownModelTheScenarioNamesIsNamedInTheScenario) {
     (void)simulationLoadOptions({}, {"no-such-robot", "", {}}, "run.json");
     FAIL() << "no such model";
   } catch (const ModelError& error) {
-    EXPECT_EQ(std::string(error.what()),
-              "run.json: robot.model: 'no-such-robot': no such file, and no built-in model of that name");
+    EXPECT_EQ(
+        std::string(error.what()),
+        "run.json: robot.model: 'no-such-robot': no such file, and no built-in model of that name");
   }
   EXPECT_EQ(simulationLoadOptions({}, {}, "run.json").urdfPath, builtinModelUrdf("paper-wmm"));
 }
@@ -137,8 +139,9 @@ TEST_F(AppTest, AProfileAsksForABasePlate) {
   write("box_arm.profile.json", plateProfileJson(plate));
   expectPolygon(openRobot({urdf, "", {}, {}}).model,
                 {{0.25, -0.12}, {0.25, 0.12}, {-0.25, 0.12}, {-0.25, -0.12}});
-  const std::string both = write("both.profile.json",
-                                 R"({"base_plate": true, "support_polygon": [[1, 0, 0], [0, 1, 0], [-1, -1, 0]]})");
+  const std::string both =
+      write("both.profile.json",
+            R"({"base_plate": true, "support_polygon": [[1, 0, 0], [0, 1, 0], [-1, -1, 0]]})");
   try {
     (void)openRobot({urdf, both, {}, {}});
     FAIL() << "a plate and a polygon together";
@@ -160,7 +163,8 @@ TEST(Verdicts, ThePaperRobotAtRestStandsByEveryOtherCriterion) {
   EXPECT_EQ(verdicts[0].verdict, "avoiding");
   EXPECT_EQ(verdicts[0].level, VerdictLevel::Caution);
   for (std::size_t i = 1; i < verdicts.size(); ++i)
-    EXPECT_EQ(verdicts[i].level, VerdictLevel::Good) << verdicts[i].criterion << ": " << verdicts[i].verdict;
+    EXPECT_EQ(verdicts[i].level, VerdictLevel::Good)
+        << verdicts[i].criterion << ": " << verdicts[i].verdict;
 }
 
 TEST_F(AppTest, ALiftedWheelAMasslessPlatformAndLostGrip) {
@@ -171,7 +175,8 @@ TEST_F(AppTest, ALiftedWheelAMasslessPlatformAndLostGrip) {
   const LoadedRobot robot = openRobot({write("massless.urdf", urdf), "", {}, BasePlateRequest{}});
   const Model& model = robot.model;
   ASSERT_TRUE(std::all_of(model.platformInertiaAboutAxes().begin(),
-                          model.platformInertiaAboutAxes().end(), [](double i) { return i == 0.0; }));
+                          model.platformInertiaAboutAxes().end(),
+                          [](double i) { return i == 0.0; }));
   Report report;
   report.status = TipOverStatus::Stop;
   report.zmpMargin = -0.01;

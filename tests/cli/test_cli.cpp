@@ -78,7 +78,8 @@ TEST_F(Cli, ModelJsonDescribesTheLoadedRobot) {
     EXPECT_EQ(json["polygon"][i][0].get<double>(), model.polygon()[i].x());
     EXPECT_EQ(json["polygon"][i][1].get<double>(), model.polygon()[i].y());
   }
-  for (int k = 0; k < 3; ++k) EXPECT_EQ(json["frame_R"]["xyz"][k].get<double>(), model.originR()[k]);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_EQ(json["frame_R"]["xyz"][k].get<double>(), model.originR()[k]);
 
   // The mass without payload is the sum of every body's mass.
   double mass = model.platform().mass + model.armRoot().mass;
@@ -217,7 +218,8 @@ std::string sharedUrdf(const std::string& relative) {
   return std::string(TIPOVER_SHARED_MODELS_DIR) + "/" + relative;
 }
 
-class FixedArmCli : public test_support::CliFixture, public ::testing::WithParamInterface<const char*> {};
+class FixedArmCli : public test_support::CliFixture,
+                    public ::testing::WithParamInterface<const char*> {};
 
 TEST_P(FixedArmCli, EvalStandsTheArmOnABasePlate) {
   const std::string urdf = sharedUrdf(GetParam());
@@ -250,10 +252,11 @@ TEST_P(FixedArmCli, EvalStandsTheArmOnABasePlate) {
   EXPECT_TRUE(said) << model.out;
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedArms, FixedArmCli,
-                         ::testing::Values("ur5_ur10/ur_description/urdf/ur5.urdf",
-                                           "staubli_tx60/staubli_tx60_support/urdf/tx60.urdf",
-                                           "panda/example-robot-data/robots/panda_description/urdf/panda.urdf"));
+INSTANTIATE_TEST_SUITE_P(
+    SharedArms, FixedArmCli,
+    ::testing::Values("ur5_ur10/ur_description/urdf/ur5.urdf",
+                      "staubli_tx60/staubli_tx60_support/urdf/tx60.urdf",
+                      "panda/example-robot-data/robots/panda_description/urdf/panda.urdf"));
 
 TEST_F(Cli, ABadBasePlateSizeIsAUsageError) {
   const CliRun result = run("eval --model paper-wmm --base-plate=0.6 --state -", "{}");
@@ -267,14 +270,16 @@ TEST_F(Cli, TheInitialStateIsTheQ0FileBesideTheUrdf) {
   const std::string file = nlohmann::json::parse(model.out)["initial_state"].get<std::string>();
   EXPECT_EQ(std::filesystem::path(file).filename(), "q0-rest.json");
   const CliRun text = run("model --model paper-wmm");
-  EXPECT_NE(text.out.find("initial state: " + file + " (eval --state initial)\n"), std::string::npos);
+  EXPECT_NE(text.out.find("initial state: " + file + " (eval --state initial)\n"),
+            std::string::npos);
   const CliRun initial = run("eval --model paper-wmm --state initial");
   const CliRun fromFile = run("eval --model paper-wmm --state '" + file + "'");
   ASSERT_EQ(initial.exitCode, 0) << initial.err;
   EXPECT_EQ(initial.out, fromFile.out);
   const nlohmann::json verdicts = nlohmann::json::parse(initial.out)["verdicts"];
-  EXPECT_EQ(verdicts[0], nlohmann::json::parse(
-                             R"({"criterion": "tom_max", "verdict": "avoiding", "level": "caution"})"));
+  EXPECT_EQ(verdicts[0],
+            nlohmann::json::parse(
+                R"({"criterion": "tom_max", "verdict": "avoiding", "level": "caution"})"));
 }
 
 }  // namespace

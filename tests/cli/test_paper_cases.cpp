@@ -19,10 +19,10 @@
 
 #include "support/cli_fixture.hpp"
 #include "support/paper_robot.hpp"
-#include "tipover/loader/loader.hpp"
 #include "tipover/core/paper_cases.hpp"
-#include "tipover/io/scenario_json.hpp"
 #include "tipover/core/simulate.hpp"
+#include "tipover/io/scenario_json.hpp"
+#include "tipover/loader/loader.hpp"
 
 namespace tipover {
 namespace {
@@ -34,7 +34,9 @@ constexpr double kPi = std::numbers::pi;
 using test_support::paperRobot;
 
 SimulationSummary summaryOf(int caseNumber, AvoidanceScheme scheme) {
-  return simulate(paperRobot(), paperCase(paperRobot(), test_support::paperParameters(), caseNumber, scheme)).summary;
+  return simulate(paperRobot(),
+                  paperCase(paperRobot(), test_support::paperParameters(), caseNumber, scheme))
+      .summary;
 }
 
 TEST(PaperCases, AvoidanceLowersTheMeanTomTransfer) {
@@ -53,11 +55,15 @@ TEST(PaperCases, AvoidanceLowersTheMeanTomTransfer) {
 TEST(PaperCases, Case1AccelerationUnloadsTheFrontAxisByTheClosedForm) {
   constexpr double mass = 205.74, comHeight = 0.35534;
   const SimulationHistory atRest =
-      simulate(paperRobot(), paperCase(paperRobot(), test_support::paperParameters(), 1, AvoidanceScheme::None, 0.0)).history;
+      simulate(paperRobot(), paperCase(paperRobot(), test_support::paperParameters(), 1,
+                                       AvoidanceScheme::None, 0.0))
+          .history;
   double previousFront = atRest.tom(0, 0) + 1.0;
   for (double lambda : kPaperCase1Lambdas) {
     const SimulationHistory h =
-        simulate(paperRobot(), paperCase(paperRobot(), test_support::paperParameters(), 1, AvoidanceScheme::None, lambda)).history;
+        simulate(paperRobot(), paperCase(paperRobot(), test_support::paperParameters(), 1,
+                                         AvoidanceScheme::None, lambda))
+            .history;
     const double expected = atRest.tom(0, 0) - mass * 0.04 * lambda * comHeight;
     for (int k = 0; k < h.samples(); k += 250) {
       EXPECT_NEAR(h.tom(0, k), expected, 1e-4) << "lambda " << lambda << ", sample " << k;
@@ -71,7 +77,9 @@ TEST(PaperCases, Case1AccelerationUnloadsTheFrontAxisByTheClosedForm) {
 // z = 0.27, translated to start at the tool's position at q0.
 TEST(PaperCases, Case2FollowsTheCircleWithinOneMillimetre) {
   for (AvoidanceScheme scheme : {AvoidanceScheme::None, AvoidanceScheme::ArmAdjustment}) {
-    const SimulationHistory h = simulate(paperRobot(), paperCase(paperRobot(), test_support::paperParameters(), 2, scheme)).history;
+    const SimulationHistory h =
+        simulate(paperRobot(), paperCase(paperRobot(), test_support::paperParameters(), 2, scheme))
+            .history;
     const Vec3 start = h.toolPosition.col(0);
     const auto circle = [](double t) {
       return Vec3(0.1 + 0.05 * std::sin(kPi * t / 2), 0.1 - 0.05 * std::cos(kPi * t / 2), 0.27);
@@ -118,7 +126,8 @@ TEST_F(PaperCli, EveryCsvRowIsWithinTheModelsLimits) {
   for (const char* arguments : {"--case 2 --scheme 2", "--case 3 --scheme 2", "--case 4 --scheme 3",
                                 "--case 1 --scheme 3 --lambda 0.1"}) {
     const fs::path csv = dir_ / "run.csv";
-    const CliRun result = run(std::string("simulate ") + arguments + " --csv '" + csv.string() + "'");
+    const CliRun result =
+        run(std::string("simulate ") + arguments + " --csv '" + csv.string() + "'");
     ASSERT_EQ(result.exitCode, 0) << arguments << "\n" << result.err;
     std::ifstream in(csv);
     std::string line;
@@ -137,12 +146,15 @@ TEST_F(PaperCli, EveryCsvRowIsWithinTheModelsLimits) {
         const double qd = value[std::string("qd").append(number)];
         EXPECT_GE(q, joint.lowerLimit) << arguments << " row " << rows << " joint " << i;
         EXPECT_LE(q, joint.upperLimit) << arguments << " row " << rows << " joint " << i;
-        EXPECT_LE(std::abs(qd), joint.velocityLimit) << arguments << " row " << rows << " joint " << i;
+        EXPECT_LE(std::abs(qd), joint.velocityLimit)
+            << arguments << " row " << rows << " joint " << i;
       }
       const char* platform[] = {"v_x", "v_y", "w_z"};
       for (int k = 0; k < 3; ++k) {
-        EXPECT_GE(value[platform[k]], test_support::paperParameters().platformVelocityMin[k]) << arguments;
-        EXPECT_LE(value[platform[k]], test_support::paperParameters().platformVelocityMax[k]) << arguments;
+        EXPECT_GE(value[platform[k]], test_support::paperParameters().platformVelocityMin[k])
+            << arguments;
+        EXPECT_LE(value[platform[k]], test_support::paperParameters().platformVelocityMax[k])
+            << arguments;
       }
       EXPECT_TRUE(cells.back() == "safe" || cells.back() == "avoiding" || cells.back() == "stop")
           << cells.back();
@@ -181,8 +193,8 @@ TEST_F(PaperCli, AScenarioFileGivesThePresetsNumbers) {
   ASSERT_EQ(preset.exitCode, 0) << preset.err;
   const Json a = Json::parse(fromFile.out), b = Json::parse(preset.out);
   EXPECT_EQ(a["scenario"], "case 3 as a file");
-  for (const char* key : {"steps", "max_abs_delta_tom", "tom_max", "rms_sqrt_sigma",
-                          "mean_sqrt_sigma", "stable"}) {
+  for (const char* key :
+       {"steps", "max_abs_delta_tom", "tom_max", "rms_sqrt_sigma", "mean_sqrt_sigma", "stable"}) {
     EXPECT_EQ(a[key], b[key]) << key;
   }
 }
@@ -207,8 +219,10 @@ TEST_F(PaperCli, ABadScenarioFileGivesOneLineNamingTheFileAndTheKey) {
       {replaced("\"duration\": 2.0", "\"duration\": \"long\""), "duration: expected a number"},
       {replaced("\"time_step\": 0.001", "\"time_step\": -1"), "time_step: must be positive"},
       {replaced("\"joint_1\": 0.26", "\"joint_1\": 9.26"), "initial.q[0] (joint_1)"},
-      {replaced("\"margins\"", "\"rolling_friction\": 0, \"margins\""), "rolling_friction: given twice"},
-      {replaced("{\"model\": \"paper-wmm\"}", "{\"modle\": \"paper-wmm\"}"), "robot.modle: unknown key"},
+      {replaced("\"margins\"", "\"rolling_friction\": 0, \"margins\""),
+       "rolling_friction: given twice"},
+      {replaced("{\"model\": \"paper-wmm\"}", "{\"modle\": \"paper-wmm\"}"),
+       "robot.modle: unknown key"},
       {replaced("\"hold\"}", "\"hold\""), "line "},
   };
   for (const Case& c : cases) {
@@ -227,7 +241,8 @@ TEST_F(PaperCli, Table3HasThePapersThreeRowsBesideOurs) {
   ASSERT_EQ(result.exitCode, 0) << result.err;
   const Json rows = Json::parse(result.out)["rows"];
   ASSERT_EQ(rows.size(), 3u);
-  const double paper[3][3] = {{14.29, -412.98, 14.29}, {7.22, -420.05, 9.55}, {4.39, -422.88, 8.88}};
+  const double paper[3][3] = {
+      {14.29, -412.98, 14.29}, {7.22, -420.05, 9.55}, {4.39, -422.88, 8.88}};
   const int cases[3][2] = {{3, 1}, {3, 2}, {4, 3}};
   for (std::size_t r = 0; r < 3; ++r) {
     EXPECT_EQ(rows[r]["case"], cases[r][0]);
@@ -249,7 +264,9 @@ TEST_F(PaperCli, FiguresAreWrittenAsCsv) {
   std::string header5, header6;
   std::getline(in5, header5);
   std::getline(in6, header6);
-  EXPECT_EQ(header5, "t,tom_1_lambda_0,tom_1_lambda_0.05,tom_1_lambda_0.1,tom_1_lambda_0.15,tom_1_lambda_0.2");
+  EXPECT_EQ(
+      header5,
+      "t,tom_1_lambda_0,tom_1_lambda_0.05,tom_1_lambda_0.1,tom_1_lambda_0.15,tom_1_lambda_0.2");
   EXPECT_EQ(splitCsvLine(header6).size(), 1u + 3u * (4 + 4 + 4 + 6 + 6 + 1));
   EXPECT_EQ(header6.rfind("t,case3_scheme1_tom_1,", 0), 0u);
 
@@ -260,7 +277,9 @@ TEST_F(PaperCli, FiguresAreWrittenAsCsv) {
   std::string header, line;
   std::getline(in, header);
   EXPECT_EQ(splitCsvLine(header).size(), 1u + 3u * (4 + 6 + 6 + 6));
-  EXPECT_EQ(header.rfind("t,case1_drive_1,case1_drive_2,case1_drive_3,case1_drive_4,case1_tau_1,", 0), 0u);
+  EXPECT_EQ(
+      header.rfind("t,case1_drive_1,case1_drive_2,case1_drive_3,case1_drive_4,case1_tau_1,", 0),
+      0u);
   EXPECT_NE(header.find(",case2_scheme2_qd6"), std::string::npos);
   int rows = 0;
   while (std::getline(in, line)) ++rows;
@@ -268,10 +287,10 @@ TEST_F(PaperCli, FiguresAreWrittenAsCsv) {
 }
 
 TEST_F(PaperCli, SimulateUsageMistakesExitTwo) {
-  for (const char* arguments : {"simulate", "simulate --case 3", "simulate --case 5 --scheme 1",
-                                "simulate --case 3 --scheme 2 --lambda 0.1",
-                                "simulate --case x --scheme 1", "paper", "paper table4",
-                                "paper fig6 --json"}) {
+  for (const char* arguments :
+       {"simulate", "simulate --case 3", "simulate --case 5 --scheme 1",
+        "simulate --case 3 --scheme 2 --lambda 0.1", "simulate --case x --scheme 1", "paper",
+        "paper table4", "paper fig6 --json"}) {
     const CliRun result = run(arguments);
     EXPECT_EQ(result.exitCode, 2) << arguments;
     EXPECT_NE(result.err.find("Usage: tipover"), std::string::npos) << arguments << result.err;

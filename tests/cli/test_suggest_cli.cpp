@@ -24,7 +24,8 @@ class SuggestCli : public test_support::CliFixture {
 TEST_F(SuggestCli, NextStateEvaluatesToThePrediction) {
   for (const std::string scheme : {"2", "3"}) {
     SCOPED_TRACE("scheme " + scheme);
-    const CliRun result = run("suggest --model paper-wmm --state '" + example() + "' --scheme " + scheme + " --json");
+    const CliRun result =
+        run("suggest --model paper-wmm --state '" + example() + "' --scheme " + scheme + " --json");
     ASSERT_EQ(result.exitCode, 0) << result.err;
     const Json s = Json::parse(result.out);
     EXPECT_EQ(s["status"], "avoiding");
@@ -32,12 +33,14 @@ TEST_F(SuggestCli, NextStateEvaluatesToThePrediction) {
       const CliRun eval = run("eval --model paper-wmm --state -", s[which].dump());
       ASSERT_EQ(eval.exitCode, 0) << eval.err;
       const Json report = Json::parse(eval.out);
-      const Json& predicted = s[std::string(which) == "next_state" ? "predicted" : "predicted_without"];
+      const Json& predicted =
+          s[std::string(which) == "next_state" ? "predicted" : "predicted_without"];
       const double sigma = predicted["sigma"], tomMax = predicted["tom_max"];
       EXPECT_NEAR(report["sigma"].get<double>(), sigma, 1e-9 * std::abs(sigma)) << which;
       EXPECT_NEAR(report["tom_max"].get<double>(), tomMax, 1e-9 * std::abs(tomMax)) << which;
     }
-    EXPECT_LE(s["predicted"]["tom_max"].get<double>(), s["predicted_without"]["tom_max"].get<double>());
+    EXPECT_LE(s["predicted"]["tom_max"].get<double>(),
+              s["predicted_without"]["tom_max"].get<double>());
     EXPECT_LE(s["horizon"]["tom_max"].get<double>(), s["horizon"]["tom_max_without"].get<double>());
     EXPECT_EQ(s["horizon"]["seconds"], 0.2);
   }

@@ -2,15 +2,6 @@
 // estimates (Richardson-extrapolated differences of σ itself, a closed form for the
 // platform's translation), the first-order decrease of σ along the arm step, Algorithm 1's
 // branches and schemes, the limits, and the hot path's allocations.
-#include "support/allocation_counter.hpp"
-#include "support/checks.hpp"
-#include "support/paper_robot.hpp"
-#include "support/random_model.hpp"
-#include "support/reference.hpp"
-#include "tipover/core/avoidance.hpp"
-#include "tipover/core/evaluate.hpp"
-#include "tipover/loader/loader.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,6 +12,15 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "support/allocation_counter.hpp"
+#include "support/checks.hpp"
+#include "support/paper_robot.hpp"
+#include "support/random_model.hpp"
+#include "support/reference.hpp"
+#include "tipover/core/avoidance.hpp"
+#include "tipover/core/evaluate.hpp"
+#include "tipover/loader/loader.hpp"
 
 namespace tipover::test {
 namespace {
@@ -203,7 +203,8 @@ TEST(AvoidanceArm, JointAtALimitDoesNotMoveFurtherOut) {
   Parameters options = test_support::paperParameters();
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(model);
   const Suggestion& atLower = suggestAvoidance(model, options, state, ws);
-  ASSERT_GT(atLower.sigmaGradientQ[2], 0.0) << "q0's joint 3 should be pushed below its lower limit";
+  ASSERT_GT(atLower.sigmaGradientQ[2], 0.0)
+      << "q0's joint 3 should be pushed below its lower limit";
   EXPECT_EQ(atLower.jointRates[2], 0.0);
   EXPECT_NE(atLower.jointRates[0], 0.0);
 
@@ -235,7 +236,8 @@ TEST(AvoidanceArm, RatesAndPositionsStayWithinLimits) {
     State state = randomMovingState(model, rng);
     for (int j = 0; j < model.jointCount(); ++j) {
       const ArmJoint& joint = model.joints()[j];
-      if (c % 4 == 0) state.q[j] = uniform(rng, 0.0, 1.0) < 0.5 ? joint.lowerLimit : joint.upperLimit;
+      if (c % 4 == 0)
+        state.q[j] = uniform(rng, 0.0, 1.0) < 0.5 ? joint.lowerLimit : joint.upperLimit;
       state.qd[j] = uniform(rng, -0.5, 0.5) * joint.velocityLimit;
     }
     options.scheme = AvoidanceScheme::ArmAdjustment;
@@ -248,7 +250,8 @@ TEST(AvoidanceArm, RatesAndPositionsStayWithinLimits) {
     for (int j = 0; j < model.jointCount(); ++j) {
       const ArmJoint& joint = model.joints()[j];
       // The sum is formed again here: a few ulps of rounding above a limit the step meets exactly.
-      EXPECT_LE(std::abs(state.qd[j] + s.jointRates[j]), joint.velocityLimit * (1.0 + 1e-15)) << "joint " << j;
+      EXPECT_LE(std::abs(state.qd[j] + s.jointRates[j]), joint.velocityLimit * (1.0 + 1e-15))
+          << "joint " << j;
       EXPECT_GE(next.q[j], joint.lowerLimit) << "joint " << j;
       EXPECT_LE(next.q[j], joint.upperLimit) << "joint " << j;
       // Eq. 36's direction where no limit binds: the rate opposes the gradient.
@@ -305,7 +308,8 @@ TEST(AvoidanceAlgorithm, LackingTractionStopsFirst) {
   // 8 m/s² forward needs m·a ≈ 1650 N of traction; the ground gives 0.7 · W ≈ 1410 N.
   state.platform.acceleration.x() = 8.0;
   const double mass = totalMass(bodiesInM(model, state.q, state.payload));
-  ASSERT_GT(mass * 8.0, test_support::paperParameters().terrain.tractionCoefficient * mass * kGravity);
+  ASSERT_GT(mass * 8.0,
+            test_support::paperParameters().terrain.tractionCoefficient * mass * kGravity);
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(model);
   const Suggestion& s = suggestAvoidance(model, test_support::paperParameters(), state, ws);
   EXPECT_EQ(s.status, TipOverStatus::Stop);
@@ -344,7 +348,8 @@ TEST(AvoidanceSchemes, EachSchemeMovesWhatItMay) {
   EXPECT_TRUE(held.platformVelocityChange.isZero(0.0));
 
   // At q0 the arm can still lower σ: schemes 2 and 3 both adjust the arm only.
-  for (const AvoidanceScheme scheme : {AvoidanceScheme::ArmAdjustment, AvoidanceScheme::ArmAndPlatform}) {
+  for (const AvoidanceScheme scheme :
+       {AvoidanceScheme::ArmAdjustment, AvoidanceScheme::ArmAndPlatform}) {
     SCOPED_TRACE(toString(scheme));
     options.scheme = scheme;
     const Suggestion& s = suggestAvoidance(model, options, state, ws);
@@ -453,7 +458,8 @@ TEST(AvoidanceSchemes, ArmFirstThenPlatformOnceTheArmIsOptimal) {
         const ArmJoint& joint = squeezed.joints()[j];
         const double gradient = s.sigmaGradientQ[j];
         const double gain = options.jointGains[j];
-        const double room = gradient > 0.0 ? state.q[j] - joint.lowerLimit : joint.upperLimit - state.q[j];
+        const double room =
+            gradient > 0.0 ? state.q[j] - joint.lowerLimit : joint.upperLimit - state.q[j];
         const bool blocked = room < gain * std::abs(gradient) * options.period;
         const bool negligible = gain * gradient * gradient < options.armOptimalRate * s.sigma;
         EXPECT_TRUE(blocked || negligible) << "joint " << j << " step " << step;
@@ -470,7 +476,8 @@ TEST(AvoidanceSchemes, ArmFirstThenPlatformOnceTheArmIsOptimal) {
 }
 
 TEST(AvoidanceWorkspaceUse, SuggestingAllocatesNothing) {
-  if (!test_support::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting needs glibc and no AddressSanitizer";
+  if (!test_support::allocationCountingAvailable())
+    GTEST_SKIP() << "allocation counting needs glibc and no AddressSanitizer";
   const Model& model = test_support::paperRobot();
   const Model pinned = squeezedPaperRobot(model, 0.0);
   const State state = paperCase3(model);
@@ -503,7 +510,8 @@ TEST(AvoidanceAlgorithm, ExpectedValuesAreTheStateOnePeriodOn) {
   State armMoving = moving;
   armMoving.qd << 0.1, 0.0, 0.2, 0.0, -0.1, 0.0;
   const Model pinned = squeezedPaperRobot(model, 0.0);
-  const std::vector<std::pair<const Model*, State>> cases = {{&model, armMoving}, {&pinned, moving}};
+  const std::vector<std::pair<const Model*, State>> cases = {{&model, armMoving},
+                                                             {&pinned, moving}};
   for (const auto& [robot, state] : cases) {
     Parameters options = test_support::paperParameters();
     AvoidanceWorkspace ws = makeAvoidanceWorkspace(*robot);
@@ -513,7 +521,8 @@ TEST(AvoidanceAlgorithm, ExpectedValuesAreTheStateOnePeriodOn) {
     State next = state;
     next.qd = state.qd + s.jointRates;
     next.q = state.q + next.qd * dt;
-    next.platform.velocity = state.platform.velocity + state.platform.acceleration * dt + s.platformVelocityChange;
+    next.platform.velocity =
+        state.platform.velocity + state.platform.acceleration * dt + s.platformVelocityChange;
     next.platform.acceleration = state.platform.acceleration + s.platformVelocityChange / dt;
     next.heading = state.heading + state.platform.velocity.z() * dt;
     Workspace evaluation = makeWorkspace(*robot);

@@ -1,12 +1,6 @@
 // The criteria built on the applied loads: ZMP (a second formulation of the TOM), support
 // forces (balance, least norm, the lever rule), TOM_opt, ΔTOM and σ, force-angle and
 // moment-height at rest in closed form, and Algorithm 1's status on each side of its margins.
-#include "support/checks.hpp"
-#include "support/random_cases.hpp"
-#include "support/random_model.hpp"
-#include "support/reference.hpp"
-#include "tipover/core/evaluate.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -15,6 +9,12 @@
 #include <limits>
 #include <numbers>
 #include <string>
+
+#include "support/checks.hpp"
+#include "support/random_cases.hpp"
+#include "support/random_model.hpp"
+#include "support/reference.hpp"
+#include "tipover/core/evaluate.hpp"
 
 namespace tipover::test {
 namespace {
@@ -124,7 +124,8 @@ TEST(Criteria, SupportForcesBalanceTheAppliedLoadsWithLeastNorm) {
 
     // In motion: the balance with the report's own applied loads.
     {
-      const Report& report = evaluate(model, defaultParameters(model), randomMovingState(model, rng), workspace);
+      const Report& report =
+          evaluate(model, defaultParameters(model), randomMovingState(model, rng), workspace);
       const Eigen::Vector3d needed(-report.appliedForce.z(), report.appliedMoment.y(),
                                    -report.appliedMoment.x());
       const double scale = needed.norm() + report.appliedMoment.norm();
@@ -157,8 +158,8 @@ TEST(Criteria, RectangleAtRestFollowsTheLeverRule) {
     SCOPED_TRACE("case " + std::to_string(c));
     const Vec2 centre(uniform(rng, -0.1, 0.1), uniform(rng, -0.1, 0.1));
     const Vec2 half(uniform(rng, 0.3, 0.7), uniform(rng, 0.2, 0.5));
-    const Model model =
-        withBoxPlatformOnRectangle(randomModel(rng).description(), Vec3(1.0, 0.7, 0.3), centre, half);
+    const Model model = withBoxPlatformOnRectangle(randomModel(rng).description(),
+                                                   Vec3(1.0, 0.7, 0.3), centre, half);
     const State state = randomStateAtRest(model, rng);
     Workspace workspace = makeWorkspace(model);
     const Report& report = evaluate(model, defaultParameters(model), state, workspace);
@@ -189,8 +190,7 @@ TEST(Criteria, TomOptDeltaTomSigmaAndTomMaxAtRest) {
     EXPECT_TRUE(allNear(centroid, model.polygonCentroid(), 1e-12)) << "polygonCentroid";
     const AtRest rest = atRest(model, state);
     const double normal = -rest.mass * rest.gravity.z();
-    const Wrench gravityAboutOM{rest.mass * rest.gravity,
-                                rest.com.cross(rest.mass * rest.gravity)};
+    const Wrench gravityAboutOM{rest.mass * rest.gravity, rest.com.cross(rest.mass * rest.gravity)};
     const std::vector<double> tom = tipOverMoments(model.polygon(), gravityAboutOM);
     std::vector<double> tomOpt;
     std::vector<double> deltaTom;
@@ -254,8 +254,9 @@ TEST(Criteria, MomentHeightAtRestWithABoxPlatform) {
     for (int i = 0; i < model.axisCount(); ++i) {
       const Vec3 o = axisDirection(model.polygon(), i);
       const double dp = signedDistanceToAxis(model.polygon(), i, cp.head<2>());
-      const double inertia = m / 12.0 * (o.x() * o.x() * (s.y() + s.z()) + o.y() * o.y() * (s.x() + s.z())) +
-                             m * (dp * dp + cp.z() * cp.z());
+      const double inertia =
+          m / 12.0 * (o.x() * o.x() * (s.y() + s.z()) + o.y() * o.y() * (s.x() + s.z())) +
+          m * (dp * dp + cp.z() * cp.z());
       const double tom = -weight * signedDistanceToAxis(model.polygon(), i, rest.com.head<2>());
       alpha.push_back(-inertia * tom);
     }

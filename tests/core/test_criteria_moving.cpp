@@ -4,16 +4,16 @@
 // force is the weight, so a wrong force or frame in a criterion hides there: these cases
 // load the robot with inertial forces and a tool wrench that the weight alone does not
 // have.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
 #include "support/checks.hpp"
 #include "support/random_cases.hpp"
 #include "support/random_model.hpp"
 #include "support/reference.hpp"
 #include "tipover/core/evaluate.hpp"
-
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <string>
 
 namespace tipover::test {
 namespace {
@@ -37,7 +37,8 @@ LoadedCase loadedCase(Rng& rng) {
   MovingCase moving = randomMovingCase(rng, kStep);
   const Model& model = moving.model();
   const State& state = moving.state();
-  const Wrench applied = appliedLoadsAbout(model, state, moving.motions, BodySelection::All, Vec3::Zero());
+  const Wrench applied =
+      appliedLoadsAbout(model, state, moving.motions, BodySelection::All, Vec3::Zero());
   const Vec3 com = centerOfMass(bodiesInM(model, state.q, state.payload));
   return {std::move(moving), applied, com};
 }
@@ -101,7 +102,8 @@ TEST(CriteriaMoving, MomentHeightUsesThePlatformInertiaAndTheMovingTom) {
   forEachRandomCase(7003, kCases, [](Rng& rng) {
     const LoadedCase c = loadedCase(rng);
     const Report& report = c.report();
-    const BodyInM platform = bodiesInM(c.model(), c.moving.state().q, c.moving.state().payload).front();
+    const BodyInM platform =
+        bodiesInM(c.model(), c.moving.state().q, c.moving.state().payload).front();
     const std::vector<double> tom = tipOverMoments(c.model().polygon(), c.applied);
     for (int i = 0; i < c.model().axisCount(); ++i) {
       const Vec3 a = axisDirection(c.model().polygon(), i);

@@ -2,15 +2,15 @@
 // reports is checked against the direct d'Alembert sum over the bodies, with each body's
 // inertial acceleration, angular velocity and angular acceleration taken by finite
 // differences of the tests' own forward kinematics along the state's trajectory.
+#include <gtest/gtest.h>
+
+#include <string>
+
 #include "support/checks.hpp"
 #include "support/random_cases.hpp"
 #include "support/random_model.hpp"
 #include "support/reference.hpp"
 #include "tipover/core/evaluate.hpp"
-
-#include <gtest/gtest.h>
-
-#include <string>
 
 namespace tipover::test {
 namespace {
@@ -69,11 +69,13 @@ TEST(DynamicsReference, FirstJointRotationMatchesItsAxis) {
     state.qdd[0] = uniform(rng, -4.0, 4.0);
     const std::vector<BodyMotion> motions = motionsByFiniteDifferences(model, state, kStep);
 
-    const Vec3 axisInM = model.armRootRotation() * model.joints()[0].parentToJoint.rotation *
-                         model.joints()[0].axis;
+    const Vec3 axisInM =
+        model.armRootRotation() * model.joints()[0].parentToJoint.rotation * model.joints()[0].axis;
     EXPECT_TRUE(allNear(Vec3::Zero(), motions[1].omega, kMotionTolerance)) << "arm root omega";
-    EXPECT_TRUE(allNear(Vec3(state.qd[0] * axisInM), motions[2].omega, kMotionTolerance)) << "omega";
-    EXPECT_TRUE(allNear(Vec3(state.qdd[0] * axisInM), motions[2].omegaDot, kMotionTolerance)) << "omegaDot";
+    EXPECT_TRUE(allNear(Vec3(state.qd[0] * axisInM), motions[2].omega, kMotionTolerance))
+        << "omega";
+    EXPECT_TRUE(allNear(Vec3(state.qdd[0] * axisInM), motions[2].omegaDot, kMotionTolerance))
+        << "omegaDot";
   }
 }
 
@@ -107,11 +109,11 @@ TEST(Dynamics, BaseWrenchIsGravityAndToolWrenchMinusMomentumRate) {
     const Wrench gravityAndTool =
         appliedLoadsAbout(mc.model(), mc.state(), still, BodySelection::ArmSubtree, originR);
     const Wrench momentumRate = armMomentumRateAbout(mc.model(), mc.state(), originR, kStep);
-    EXPECT_TRUE(allNear(Vec3(gravityAndTool.force - momentumRate.force), report.baseForce,
-                        tolerance))
+    EXPECT_TRUE(
+        allNear(Vec3(gravityAndTool.force - momentumRate.force), report.baseForce, tolerance))
         << "baseForce";
-    EXPECT_TRUE(allNear(Vec3(gravityAndTool.moment - momentumRate.moment), report.baseMoment,
-                        tolerance))
+    EXPECT_TRUE(
+        allNear(Vec3(gravityAndTool.moment - momentumRate.moment), report.baseMoment, tolerance))
         << "baseMoment";
   });
 }
@@ -126,8 +128,7 @@ TEST(Dynamics, PlatformLoadsAreThePlatformDalembertLoads) {
     const Wrench expected = appliedLoadsAbout(mc.model(), mc.state(), mc.motions,
                                               BodySelection::PlatformOnly, Vec3::Zero());
     EXPECT_TRUE(allNear(expected.force, report.platformForce, tolerance)) << "platformForce";
-    EXPECT_TRUE(allNear(expected.moment, report.platformMoment, tolerance))
-        << "platformMoment";
+    EXPECT_TRUE(allNear(expected.moment, report.platformMoment, tolerance)) << "platformMoment";
   });
 }
 
@@ -142,8 +143,7 @@ TEST(Dynamics, AppliedLoadsAndTomAreTheSumOverAllBodies) {
     const Wrench expected =
         appliedLoadsAbout(mc.model(), mc.state(), mc.motions, BodySelection::All, Vec3::Zero());
     EXPECT_TRUE(allNear(expected.force, report.appliedForce, tolerance)) << "appliedForce";
-    EXPECT_TRUE(allNear(expected.moment, report.appliedMoment, tolerance))
-        << "appliedMoment";
+    EXPECT_TRUE(allNear(expected.moment, report.appliedMoment, tolerance)) << "appliedMoment";
     EXPECT_TRUE(allNear(tipOverMoments(mc.model().polygon(), expected), report.tom, tolerance))
         << "TOM";
   });

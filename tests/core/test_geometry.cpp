@@ -66,8 +66,9 @@ TEST(Geometry, ConvexHullKeepsTheCornersCounterclockwise) {
 TEST(Geometry, VehiclePoseIsRyOfMinusSlopeThenRzOfHeading) {
   for (const double slope : {0.0, 0.1, -0.4}) {
     for (const double heading : {0.0, 0.7, -2.5}) {
-      const Mat3 expected = (Eigen::AngleAxisd(-slope, Vec3::UnitY()) * Eigen::AngleAxisd(heading, Vec3::UnitZ()))
-                                .toRotationMatrix();
+      const Mat3 expected =
+          (Eigen::AngleAxisd(-slope, Vec3::UnitY()) * Eigen::AngleAxisd(heading, Vec3::UnitZ()))
+              .toRotationMatrix();
       const Pose pose = vehicleInWorld(slope, heading, Vec3(1.0, 2.0, 3.0));
       EXPECT_TRUE(allNear(expected, pose.rotation, 1e-15));
       EXPECT_TRUE(allNear(Vec3(1.0, 2.0, 3.0), pose.translation, 0.0));

@@ -1,16 +1,16 @@
 // Invariances: what must not change the report (the workspace used, the heading on flat
 // ground), what must mirror it (a mirror-symmetric robot in the mirrored state), and what
 // must enter it linearly (the tool wrench, the payload mass).
-#include "support/checks.hpp"
-#include "support/random_model.hpp"
-#include "support/reference.hpp"
-#include "tipover/core/evaluate.hpp"
-
 #include <gtest/gtest.h>
 
 #include <numbers>
 #include <string>
 #include <utility>
+
+#include "support/checks.hpp"
+#include "support/random_model.hpp"
+#include "support/reference.hpp"
+#include "tipover/core/evaluate.hpp"
 
 namespace tipover::test {
 namespace {
@@ -68,8 +68,7 @@ void expectSameReport(const Report& expected, const Report& actual, bool exact) 
   const ReportFields want = fieldsOf(expected);
   const ReportFields got = fieldsOf(actual);
   for (std::size_t f = 0; f < want.size(); ++f) {
-    const double tolerance =
-        exact ? 0.0 : kRelativeTolerance * (1.0 + magnitude(want[f].second));
+    const double tolerance = exact ? 0.0 : kRelativeTolerance * (1.0 + magnitude(want[f].second));
     EXPECT_TRUE(allNear(want[f].second, got[f].second, tolerance)) << want[f].first;
   }
 }
@@ -127,8 +126,8 @@ TEST(Invariance, MirroredStateOfASymmetricRobotMirrorsTheReport) {
     Workspace workspace = makeWorkspace(model);
     const Report original = evaluate(model, defaultParameters(model), state, workspace);
     Workspace mirroredWorkspace = makeWorkspace(model);
-    const Report& mirrored =
-        evaluate(model, defaultParameters(model), mirroredState(symmetric, state), mirroredWorkspace);
+    const Report& mirrored = evaluate(model, defaultParameters(model),
+                                      mirroredState(symmetric, state), mirroredWorkspace);
 
     const auto permuted = [](const std::vector<double>& values, const std::vector<int>& map) {
       std::vector<double> result(values.size());
@@ -162,8 +161,7 @@ TEST(Invariance, MirroredStateOfASymmetricRobotMirrorsTheReport) {
     expectScalar("sigma", original.sigma, mirrored.sigma);
     expectScalar("zmpMargin", original.zmpMargin, mirrored.zmpMargin);
     expectScalar("forceAngleMeasure", original.forceAngleMeasure, mirrored.forceAngleMeasure);
-    expectScalar("momentHeightMeasure", original.momentHeightMeasure,
-                 mirrored.momentHeightMeasure);
+    expectScalar("momentHeightMeasure", original.momentHeightMeasure, mirrored.momentHeightMeasure);
     expectScalar("normalForce", original.normalForce, mirrored.normalForce);
     expectScalar("icrOffsetX", original.icrOffsetX, mirrored.icrOffsetX);
     expectScalar("icrOffsetY", -original.icrOffsetY, mirrored.icrOffsetY);
@@ -184,8 +182,7 @@ TEST(Invariance, MirroredStateOfASymmetricRobotMirrorsTheReport) {
     expectVector("appliedForce", original.appliedForce, polar, mirrored.appliedForce);
     expectVector("appliedMoment", original.appliedMoment, axial, mirrored.appliedMoment);
     expectVector("zmp", original.zmp, Vec2(1.0, -1.0), mirrored.zmp);
-    expectVector("tractionForce", original.tractionForce, Vec2(1.0, -1.0),
-                 mirrored.tractionForce);
+    expectVector("tractionForce", original.tractionForce, Vec2(1.0, -1.0), mirrored.tractionForce);
   }
 }
 
@@ -206,12 +203,11 @@ void expectAffine(const Report& atZero, const Report& atOne, const Report& atTwo
   const ReportFields f1 = linearFieldsOf(atOne);
   const ReportFields f2 = linearFieldsOf(atTwo);
   for (std::size_t f = 0; f < f0.size(); ++f) {
-    const double scale = std::max({magnitude(f0[f].second), magnitude(f1[f].second),
-                                   magnitude(f2[f].second)});
+    const double scale =
+        std::max({magnitude(f0[f].second), magnitude(f1[f].second), magnitude(f2[f].second)});
     const Eigen::VectorXd firstStep = f1[f].second - f0[f].second;
     const Eigen::VectorXd secondStep = f2[f].second - f1[f].second;
-    EXPECT_TRUE(allNear(firstStep, secondStep, kRelativeTolerance * (1.0 + scale)))
-        << f0[f].first;
+    EXPECT_TRUE(allNear(firstStep, secondStep, kRelativeTolerance * (1.0 + scale))) << f0[f].first;
   }
 }
 

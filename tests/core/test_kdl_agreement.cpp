@@ -111,7 +111,8 @@ TEST(KdlAgreement, MapCellTorques) {
     SweepWorkspace ws(model, spec);
     for (long c = 0; c < result.count; ++c) {
       ASSERT_TRUE(cellState(model, spec, c, ws, ws.state));
-      const KdlResult kdl = kdlInverseDynamics(model, ws.state, test::gravityInM(ws.state.slope, ws.state.heading));
+      const KdlResult kdl =
+          kdlInverseDynamics(model, ws.state, test::gravityInM(ws.state.slope, ws.state.heading));
       expectRelativelyClose(kdl.jointTorques, result.torque.col(c),
                             "trial " + std::to_string(trial) + ", cell " + std::to_string(c));
     }

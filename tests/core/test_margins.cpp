@@ -218,7 +218,8 @@ std::array<int, 4> checkRandomStates(const Model& model, const Parameters& param
 }
 
 TEST(Margins, PaperRobotRandomStates) {
-  const std::array<int, 4> counts = checkRandomStates(test_support::paperRobot(), test_support::paperParameters(), 11, 24);
+  const std::array<int, 4> counts =
+      checkRandomStates(test_support::paperRobot(), test_support::paperParameters(), 11, 24);
   // Something was measured, not only passed or out of range.
   EXPECT_GT(counts[static_cast<int>(MarginStatus::Bounded)], 0);
   EXPECT_GT(counts[static_cast<int>(MarginStatus::AlreadyPassed)], 0);
@@ -345,16 +346,21 @@ TEST(Margins, RefusesAWorkspaceOrDirectionItCannotUse) {
   MarginOptions options;
   MarginWorkspace ws = makeMarginWorkspace(model, options);
   options.toolForceDirection = Vec3::Zero();
-  EXPECT_THROW(computeMargins(model, test_support::paperParameters(), state, options, ws), std::invalid_argument);
+  EXPECT_THROW(computeMargins(model, test_support::paperParameters(), state, options, ws),
+               std::invalid_argument);
   options = MarginOptions{};
   options.headingCount = 36;
-  EXPECT_THROW(computeMargins(model, test_support::paperParameters(), state, options, ws), std::invalid_argument);
+  EXPECT_THROW(computeMargins(model, test_support::paperParameters(), state, options, ws),
+               std::invalid_argument);
   Rng rng(1);
   const Model other = test::randomModel(rng);
-  EXPECT_THROW(computeMargins(other, defaultParameters(other), makeState(other), MarginOptions{}, ws), std::invalid_argument);
+  EXPECT_THROW(
+      computeMargins(other, defaultParameters(other), makeState(other), MarginOptions{}, ws),
+      std::invalid_argument);
   State shortQ = makeState(model);
   shortQ.q.resize(3);
-  EXPECT_THROW(computeMargins(model, test_support::paperParameters(), shortQ, MarginOptions{}, ws), std::invalid_argument);
+  EXPECT_THROW(computeMargins(model, test_support::paperParameters(), shortQ, MarginOptions{}, ws),
+               std::invalid_argument);
 }
 
 TEST(Margins, AllocateNothingAfterSetUp) {
@@ -366,7 +372,8 @@ TEST(Margins, AllocateNothingAfterSetUp) {
   const MarginOptions options;
   MarginWorkspace ws = makeMarginWorkspace(model, options);
   const test_support::AllocationCount allocations;
-  for (int k = 0; k < 20; ++k) computeMargins(model, test_support::paperParameters(), state, options, ws);
+  for (int k = 0; k < 20; ++k)
+    computeMargins(model, test_support::paperParameters(), state, options, ws);
   EXPECT_EQ(allocations.count(), 0);
   const MarginWorkspace another = makeMarginWorkspace(model, options);
   EXPECT_GT(allocations.count(), 0);  // the counter is live

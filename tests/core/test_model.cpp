@@ -55,11 +55,13 @@ TEST(ModelDescription, ABadDescriptionIsRefusedWithItsKindAndElement) {
 
   ModelDescription clockwise = good;
   std::reverse(clockwise.polygon.begin(), clockwise.polygon.end());
-  EXPECT_EQ(refusal([&] { Model{clockwise}; }), Result(ErrorKind::NoSupportPolygon, "support polygon"));
+  EXPECT_EQ(refusal([&] { Model{clockwise}; }),
+            Result(ErrorKind::NoSupportPolygon, "support polygon"));
 
   ModelDescription twoVertices = good;
   twoVertices.polygon.resize(2);
-  EXPECT_EQ(refusal([&] { Model{twoVertices}; }), Result(ErrorKind::NoSupportPolygon, "support polygon"));
+  EXPECT_EQ(refusal([&] { Model{twoVertices}; }),
+            Result(ErrorKind::NoSupportPolygon, "support polygon"));
 
   ModelDescription zeroAxis = good;
   zeroAxis.joints[1].axis = Vec3::Zero();
@@ -97,11 +99,16 @@ TEST(ModelParameters, BadParametersAreRefusedNamingTheKey) {
     edit(parameters);
     return refusal([&] { validateParameters(model, parameters); });
   };
-  EXPECT_EQ(refused([](Parameters& p) { p.jointGains.resize(5); }), Result(ErrorKind::WrongType, "gains.joints"));
+  EXPECT_EQ(refused([](Parameters& p) { p.jointGains.resize(5); }),
+            Result(ErrorKind::WrongType, "gains.joints"));
   EXPECT_EQ(refused([](Parameters& p) { p.jointGains[3] = -1.0; }),
             Result(ErrorKind::OutOfRange, "gains.joints[3]"));
-  EXPECT_EQ(refused([](Parameters& p) { p.margins = {-600.0, -10.0}; }), Result(ErrorKind::OutOfRange, "margins"));
-  EXPECT_EQ(refused([](Parameters& p) { p.period = 0.0; }), Result(ErrorKind::OutOfRange, "time_step"));
+  EXPECT_EQ(refused([](Parameters& p) {
+              p.margins = {-600.0, -10.0};
+            }),
+            Result(ErrorKind::OutOfRange, "margins"));
+  EXPECT_EQ(refused([](Parameters& p) { p.period = 0.0; }),
+            Result(ErrorKind::OutOfRange, "time_step"));
   EXPECT_EQ(refused([](Parameters& p) { p.platformVelocityMin.x() = 1.0; }),
             Result(ErrorKind::OutOfRange, "platform_velocity_limits.min[0]"));
   EXPECT_NO_THROW(validateParameters(model, test_support::paperParameters()));
@@ -127,28 +134,35 @@ TEST(EntryPoints, RefuseAStateOrWorkspaceOfAnotherSize) {
   Workspace foreign = makeWorkspace(other);
   const std::string wrongWorkspace =
       invalidMessage([&] { evaluate(model, parameters, makeState(model), foreign); });
-  EXPECT_TRUE(contains(wrongWorkspace, "the workspace was made for " + std::to_string(other.jointCount()) +
-                                           " joints")) << wrongWorkspace;
-  EXPECT_TRUE(contains(invalidMessage([&] { computeBodyPoses(model, shortQ, ws); }), "computeBodyPoses"));
+  EXPECT_TRUE(contains(wrongWorkspace, "the workspace was made for " +
+                                           std::to_string(other.jointCount()) + " joints"))
+      << wrongWorkspace;
+  EXPECT_TRUE(
+      contains(invalidMessage([&] { computeBodyPoses(model, shortQ, ws); }), "computeBodyPoses"));
 
   AvoidanceWorkspace avoidance = makeAvoidanceWorkspace(model);
-  EXPECT_TRUE(contains(invalidMessage([&] { suggestAvoidance(model, parameters, shortQ, avoidance); }),
-                       "q has 5 values"));
+  EXPECT_TRUE(
+      contains(invalidMessage([&] { suggestAvoidance(model, parameters, shortQ, avoidance); }),
+               "q has 5 values"));
   AvoidanceWorkspace foreignAvoidance = makeAvoidanceWorkspace(other);
-  EXPECT_TRUE(contains(
-      invalidMessage([&] { suggestAvoidance(model, parameters, makeState(model), foreignAvoidance); }),
-      "workspace was made for"));
+  EXPECT_TRUE(contains(invalidMessage([&] {
+                         suggestAvoidance(model, parameters, makeState(model), foreignAvoidance);
+                       }),
+                       "workspace was made for"));
   Parameters fewGains = parameters;
   fewGains.jointGains.resize(2);
-  EXPECT_TRUE(contains(invalidMessage([&] { suggestAvoidance(model, fewGains, makeState(model), avoidance); }),
-                       "2 joint gains, the model has 6 joints"));
+  EXPECT_TRUE(contains(
+      invalidMessage([&] { suggestAvoidance(model, fewGains, makeState(model), avoidance); }),
+      "2 joint gains, the model has 6 joints"));
 
   Scenario scenario = paperCase(model, parameters, 3, AvoidanceScheme::ArmAdjustment);
   scenario.initial.q.resize(4);
-  EXPECT_TRUE(contains(invalidMessage([&] { (void)simulate(model, scenario); }), "q: has 4 values"));
+  EXPECT_TRUE(
+      contains(invalidMessage([&] { (void)simulate(model, scenario); }), "q: has 4 values"));
   scenario = paperCase(model, parameters, 3, AvoidanceScheme::ArmAdjustment);
   scenario.parameters.jointGains.resize(4);
-  EXPECT_TRUE(contains(invalidMessage([&] { (void)simulate(model, scenario); }), "gains.joints: has 4 values"));
+  EXPECT_TRUE(contains(invalidMessage([&] { (void)simulate(model, scenario); }),
+                       "gains.joints: has 4 values"));
 }
 
 // Case 3 at q0: TOM_max is −413 N·m, inside the profile's band [−600, −10]: avoiding. With

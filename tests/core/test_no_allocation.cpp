@@ -1,17 +1,18 @@
 // The hot path allocates nothing once the workspace is made: every heap allocation made
 // while evaluate() runs is counted (support/allocation_counter.hpp).
+#include <gtest/gtest.h>
+
 #include "support/allocation_counter.hpp"
 #include "support/paper_robot.hpp"
 #include "tipover/core/evaluate.hpp"
 #include "tipover/loader/loader.hpp"
 
-#include <gtest/gtest.h>
-
 namespace tipover {
 namespace {
 
 TEST(NoAllocation, EvaluateOnThePaperRobotAllocatesNothing) {
-  if (!test_support::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting needs glibc and no AddressSanitizer";
+  if (!test_support::allocationCountingAvailable())
+    GTEST_SKIP() << "allocation counting needs glibc and no AddressSanitizer";
   const Model& model = test_support::paperRobot();
   State state = makeState(model);
   state.q << 0.26, 1.57, -2.0, 0.1, 0.5, 0.2;

@@ -13,12 +13,12 @@
 #include <utility>
 #include <vector>
 
-#include "tipover/core/evaluate.hpp"
 #include "support/allocation_counter.hpp"
 #include "support/paper_robot.hpp"
-#include "tipover/loader/loader.hpp"
+#include "tipover/core/evaluate.hpp"
 #include "tipover/core/paper_cases.hpp"
 #include "tipover/core/simulate.hpp"
+#include "tipover/loader/loader.hpp"
 
 namespace tipover {
 namespace {
@@ -117,7 +117,8 @@ void expectConsistentHistory(const Model& model, const Scenario& scenario, const
       const Eigen::VectorXd acceleration = (h.qd.col(k) - h.qd.col(k - 1)) / dt;
       EXPECT_LT((acceleration - h.qdd.col(k)).cwiseAbs().maxCoeff(), 1e-6) << "sample " << k;
     }
-    const Vec3 platformAcceleration = (h.platformVelocity.col(k + 1) - h.platformVelocity.col(k)) / dt;
+    const Vec3 platformAcceleration =
+        (h.platformVelocity.col(k + 1) - h.platformVelocity.col(k)) / dt;
     EXPECT_LT((platformAcceleration - h.platformAcceleration.col(k)).cwiseAbs().maxCoeff(), 1e-9);
   }
   Workspace ws = makeWorkspace(model);
@@ -131,8 +132,9 @@ void expectConsistentHistory(const Model& model, const Scenario& scenario, const
 
 TEST(Simulate, RecordedRatesAndAccelerationsAreThoseOfTheIntegratedMotion) {
   const Model& model = paperRobot();
-  for (const Scenario& scenario : {paperCase(model, test_support::paperParameters(), 3, AvoidanceScheme::ArmAdjustment),
-                                   paperCase(model, test_support::paperParameters(), 2, AvoidanceScheme::ArmAdjustment)}) {
+  for (const Scenario& scenario :
+       {paperCase(model, test_support::paperParameters(), 3, AvoidanceScheme::ArmAdjustment),
+        paperCase(model, test_support::paperParameters(), 2, AvoidanceScheme::ArmAdjustment)}) {
     Scenario shorter = scenario;
     shorter.duration = 0.3;
     SCOPED_TRACE(shorter.name);
@@ -163,7 +165,8 @@ TEST(Simulate, JointWaypointsArePassedOnTime) {
   first[4] -= 0.1;
   second[1] -= 0.3;
   scenario.arm.waypoints = {{0.4, first}, {0.8, second}};
-  for (JointInterpolation interpolation : {JointInterpolation::Linear, JointInterpolation::Smooth}) {
+  for (JointInterpolation interpolation :
+       {JointInterpolation::Linear, JointInterpolation::Smooth}) {
     scenario.arm.interpolation = interpolation;
     const SimulationHistory h = simulate(paperRobot(), scenario).history;
     EXPECT_LT((h.q.col(400) - first).cwiseAbs().maxCoeff(), 1e-12);
@@ -177,7 +180,8 @@ TEST(Simulate, JointWaypointsArePassedOnTime) {
       // 3s² − 2s³ has zero slope at the waypoints: over the first period after one the
       // largest joint change (0.3 rad) moves by 0.3 · 3s² with s = Δt / 0.4 s.
       const double s = 1e-3 / 0.4;
-      EXPECT_NEAR(h.qd.col(400).cwiseAbs().maxCoeff(), 0.3 * (3 * s * s - 2 * s * s * s) / 1e-3, 1e-9);
+      EXPECT_NEAR(h.qd.col(400).cwiseAbs().maxCoeff(), 0.3 * (3 * s * s - 2 * s * s * s) / 1e-3,
+                  1e-9);
     }
   }
 }
@@ -215,10 +219,12 @@ TEST(Simulate, PlatformVelocityIsClampedToItsLimits) {
 }
 
 TEST(Simulate, AllocatesNothingPerStep) {
-  if (!test_support::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting needs glibc and no AddressSanitizer";
+  if (!test_support::allocationCountingAvailable())
+    GTEST_SKIP() << "allocation counting needs glibc and no AddressSanitizer";
   const Model& model = paperRobot();
-  for (const Scenario& preset : {paperCase(model, test_support::paperParameters(), 2, AvoidanceScheme::ArmAdjustment),
-                                 paperCase(model, test_support::paperParameters(), 4, AvoidanceScheme::ArmAndPlatform)}) {
+  for (const Scenario& preset :
+       {paperCase(model, test_support::paperParameters(), 2, AvoidanceScheme::ArmAdjustment),
+        paperCase(model, test_support::paperParameters(), 4, AvoidanceScheme::ArmAndPlatform)}) {
     long counts[2] = {0, 0};
     const double durations[2] = {0.25, 1.0};
     for (int run = 0; run < 2; ++run) {
@@ -235,7 +241,8 @@ TEST(Simulate, AllocatesNothingPerStep) {
 
 TEST(SimulationControl, ReportsProgressAndRecordsWhatThePlainRunRecords) {
   const Model& model = paperRobot();
-  const Scenario scenario = paperCase(model, test_support::paperParameters(), 4, AvoidanceScheme::ArmAndPlatform);
+  const Scenario scenario =
+      paperCase(model, test_support::paperParameters(), 4, AvoidanceScheme::ArmAndPlatform);
   SimulationControl control;
   control.progressInterval = 250;
   std::vector<std::pair<long, long>> reports;
@@ -256,12 +263,14 @@ TEST(SimulationControl, ReportsProgressAndRecordsWhatThePlainRunRecords) {
 }
 
 TEST(SimulationControl, AllocatesNothingPerPoll) {
-  if (!test_support::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting needs glibc and no AddressSanitizer";
+  if (!test_support::allocationCountingAvailable())
+    GTEST_SKIP() << "allocation counting needs glibc and no AddressSanitizer";
   const Model& model = paperRobot();
   long counts[2] = {0, 0};
   const double durations[2] = {0.25, 1.0};
   for (int run = 0; run < 2; ++run) {
-    Scenario scenario = paperCase(model, test_support::paperParameters(), 4, AvoidanceScheme::ArmAndPlatform);
+    Scenario scenario =
+        paperCase(model, test_support::paperParameters(), 4, AvoidanceScheme::ArmAndPlatform);
     scenario.duration = durations[run];
     SimulationControl control;
     control.progressInterval = 10;
@@ -277,7 +286,8 @@ TEST(SimulationControl, AllocatesNothingPerPoll) {
 
 TEST(SimulationControl, CancellingStopsTheRunAtTheNextPoll) {
   const Model& model = paperRobot();
-  Scenario scenario = paperCase(model, test_support::paperParameters(), 3, AvoidanceScheme::ArmAdjustment);
+  Scenario scenario =
+      paperCase(model, test_support::paperParameters(), 3, AvoidanceScheme::ArmAdjustment);
   scenario.duration = 100.0;  // 100 001 samples: cancelled long before the end
   SimulationControl control;
   control.progressInterval = 10;
@@ -322,12 +332,14 @@ TEST(AvoidanceScenario, HoldsTheArmAndKeepsTheVelocityOfTheState) {
     EXPECT_NEAR(h.heading[static_cast<std::size_t>(k)], 0.05 * 2e-3 * k, 1e-12);
     still.heading = h.heading[static_cast<std::size_t>(k)];
     const Report& report = evaluate(model, options, still, ws);
-    for (int i = 0; i < model.axisCount(); ++i) EXPECT_NEAR(h.tom(i, k), report.tom[static_cast<std::size_t>(i)], 1e-9);
+    for (int i = 0; i < model.axisCount(); ++i)
+      EXPECT_NEAR(h.tom(i, k), report.tom[static_cast<std::size_t>(i)], 1e-9);
   }
 
   // With Algorithm 1 the arm moves and the TOM transfer falls.
   options.scheme = AvoidanceScheme::ArmAndPlatform;
-  const SimulationHistory avoided = simulate(model, avoidanceScenario(model, options, from, 0.5)).history;
+  const SimulationHistory avoided =
+      simulate(model, avoidanceScenario(model, options, from, 0.5)).history;
   EXPECT_GT((avoided.q.col(250) - from.q).norm(), 1e-3);
   EXPECT_LT(avoided.sigma.back(), 0.9 * avoided.sigma.front());
 }
@@ -339,7 +351,8 @@ TEST(ValidateScenario, NamesTheOffendingValue) {
 
   scenario = cruise();
   scenario.initial.q[2] = -2.5;
-  EXPECT_NE(invalidMessage(scenario).find("joint_3"), std::string::npos) << invalidMessage(scenario);
+  EXPECT_NE(invalidMessage(scenario).find("joint_3"), std::string::npos)
+      << invalidMessage(scenario);
 
   scenario = cruise();
   scenario.arm.kind = ArmTaskKind::JointTrajectory;

@@ -1,18 +1,18 @@
 // Statics: a robot at rest, where every tip-over moment has a closed form in the whole
 // robot's mass and COM. The COM comes from the tests' own forward kinematics
 // (support/reference), never from the workspace.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <numbers>
+#include <string>
+
 #include "support/checks.hpp"
 #include "support/paper_robot.hpp"
 #include "support/random_model.hpp"
 #include "support/reference.hpp"
 #include "tipover/core/evaluate.hpp"
 #include "tipover/loader/loader.hpp"
-
-#include <gtest/gtest.h>
-
-#include <filesystem>
-#include <numbers>
-#include <string>
 
 namespace tipover::test {
 namespace {

@@ -37,7 +37,9 @@ TEST(Table3Pinned, OurNumbersAreTheOnesDocumented) {
   for (const PinnedRow& row : kPinned) {
     SCOPED_TRACE("case " + std::to_string(row.caseNumber) + " scheme " +
                  std::to_string(static_cast<int>(row.scheme)));
-    const SimulationSummary ours = simulate(model, paperCase(model, test_support::paperParameters(), row.caseNumber, row.scheme)).summary;
+    const SimulationSummary ours = simulate(model, paperCase(model, test_support::paperParameters(),
+                                                             row.caseNumber, row.scheme))
+                                       .summary;
     EXPECT_NEAR(ours.maxAbsDeltaTom, row.maxAbsDeltaTom, kTolerance);
     EXPECT_NEAR(ours.tomMax, row.tomMax, kTolerance);
     EXPECT_NEAR(ours.rmsSqrtSigma, row.rmsSqrtSigma, kTolerance);

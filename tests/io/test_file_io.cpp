@@ -27,7 +27,8 @@ class AtomicWriteTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("tipover_atomic_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("tipover_atomic_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     target_ = dir_ / "session.json";

@@ -126,15 +126,26 @@ TEST(SessionJson, ABrokenSessionNamesTheFileAndTheKey) {
   const std::string head = R"({"format": "tipover-studio-session", "version": 1, )";
   EXPECT_EQ(problemWith(R"({"format": "other"})").rfind("format: ", 0), 0u);
   EXPECT_EQ(problemWith(head + R"("model": {"urdf": "x"}})").rfind("state: ", 0), 0u);
-  EXPECT_EQ(problemWith(head + R"("model": {"urdf": 3}, "state": {}})").rfind("model.urdf: ", 0), 0u);
+  EXPECT_EQ(problemWith(head + R"("model": {"urdf": 3}, "state": {}})").rfind("model.urdf: ", 0),
+            0u);
   EXPECT_EQ(problemWith(head + R"("model": {"urdf": "x", "colour": 1}, "state": {}})")
-                .rfind("model.colour: ", 0), 0u);
-  EXPECT_EQ(problemWith(head + R"("model": {"urdf": "x"}, "state": {}, "view": {"target": [0, 0]}})")
-                .rfind("view.target: ", 0), 0u);
-  EXPECT_EQ(problemWith(head + R"("model": {"urdf": "x"}, "state": {}, "avoidance": {"scheme": 4}})")
-                .rfind("avoidance.scheme: ", 0), 0u);
-  EXPECT_EQ(problemWith(head + R"("model": {"urdf": "x"}, "state": {}, "scenario": {"paper_case": 5, "scheme": 1}})")
-                .rfind("scenario.paper_case: ", 0), 0u);
-  const std::string nan = problemWith(head + R"("model": {"urdf": "x"}, "state": {}, "view": {"target": [0, 0, NaN]}})");
+                .rfind("model.colour: ", 0),
+            0u);
+  EXPECT_EQ(
+      problemWith(head + R"("model": {"urdf": "x"}, "state": {}, "view": {"target": [0, 0]}})")
+          .rfind("view.target: ", 0),
+      0u);
+  EXPECT_EQ(
+      problemWith(head + R"("model": {"urdf": "x"}, "state": {}, "avoidance": {"scheme": 4}})")
+          .rfind("avoidance.scheme: ", 0),
+      0u);
+  EXPECT_EQ(
+      problemWith(
+          head +
+          R"("model": {"urdf": "x"}, "state": {}, "scenario": {"paper_case": 5, "scheme": 1}})")
+          .rfind("scenario.paper_case: ", 0),
+      0u);
+  const std::string nan = problemWith(
+      head + R"("model": {"urdf": "x"}, "state": {}, "view": {"target": [0, 0, NaN]}})");
   EXPECT_NE(nan.find("s.json"), std::string::npos) << nan;
 }

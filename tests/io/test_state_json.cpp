@@ -266,13 +266,14 @@ TEST(ModelJson, DescribesTheRobotWithoutPayload) {
   robot.warnings = {{"robot.urdf", "link 'tool'", "no <inertial>"}};
   const Json json = Json::parse(modelJson(robot));
 
-  EXPECT_EQ(keysOf(json), (std::set<std::string>{"mass", "com", "platform_link", "arm_root_link",
-                                                 "joints", "tool_link", "frame_M", "frame_R",
-                                                 "drive", "wheels", "polygon", "contact_names",
-                                                 "detected", "warnings", "initial_state"}));
+  EXPECT_EQ(keysOf(json),
+            (std::set<std::string>{"mass", "com", "platform_link", "arm_root_link", "joints",
+                                   "tool_link", "frame_M", "frame_R", "drive", "wheels", "polygon",
+                                   "contact_names", "detected", "warnings", "initial_state"}));
   EXPECT_EQ(json["drive"], toString(robot.model.drive()));
   EXPECT_TRUE(json["initial_state"].is_null());
-  EXPECT_EQ(Json::parse(modelJson(robot, "states/q0-rest.json"))["initial_state"], "states/q0-rest.json");
+  EXPECT_EQ(Json::parse(modelJson(robot, "states/q0-rest.json"))["initial_state"],
+            "states/q0-rest.json");
   // Mass and COM by hand at q = 0 (all rotations identity): the shoulder body sits 0.1 above
   // O_R, the slide body 0.3 further along x; the payload is left out.
   const Model& m = robot.model;

@@ -38,8 +38,12 @@ inline LoadedRobot load(const std::string& urdf, const std::string& profile = ""
   return loadRobot(options);
 }
 
-inline Mat3 rotZ(double angle) { return Eigen::AngleAxisd(angle, Vec3::UnitZ()).toRotationMatrix(); }
-inline Mat3 rotY(double angle) { return Eigen::AngleAxisd(angle, Vec3::UnitY()).toRotationMatrix(); }
+inline Mat3 rotZ(double angle) {
+  return Eigen::AngleAxisd(angle, Vec3::UnitZ()).toRotationMatrix();
+}
+inline Mat3 rotY(double angle) {
+  return Eigen::AngleAxisd(angle, Vec3::UnitY()).toRotationMatrix();
+}
 
 // Inertia of a point mass at offset d about the reference point (parallel-axis term).
 inline Mat3 pointMassInertia(double mass, const Vec3& d) {

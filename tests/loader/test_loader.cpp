@@ -47,8 +47,8 @@ TEST(SmallWmm, DetectsPlatformWheelsArmAndTool) {
   EXPECT_TRUE(robot.warnings.empty()) << robot.warnings.front().message;
 
   ASSERT_EQ(robot.detected.size(), 6u);
-  const std::vector<std::string> subjects{"platform:", "contacts:", "drive:", "arm:", "tool:",
-                                          "frame M:"};
+  const std::vector<std::string> subjects{
+      "platform:", "contacts:", "drive:", "arm:", "tool:", "frame M:"};
   for (std::size_t i = 0; i < subjects.size(); ++i) {
     EXPECT_EQ(robot.detected[i].rfind(subjects[i], 0), 0u) << robot.detected[i];
   }

@@ -78,8 +78,8 @@ class SharedModels : public ::testing::TestWithParam<SharedModel> {
       GTEST_SKIP() << "no shared models folder at " << sharedModelsDir()
                    << " (../shared/models beside the checkout)";
     }
-    urdfPath_ = (GetParam().local ? std::string(TIPOVER_TEST_MODELS_DIR) : sharedModelsDir()) + "/" +
-                GetParam().urdf;
+    urdfPath_ = (GetParam().local ? std::string(TIPOVER_TEST_MODELS_DIR) : sharedModelsDir()) +
+                "/" + GetParam().urdf;
     if (!fs::exists(urdfPath_)) GTEST_SKIP() << urdfPath_ << " is absent";
     LoadOptions options;
     options.urdfPath = urdfPath_;
@@ -120,7 +120,8 @@ TEST_P(SharedModels, MassComAndInertiaEqualTheSumOverInertials) {
   double modelMass = model.platform().mass + model.armRoot().mass;
   Vec3 modelMoment =
       model.platform().mass * inRoot(model.platformToM().apply(model.platform().com)) +
-      model.armRoot().mass * inRoot(model.platformToM().apply(bodies[0].apply(model.armRoot().com)));
+      model.armRoot().mass *
+          inRoot(model.platformToM().apply(bodies[0].apply(model.armRoot().com)));
   for (std::size_t i = 0; i < model.armBodies().size(); ++i) {
     const RigidBodyInertia& body = model.armBodies()[i];
     modelMass += body.mass;

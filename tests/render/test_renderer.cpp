@@ -1,23 +1,23 @@
 // The 3D renderer drawn off screen through OSMesa (no display, no Qt): the paper robot from
 // above, with checks by pixel colour that the robot and the support polygon land where the
 // model puts them and that an axis changes colour when its TOM crosses TOM_2.
-#include "tipover/core/evaluate.hpp"
-#include "tipover/io/json_io.hpp"
-#include "tipover/loader/loader.hpp"
-#include "tipover/scene/camera.hpp"
-#include "tipover/render/mesh_library.hpp"
-#include "tipover/scene/scene.hpp"
-#include "tipover/render/scene_renderer.hpp"
-
 #include <GL/osmesa.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <vector>
+
+#include "tipover/core/evaluate.hpp"
+#include "tipover/io/json_io.hpp"
+#include "tipover/loader/loader.hpp"
+#include "tipover/render/mesh_library.hpp"
+#include "tipover/render/scene_renderer.hpp"
+#include "tipover/scene/camera.hpp"
+#include "tipover/scene/scene.hpp"
 
 namespace tipover::studio {
 namespace {
@@ -29,18 +29,29 @@ constexpr double kPi = 3.14159265358979323846;
 class OffscreenContext {
  public:
   OffscreenContext() : pixels_(static_cast<size_t>(kSize) * kSize * 4) {
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE,
-                              OSMESA_COMPAT_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 2,
-                              OSMESA_CONTEXT_MINOR_VERSION, 1, 0};
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_PROFILE,
+                              OSMESA_COMPAT_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              2,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              1,
+                              0};
     context_ = OSMesaCreateContextAttribs(attributes, nullptr);
-    if (context_ != nullptr) OSMesaMakeCurrent(context_, pixels_.data(), GL_UNSIGNED_BYTE, kSize, kSize);
+    if (context_ != nullptr)
+      OSMesaMakeCurrent(context_, pixels_.data(), GL_UNSIGNED_BYTE, kSize, kSize);
   }
   ~OffscreenContext() {
     if (context_ != nullptr) OSMesaDestroyContext(context_);
   }
   [[nodiscard]] bool valid() const { return context_ != nullptr; }
 
-  static void* resolve(const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
+  static void* resolve(const char* name) {
+    return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
+  }
 
   void finish() const { reinterpret_cast<void (*)()>(resolve("glFinish"))(); }
 
@@ -59,7 +70,9 @@ class OffscreenContext {
     std::ofstream out(std::filesystem::path(dir) / (name + ".ppm"), std::ios::binary);
     out << "P6\n" << kSize << " " << kSize << "\n255\n";
     for (int row = kSize - 1; row >= 0; --row) {
-      for (int x = 0; x < kSize; ++x) out.write(reinterpret_cast<const char*>(&pixels_[(static_cast<size_t>(row) * kSize + x) * 4]), 3);
+      for (int x = 0; x < kSize; ++x)
+        out.write(
+            reinterpret_cast<const char*>(&pixels_[(static_cast<size_t>(row) * kSize + x) * 4]), 3);
     }
   }
 
@@ -72,7 +85,8 @@ class RendererTest : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!context_.valid()) GTEST_SKIP() << "OSMesa could not create an OpenGL 2.1 context";
-    state_ = readStateFile(robot_.model, std::string(TIPOVER_SOURCE_MODELS_DIR) + "/paper-wmm/states/q0-rest.json");
+    state_ = readStateFile(
+        robot_.model, std::string(TIPOVER_SOURCE_MODELS_DIR) + "/paper-wmm/states/q0-rest.json");
     ws_ = makeWorkspace(robot_.model);
     renderer_ = std::make_unique<SceneRenderer>(&OffscreenContext::resolve);
   }
@@ -96,7 +110,8 @@ class RendererTest : public ::testing::Test {
 
   // Where a point of frame M lands on the image.
   Eigen::Vector2f pixelOf(const Vec3& pointInM) const {
-    const Eigen::Vector3f world = vehicleInWorld(state_.slope, state_.heading).apply(pointInM).cast<float>();
+    const Eigen::Vector3f world =
+        vehicleInWorld(state_.slope, state_.heading).apply(pointInM).cast<float>();
     const auto at = camera_.project(world, kSize, kSize);
     EXPECT_TRUE(at.has_value());
     return at.value_or(Eigen::Vector2f::Zero());
@@ -119,7 +134,8 @@ class RendererTest : public ::testing::Test {
 
 void expectColor(const Eigen::Vector3f& actual, const Color& expected, const char* what) {
   EXPECT_LT((actual - expected.head<3>()).cwiseAbs().maxCoeff(), 0.02f)
-      << what << ": got (" << actual.transpose() << "), expected (" << expected.head<3>().transpose() << ")";
+      << what << ": got (" << actual.transpose() << "), expected ("
+      << expected.head<3>().transpose() << ")";
 }
 
 // Staubli orange (1, 0.61, 0) under any shading keeps its green/red ratio and has no blue.
@@ -131,15 +147,19 @@ TEST_F(RendererTest, AxesOfThePaperPolygonCarryTheirMarginColoursWhereTheContact
   drawFromAbove(false);
   // q0 on flat ground (docs/theory.md): the front axis TOA12 at −413 N·m is inside the
   // trigger band [TOM_2, TOM_1] = [−600, −10], the rear axis TOA43 at −616 is below TOM_2.
-  expectColor(context_.colorAt(axisMiddle(0)), axisColor(AxisState::TriggerBand), "front axis TOA12");
+  expectColor(context_.colorAt(axisMiddle(0)), axisColor(AxisState::TriggerBand),
+              "front axis TOA12");
   expectColor(context_.colorAt(axisMiddle(2)), axisColor(AxisState::Safe), "rear axis TOA43");
-  expectColor(context_.colorAt(axisMiddle(1)), axisColor(AxisState::TriggerBand), "left axis TOA24 at -441");
-  expectColor(context_.colorAt(axisMiddle(3)), axisColor(AxisState::TriggerBand), "right axis TOA31 at -517");
+  expectColor(context_.colorAt(axisMiddle(1)), axisColor(AxisState::TriggerBand),
+              "left axis TOA24 at -441");
+  expectColor(context_.colorAt(axisMiddle(3)), axisColor(AxisState::TriggerBand),
+              "right axis TOA31 at -517");
 
   // Outside the polygon lies the plain ground; inside, the blue-tinted polygon fill.
   const Eigen::Vector3f outside = context_.colorAt(pixelOf(Vec3(0.38, 0.0, 0.0)));
   const Eigen::Vector3f inside = context_.colorAt(pixelOf(Vec3(-0.12, -0.12, 0.0)));
-  EXPECT_GT(inside.z() - inside.x(), outside.z() - outside.x() + 0.03f) << "polygon fill not where the contacts are";
+  EXPECT_GT(inside.z() - inside.x(), outside.z() - outside.x() + 0.03f)
+      << "polygon fill not where the contacts are";
 }
 
 TEST_F(RendererTest, RobotIsDrawnOverItsPlatformAndArmBase) {
@@ -149,7 +169,9 @@ TEST_F(RendererTest, RobotIsDrawnOverItsPlatformAndArmBase) {
   EXPECT_TRUE(isStaubliOrange(context_.colorAt(pixelOf(robot_.model.originR()))))
       << context_.colorAt(pixelOf(robot_.model.originR())).transpose();
   const Eigen::Vector3f chassis = context_.colorAt(pixelOf(Vec3(-0.18, 0.0, 0.385)));
-  EXPECT_LT((chassis - Eigen::Vector3f(chassis.x(), chassis.x(), chassis.x())).cwiseAbs().maxCoeff(), 0.05f)
+  EXPECT_LT(
+      (chassis - Eigen::Vector3f(chassis.x(), chassis.x(), chassis.x())).cwiseAbs().maxCoeff(),
+      0.05f)
       << "chassis should be grey: " << chassis.transpose();
   EXPECT_FALSE(isStaubliOrange(context_.colorAt(pixelOf(Vec3(0.40, -0.35, 0.0)))));
 }
@@ -159,7 +181,8 @@ TEST_F(RendererTest, AnAxisTurnsFromAmberToGreenWhenItsTomDropsBelowTom2) {
   // out: at q0 the arm hides part of that axis from above.)
   drawFromAbove(false);
   ASSERT_GT(ws_.report.tom[3], robot_.parameters.margins.tom2);
-  expectColor(context_.colorAt(axisMiddle(3)), axisColor(AxisState::TriggerBand), "right axis, flat");
+  expectColor(context_.colorAt(axisMiddle(3)), axisColor(AxisState::TriggerBand),
+              "right axis, flat");
 
   // A 10° slope with the uphill side on the right (heading 90°) loads the left wheels and
   // takes the right axis's TOM below TOM_2.
@@ -167,7 +190,8 @@ TEST_F(RendererTest, AnAxisTurnsFromAmberToGreenWhenItsTomDropsBelowTom2) {
   state_.heading = 90.0 * kPi / 180.0;
   drawFromAbove(false);
   ASSERT_LT(ws_.report.tom[3], robot_.parameters.margins.tom2);
-  expectColor(context_.colorAt(axisMiddle(3)), axisColor(AxisState::Safe), "right axis, 10 deg slope");
+  expectColor(context_.colorAt(axisMiddle(3)), axisColor(AxisState::Safe),
+              "right axis, 10 deg slope");
 }
 
 TEST(SharedModelRendering, HuskyUr5DrawsItsColladaMeshes) {
@@ -189,7 +213,8 @@ TEST(SharedModelRendering, HuskyUr5DrawsItsColladaMeshes) {
 
   MeshLibrary meshes;
   SceneRenderer renderer(&OffscreenContext::resolve);
-  const Camera camera = Camera::framing(scene.boundsCenter, scene.boundsRadius, Camera::Preset::Perspective);
+  const Camera camera =
+      Camera::framing(scene.boundsCenter, scene.boundsRadius, Camera::Preset::Perspective);
   renderer.render(scene, meshes, camera, kSize, kSize);
   context.finish();
   EXPECT_TRUE(meshes.problems().empty()) << meshes.problems().front();

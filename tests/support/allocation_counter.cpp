@@ -46,7 +46,9 @@ namespace tipover::test_support {
 
 bool allocationCountingAvailable() { return TIPOVER_COUNT_ALLOCATIONS; }
 
-AllocationCount::AllocationCount() : start_(allocations), wasCounting_(counting) { counting = true; }
+AllocationCount::AllocationCount() : start_(allocations), wasCounting_(counting) {
+  counting = true;
+}
 
 AllocationCount::~AllocationCount() { counting = wasCounting_; }
 

@@ -23,7 +23,8 @@ template <typename Expected, typename Actual>
   }
   const double error = expected.size() == 0 ? 0.0 : (expected - actual).cwiseAbs().maxCoeff();
   if (error <= tolerance) return ::testing::AssertionSuccess();
-  const Eigen::IOFormat row(Eigen::FullPrecision, Eigen::DontAlignCols, ", ", ", ", "", "", "[", "]");
+  const Eigen::IOFormat row(Eigen::FullPrecision, Eigen::DontAlignCols, ", ", ", ", "", "", "[",
+                            "]");
   return ::testing::AssertionFailure()
          << "\n  expected " << expected.reshaped().transpose().format(row) << "\n       got "
          << actual.reshaped().transpose().format(row) << "\n  max error " << error

@@ -12,7 +12,8 @@ inline const LoadedRobot& loadedPaperRobot() {
   static const LoadedRobot robot = [] {
     LoadOptions options;
     options.urdfPath = builtinModelUrdf("paper-wmm");
-    if (options.urdfPath.empty()) throw std::runtime_error("the in-repo model models/paper-wmm is missing");
+    if (options.urdfPath.empty())
+      throw std::runtime_error("the in-repo model models/paper-wmm is missing");
     return loadRobot(options);
   }();
   return robot;

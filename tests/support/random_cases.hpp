@@ -3,16 +3,16 @@
 // a state drawn for it, its evaluation; a moving one with the reference's body motions).
 #pragma once
 
-#include "support/random_model.hpp"
-#include "support/reference.hpp"
-#include "tipover/core/evaluate.hpp"
-#include "tipover/core/parameters.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "support/random_model.hpp"
+#include "support/reference.hpp"
+#include "tipover/core/evaluate.hpp"
+#include "tipover/core/parameters.hpp"
 
 namespace tipover::test {
 
@@ -55,7 +55,8 @@ struct MovingCase {
 };
 [[nodiscard]] inline MovingCase randomMovingCase(Rng& rng, double step) {
   EvaluatedCase evaluated = evaluatedCase(rng, randomMovingState);
-  std::vector<BodyMotion> motions = motionsByFiniteDifferences(evaluated.model, evaluated.state, step);
+  std::vector<BodyMotion> motions =
+      motionsByFiniteDifferences(evaluated.model, evaluated.state, step);
   const double scale = loadScale(evaluated.model, evaluated.state, motions);
   return {std::move(evaluated), std::move(motions), scale};
 }

@@ -45,8 +45,8 @@ RigidBodyInertia randomBody(Rng& rng, double massLow, double massHigh, double co
   RigidBodyInertia body;
   body.mass = uniform(rng, massLow, massHigh);
   body.com = symmetricVector(rng, comHalfWidth);
-  const Mat3 principal = boxInertia(body.mass, uniformVector(rng, Vec3::Constant(0.04),
-                                                             Vec3::Constant(0.3)));
+  const Mat3 principal =
+      boxInertia(body.mass, uniformVector(rng, Vec3::Constant(0.04), Vec3::Constant(0.3)));
   body.inertiaAboutCom = rotation * principal * rotation.transpose();
   return body;
 }
@@ -153,8 +153,8 @@ namespace {
 void randomSymmetricArm(Rng& rng, ModelDescription& model, std::vector<double>& jointMirrorSign) {
   const Vec3 platformSize = uniformVector(rng, Vec3(0.6, 0.4, 0.2), Vec3(1.4, 1.0, 0.5));
   model.platform.mass = uniform(rng, 20.0, 150.0);
-  model.platform.com = Vec3(uniform(rng, -0.1, 0.1), 0.0,
-                            0.5 * platformSize.z() + uniform(rng, 0.05, 0.2));
+  model.platform.com =
+      Vec3(uniform(rng, -0.1, 0.1), 0.0, 0.5 * platformSize.z() + uniform(rng, 0.05, 0.2));
   const Mat3 platformAxes = rotationAboutY(uniform(rng, -kPi, kPi));
   model.platform.inertiaAboutCom =
       platformAxes * boxInertia(model.platform.mass, platformSize) * platformAxes.transpose();
@@ -162,14 +162,15 @@ void randomSymmetricArm(Rng& rng, ModelDescription& model, std::vector<double>& 
   model.originR = Vec3(uniform(rng, -0.3, 0.3), 0.0, uniform(rng, 0.3, 0.7));
   model.armRootRotation = rotationAboutY(uniform(rng, -kPi, kPi));
   const auto symmetricBody = [&](double massLow, double massHigh) {
-    RigidBodyInertia body = randomBody(rng, massLow, massHigh, 0.15,
-                                       rotationAboutY(uniform(rng, -kPi, kPi)));
+    RigidBodyInertia body =
+        randomBody(rng, massLow, massHigh, 0.15, rotationAboutY(uniform(rng, -kPi, kPi)));
     body.com.y() = 0.0;
     return body;
   };
   const auto symmetricPose = [&](double halfWidth) {
-    return Pose{rotationAboutY(uniform(rng, -kPi, kPi)),
-                Vec3(uniform(rng, -halfWidth, halfWidth), 0.0, uniform(rng, -halfWidth, halfWidth))};
+    return Pose{
+        rotationAboutY(uniform(rng, -kPi, kPi)),
+        Vec3(uniform(rng, -halfWidth, halfWidth), 0.0, uniform(rng, -halfWidth, halfWidth))};
   };
   model.armRoot = symmetricBody(1.0, 10.0);
 
@@ -248,7 +249,8 @@ SymmetricModel randomSymmetricModel(Rng& rng) {
 
 State mirroredState(const SymmetricModel& symmetric, const State& state) {
   const Eigen::VectorXd sign = Eigen::Map<const Eigen::VectorXd>(
-      symmetric.jointMirrorSign.data(), static_cast<Eigen::Index>(symmetric.jointMirrorSign.size()));
+      symmetric.jointMirrorSign.data(),
+      static_cast<Eigen::Index>(symmetric.jointMirrorSign.size()));
   const Vec3 reflect(1.0, -1.0, 1.0);  // a polar vector's components under y → −y
   State mirrored = state;
   mirrored.q = sign.cwiseProduct(state.q);

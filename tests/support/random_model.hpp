@@ -3,11 +3,11 @@
 // made into a Model.
 #pragma once
 
-#include "tipover/core/model.hpp"
-#include "tipover/core/state.hpp"
-
 #include <random>
 #include <vector>
+
+#include "tipover/core/model.hpp"
+#include "tipover/core/state.hpp"
 
 namespace tipover::test {
 

@@ -115,8 +115,8 @@ T secondDifference(const T& m2, const T& m1, const T& zero, const T& p1, const T
 }  // namespace
 
 Vec3 gravityInM(double slope, double heading) {
-  return kGravity * Vec3(-std::sin(slope) * std::cos(heading),
-                         std::sin(slope) * std::sin(heading), -std::cos(slope));
+  return kGravity * Vec3(-std::sin(slope) * std::cos(heading), std::sin(slope) * std::sin(heading),
+                         -std::cos(slope));
 }
 
 Pose jointMotion(const ArmJoint& joint, double q) {
@@ -222,9 +222,9 @@ std::vector<BodyMotion> motionsByFiniteDifferences(const Model& model, const Sta
   for (std::size_t k = 0; k < motions.size(); ++k) {
     const auto com = [&](int j) -> const Vec3& { return samples[j].com[k]; };
     const auto rotation = [&](int j) -> const Mat3& { return samples[j].rotation[k]; };
-    motions[k].comAcceleration =
-        secondDifference(com(0), com(1), com(2), com(3), com(4), step);
-    const Mat3 rotationRate = firstDifference(rotation(0), rotation(1), rotation(3), rotation(4), step);
+    motions[k].comAcceleration = secondDifference(com(0), com(1), com(2), com(3), com(4), step);
+    const Mat3 rotationRate =
+        firstDifference(rotation(0), rotation(1), rotation(3), rotation(4), step);
     const Mat3 rotationAcceleration =
         secondDifference(rotation(0), rotation(1), rotation(2), rotation(3), rotation(4), step);
     motions[k].omega = veeOfSkewPart(rotationRate * rotation(2).transpose());
@@ -252,7 +252,8 @@ Wrench armMomentumRateAbout(const Model& model, const State& state, const Vec3& 
       const auto com = [&](int i) -> const Vec3& { return samples[j + i].com[k]; };
       const auto rotation = [&](int i) -> const Mat3& { return samples[j + i].rotation[k]; };
       const Vec3 velocity = firstDifference(com(0), com(1), com(3), com(4), step);
-      const Mat3 rotationRate = firstDifference(rotation(0), rotation(1), rotation(3), rotation(4), step);
+      const Mat3 rotationRate =
+          firstDifference(rotation(0), rotation(1), rotation(3), rotation(4), step);
       const Vec3 omega = veeOfSkewPart(rotationRate * rotation(2).transpose());
       const Mat3 inertiaInWorld = rotation(2) * inertia[k] * rotation(2).transpose();
       linear[j] += bodies[k].mass * velocity;
@@ -293,8 +294,7 @@ Wrench appliedLoadsAbout(const Model& model, const State& state,
   return sum;
 }
 
-std::vector<double> tipOverMoments(const std::vector<Vec2>& polygon,
-                                   const Wrench& aboutOriginM) {
+std::vector<double> tipOverMoments(const std::vector<Vec2>& polygon, const Wrench& aboutOriginM) {
   std::vector<double> tom;
   for (int i = 0; i < static_cast<int>(polygon.size()); ++i) {
     const Wrench aboutVertex = shiftedTo(aboutOriginM, Vec3::Zero(), axisStart(polygon, i));
@@ -303,8 +303,7 @@ std::vector<double> tipOverMoments(const std::vector<Vec2>& polygon,
   return tom;
 }
 
-double loadScale(const Model& model, const State& state,
-                 const std::vector<BodyMotion>& motions) {
+double loadScale(const Model& model, const State& state, const std::vector<BodyMotion>& motions) {
   const std::vector<BodyInM> bodies = bodiesInM(model, state.q, state.payload);
   double scale = 0.0;
   for (std::size_t k = 0; k < bodies.size(); ++k) {

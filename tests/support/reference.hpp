@@ -4,12 +4,12 @@
 // that compares the two compares two implementations.
 #pragma once
 
-#include "tipover/core/model.hpp"
-#include "tipover/core/state.hpp"
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products for the tests
 #include <vector>
+
+#include "tipover/core/model.hpp"
+#include "tipover/core/state.hpp"
 
 namespace tipover::test {
 
@@ -74,15 +74,14 @@ struct BodyMotion {
 // q(t) = q + q̇t + ½q̈t² with the platform integrated in the ground plane from ξ and ξ̇;
 // 5-point central stencils with step `step` (s).
 [[nodiscard]] std::vector<BodyMotion> motionsByFiniteDifferences(const Model& model,
-                                                                 const State& state,
-                                                                 double step);
+                                                                 const State& state, double step);
 
 // The rate of change of the arm subtree's momentum (force) and of its angular momentum about
 // the inertial point at `point` (moment), components in frame M: L̇ and Ḣ by 5-point first
 // differences of L(t) = Σ m ċ and H(t) = Σ (c − point) × m ċ + I ω, themselves from 5-point
 // first differences of the trajectory.
-[[nodiscard]] Wrench armMomentumRateAbout(const Model& model, const State& state,
-                                          const Vec3& point, double step);
+[[nodiscard]] Wrench armMomentumRateAbout(const Model& model, const State& state, const Vec3& point,
+                                          double step);
 
 // Gravity and d'Alembert loads of one body about `point`:
 // force m(g − a), moment (c − point) × m(g − a) − (I α + ω × I ω).

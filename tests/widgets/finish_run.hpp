@@ -1,10 +1,10 @@
 // Waiting in a Qt test for the run the window started on the document's worker thread.
 #pragma once
 
+#include <QTest>
+
 #include "tipover/widgets/main_window.hpp"
 #include "tipover/widgets/studio_document.hpp"
-
-#include <QTest>
 
 namespace tipover::studio {
 

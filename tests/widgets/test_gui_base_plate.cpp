@@ -1,12 +1,6 @@
 // A fixed-base arm (no wheels, no profile) stood on a base plate: the plate's corners from a
 // box base written here, the robot loading with the plate profile, and the third-party arms
 // opening through the non-interactive path.
-#include "tipover/loader/loader.hpp"
-#include "tipover/widgets/base_plate.hpp"
-#include "tipover/widgets/main_window.hpp"
-#include "tipover/render/mesh_library.hpp"
-#include "tipover/widgets/studio_document.hpp"
-
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileInfo>
@@ -14,9 +8,14 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
-
 #include <cmath>
 #include <cstring>
+
+#include "tipover/loader/loader.hpp"
+#include "tipover/render/mesh_library.hpp"
+#include "tipover/widgets/base_plate.hpp"
+#include "tipover/widgets/main_window.hpp"
+#include "tipover/widgets/studio_document.hpp"
 
 using namespace tipover;
 using namespace tipover::studio;
@@ -53,7 +52,11 @@ void verifyCorners(const std::vector<Vec3>& actual, const std::vector<Vec3>& exp
   QCOMPARE(actual.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     QVERIFY2((actual[i] - expected[i]).norm() < kTolerance,
-             qPrintable(QString("corner %1: (%2, %3, %4)").arg(i).arg(actual[i].x()).arg(actual[i].y()).arg(actual[i].z())));
+             qPrintable(QString("corner %1: (%2, %3, %4)")
+                            .arg(i)
+                            .arg(actual[i].x())
+                            .arg(actual[i].y())
+                            .arg(actual[i].z())));
   }
 }
 
@@ -83,14 +86,17 @@ class BasePlateTest : public QObject {
     const BasePlate plate = suggestBasePlate(options);
     // Centred under the origin, the plate reaches x = ±0.20 (the box's far end) and y = ±0.12;
     // it lies at the box's bottom, z = −0.05.
-    verifyCorners(plateCorners(plate), {{0.20, -0.12, -0.05}, {0.20, 0.12, -0.05}, {-0.20, 0.12, -0.05}, {-0.20, -0.12, -0.05}});
+    verifyCorners(
+        plateCorners(plate),
+        {{0.20, -0.12, -0.05}, {0.20, 0.12, -0.05}, {-0.20, 0.12, -0.05}, {-0.20, -0.12, -0.05}});
   }
 
   void noBaseGeometryGivesTheDefaultPlate() {
     QTemporaryDir dir;
     LoadOptions options;
     options.urdfPath = writeFile(dir, "bare_arm.urdf", withoutBaseGeometry()).toStdString();
-    verifyCorners(plateCorners(suggestBasePlate(options)), {{0.2, -0.2, 0}, {0.2, 0.2, 0}, {-0.2, 0.2, 0}, {-0.2, -0.2, 0}});
+    verifyCorners(plateCorners(suggestBasePlate(options)),
+                  {{0.2, -0.2, 0}, {0.2, 0.2, 0}, {-0.2, 0.2, 0}, {-0.2, -0.2, 0}});
   }
 
   void robotLoadsOnThePlateProfile() {
@@ -107,7 +113,8 @@ class BasePlateTest : public QObject {
     QVERIFY((robot.model.platformToM().translation - Vec3(0, 0, -0.05)).norm() < kTolerance);
     const std::vector<Vec2> expected{{0.20, -0.12}, {0.20, 0.12}, {-0.20, 0.12}, {-0.20, -0.12}};
     QCOMPARE(robot.model.polygon().size(), expected.size());
-    for (std::size_t i = 0; i < expected.size(); ++i) QVERIFY((robot.model.polygon()[i] - expected[i]).norm() < kTolerance);
+    for (std::size_t i = 0; i < expected.size(); ++i)
+      QVERIFY((robot.model.polygon()[i] - expected[i]).norm() < kTolerance);
     // Read back from the loaded robot (frame M no longer on the root), the plate is the same.
     const BasePlate again = basePlateFor(robot);
     verifyCorners(plateCorners(again), plateCorners(plate));
@@ -154,7 +161,8 @@ class BasePlateTest : public QObject {
   void sharedFixedArmsOpenWithTheirMeshes() {
     QFETCH(QString, urdf);
     const QString path = QString(TIPOVER_SHARED_MODELS_DIR) + "/" + urdf;
-    if (!QFileInfo::exists(path)) QSKIP(qPrintable("../shared/models is absent: " + path + " not found"));
+    if (!QFileInfo::exists(path))
+      QSKIP(qPrintable("../shared/models is absent: " + path + " not found"));
     MainWindow window;
     QVERIFY2(window.openModel(path, {}, true), qPrintable(window.lastError()));
     StudioDocument* document = window.document();
@@ -164,7 +172,8 @@ class BasePlateTest : public QObject {
       for (const VisualGeometry& visual : link.visuals) {
         if (visual.kind != VisualGeometry::Kind::Mesh) continue;
         QVERIFY2(!visual.meshPath.empty(), qPrintable(QString::fromStdString(visual.meshUri)));
-        QVERIFY2(meshes.load(visual.meshPath, visual.meshUri) >= 0, qPrintable(QString::fromStdString(visual.meshUri)));
+        QVERIFY2(meshes.load(visual.meshPath, visual.meshUri) >= 0,
+                 qPrintable(QString::fromStdString(visual.meshUri)));
       }
     }
     QVERIFY(meshes.size() > 0);

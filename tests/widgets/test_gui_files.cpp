@@ -1,18 +1,17 @@
 // What the window writes goes through the one atomic writer (a failure names the file and
 // leaves the old file whole), and the criteria table shows the app layer's verdicts.
+#include <QAbstractItemModel>
+#include <QFile>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+#include <nlohmann/json.hpp>
+
 #include "tipover/app/verdicts.hpp"
 #include "tipover/widgets/main_window.hpp"
 #include "tipover/widgets/result_views.hpp"
 #include "tipover/widgets/studio_document.hpp"
-
-#include <QFile>
-#include <QStandardPaths>
-#include <QAbstractItemModel>
-#include <QTableView>
-#include <QTemporaryDir>
-#include <QTest>
-
-#include <nlohmann/json.hpp>
 
 using namespace tipover;
 using namespace tipover::studio;
@@ -29,7 +28,8 @@ class FilesTest : public QObject {
     QTemporaryDir dir;
     const QString missing = dir.filePath("no-such-folder/report.json");
     QVERIFY(!window.exportReportJson(missing));
-    QVERIFY2(window.lastError().startsWith(missing + ": cannot write"), qPrintable(window.lastError()));
+    QVERIFY2(window.lastError().startsWith(missing + ": cannot write"),
+             qPrintable(window.lastError()));
 
     const QString old = dir.filePath("report.json");
     QFile file(old);
@@ -67,7 +67,8 @@ class FilesTest : public QObject {
     // Row 1 (√σ) has no verdict; the others follow the app layer's order.
     const int rows[] = {0, 2, 3, 4, 5, 6};
     for (std::size_t i = 0; i < verdicts.size(); ++i) {
-      QCOMPARE(table->data(table->index(rows[i], 2)).toString(), QString::fromStdString(verdicts[i].verdict));
+      QCOMPARE(table->data(table->index(rows[i], 2)).toString(),
+               QString::fromStdString(verdicts[i].verdict));
     }
   }
 };

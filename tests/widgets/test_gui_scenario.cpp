@@ -1,18 +1,6 @@
 // Tipover Studio's scenarios on the offscreen platform: what the views show at an instant of
 // a played scenario is what the core's simulate() recorded there, and what the core's
 // evaluate() says for that instant's state, computed here with a simulation of our own.
-#include "tipover/core/evaluate.hpp"
-#include "tipover/loader/loader.hpp"
-#include "tipover/core/paper_cases.hpp"
-#include "tipover/core/simulate.hpp"
-#include "tipover/widgets/main_window.hpp"
-#include "tipover/widgets/panels.hpp"
-#include "tipover/widgets/result_views.hpp"
-#include "tipover/widgets/sigma_history.hpp"
-#include "tipover/widgets/studio_document.hpp"
-#include "tipover/widgets/timeline.hpp"
-#include "finish_run.hpp"
-
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
@@ -21,9 +9,20 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
-
 #include <algorithm>
 #include <cmath>
+
+#include "finish_run.hpp"
+#include "tipover/core/evaluate.hpp"
+#include "tipover/core/paper_cases.hpp"
+#include "tipover/core/simulate.hpp"
+#include "tipover/loader/loader.hpp"
+#include "tipover/widgets/main_window.hpp"
+#include "tipover/widgets/panels.hpp"
+#include "tipover/widgets/result_views.hpp"
+#include "tipover/widgets/sigma_history.hpp"
+#include "tipover/widgets/studio_document.hpp"
+#include "tipover/widgets/timeline.hpp"
 
 using namespace tipover;
 using namespace tipover::studio;
@@ -39,7 +38,8 @@ struct CoreRun {
   Simulation simulation;
 };
 
-CoreRun simulateHere(int caseNumber, AvoidanceScheme scheme, double lambda = kPaperCase1DefaultLambda) {
+CoreRun simulateHere(int caseNumber, AvoidanceScheme scheme,
+                     double lambda = kPaperCase1DefaultLambda) {
   CoreRun run{loadRobot({builtinModelUrdf("paper-wmm"), "", {}, {}}), {}, {}};
   run.scenario = paperCase(run.robot.model, run.robot.parameters, caseNumber, scheme, lambda);
   run.simulation = simulate(run.robot.model, run.scenario);
@@ -84,7 +84,8 @@ class StudioScenarioTest : public QObject {
     StudioDocument* document = window.document();
     const State live = document->state();
 
-    QVERIFY2(window.runScenario({3, AvoidanceScheme::ArmAdjustment, 0.0, {}}, true), qPrintable(window.lastError()));
+    QVERIFY2(window.runScenario({3, AvoidanceScheme::ArmAdjustment, 0.0, {}}, true),
+             qPrintable(window.lastError()));
     QVERIFY2(finishRun(window), qPrintable(window.lastError()));
     const CoreRun run = simulateHere(3, AvoidanceScheme::ArmAdjustment);
     const SimulationHistory& h = run.simulation.history;
@@ -108,13 +109,17 @@ class StudioScenarioTest : public QObject {
     const QStringList labels = window.polygonView()->axisLabels();
     QCOMPARE(labels.size(), 4);
     for (int i = 0; i < 4; ++i) {
-      QVERIFY2(std::abs(window.tomBars()->barValue(i) - h.tom(i, k)) < 1e-9, qPrintable(QString::number(i)));
-      QCOMPARE(window.tomBars()->barState(i), marginBand(report.tom[i], run.scenario.parameters.margins));
+      QVERIFY2(std::abs(window.tomBars()->barValue(i) - h.tom(i, k)) < 1e-9,
+               qPrintable(QString::number(i)));
+      QCOMPARE(window.tomBars()->barState(i),
+               marginBand(report.tom[i], run.scenario.parameters.margins));
       QCOMPARE(labels[i], QString("%1 N·m").arg(report.tom[i], 0, 'f', 1));
     }
     for (int j = 0; j < 6; ++j) {
-      QCOMPARE(window.jointPanel()->slider(j)->value(), static_cast<int>(std::lround(h.q(j, k) * kDegreesPerRadian * 10)));
-      QVERIFY(std::abs(window.jointPanel()->positionBox(j)->value() - h.q(j, k) * kDegreesPerRadian) < 0.005 + 1e-9);
+      QCOMPARE(window.jointPanel()->slider(j)->value(),
+               static_cast<int>(std::lround(h.q(j, k) * kDegreesPerRadian * 10)));
+      QVERIFY(std::abs(window.jointPanel()->positionBox(j)->value() -
+                       h.q(j, k) * kDegreesPerRadian) < 0.005 + 1e-9);
     }
     QVERIFY((document->state().platform.velocity - h.platformVelocity.col(k)).norm() < 1e-15);
     QCOMPARE(document->report().tomMax, report.tomMax);
@@ -124,7 +129,8 @@ class StudioScenarioTest : public QObject {
     // One sample forward and back.
     window.timeline()->stepBy(1);
     QCOMPARE(document->playback()->sample, k + 1);
-    QCOMPARE(window.jointPanel()->positionBox(1)->value(), std::round(h.q(1, k + 1) * kDegreesPerRadian * 100) / 100);
+    QCOMPARE(window.jointPanel()->positionBox(1)->value(),
+             std::round(h.q(1, k + 1) * kDegreesPerRadian * 100) / 100);
     window.timeline()->stepBy(-2);
     QCOMPARE(document->playback()->sample, k - 1);
 
@@ -208,9 +214,12 @@ class StudioScenarioTest : public QObject {
     QVERIFY(file.open(QIODevice::ReadOnly));
     const QStringList lines = QString::fromUtf8(file.readAll()).split('\n', Qt::SkipEmptyParts);
     QCOMPARE(static_cast<int>(lines.size()), h.samples() + 1);
-    QCOMPARE(lines[0], QString("t,q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6,v_x,v_y,w_z,tom_1,tom_2,tom_3,tom_4,"
-                               "dtom_1,dtom_2,dtom_3,dtom_4,sigma,sqrt_sigma,support_1,support_2,support_3,support_4,"
-                               "tau_1,tau_2,tau_3,tau_4,tau_5,tau_6,status"));
+    QCOMPARE(
+        lines[0],
+        QString(
+            "t,q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6,v_x,v_y,w_z,tom_1,tom_2,tom_3,tom_4,"
+            "dtom_1,dtom_2,dtom_3,dtom_4,sigma,sqrt_sigma,support_1,support_2,support_3,support_4,"
+            "tau_1,tau_2,tau_3,tau_4,tau_5,tau_6,status"));
     const QStringList last = lines.last().split(',');
     QCOMPARE(last.size(), 37);
     const int k = h.samples() - 1;
@@ -225,7 +234,9 @@ class StudioScenarioTest : public QObject {
     // Algorithm 1's verdict for TOM_max against the margins.
     const TipOverMargins& margins = run.scenario.parameters.margins;
     const double tomMax = *std::max_element(h.tom.col(k).begin(), h.tom.col(k).end());
-    QCOMPARE(last[36], QString(tomMax > margins.tom1 ? "stop" : tomMax >= margins.tom2 ? "avoiding" : "safe"));
+    QCOMPARE(last[36], QString(tomMax > margins.tom1    ? "stop"
+                               : tomMax >= margins.tom2 ? "avoiding"
+                                                        : "safe"));
 
     // Nothing to export in live editing: an error, no file.
     window.document()->leaveScenario();
@@ -251,11 +262,15 @@ class StudioScenarioTest : public QObject {
     QVERIFY2(finishRun(window), qPrintable(window.lastError()));
     window.document()->showScenarioTime(1.0);
     const CoreRun run = simulateHere(3, AvoidanceScheme::ArmAdjustment);
-    for (int i = 0; i < 4; ++i) QVERIFY(std::abs(window.document()->report().tom[i] - run.simulation.history.tom(i, 1000)) < 1e-9);
+    for (int i = 0; i < 4; ++i)
+      QVERIFY(std::abs(window.document()->report().tom[i] - run.simulation.history.tom(i, 1000)) <
+              1e-9);
 
     const QString wrongType = writeFile(dir, "wrong-type.json", R"({"duration": "long"})");
     QVERIFY(!window.openScenario(wrongType, true));
-    QVERIFY2(window.lastError().contains("wrong-type.json") && window.lastError().contains("duration"), qPrintable(window.lastError()));
+    QVERIFY2(
+        window.lastError().contains("wrong-type.json") && window.lastError().contains("duration"),
+        qPrintable(window.lastError()));
     // What was shown stays.
     QVERIFY(window.document()->playback() != nullptr);
     QCOMPARE(window.document()->playback()->source.file, QFileInfo(good).absoluteFilePath());
@@ -264,9 +279,11 @@ class StudioScenarioTest : public QObject {
     QVERIFY(!window.openScenario(notJson, true));
     QVERIFY2(window.lastError().contains("not-json.json"), qPrintable(window.lastError()));
 
-    const QString badJoint = writeFile(dir, "bad-joint.json", R"({"initial": {"q": {"elbow": 1.0}}})");
+    const QString badJoint =
+        writeFile(dir, "bad-joint.json", R"({"initial": {"q": {"elbow": 1.0}}})");
     QVERIFY(!window.openScenario(badJoint));  // with the dialog: it opens without blocking
-    QVERIFY2(window.lastError().contains("bad-joint.json") && window.lastError().contains("elbow"), qPrintable(window.lastError()));
+    QVERIFY2(window.lastError().contains("bad-joint.json") && window.lastError().contains("elbow"),
+             qPrintable(window.lastError()));
 
     QVERIFY(!window.openScenario(dir.filePath("missing.json"), true));
     QVERIFY2(window.lastError().contains("missing.json"), qPrintable(window.lastError()));
@@ -304,21 +321,25 @@ class StudioScenarioTest : public QObject {
     QVERIFY((reopened.document()->state().q - edited.q).norm() < 1e-12);
 
     // The shipped example: case 3 under scheme 2 at t = 1 s.
-    QVERIFY2(reopened.openSession(TIPOVER_SESSIONS_DIR "/paper-case3-scheme2.json", true), qPrintable(reopened.lastError()));
+    QVERIFY2(reopened.openSession(TIPOVER_SESSIONS_DIR "/paper-case3-scheme2.json", true),
+             qPrintable(reopened.lastError()));
     QVERIFY2(finishRun(reopened), qPrintable(reopened.lastError()));
     QCOMPARE(reopened.document()->playback()->source.paperCase, 3);
     QCOMPARE(reopened.document()->playback()->sample, 1000);
     QVERIFY(!reopened.document()->isModified());
 
     // A session naming a scenario file that is not there opens with an error naming it.
-    const QString broken = writeFile(dir, "broken-session.json", R"({"format": "tipover-studio-session",
+    const QString broken =
+        writeFile(dir, "broken-session.json", R"({"format": "tipover-studio-session",
       "model": {"urdf": "paper-wmm"}, "state": {}, "scenario": {"file": "gone.json", "time_s": 1.0}})");
     QVERIFY(!reopened.openSession(broken, true));
     QVERIFY2(reopened.lastError().contains("gone.json"), qPrintable(reopened.lastError()));
-    const QString badCase = writeFile(dir, "bad-case-session.json", R"({"format": "tipover-studio-session",
+    const QString badCase =
+        writeFile(dir, "bad-case-session.json", R"({"format": "tipover-studio-session",
       "model": {"urdf": "paper-wmm"}, "state": {}, "scenario": {"paper_case": 7, "scheme": 2}})");
     QVERIFY(!reopened.openSession(badCase, true));
-    QVERIFY2(reopened.lastError().contains("scenario.paper_case"), qPrintable(reopened.lastError()));
+    QVERIFY2(reopened.lastError().contains("scenario.paper_case"),
+             qPrintable(reopened.lastError()));
   }
 };
 

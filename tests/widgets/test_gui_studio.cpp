@@ -1,5 +1,15 @@
 // Tipover Studio's window on the offscreen platform: what the panels show is what the core
 // returns for the same state, computed here independently with a workspace of our own.
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLabel>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+#include <cmath>
+
 #include "tipover/core/avoidance.hpp"
 #include "tipover/core/evaluate.hpp"
 #include "tipover/io/json_io.hpp"
@@ -11,17 +21,6 @@
 #include "tipover/widgets/robot_view.hpp"
 #include "tipover/widgets/sigma_history.hpp"
 #include "tipover/widgets/studio_document.hpp"
-
-#include <QDoubleSpinBox>
-#include <QFile>
-#include <QLabel>
-#include <QSlider>
-#include <QStandardPaths>
-#include <QTableView>
-#include <QTemporaryDir>
-#include <QTest>
-
-#include <cmath>
 
 using namespace tipover;
 using namespace tipover::studio;
@@ -64,7 +63,8 @@ class StudioWindowTest : public QObject {
     slider->setValue(600);
     QCOMPARE(window.jointPanel()->positionBox(1)->value(), 60.0);
 
-    State expected = readStateFile(document->model(), std::string(TIPOVER_SOURCE_MODELS_DIR) + "/paper-wmm/states/q0-rest.json");
+    State expected = readStateFile(document->model(), std::string(TIPOVER_SOURCE_MODELS_DIR) +
+                                                          "/paper-wmm/states/q0-rest.json");
     expected.q[1] = 60.0 * kPi / 180.0;
     CoreTruth truth = truthFor(expected);
     QVERIFY(std::abs(document->state().q[1] - expected.q[1]) < 1e-12);
@@ -75,24 +75,30 @@ class StudioWindowTest : public QObject {
     window.tomBars()->refreshNow();
     QCOMPARE(static_cast<int>(report.tom.size()), 4);
     for (int i = 0; i < 4; ++i) {
-      QVERIFY2(std::abs(window.tomBars()->barValue(i) - report.tom[i]) < 1e-9, qPrintable(QString::number(i)));
+      QVERIFY2(std::abs(window.tomBars()->barValue(i) - report.tom[i]) < 1e-9,
+               qPrintable(QString::number(i)));
       QCOMPARE(window.tomBars()->barState(i), marginBand(report.tom[i], margins));
     }
 
     // Polygon view: each axis labelled with the core's TOM; the ZMP drawn where the core puts it.
     const QStringList labels = window.polygonView()->axisLabels();
     QCOMPARE(labels.size(), 4);
-    for (int i = 0; i < 4; ++i) QCOMPARE(labels[i], QString("%1 N·m").arg(report.tom[i], 0, 'f', 1));
+    for (int i = 0; i < 4; ++i)
+      QCOMPARE(labels[i], QString("%1 N·m").arg(report.tom[i], 0, 'f', 1));
     const QImage polygon = window.polygonView()->grab().toImage();
     const QPointF zmp = window.polygonView()->toWidget(report.zmp) * polygon.devicePixelRatio();
     const QColor atZmp = polygon.pixelColor(zmp.toPoint());
-    QVERIFY2(atZmp.red() > 180 && atZmp.green() < 80 && atZmp.blue() > 150, qPrintable(atZmp.name()));
+    QVERIFY2(atZmp.red() > 180 && atZmp.green() < 80 && atZmp.blue() > 150,
+             qPrintable(atZmp.name()));
 
     // Suggestions: Algorithm 1's answer for the same state.
-    const Suggestion& suggestion = suggestAvoidance(truth.robot.model, document->parameters(), expected, truth.avoidance);
-    QCOMPARE(window.avoidancePanel()->actionLabel()->text(), QString::fromUtf8(toString(suggestion.action)));
+    const Suggestion& suggestion =
+        suggestAvoidance(truth.robot.model, document->parameters(), expected, truth.avoidance);
+    QCOMPARE(window.avoidancePanel()->actionLabel()->text(),
+             QString::fromUtf8(toString(suggestion.action)));
     const QAbstractItemModel* table = window.avoidancePanel()->table()->model();
-    const auto cell = [](const QAbstractItemModel* model, int row, int column, int role = Qt::DisplayRole) {
+    const auto cell = [](const QAbstractItemModel* model, int row, int column,
+                         int role = Qt::DisplayRole) {
       return model->index(row, column).data(role);
     };
     QCOMPARE(cell(table, 0, 1).toString(), QString::number(suggestion.sigma, 'f', 0));
@@ -101,7 +107,8 @@ class StudioWindowTest : public QObject {
     QCOMPARE(table->rowCount(), 3 + 6 + 3);
     // Joint 1's suggested change, in °/s with its sign.
     const double change = suggestion.jointRates[0] * 180.0 / kPi;
-    QCOMPARE(cell(table, 3, 2).toString(), QString("%1%2").arg(change >= 0 ? "+" : "").arg(change, 0, 'f', 3));
+    QCOMPARE(cell(table, 3, 2).toString(),
+             QString("%1%2").arg(change >= 0 ? "+" : "").arg(change, 0, 'f', 3));
 
     // Criteria: TOM_max and the ZMP margin as the core gives them.
     const QAbstractItemModel* criteria = window.criteriaPanel()->table()->model();
@@ -120,7 +127,8 @@ class StudioWindowTest : public QObject {
       QCOMPARE(cell(axes, i, 3, kValueRole).toDouble(), report.deltaTom[i]);
       QCOMPARE(cell(axes, i, 4, kValueRole).toDouble(), report.supportForces[i]);
       const AxisState state = marginBand(report.tom[i], margins);
-      QCOMPARE(cell(axes, i, 5).toString(), QStringList({"safe", "avoid", "stop"})[static_cast<int>(state)]);
+      QCOMPARE(cell(axes, i, 5).toString(),
+               QStringList({"safe", "avoid", "stop"})[static_cast<int>(state)]);
       QCOMPARE(cell(axes, i, 5, Qt::ToolTipRole).toString(), QString::fromUtf8(toString(state)));
     }
   }
@@ -141,10 +149,12 @@ class StudioWindowTest : public QObject {
     // q moves by the task's rate plus the suggestion's over one period; the rates set stay.
     const State& after = document->state();
     for (int i = 0; i < 6; ++i) {
-      QVERIFY(std::abs(after.q[i] - (before.q[i] + (before.qd[i] + suggestion.jointRates[i]) * period)) < 1e-15);
+      QVERIFY(std::abs(after.q[i] -
+                       (before.q[i] + (before.qd[i] + suggestion.jointRates[i]) * period)) < 1e-15);
     }
     QCOMPARE(after.qd, before.qd);
-    QVERIFY(after.platform.velocity == before.platform.velocity + suggestion.platformVelocityChange);
+    QVERIFY(after.platform.velocity ==
+            before.platform.velocity + suggestion.platformVelocityChange);
     QCOMPARE(document->report().sigma, truthFor(after).ws.report.sigma);
   }
 
@@ -189,7 +199,8 @@ class StudioWindowTest : public QObject {
 
   void shippedNearTippingSessionOpens() {
     MainWindow window;
-    QVERIFY2(window.openSession(TIPOVER_SESSIONS_DIR "/paper-wmm-near-tipping.json", true), qPrintable(window.lastError()));
+    QVERIFY2(window.openSession(TIPOVER_SESSIONS_DIR "/paper-wmm-near-tipping.json", true),
+             qPrintable(window.lastError()));
     const State& s = window.document()->state();
     QCOMPARE(s.q[2], -0.2);
     QCOMPARE(s.platform.acceleration.x(), -3.0);
@@ -214,14 +225,18 @@ class StudioWindowTest : public QObject {
     QVERIFY(file.open(QIODevice::ReadOnly));
     const QStringList lines = QString::fromUtf8(file.readAll()).split('\n', Qt::SkipEmptyParts);
     QCOMPARE(lines.size(), 7);
-    QCOMPARE(lines[0], QString("time_s,sqrt_sigma_Nm,tom_max_Nm,tom_axis_1_Nm,tom_axis_2_Nm,tom_axis_3_Nm,tom_axis_4_Nm"));
+    QCOMPARE(lines[0], QString("time_s,sqrt_sigma_Nm,tom_max_Nm,tom_axis_1_Nm,tom_axis_2_Nm,tom_"
+                               "axis_3_Nm,tom_axis_4_Nm"));
     // The last row is the core's answer for the last state.
     const CoreTruth truth = truthFor(document->state());
     const QStringList last = lines.last().split(',');
     QCOMPARE(last.size(), 7);
-    QVERIFY(std::abs(last[1].toDouble() - std::sqrt(truth.ws.report.sigma)) < 1e-9 * std::sqrt(truth.ws.report.sigma));
-    QVERIFY(std::abs(last[2].toDouble() - truth.ws.report.tomMax) < 1e-9 * std::abs(truth.ws.report.tomMax));
-    for (int i = 0; i < 4; ++i) QVERIFY(std::abs(last[3 + i].toDouble() - truth.ws.report.tom[i]) < 1e-8);
+    QVERIFY(std::abs(last[1].toDouble() - std::sqrt(truth.ws.report.sigma)) <
+            1e-9 * std::sqrt(truth.ws.report.sigma));
+    QVERIFY(std::abs(last[2].toDouble() - truth.ws.report.tomMax) <
+            1e-9 * std::abs(truth.ws.report.tomMax));
+    for (int i = 0; i < 4; ++i)
+      QVERIFY(std::abs(last[3 + i].toDouble() - truth.ws.report.tom[i]) < 1e-8);
     double previous = -1.0;
     for (int row = 1; row < lines.size(); ++row) {
       const double time = lines[row].split(',')[0].toDouble();
@@ -235,7 +250,9 @@ class StudioWindowTest : public QObject {
     const QString path = dir.filePath("broken.urdf");
     QFile file(path);
     QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write("<robot name=\"broken\"><link name=\"base\"><visual><geometry><box size=\"1 1\"/></geometry></visual></link>");
+    file.write(
+        "<robot name=\"broken\"><link name=\"base\"><visual><geometry><box size=\"1 "
+        "1\"/></geometry></visual></link>");
     file.close();
 
     MainWindow window;

@@ -1,11 +1,6 @@
 // Long work off the UI thread: while a 10 s scenario simulates on the document's worker, the
 // event loop goes on (a 20 ms timer keeps firing, progress shows), and a run can be cancelled:
 // its result never shows, the state shown stays and the window goes on working.
-#include "tipover/widgets/main_window.hpp"
-#include "tipover/widgets/studio_document.hpp"
-#include "tipover/widgets/timeline.hpp"
-#include "finish_run.hpp"
-
 #include <QElapsedTimer>
 #include <QFile>
 #include <QProgressBar>
@@ -15,8 +10,12 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
-
 #include <algorithm>
+
+#include "finish_run.hpp"
+#include "tipover/widgets/main_window.hpp"
+#include "tipover/widgets/studio_document.hpp"
+#include "tipover/widgets/timeline.hpp"
 
 using namespace tipover;
 using namespace tipover::studio;
@@ -57,7 +56,8 @@ class StudioWorkerTest : public QObject {
     QElapsedTimer clock;
     clock.start();
     QVERIFY2(window.openScenario(writeLongScenario(dir), true), qPrintable(window.lastError()));
-    QVERIFY2(clock.elapsed() < 100, qPrintable(QString::number(clock.elapsed())));  // returns at once
+    QVERIFY2(clock.elapsed() < 100,
+             qPrintable(QString::number(clock.elapsed())));  // returns at once
     QVERIFY(document->isSimulating());
     QVERIFY(!bar->isHidden());
 
@@ -72,7 +72,8 @@ class StudioWorkerTest : public QObject {
       ++ticks;
       longestGap = std::max(longestGap, clock.elapsed() - last);
       last = clock.elapsed();
-      if (bar->bar()->value() > 0 && bar->bar()->value() < 1000) barValueMidRun = bar->bar()->value();
+      if (bar->bar()->value() > 0 && bar->bar()->value() < 1000)
+        barValueMidRun = bar->bar()->value();
     });
     ticker.start();
     QVERIFY2(finishRun(window), qPrintable(window.lastError()));
@@ -133,7 +134,8 @@ class StudioWorkerTest : public QObject {
     QVERIFY(window.runScenario(autoAvoid, true));  // found on the worker, not before
     QVERIFY(failed.wait(10000));
     QVERIFY(!document->isSimulating());
-    QVERIFY2(window.lastError().contains("platform[0].velocity[0]"), qPrintable(window.lastError()));
+    QVERIFY2(window.lastError().contains("platform[0].velocity[0]"),
+             qPrintable(window.lastError()));
     QVERIFY(window.lastError().contains("paper-wmm"));  // the file: the robot's URDF
     QVERIFY(document->playback() == nullptr);
     QVERIFY(sameState(document->state(), shown));

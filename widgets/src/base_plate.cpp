@@ -1,8 +1,5 @@
 #include "tipover/widgets/base_plate.hpp"
 
-#include "tipover/io/file_io.hpp"
-#include "tipover/io/json_io.hpp"
-
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -11,6 +8,9 @@
 #include <QLabel>
 #include <QStandardPaths>
 #include <QVBoxLayout>
+
+#include "tipover/io/file_io.hpp"
+#include "tipover/io/json_io.hpp"
 
 namespace tipover::studio {
 
@@ -26,7 +26,8 @@ QString plateProfilePath(const QString& urdfPath) {
 }
 
 std::optional<QString> writePlateProfile(const BasePlate& plate, const QString& path) {
-  if (!QDir().mkpath(QFileInfo(path).path())) return QObject::tr("%1: cannot create the folder").arg(QFileInfo(path).path());
+  if (!QDir().mkpath(QFileInfo(path).path()))
+    return QObject::tr("%1: cannot create the folder").arg(QFileInfo(path).path());
   try {
     writeFileAtomically(path.toStdString(), plateProfileJson(plate));
   } catch (const InputError& error) {
@@ -41,14 +42,18 @@ bool platePossible(const LoadOptions& options, std::optional<ErrorKind> failure)
   return !QFileInfo::exists(urdf.path() + "/" + urdf.completeBaseName() + ".profile.json");
 }
 
-BasePlateDialog::BasePlateDialog(const QString& urdfPath, const BasePlate& suggested, const QString& profilePath,
-                                 QWidget* parent)
-    : QDialog(parent), suggested_(suggested), width_(new QDoubleSpinBox), depth_(new QDoubleSpinBox) {
+BasePlateDialog::BasePlateDialog(const QString& urdfPath, const BasePlate& suggested,
+                                 const QString& profilePath, QWidget* parent)
+    : QDialog(parent),
+      suggested_(suggested),
+      width_(new QDoubleSpinBox),
+      depth_(new QDoubleSpinBox) {
   setWindowTitle(tr("Stand the robot on a base plate"));
   auto* layout = new QVBoxLayout(this);
-  auto* why = new QLabel(tr("%1 has no wheels, so there is no support polygon to tip over: stand it on a base plate "
-                            "under its root link instead?")
-                             .arg(QFileInfo(urdfPath).fileName()));
+  auto* why = new QLabel(
+      tr("%1 has no wheels, so there is no support polygon to tip over: stand it on a base plate "
+         "under its root link instead?")
+          .arg(QFileInfo(urdfPath).fileName()));
   why->setWordWrap(true);
   layout->addWidget(why);
 
@@ -65,10 +70,14 @@ BasePlateDialog::BasePlateDialog(const QString& urdfPath, const BasePlate& sugge
   depth_->setToolTip(tr("Along the root link's y axis, centred under its origin."));
   form->addRow(tr("Width (x):"), width_);
   form->addRow(tr("Depth (y):"), depth_);
-  form->addRow(tr("Height (z):"), new QLabel(tr("%1 m, the lowest point of the root's geometry").arg(suggested.height, 0, 'f', 3)));
+  form->addRow(
+      tr("Height (z):"),
+      new QLabel(
+          tr("%1 m, the lowest point of the root's geometry").arg(suggested.height, 0, 'f', 3)));
   layout->addLayout(form);
 
-  auto* where = new QLabel(tr("The plate is written as a robot profile to %1").arg(QDir::toNativeSeparators(profilePath)));
+  auto* where = new QLabel(tr("The plate is written as a robot profile to %1")
+                               .arg(QDir::toNativeSeparators(profilePath)));
   where->setWordWrap(true);
   where->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(where);

@@ -1,12 +1,11 @@
 // The criteria table's rows: the numbers formatted, the verdicts as the app layer decides
 // them (tipover/app/verdicts.hpp; the CriteriaModel shows the rows).
-#include "tipover/app/verdicts.hpp"
-#include "tipover/widgets/report_models.hpp"
-
 #include <QCoreApplication>
-
 #include <algorithm>
 #include <cmath>
+
+#include "tipover/app/verdicts.hpp"
+#include "tipover/widgets/report_models.hpp"
 
 namespace tipover::studio {
 
@@ -18,10 +17,14 @@ QString number(double value, int decimals) { return QString::number(value, 'f', 
 
 Tone toneOf(VerdictLevel level) {
   switch (level) {
-    case VerdictLevel::Good: return Tone::Good;
-    case VerdictLevel::Caution: return Tone::Warn;
-    case VerdictLevel::Bad: return Tone::Bad;
-    case VerdictLevel::Undefined: break;
+    case VerdictLevel::Good:
+      return Tone::Good;
+    case VerdictLevel::Caution:
+      return Tone::Warn;
+    case VerdictLevel::Bad:
+      return Tone::Bad;
+    case VerdictLevel::Undefined:
+      break;
   }
   return Tone::Neutral;
 }
@@ -32,31 +35,48 @@ std::vector<CriterionRow> criteriaRows(const Model& model, const Report& r) {
   const auto minForce = std::min_element(r.supportForces.begin(), r.supportForces.end());
   // In the app layer's order: TOM_max, ZMP, force-angle, moment-height, support forces, traction.
   const std::vector<CriterionVerdict> verdicts = criteriaVerdicts(model, r);
-  const auto verdict = [&verdicts](std::size_t i) { return QString::fromStdString(verdicts[i].verdict); };
+  const auto verdict = [&verdicts](std::size_t i) {
+    return QString::fromStdString(verdicts[i].verdict);
+  };
   const auto tone = [&verdicts](std::size_t i) { return toneOf(verdicts[i].level); };
   return {
-      {tr("TOM_max (ITOMSC)"), tr("%1 N·m on %2").arg(number(r.tomMax, 1), QString::fromStdString(model.axisName(r.tomMaxAxis))),
+      {tr("TOM_max (ITOMSC)"),
+       tr("%1 N·m on %2")
+           .arg(number(r.tomMax, 1), QString::fromStdString(model.axisName(r.tomMaxAxis))),
        verdict(0),
-       tr("Largest tip-over moment over the axes (Eqs. 30–31) and Algorithm 1's status: %1.").arg(QString::fromUtf8(toString(r.reason))),
+       tr("Largest tip-over moment over the axes (Eqs. 30–31) and Algorithm 1's status: %1.")
+           .arg(QString::fromUtf8(toString(r.reason))),
        tone(0)},
-      {tr("√σ (TOM transfer)"), tr("%1 N·m").arg(number(std::sqrt(r.sigma), 1)), tr("0 when balanced"),
-       tr("Square root of σ = ½ Σ ΔTOM_i² (Eq. 35): how far the loads are shifted from the balanced configuration."),
+      {tr("√σ (TOM transfer)"), tr("%1 N·m").arg(number(std::sqrt(r.sigma), 1)),
+       tr("0 when balanced"),
+       tr("Square root of σ = ½ Σ ΔTOM_i² (Eq. 35): how far the loads are shifted from the "
+          "balanced configuration."),
        Tone::Neutral},
       {tr("ZMP margin"), tr("%1 m").arg(number(r.zmpMargin, 3)), verdict(1),
-       tr("Smallest distance of the zero moment point from an axis, positive inside the support polygon."), tone(1)},
+       tr("Smallest distance of the zero moment point from an axis, positive inside the support "
+          "polygon."),
+       tone(1)},
       {tr("Force-angle β"), tr("%1 N·rad").arg(number(r.forceAngleMeasure, 1)), verdict(2),
-       tr("Papadopoulos–Rey force-angle measure: smallest angle between the net force and an axis's lever, times |f|."),
+       tr("Papadopoulos–Rey force-angle measure: smallest angle between the net force and an "
+          "axis's lever, times |f|."),
        tone(2)},
       {tr("Moment-height α"), tr("%1 kg·m²·N·m").arg(number(r.momentHeightMeasure, 1)), verdict(3),
-       tr("Moosavian–Alipour moment-height measure: restoring moment about each axis weighted by the vehicle's inertia about it."),
+       tr("Moosavian–Alipour moment-height measure: restoring moment about each axis weighted by "
+          "the vehicle's inertia about it."),
        tone(3)},
       {tr("Support forces (min)"),
-       minForce == r.supportForces.end() ? QString("–") : tr("%1 N").arg(number(*minForce, 1)), verdict(4),
-       tr("Smallest normal force at a contact (least-norm distribution: a rigid chassis on equal springs)."), tone(4)},
+       minForce == r.supportForces.end() ? QString("–") : tr("%1 N").arg(number(*minForce, 1)),
+       verdict(4),
+       tr("Smallest normal force at a contact (least-norm distribution: a rigid chassis on equal "
+          "springs)."),
+       tone(4)},
       {tr("Traction"),
-       tr("%1 N of %2 N normal").arg(number(std::hypot(r.tractionForce.x(), r.tractionForce.y()), 1), number(r.normalForce, 1)),
+       tr("%1 N of %2 N normal")
+           .arg(number(std::hypot(r.tractionForce.x(), r.tractionForce.y()), 1),
+                number(r.normalForce, 1)),
        verdict(5),
-       tr("In-plane force the wheels must transmit against what the ground's adhesion supplies (Algorithm 1, step 3)."),
+       tr("In-plane force the wheels must transmit against what the ground's adhesion supplies "
+          "(Algorithm 1, step 3)."),
        tone(5)},
   };
 }

@@ -1,23 +1,8 @@
 #include "tipover/widgets/main_window.hpp"
 
-#include "tipover/app/robot.hpp"
-#include "tipover/app/verdicts.hpp"
-#include "tipover/io/file_io.hpp"
-#include "tipover/io/json_io.hpp"
-#include "tipover/io/scenario_json.hpp"
-#include "tipover/widgets/base_plate.hpp"
-#include "tipover/render/mesh_library.hpp"
-#include "tipover/widgets/panels.hpp"
-#include "tipover/widgets/result_views.hpp"
-#include "tipover/widgets/robot_view.hpp"
-#include "tipover/widgets/session.hpp"
-#include "tipover/widgets/sigma_history.hpp"
-#include "tipover/widgets/studio_document.hpp"
-#include "tipover/widgets/timeline.hpp"
-
 #include <QAction>
-#include <QBuffer>
 #include <QApplication>
+#include <QBuffer>
 #include <QChart>
 #include <QChartView>
 #include <QCloseEvent>
@@ -34,6 +19,21 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QSvgGenerator>
+
+#include "tipover/app/robot.hpp"
+#include "tipover/app/verdicts.hpp"
+#include "tipover/io/file_io.hpp"
+#include "tipover/io/json_io.hpp"
+#include "tipover/io/scenario_json.hpp"
+#include "tipover/render/mesh_library.hpp"
+#include "tipover/widgets/base_plate.hpp"
+#include "tipover/widgets/panels.hpp"
+#include "tipover/widgets/result_views.hpp"
+#include "tipover/widgets/robot_view.hpp"
+#include "tipover/widgets/session.hpp"
+#include "tipover/widgets/sigma_history.hpp"
+#include "tipover/widgets/studio_document.hpp"
+#include "tipover/widgets/timeline.hpp"
 
 namespace tipover::studio {
 
@@ -64,15 +64,18 @@ QDockWidget* dock(QMainWindow* window, const QString& title, const QString& name
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), document_(new StudioDocument(this)), robotView_(new RobotView(document_)) {
+    : QMainWindow(parent),
+      document_(new StudioDocument(this)),
+      robotView_(new RobotView(document_)) {
   setCentralWidget(robotView_);
   setDockNestingEnabled(true);
   buildDocks();
   buildMenus();
 
   timing_ = new QLabel;
-  timing_->setToolTip(tr("Core evaluation time (evaluate + avoidance suggestion + scene) for the last change, "
-                         "and the time the 3D view took to draw its last frame."));
+  timing_->setToolTip(
+      tr("Core evaluation time (evaluate + avoidance suggestion + scene) for the last change, "
+         "and the time the 3D view took to draw its last frame."));
   warningsLabel_ = new QLabel;
   statusBar()->addPermanentWidget(new SimulationProgress(document_));
   statusBar()->addPermanentWidget(warningsLabel_);
@@ -82,8 +85,9 @@ MainWindow::MainWindow(QWidget* parent)
   connect(document_, &StudioDocument::modifiedChanged, this, &MainWindow::updateTitle);
   connect(document_, &StudioDocument::robotChanged, this, &MainWindow::updateTitle);
   connect(document_, &StudioDocument::simulationFinished, this, &MainWindow::onSimulationFinished);
-  connect(document_, &StudioDocument::simulationFailed, this,
-          [this](const QString& problem) { fail(tr("Cannot run the scenario"), problem, quietRun_); });
+  connect(document_, &StudioDocument::simulationFailed, this, [this](const QString& problem) {
+    fail(tr("Cannot run the scenario"), problem, quietRun_);
+  });
 
   resize(1500, 950);
   defaultLayout_ = saveState(kLayoutVersion);
@@ -104,18 +108,27 @@ void MainWindow::buildDocks() {
   criteriaPanel_ = new CriteriaPanel(document_);
   avoidancePanel_ = new AvoidancePanel(document_);
   timeline_ = new TimelinePanel(document_);
-  connect(timeline_, &TimelinePanel::runRequested, this, [this](const ScenarioSource& source) { runScenario(source); });
+  connect(timeline_, &TimelinePanel::runRequested, this,
+          [this](const ScenarioSource& source) { runScenario(source); });
   connect(timeline_, &TimelinePanel::openFileRequested, this, &MainWindow::chooseScenario);
-  connect(avoidancePanel_, &AvoidancePanel::runRequested, this, [this](const ScenarioSource& source) { runScenario(source); });
+  connect(avoidancePanel_, &AvoidancePanel::runRequested, this,
+          [this](const ScenarioSource& source) { runScenario(source); });
 
-  QDockWidget* joints = dock(this, tr("Arm joints"), "joints", jointPanel_, Qt::LeftDockWidgetArea, true);
-  QDockWidget* motion = dock(this, tr("Motion and environment"), "motion", motionPanel_, Qt::LeftDockWidgetArea, true);
-  QDockWidget* polygon = dock(this, tr("Support polygon (from above)"), "polygon", polygonView_, Qt::RightDockWidgetArea);
+  QDockWidget* joints =
+      dock(this, tr("Arm joints"), "joints", jointPanel_, Qt::LeftDockWidgetArea, true);
+  QDockWidget* motion = dock(this, tr("Motion and environment"), "motion", motionPanel_,
+                             Qt::LeftDockWidgetArea, true);
+  QDockWidget* polygon = dock(this, tr("Support polygon (from above)"), "polygon", polygonView_,
+                              Qt::RightDockWidgetArea);
   QDockWidget* bars = dock(this, tr("TOM bars"), "tomBars", tomBars_, Qt::RightDockWidgetArea);
-  QDockWidget* avoidance = dock(this, tr("Avoidance suggestion"), "avoidance", avoidancePanel_, Qt::RightDockWidgetArea);
-  QDockWidget* timeline = dock(this, tr("Scenario and timeline"), "timeline", timeline_, Qt::BottomDockWidgetArea);
-  QDockWidget* history = dock(this, tr("σ history"), "sigmaHistory", sigmaHistory_, Qt::BottomDockWidgetArea);
-  QDockWidget* criteria = dock(this, tr("Criteria side by side"), "criteria", criteriaPanel_, Qt::BottomDockWidgetArea);
+  QDockWidget* avoidance =
+      dock(this, tr("Avoidance suggestion"), "avoidance", avoidancePanel_, Qt::RightDockWidgetArea);
+  QDockWidget* timeline =
+      dock(this, tr("Scenario and timeline"), "timeline", timeline_, Qt::BottomDockWidgetArea);
+  QDockWidget* history =
+      dock(this, tr("σ history"), "sigmaHistory", sigmaHistory_, Qt::BottomDockWidgetArea);
+  QDockWidget* criteria =
+      dock(this, tr("Criteria side by side"), "criteria", criteriaPanel_, Qt::BottomDockWidgetArea);
   splitDockWidget(timeline, history, Qt::Vertical);
   tabifyDockWidget(joints, motion);
   joints->raise();
@@ -141,7 +154,8 @@ void MainWindow::buildMenus() {
   QMenu* exports = file->addMenu(tr("&Export"));
   exports->addAction(tr("3D view as PNG…"), this, [this] { exportWithDialog("view"); });
   exports->addAction(tr("TOM bars as PNG or SVG…"), this, [this] { exportWithDialog("tom"); });
-  exports->addAction(tr("σ history chart as PNG or SVG…"), this, [this] { exportWithDialog("sigma"); });
+  exports->addAction(tr("σ history chart as PNG or SVG…"), this,
+                     [this] { exportWithDialog("sigma"); });
   exports->addAction(tr("σ history as CSV…"), this, [this] { exportWithDialog("csv"); });
   exports->addAction(tr("Played scenario as CSV…"), this, [this] { exportWithDialog("scenario"); });
   exports->addAction(tr("Report as JSON…"), this, [this] { exportWithDialog("report"); });
@@ -157,21 +171,28 @@ void MainWindow::buildMenus() {
     d->raise();
     timeline_->setFocus();
   });
-  scenario->addAction(tr("Run the &selected paper case"), this, [this] { runScenario(timeline_->selectedPaperCase()); });
+  scenario->addAction(tr("Run the &selected paper case"), this,
+                      [this] { runScenario(timeline_->selectedPaperCase()); });
   scenario->addAction(tr("&Open scenario file…"), this, &MainWindow::chooseScenario);
   scenario->addSeparator();
-  scenario->addAction(tr("Play / &pause"), this, [this] { timeline_->isPlaying() ? timeline_->pause() : timeline_->play(); });
+  scenario->addAction(tr("Play / &pause"), this,
+                      [this] { timeline_->isPlaying() ? timeline_->pause() : timeline_->play(); });
   scenario->addAction(tr("&Back to live"), document_, &StudioDocument::leaveScenario);
-  scenario->addAction(tr("&Export played scenario as CSV…"), this, [this] { exportWithDialog("scenario"); });
+  scenario->addAction(tr("&Export played scenario as CSV…"), this,
+                      [this] { exportWithDialog("scenario"); });
 
   viewMenu_ = menuBar()->addMenu(tr("&View"));
-  viewMenu_->addAction(tr("&Perspective"), this, [this] { robotView_->showPreset(Camera::Preset::Perspective); });
+  viewMenu_->addAction(tr("&Perspective"), this,
+                       [this] { robotView_->showPreset(Camera::Preset::Perspective); });
   viewMenu_->addAction(tr("&Top"), this, [this] { robotView_->showPreset(Camera::Preset::Top); });
   viewMenu_->addAction(tr("&Side"), this, [this] { robotView_->showPreset(Camera::Preset::Side); });
-  viewMenu_->addAction(tr("&Front"), this, [this] { robotView_->showPreset(Camera::Preset::Front); });
+  viewMenu_->addAction(tr("&Front"), this,
+                       [this] { robotView_->showPreset(Camera::Preset::Front); });
   QAction* wrench = viewMenu_->addAction(tr("Show the arm's &wrench on the platform"));
   wrench->setCheckable(true);
-  wrench->setToolTip(tr("Arrows at O_R: the force (blue, 1 m per 2000 N) and moment (violet, 1 m per 400 N·m) the arm exerts on the platform."));
+  wrench->setToolTip(
+      tr("Arrows at O_R: the force (blue, 1 m per 2000 N) and moment (violet, 1 m per 400 N·m) the "
+         "arm exerts on the platform."));
   connect(wrench, &QAction::toggled, this, [this](bool on) {
     SceneOptions options = document_->sceneOptions();
     options.showWrench = on;
@@ -180,7 +201,8 @@ void MainWindow::buildMenus() {
   viewMenu_->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) viewMenu_->addAction(d->toggleViewAction());
   viewMenu_->addSeparator();
-  viewMenu_->addAction(tr("&Reset layout"), this, [this] { restoreState(defaultLayout_, kLayoutVersion); });
+  viewMenu_->addAction(tr("&Reset layout"), this,
+                       [this] { restoreState(defaultLayout_, kLayoutVersion); });
 }
 
 void MainWindow::updateStatus() {
@@ -190,7 +212,9 @@ void MainWindow::updateStatus() {
                        .arg(robotView_->lastFrameMilliseconds(), 0, 'f', 1));
   timing_->setMinimumWidth(timing_->fontMetrics().horizontalAdvance(timing_->text()) + 24);
   const QStringList warnings = document_->warnings();
-  warningsLabel_->setText(warnings.isEmpty() ? QString() : tr("%n warning(s)", nullptr, static_cast<int>(warnings.size())));
+  warningsLabel_->setText(warnings.isEmpty()
+                              ? QString()
+                              : tr("%n warning(s)", nullptr, static_cast<int>(warnings.size())));
   warningsLabel_->setToolTip(warnings.join("\n"));
 }
 
@@ -216,7 +240,8 @@ bool MainWindow::openModel(const QString& model, const QString& profile, bool qu
 
 bool MainWindow::openRobot(const RobotRequest& given, bool quiet) {
   RobotRequest request = given;
-  for (const QString& path : QSettings().value(packagePathsKey()).toStringList()) request.packagePaths.push_back(path.toStdString());
+  for (const QString& path : QSettings().value(packagePathsKey()).toStringList())
+    request.packagePaths.push_back(path.toStdString());
   const QString model = QString::fromStdString(request.model);
   LoadOptions options;
   try {
@@ -245,7 +270,8 @@ bool MainWindow::openRobot(const RobotRequest& given, bool quiet) {
   return true;
 }
 
-std::optional<QString> MainWindow::chooseBasePlate(const LoadOptions& options, const QString& loadProblem, bool quiet) {
+std::optional<QString> MainWindow::chooseBasePlate(const LoadOptions& options,
+                                                   const QString& loadProblem, bool quiet) {
   BasePlate plate;
   try {
     plate = suggestBasePlate(options);
@@ -269,7 +295,8 @@ std::optional<QString> MainWindow::chooseBasePlate(const LoadOptions& options, c
     return std::nullopt;
   }
   if (quiet) {
-    emit basePlateAssumed(tr("%1 has no wheels: standing it on a %2 × %3 m base plate at z = %4 m (profile written to %5)")
+    emit basePlateAssumed(tr("%1 has no wheels: standing it on a %2 × %3 m base plate at z = %4 m "
+                             "(profile written to %5)")
                               .arg(QFileInfo(urdf).fileName())
                               .arg(plate.width, 0, 'f', 2)
                               .arg(plate.depth, 0, 'f', 2)
@@ -282,7 +309,8 @@ std::optional<QString> MainWindow::chooseBasePlate(const LoadOptions& options, c
 bool MainWindow::openSession(const QString& path, bool quiet) {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly)) {
-    fail(tr("Cannot open the session"), tr("%1: cannot be read: %2").arg(path, file.errorString()), quiet);
+    fail(tr("Cannot open the session"), tr("%1: cannot be read: %2").arg(path, file.errorString()),
+         quiet);
     return false;
   }
   try {
@@ -297,7 +325,8 @@ bool MainWindow::openSession(const QString& path, bool quiet) {
     parameters.scheme = session.avoidance.scheme;
     parameters.period = session.avoidance.period;
     document_->setParameters(parameters);
-    document_->setState(parseStateJson(document_->model(), session.stateJson.toStdString(), path.toStdString() + " (state)"));
+    document_->setState(parseStateJson(document_->model(), session.stateJson.toStdString(),
+                                       path.toStdString() + " (state)"));
     if (session.camera) robotView_->setCamera(*session.camera);
     if (session.scenario) {
       quietRun_ = quiet;
@@ -335,7 +364,8 @@ bool MainWindow::saveSession(const QString& path) {
   session.stateJson = stateToJson(document_->editedState());
   session.avoidance = {document_->editedParameters().scheme, document_->editedParameters().period};
   session.camera = robotView_->camera();
-  if (const Playback* playback = document_->playback(); playback && !playback->source.isAutoAvoid()) {
+  if (const Playback* playback = document_->playback();
+      playback && !playback->source.isAutoAvoid()) {
     session.scenario = playback->source;
     session.scenarioTime = playback->time();
   }
@@ -379,25 +409,32 @@ bool MainWindow::openScenario(const QString& path, bool quiet) {
 bool MainWindow::exportScenarioCsv(const QString& path) {
   const Playback* playback = document_->playback();
   if (!playback) {
-    fail(tr("Cannot export"), tr("No scenario is playing: run a paper case or open a scenario file first."), false);
+    fail(tr("Cannot export"),
+         tr("No scenario is playing: run a paper case or open a scenario file first."), false);
     return false;
   }
-  return saveFile(path, QByteArray::fromStdString(simulationCsv(document_->model(), playback->simulation.history)));
+  return saveFile(path, QByteArray::fromStdString(
+                            simulationCsv(document_->model(), playback->simulation.history)));
 }
 
-bool MainWindow::exportHistoryCsv(const QString& path) { return saveFile(path, sigmaHistory_->csv().toUtf8()); }
+bool MainWindow::exportHistoryCsv(const QString& path) {
+  return saveFile(path, sigmaHistory_->csv().toUtf8());
+}
 
 bool MainWindow::exportReportJson(const QString& path) {
   if (!document_->hasRobot()) return false;
   const Report& report = document_->report();
-  return saveFile(path, QByteArray::fromStdString(reportJson(document_->model(), report,
-                                                              criteriaVerdicts(document_->model(), report))));
+  return saveFile(
+      path, QByteArray::fromStdString(reportJson(document_->model(), report,
+                                                 criteriaVerdicts(document_->model(), report))));
 }
 
 bool MainWindow::exportChart(const QString& which, const QString& path) {
   QChartView* view = which == "tom" ? tomBars_->chartView() : sigmaHistory_->chartView();
-  if (which == "tom") tomBars_->refreshNow();
-  else sigmaHistory_->refreshNow();
+  if (which == "tom")
+    tomBars_->refreshNow();
+  else
+    sigmaHistory_->refreshNow();
   QBuffer image;
   image.open(QIODevice::WriteOnly);
   if (path.endsWith(".svg", Qt::CaseInsensitive)) {
@@ -450,8 +487,10 @@ void MainWindow::refreshRecentMenu() {
   for (const QString& path : recent) {
     recentMenu_->addAction(path, this, [this, path] {
       if (!confirmDiscard()) return;
-      if (path.endsWith(".json", Qt::CaseInsensitive)) openSession(path);
-      else openModel(path);
+      if (path.endsWith(".json", Qt::CaseInsensitive))
+        openSession(path);
+      else
+        openModel(path);
     });
   }
   recentMenu_->setEnabled(!recent.isEmpty());
@@ -459,9 +498,10 @@ void MainWindow::refreshRecentMenu() {
 
 bool MainWindow::confirmDiscard() {
   if (!document_->isModified()) return true;
-  const auto answer = QMessageBox::question(this, tr("Unsaved changes"),
-                                            tr("The current state has changes that are not saved in a session. Save them?"),
-                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  const auto answer = QMessageBox::question(
+      this, tr("Unsaved changes"),
+      tr("The current state has changes that are not saved in a session. Save them?"),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   if (answer == QMessageBox::Cancel) return false;
   if (answer == QMessageBox::Save) return saveCurrentSession();
   return true;
@@ -469,43 +509,51 @@ bool MainWindow::confirmDiscard() {
 
 void MainWindow::chooseModel() {
   if (!confirmDiscard()) return;
-  const QString urdf = QFileDialog::getOpenFileName(this, tr("Open a URDF"), {}, tr("URDF (*.urdf *.xml);;All files (*)"));
+  const QString urdf = QFileDialog::getOpenFileName(this, tr("Open a URDF"), {},
+                                                    tr("URDF (*.urdf *.xml);;All files (*)"));
   if (urdf.isEmpty()) return;
-  const QString stem = QFileInfo(urdf).path() + "/" + QFileInfo(urdf).completeBaseName() + ".profile.json";
+  const QString stem =
+      QFileInfo(urdf).path() + "/" + QFileInfo(urdf).completeBaseName() + ".profile.json";
   QString profile;
   if (!QFileInfo::exists(stem)) {
-    profile = QFileDialog::getOpenFileName(this, tr("Robot profile (cancel: detect it)"), QFileInfo(urdf).path(),
-                                           tr("Robot profile (*.json)"));
+    profile = QFileDialog::getOpenFileName(this, tr("Robot profile (cancel: detect it)"),
+                                           QFileInfo(urdf).path(), tr("Robot profile (*.json)"));
   }
   openModel(urdf, profile);
 }
 
 void MainWindow::chooseSession() {
   if (!confirmDiscard()) return;
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open a session"), {}, tr("Tipover Studio session (*.json)"));
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open a session"), {},
+                                                    tr("Tipover Studio session (*.json)"));
   if (!path.isEmpty()) openSession(path);
 }
 
 void MainWindow::chooseScenario() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open a scenario"), {}, tr("Scenario (*.json);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open a scenario"), {},
+                                                    tr("Scenario (*.json);;All files (*)"));
   if (!path.isEmpty()) openScenario(path);
 }
 
 bool MainWindow::saveSessionAs() {
-  QString path = QFileDialog::getSaveFileName(this, tr("Save the session"), sessionPath_, tr("Tipover Studio session (*.json)"));
+  QString path = QFileDialog::getSaveFileName(this, tr("Save the session"), sessionPath_,
+                                              tr("Tipover Studio session (*.json)"));
   if (path.isEmpty()) return false;
   if (!path.endsWith(".json", Qt::CaseInsensitive)) path += ".json";
   return saveSession(path);
 }
 
-bool MainWindow::saveCurrentSession() { return sessionPath_.isEmpty() ? saveSessionAs() : saveSession(sessionPath_); }
+bool MainWindow::saveCurrentSession() {
+  return sessionPath_.isEmpty() ? saveSessionAs() : saveSession(sessionPath_);
+}
 
 void MainWindow::editPackagePaths() {
   QSettings settings;
   bool ok = false;
   const QString text = QInputDialog::getMultiLineText(
       this, tr("Package search paths"),
-      tr("Folders searched for package://PKG/… (PKG/ under each), one per line; used when a URDF is opened:"),
+      tr("Folders searched for package://PKG/… (PKG/ under each), one per line; used when a URDF "
+         "is opened:"),
       settings.value(packagePathsKey()).toStringList().join("\n"), &ok);
   if (!ok) return;
   QStringList paths;
@@ -523,14 +571,20 @@ void MainWindow::exportWithDialog(const QString& what) {
                                        {"scenario", tr("CSV (*.csv)")},
                                        {"report", tr("JSON (*.json)")}};
   QString selected;
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export"), {}, filters.value(what), &selected);
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Export"), {}, filters.value(what), &selected);
   if (path.isEmpty()) return;
   bool ok = false;
-  if (what == "view") ok = exportView(path);
-  else if (what == "csv") ok = exportHistoryCsv(path);
-  else if (what == "scenario") ok = exportScenarioCsv(path);
-  else if (what == "report") ok = exportReportJson(path);
-  else ok = exportChart(what, path);
+  if (what == "view")
+    ok = exportView(path);
+  else if (what == "csv")
+    ok = exportHistoryCsv(path);
+  else if (what == "scenario")
+    ok = exportScenarioCsv(path);
+  else if (what == "report")
+    ok = exportReportJson(path);
+  else
+    ok = exportChart(what, path);
   if (ok) statusBar()->showMessage(tr("Exported %1").arg(path), 5000);
 }
 

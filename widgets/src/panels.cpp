@@ -1,7 +1,4 @@
-#include "tipover/core/geometry.hpp"
 #include "tipover/widgets/panels.hpp"
-
-#include "tipover/widgets/studio_document.hpp"
 
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -15,20 +12,22 @@
 #include <QSlider>
 #include <QToolButton>
 #include <QVBoxLayout>
-
 #include <array>
 #include <cmath>
 #include <functional>
+
+#include "tipover/core/geometry.hpp"
+#include "tipover/widgets/studio_document.hpp"
 
 namespace tipover::studio {
 
 namespace {
 
-constexpr int kSliderStepsPerUnit = 10;  // slider resolution: 0.1° or 0.1 mm
+constexpr int kSliderStepsPerUnit = 10;        // slider resolution: 0.1° or 0.1 mm
 constexpr double kSliderStepTolerance = 1e-6;  // in slider steps
 
-QDoubleSpinBox* makeBox(double minimum, double maximum, double step, int decimals, const QString& suffix,
-                        const QString& tip) {
+QDoubleSpinBox* makeBox(double minimum, double maximum, double step, int decimals,
+                        const QString& suffix, const QString& tip) {
   auto* box = new QDoubleSpinBox;
   box->setRange(minimum, maximum);
   box->setSingleStep(step);
@@ -41,16 +40,21 @@ QDoubleSpinBox* makeBox(double minimum, double maximum, double step, int decimal
 }
 
 // A finite limit for a widget range: the joint's own, or ±360° / ±2 m when unbounded.
-double displayLimit(double limit, double fallback) { return std::isfinite(limit) ? limit : fallback; }
+double displayLimit(double limit, double fallback) {
+  return std::isfinite(limit) ? limit : fallback;
+}
 
 }  // namespace
 
-JointPanel::JointPanel(StudioDocument* document, QWidget* parent) : QWidget(parent), document_(document) {
+JointPanel::JointPanel(StudioDocument* document, QWidget* parent)
+    : QWidget(parent), document_(document) {
   auto* layout = new QVBoxLayout(this);
   rowsHolder_ = new QWidget;
   layout->addWidget(rowsHolder_);
   auto* reset = new QPushButton(tr("Reset to q0"));
-  reset->setToolTip(tr("Return every joint, rate and setting to the model's initial state (the paper's q0 for paper-wmm)."));
+  reset->setToolTip(
+      tr("Return every joint, rate and setting to the model's initial state (the paper's q0 for "
+         "paper-wmm)."));
   connect(reset, &QPushButton::clicked, document_, &StudioDocument::resetToInitialState);
   layout->addWidget(reset);
   layout->addStretch(1);
@@ -74,7 +78,9 @@ void JointPanel::rebuild() {
   toggle->setCheckable(true);
   toggle->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
   toggle->setArrowType(Qt::RightArrow);
-  toggle->setToolTip(tr("Each joint's velocity q̇ and acceleration q̈: they add the arm's inertial loads to the tip-over moments."));
+  toggle->setToolTip(
+      tr("Each joint's velocity q̇ and acceleration q̈: they add the arm's inertial loads to the "
+         "tip-over moments."));
   layout->addWidget(toggle);
   auto* ratesBox = new QWidget;
   auto* rates = new QGridLayout(ratesBox);
@@ -96,18 +102,24 @@ void JointPanel::rebuild() {
     Row row;
     row.displayPerSi = revolute ? degrees(1.0) : 1000.0;
     const QString unit = revolute ? QStringLiteral(" °") : QStringLiteral(" mm");
-    const double lower = displayLimit(joint.lowerLimit, revolute ? -2 * 3.14159265358979 : -2.0) * row.displayPerSi;
-    const double upper = displayLimit(joint.upperLimit, revolute ? 2 * 3.14159265358979 : 2.0) * row.displayPerSi;
+    const double lower =
+        displayLimit(joint.lowerLimit, revolute ? -2 * 3.14159265358979 : -2.0) * row.displayPerSi;
+    const double upper =
+        displayLimit(joint.upperLimit, revolute ? 2 * 3.14159265358979 : 2.0) * row.displayPerSi;
     const QString name = QString::fromStdString(joint.name);
     const QString tip = tr("%1: position of this arm joint, %2 to %3%4 (its limits).")
-                            .arg(name).arg(lower, 0, 'f', 1).arg(upper, 0, 'f', 1).arg(unit);
+                            .arg(name)
+                            .arg(lower, 0, 'f', 1)
+                            .arg(upper, 0, 'f', 1)
+                            .arg(unit);
 
     auto* label = new QLabel(name);
     label->setToolTip(tip);
     row.slider = new QSlider(Qt::Horizontal);
     // A limit a rounding error short of a slider step (−2π/3 rad is −119.99…°) still reaches it.
-    row.slider->setRange(static_cast<int>(std::ceil(lower * kSliderStepsPerUnit - kSliderStepTolerance)),
-                         static_cast<int>(std::floor(upper * kSliderStepsPerUnit + kSliderStepTolerance)));
+    row.slider->setRange(
+        static_cast<int>(std::ceil(lower * kSliderStepsPerUnit - kSliderStepTolerance)),
+        static_cast<int>(std::floor(upper * kSliderStepsPerUnit + kSliderStepTolerance)));
     row.slider->setToolTip(tip);
     row.slider->setMinimumWidth(140);
     row.position = makeBox(lower, upper, 1.0, 2, unit, tip);
@@ -118,7 +130,8 @@ void JointPanel::rebuild() {
     const QString rateUnit = revolute ? QStringLiteral(" °/s") : QStringLiteral(" mm/s");
     const QString accelerationUnit = revolute ? QStringLiteral(" °/s²") : QStringLiteral(" mm/s²");
     row.rate = makeBox(-1e5, 1e5, 5.0, 1, rateUnit, tr("%1: joint velocity q̇.").arg(name));
-    row.acceleration = makeBox(-1e6, 1e6, 10.0, 1, accelerationUnit, tr("%1: joint acceleration q̈.").arg(name));
+    row.acceleration =
+        makeBox(-1e6, 1e6, 10.0, 1, accelerationUnit, tr("%1: joint acceleration q̈.").arg(name));
     rates->addWidget(new QLabel(name), i + 1, 0);
     rates->addWidget(row.rate, i + 1, 1);
     rates->addWidget(row.acceleration, i + 1, 2);
@@ -144,14 +157,16 @@ void JointPanel::showState() {
   for (int i = 0; i < static_cast<int>(rows_.size()); ++i) {
     const Row& row = rows_[i];
     const QSignalBlocker a(row.slider), b(row.position), c(row.rate), d(row.acceleration);
-    row.slider->setValue(static_cast<int>(std::lround(state.q[i] * row.displayPerSi * kSliderStepsPerUnit)));
+    row.slider->setValue(
+        static_cast<int>(std::lround(state.q[i] * row.displayPerSi * kSliderStepsPerUnit)));
     row.position->setValue(state.q[i] * row.displayPerSi);
     row.rate->setValue(state.qd[i] * row.displayPerSi);
     row.acceleration->setValue(state.qdd[i] * row.displayPerSi);
   }
 }
 
-MotionPanel::MotionPanel(StudioDocument* document, QWidget* parent) : QWidget(parent), document_(document) {
+MotionPanel::MotionPanel(StudioDocument* document, QWidget* parent)
+    : QWidget(parent), document_(document) {
   auto* layout = new QVBoxLayout(this);
 
   // One box per state component; a box writes only its own component, so the values the
@@ -180,11 +195,14 @@ MotionPanel::MotionPanel(StudioDocument* document, QWidget* parent) : QWidget(pa
 
   auto* motion = new QGroupBox(tr("Platform motion (frame M)"));
   auto* motionForm = new QFormLayout(motion);
-  triple(motionForm, tr("velocity"), velocity_, {tr("v_x"), tr("v_y"), tr("ω_z")}, {" m/s", " m/s", " rad/s"},
-         {tr("Forward velocity of O_M, the vehicle centre on the ground."), tr("Sideways velocity of O_M (to the left)."),
+  triple(motionForm, tr("velocity"), velocity_, {tr("v_x"), tr("v_y"), tr("ω_z")},
+         {" m/s", " m/s", " rad/s"},
+         {tr("Forward velocity of O_M, the vehicle centre on the ground."),
+          tr("Sideways velocity of O_M (to the left)."),
           tr("Yaw rate of the vehicle: with v_x it makes centrifugal loads.")},
          5.0, 0.05, [](State& s, int k, double v) { s.platform.velocity[k] = v; });
-  triple(motionForm, tr("rate"), acceleration_, {tr("v̇_x"), tr("v̇_y"), tr("ω̇_z")}, {" m/s²", " m/s²", " rad/s²"},
+  triple(motionForm, tr("rate"), acceleration_, {tr("v̇_x"), tr("v̇_y"), tr("ω̇_z")},
+         {" m/s²", " m/s²", " rad/s²"},
          {tr("Rate of change of v_x: braking (negative) pitches the robot forward."),
           tr("Rate of change of v_y."), tr("Rate of change of the yaw rate ω_z.")},
          20.0, 0.1, [](State& s, int k, double v) { s.platform.acceleration[k] = v; });
@@ -192,8 +210,11 @@ MotionPanel::MotionPanel(StudioDocument* document, QWidget* parent) : QWidget(pa
 
   auto* ground = new QGroupBox(tr("Ground"));
   auto* groundForm = new QFormLayout(ground);
-  slope_ = makeBox(-45, 45, 1, 2, " °", tr("θ_m: pitch of the ground plane; positive raises +x of the ground."));
-  heading_ = makeBox(-360, 360, 5, 2, " °", tr("φ_m: the vehicle's yaw on the slope; 0 with a positive slope faces uphill."));
+  slope_ = makeBox(-45, 45, 1, 2, " °",
+                   tr("θ_m: pitch of the ground plane; positive raises +x of the ground."));
+  heading_ =
+      makeBox(-360, 360, 5, 2, " °",
+              tr("φ_m: the vehicle's yaw on the slope; 0 with a positive slope faces uphill."));
   groundForm->addRow(tr("slope θ_m"), slope_);
   groundForm->addRow(tr("heading φ_m"), heading_);
   bind(slope_, [](State& s, double v) { s.slope = radians(v); });
@@ -202,20 +223,26 @@ MotionPanel::MotionPanel(StudioDocument* document, QWidget* parent) : QWidget(pa
 
   auto* payload = new QGroupBox(tr("Payload and tool"));
   auto* payloadForm = new QFormLayout(payload);
-  payloadMass_ = makeBox(0, 1000, 0.5, 2, " kg", tr("Mass of the payload, a point mass carried by the tool link."));
+  payloadMass_ = makeBox(0, 1000, 0.5, 2, " kg",
+                         tr("Mass of the payload, a point mass carried by the tool link."));
   payloadForm->addRow(tr("payload mass"), payloadMass_);
   bind(payloadMass_, [](State& s, double v) { s.payload.mass = v; });
   triple(payloadForm, tr("COM"), payloadCom_, {"x", "y", "z"}, {" m", " m", " m"},
-         {tr("Payload centre of mass, x in the tool link's frame."), tr("Payload centre of mass, y in the tool link's frame."),
+         {tr("Payload centre of mass, x in the tool link's frame."),
+          tr("Payload centre of mass, y in the tool link's frame."),
           tr("Payload centre of mass, z in the tool link's frame.")},
          5.0, 0.01, [](State& s, int k, double v) { s.payload.com[k] = v; });
   triple(payloadForm, tr("tool force"), toolForce_, {"f_x", "f_y", "f_z"}, {" N", " N", " N"},
          {tr("Force the environment applies to the tool, x of the tool link's frame."),
-          tr("Force on the tool, y of the tool link's frame."), tr("Force on the tool, z of the tool link's frame.")},
+          tr("Force on the tool, y of the tool link's frame."),
+          tr("Force on the tool, z of the tool link's frame.")},
          1e4, 5.0, [](State& s, int k, double v) { s.toolWrench[k] = v; });
-  triple(payloadForm, tr("tool moment"), toolMoment_, {"n_x", "n_y", "n_z"}, {" N·m", " N·m", " N·m"},
-         {tr("Moment the environment applies to the tool about its origin, x of the tool link's frame."),
-          tr("Moment on the tool, y of the tool link's frame."), tr("Moment on the tool, z of the tool link's frame.")},
+  triple(payloadForm, tr("tool moment"), toolMoment_, {"n_x", "n_y", "n_z"},
+         {" N·m", " N·m", " N·m"},
+         {tr("Moment the environment applies to the tool about its origin, x of the tool link's "
+             "frame."),
+          tr("Moment on the tool, y of the tool link's frame."),
+          tr("Moment on the tool, z of the tool link's frame.")},
          1e4, 1.0, [](State& s, int k, double v) { s.toolWrench[3 + k] = v; });
   layout->addWidget(payload);
   layout->addStretch(1);

@@ -2,7 +2,6 @@
 
 #include <QFileInfo>
 #include <QObject>
-
 #include <algorithm>
 #include <cmath>
 
@@ -12,7 +11,10 @@ QString ScenarioSource::title() const {
   if (isAutoAvoid()) return QObject::tr("auto-avoid for %1 s").arg(autoAvoidSeconds);
   if (!isPaperCase()) return QFileInfo(file).fileName();
   const QString lambdaText = paperCase == 1 ? QObject::tr(" (λ = %1)").arg(lambda) : QString();
-  return QObject::tr("paper case %1%2, scheme %3").arg(paperCase).arg(lambdaText).arg(static_cast<int>(scheme));
+  return QObject::tr("paper case %1%2, scheme %3")
+      .arg(paperCase)
+      .arg(lambdaText)
+      .arg(static_cast<int>(scheme));
 }
 
 int Playback::sampleAt(double seconds) const {

@@ -1,16 +1,15 @@
-#include "tipover/core/geometry.hpp"
 #include "tipover/widgets/report_models.hpp"
-
-#include "tipover/scene/scene.hpp"
-#include "tipover/widgets/studio_document.hpp"
 
 #include <array>
 #include <cmath>
 
+#include "tipover/core/geometry.hpp"
+#include "tipover/scene/scene.hpp"
+#include "tipover/widgets/studio_document.hpp"
+
 namespace tipover::studio {
 
 namespace {
-
 
 QString number(double value, int decimals) { return QString::number(value, 'f', decimals); }
 
@@ -18,19 +17,26 @@ QString number(double value, int decimals) { return QString::number(value, 'f', 
 
 QColor toneColor(Tone tone) {
   switch (tone) {
-    case Tone::Good: return {20, 130, 50};
-    case Tone::Warn: return {190, 120, 0};
-    case Tone::Bad: return {200, 30, 30};
-    case Tone::Neutral: break;
+    case Tone::Good:
+      return {20, 130, 50};
+    case Tone::Warn:
+      return {190, 120, 0};
+    case Tone::Bad:
+      return {200, 30, 30};
+    case Tone::Neutral:
+      break;
   }
   return {60, 60, 70};
 }
 
 Tone statusTone(TipOverStatus status) {
   switch (status) {
-    case TipOverStatus::Safe: return Tone::Good;
-    case TipOverStatus::Avoiding: return Tone::Warn;
-    case TipOverStatus::Stop: return Tone::Bad;
+    case TipOverStatus::Safe:
+      return Tone::Good;
+    case TipOverStatus::Avoiding:
+      return Tone::Warn;
+    case TipOverStatus::Stop:
+      return Tone::Bad;
   }
   return Tone::Neutral;
 }
@@ -51,7 +57,8 @@ void DocumentTableModel::replaceRows(int rows, const std::function<void()>& assi
 
 // ---- AxesModel ----
 
-AxesModel::AxesModel(StudioDocument* document, QObject* parent) : DocumentTableModel(document, parent) {
+AxesModel::AxesModel(StudioDocument* document, QObject* parent)
+    : DocumentTableModel(document, parent) {
   connect(document_, &StudioDocument::evaluated, this, &AxesModel::onEvaluated);
   onEvaluated();
 }
@@ -63,23 +70,30 @@ void AxesModel::onEvaluated() {
 
 int AxesModel::rowCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : rows_; }
 
-int AxesModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : ColumnCount; }
+int AxesModel::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : ColumnCount;
+}
 
 double AxesModel::value(int axis, int column) const {
   const Report& report = document_->report();
   const auto i = static_cast<std::size_t>(axis);
   switch (column) {
-    case Tom: return report.tom[i];
-    case TomOpt: return report.tomOpt[i];
-    case DeltaTom: return report.deltaTom[i];
-    case SupportForce: return report.supportForces[i];
+    case Tom:
+      return report.tom[i];
+    case TomOpt:
+      return report.tomOpt[i];
+    case DeltaTom:
+      return report.deltaTom[i];
+    case SupportForce:
+      return report.supportForces[i];
     case TomSafe:
     case TomTriggerBand:
     case TomPastTom1: {
       const AxisState state = marginBand(report.tom[i], document_->parameters().margins);
       return static_cast<int>(state) == column - TomSafe ? report.tom[i] : 0.0;
     }
-    default: return 0.0;
+    default:
+      return 0.0;
   }
 }
 
@@ -87,13 +101,17 @@ QVariant AxesModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() >= rows_) return {};
   const int axis = index.row();
   const int column = index.column();
-  const AxisState state =
-      marginBand(document_->report().tom[static_cast<std::size_t>(axis)], document_->parameters().margins);
-  if (column >= TomSafe) return role == Qt::DisplayRole || role == kValueRole ? QVariant(value(axis, column)) : QVariant();
+  const AxisState state = marginBand(document_->report().tom[static_cast<std::size_t>(axis)],
+                                     document_->parameters().margins);
+  if (column >= TomSafe)
+    return role == Qt::DisplayRole || role == kValueRole ? QVariant(value(axis, column))
+                                                         : QVariant();
   switch (role) {
     case Qt::DisplayRole:
       if (column == Axis) return QString::fromStdString(document_->model().axisName(axis));
-      if (column == State) return headerData(TomSafe + static_cast<int>(state), Qt::Horizontal);  // as the bars' legend
+      if (column == State)
+        return headerData(TomSafe + static_cast<int>(state),
+                          Qt::Horizontal);  // as the bars' legend
       return number(value(axis, column), column == SupportForce ? 0 : 1);
     case kValueRole:
       if (column == Axis || column == State) return {};
@@ -102,26 +120,34 @@ QVariant AxesModel::data(const QModelIndex& index, int role) const {
       return column == State ? QString::fromUtf8(toString(state)) : QVariant();
     case Qt::ForegroundRole:
       if (column != Tom && column != State) return {};
-      return toneColor(std::array{Tone::Good, Tone::Warn, Tone::Bad}[static_cast<std::size_t>(state)]);
+      return toneColor(
+          std::array{Tone::Good, Tone::Warn, Tone::Bad}[static_cast<std::size_t>(state)]);
     case Qt::TextAlignmentRole:
-      return column == Axis || column == State ? QVariant() : QVariant(Qt::AlignRight | Qt::AlignVCenter);
-    default: return {};
+      return column == Axis || column == State ? QVariant()
+                                               : QVariant(Qt::AlignRight | Qt::AlignVCenter);
+    default:
+      return {};
   }
 }
 
 QVariant AxesModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal) return {};
   static const std::array<const char*, ColumnCount> names{
-      QT_TR_NOOP("axis"), QT_TR_NOOP("TOM (N·m)"), QT_TR_NOOP("TOM_opt"), QT_TR_NOOP("ΔTOM"), QT_TR_NOOP("F_n (N)"),
-      QT_TR_NOOP("state"), QT_TR_NOOP("safe"), QT_TR_NOOP("avoid"), QT_TR_NOOP("stop")};
+      QT_TR_NOOP("axis"), QT_TR_NOOP("TOM (N·m)"), QT_TR_NOOP("TOM_opt"),
+      QT_TR_NOOP("ΔTOM"), QT_TR_NOOP("F_n (N)"),   QT_TR_NOOP("state"),
+      QT_TR_NOOP("safe"), QT_TR_NOOP("avoid"),     QT_TR_NOOP("stop")};
   static const std::array<const char*, ColumnCount> tips{
       QT_TR_NOOP("The tip-over axis, from polygon vertex i to i + 1."),
-      QT_TR_NOOP("Tip-over moment about the axis (Eqs. 30–31): positive means tipping, negative is the margin."),
+      QT_TR_NOOP("Tip-over moment about the axis (Eqs. 30–31): positive means tipping, negative is "
+                 "the margin."),
       QT_TR_NOOP("The same normal load acting at the polygon's centroid (Eq. 34)."),
       QT_TR_NOOP("TOM − TOM_opt: how far the load is shifted towards this axis (Eq. 35)."),
-      QT_TR_NOOP("Normal force at the axis's first contact (least-norm distribution); negative lifts."),
+      QT_TR_NOOP(
+          "Normal force at the axis's first contact (least-norm distribution); negative lifts."),
       QT_TR_NOOP("Algorithm 1's reading of the TOM: below TOM_2, in the band, past TOM_1."),
-      "", "", ""};
+      "",
+      "",
+      ""};
   if (role == Qt::DisplayRole) return tr(names[static_cast<std::size_t>(section)]);
   if (role == Qt::ToolTipRole) return tr(tips[static_cast<std::size_t>(section)]);
   return {};
@@ -129,7 +155,8 @@ QVariant AxesModel::headerData(int section, Qt::Orientation orientation, int rol
 
 // ---- CriteriaModel ----
 
-CriteriaModel::CriteriaModel(StudioDocument* document, QObject* parent) : DocumentTableModel(document, parent) {
+CriteriaModel::CriteriaModel(StudioDocument* document, QObject* parent)
+    : DocumentTableModel(document, parent) {
   connect(document_, &StudioDocument::evaluated, this, &CriteriaModel::onEvaluated);
   onEvaluated();
 }
@@ -140,7 +167,9 @@ void CriteriaModel::onEvaluated() {
   replaceRows(static_cast<int>(rows.size()), [&] { rows_ = std::move(rows); });
 }
 
-int CriteriaModel::rowCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : static_cast<int>(rows_.size()); }
+int CriteriaModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : static_cast<int>(rows_.size());
+}
 
 int CriteriaModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : 3; }
 
@@ -148,10 +177,14 @@ QVariant CriteriaModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() >= rowCount()) return {};
   const CriterionRow& row = rows_[static_cast<std::size_t>(index.row())];
   switch (role) {
-    case Qt::DisplayRole: return std::array{row.name, row.value, row.verdict}[static_cast<std::size_t>(index.column())];
-    case Qt::ToolTipRole: return row.tip;
-    case Qt::ForegroundRole: return index.column() == 2 ? QVariant(toneColor(row.tone)) : QVariant();
-    default: return {};
+    case Qt::DisplayRole:
+      return std::array{row.name, row.value, row.verdict}[static_cast<std::size_t>(index.column())];
+    case Qt::ToolTipRole:
+      return row.tip;
+    case Qt::ForegroundRole:
+      return index.column() == 2 ? QVariant(toneColor(row.tone)) : QVariant();
+    default:
+      return {};
   }
 }
 
@@ -162,7 +195,8 @@ QVariant CriteriaModel::headerData(int section, Qt::Orientation orientation, int
 
 // ---- SuggestionModel ----
 
-SuggestionModel::SuggestionModel(StudioDocument* document, QObject* parent) : DocumentTableModel(document, parent) {
+SuggestionModel::SuggestionModel(StudioDocument* document, QObject* parent)
+    : DocumentTableModel(document, parent) {
   connect(document_, &StudioDocument::evaluated, this, &SuggestionModel::onEvaluated);
   onEvaluated();
 }
@@ -174,31 +208,42 @@ void SuggestionModel::onEvaluated() {
   const State& state = document_->state();
   std::vector<Row> rows;
   rows.push_back({tr("σ (N²·m²)"), s.sigma, s.expectedSigma, 0, false});
-  rows.push_back({tr("√σ (N·m)"), std::sqrt(s.sigma), std::sqrt(std::max(0.0, s.expectedSigma)), 2, false});
+  rows.push_back(
+      {tr("√σ (N·m)"), std::sqrt(s.sigma), std::sqrt(std::max(0.0, s.expectedSigma)), 2, false});
   rows.push_back({tr("TOM_max (N·m)"), s.tomMax, s.expectedTomMax, 2, false});
   for (int i = 0; i < model.jointCount(); ++i) {
     const bool revolute = model.joints()[static_cast<std::size_t>(i)].type == JointType::Revolute;
     const double scale = revolute ? degrees(1.0) : 1000.0;
     const QString unit = revolute ? QStringLiteral("°/s") : QStringLiteral("mm/s");
     const double delta = i < s.jointRates.size() ? s.jointRates[i] : 0.0;
-    rows.push_back({tr("q̇ %1 (%2)").arg(QString::fromStdString(model.joints()[static_cast<std::size_t>(i)].name), unit),
-                    state.qd[i] * scale, delta * scale, 3, true});
+    rows.push_back(
+        {tr("q̇ %1 (%2)")
+             .arg(QString::fromStdString(model.joints()[static_cast<std::size_t>(i)].name), unit),
+         state.qd[i] * scale, delta * scale, 3, true});
   }
   const std::array<QString, 3> names{tr("v_x (m/s)"), tr("v_y (m/s)"), tr("ω_z (rad/s)")};
-  for (int k = 0; k < 3; ++k) rows.push_back({names[static_cast<std::size_t>(k)], state.platform.velocity[k], s.platformVelocityChange[k], 5, true});
+  for (int k = 0; k < 3; ++k)
+    rows.push_back({names[static_cast<std::size_t>(k)], state.platform.velocity[k],
+                    s.platformVelocityChange[k], 5, true});
   replaceRows(static_cast<int>(rows.size()), [&] { rows_ = std::move(rows); });
 }
 
-int SuggestionModel::rowCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : static_cast<int>(rows_.size()); }
+int SuggestionModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : static_cast<int>(rows_.size());
+}
 
-int SuggestionModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : 3; }
+int SuggestionModel::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : 3;
+}
 
 QVariant SuggestionModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() >= rowCount()) return {};
   const Row& row = rows_[static_cast<std::size_t>(index.row())];
   const int column = index.column();
-  if (role == kValueRole) return column == 0 ? QVariant() : QVariant(column == 1 ? row.now : row.next);
-  if (role == Qt::TextAlignmentRole && column > 0) return QVariant(Qt::AlignRight | Qt::AlignVCenter);
+  if (role == kValueRole)
+    return column == 0 ? QVariant() : QVariant(column == 1 ? row.now : row.next);
+  if (role == Qt::TextAlignmentRole && column > 0)
+    return QVariant(Qt::AlignRight | Qt::AlignVCenter);
   if (role != Qt::DisplayRole) return {};
   if (column == 0) return row.name;
   // The "now" column of a change row keeps one decimal fewer than the change.
@@ -208,7 +253,8 @@ QVariant SuggestionModel::data(const QModelIndex& index, int role) const {
 
 QVariant SuggestionModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
-  return std::array{tr("quantity"), tr("now"), tr("suggested / expected")}[static_cast<std::size_t>(section)];
+  return std::array{tr("quantity"), tr("now"),
+                    tr("suggested / expected")}[static_cast<std::size_t>(section)];
 }
 
 }  // namespace tipover::studio

@@ -1,8 +1,5 @@
 #include "tipover/widgets/result_views.hpp"
 
-#include "tipover/widgets/report_models.hpp"
-#include "tipover/widgets/studio_document.hpp"
-
 #include <QBarCategoryAxis>
 #include <QBarSet>
 #include <QChart>
@@ -20,19 +17,19 @@
 #include <QStackedBarSeries>
 #include <QTableView>
 #include <QVBarModelMapper>
-#include <QValueAxis>
 #include <QVBoxLayout>
-
+#include <QValueAxis>
 #include <algorithm>
 #include <cmath>
+
+#include "tipover/widgets/report_models.hpp"
+#include "tipover/widgets/studio_document.hpp"
 
 namespace tipover::studio {
 
 namespace {
 
 QColor toQColor(const Color& c) { return QColor::fromRgbF(c[0], c[1], c[2], c[3]); }
-
-
 
 QString number(double value, int decimals) { return QString::number(value, 'f', decimals); }
 
@@ -53,11 +50,15 @@ QTableView* makeTable(QAbstractItemModel* model) {
 
 // ---- PolygonView ----
 
-PolygonView::PolygonView(StudioDocument* document, QWidget* parent) : QWidget(parent), document_(document) {
+PolygonView::PolygonView(StudioDocument* document, QWidget* parent)
+    : QWidget(parent), document_(document) {
   setMinimumSize(220, 200);
-  setToolTip(tr("The support polygon from above (front up, left to the left). Each axis shows its tip-over moment "
-                "TOM in N·m: negative is the margin, positive means tipping. Contacts show their normal force; "
-                "the dark disc is the COM's plumb-line foot, the magenta disc the zero moment point (ZMP)."));
+  setToolTip(tr(
+      "The support polygon from above (front up, left to the left). Each axis shows its tip-over "
+      "moment "
+      "TOM in N·m: negative is the margin, positive means tipping. Contacts show their normal "
+      "force; "
+      "the dark disc is the COM's plumb-line foot, the magenta disc the zero moment point (ZMP)."));
   connect(document_, &StudioDocument::evaluated, this, &PolygonView::refresh);
 }
 
@@ -127,7 +128,8 @@ void PolygonView::paintEvent(QPaintEvent*) {
   // Contacts with their normal forces.
   for (int i = 0; i < n; ++i) {
     const QPointF at = outline[i];
-    const double force = i < static_cast<int>(report.supportForces.size()) ? report.supportForces[i] : 0.0;
+    const double force =
+        i < static_cast<int>(report.supportForces.size()) ? report.supportForces[i] : 0.0;
     painter.setPen(QPen(QColor(30, 30, 35), 1.5));
     painter.setBrush(force < 0 ? toneColor(Tone::Bad) : QColor(60, 60, 70));
     painter.drawEllipse(at, 5, 5);
@@ -178,20 +180,23 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(view_, 1);
   layout->addWidget(table_);
-  for (int column = AxesModel::TomSafe; column <= AxesModel::TomPastTom1; ++column) table_->hideColumn(column);
+  for (int column = AxesModel::TomSafe; column <= AxesModel::TomPastTom1; ++column)
+    table_->hideColumn(column);
   // As tall as its rows: the chart takes the rest.
   table_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
   table_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
   table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 4);
   const auto fitRows = [this] {
     table_->setFixedHeight(table_->horizontalHeader()->sizeHint().height() +
-                           axes_->rowCount() * table_->verticalHeader()->defaultSectionSize() + 2 * table_->frameWidth());
+                           axes_->rowCount() * table_->verticalHeader()->defaultSectionSize() +
+                           2 * table_->frameWidth());
   };
   connect(axes_, &QAbstractItemModel::modelReset, this, fitRows);
   fitRows();
   view_->setRenderHint(QPainter::Antialiasing);
-  view_->setToolTip(tr("Tip-over moment about each axis of the support polygon, N·m. Negative is the margin; "
-                       "Algorithm 1 avoids between TOM_2 and TOM_1 (amber) and stops past TOM_1 (red)."));
+  view_->setToolTip(
+      tr("Tip-over moment about each axis of the support polygon, N·m. Negative is the margin; "
+         "Algorithm 1 avoids between TOM_2 and TOM_1 (amber) and stops past TOM_1 (red)."));
   auto* chart = new QChart;
   chart->setTitle(tr("Tip-over moment per axis (N·m)"));
   chart->setMargins(QMargins(4, 4, 4, 4));
@@ -298,7 +303,8 @@ CriteriaPanel::CriteriaPanel(StudioDocument* document, QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(table_);
-  table_->setToolTip(tr("The same loads judged by five criteria; each verdict is the sign of the core's number."));
+  table_->setToolTip(
+      tr("The same loads judged by five criteria; each verdict is the sign of the core's number."));
 }
 
 // ---- AvoidancePanel ----
@@ -321,7 +327,9 @@ AvoidancePanel::AvoidancePanel(StudioDocument* document, QWidget* parent)
   scheme_->addItem(tr("2: adjust the arm"), static_cast<int>(AvoidanceScheme::ArmAdjustment));
   scheme_->addItem(tr("3: arm, then platform"), static_cast<int>(AvoidanceScheme::ArmAndPlatform));
   scheme_->setCurrentIndex(2);
-  scheme_->setToolTip(tr("The paper's schemes (Section V.A): which of the arm and the platform the avoidance may move."));
+  scheme_->setToolTip(
+      tr("The paper's schemes (Section V.A): which of the arm and the platform the avoidance may "
+         "move."));
   period_->setRange(0.1, 100.0);
   period_->setDecimals(1);
   period_->setValue(1.0);
@@ -333,16 +341,22 @@ AvoidancePanel::AvoidancePanel(StudioDocument* document, QWidget* parent)
   form->addRow(tr("action"), action_);
   form->addRow(tr("reason"), reason_);
   reason_->setWordWrap(true);
-  status_->setToolTip(tr("Algorithm 1's status: safe below TOM_2, avoiding between TOM_2 and TOM_1, stop past TOM_1 or without traction."));
+  status_->setToolTip(
+      tr("Algorithm 1's status: safe below TOM_2, avoiding between TOM_2 and TOM_1, stop past "
+         "TOM_1 or without traction."));
   action_->setToolTip(tr("What the avoidance asks for this period."));
   layout->addLayout(form);
   layout->addWidget(table_);
-  table_->setToolTip(tr("Suggested joint-rate changes Δq̇ (Eq. 36), platform velocity change Δξ, and σ, √σ and TOM_max now and one period later with the suggestion followed."));
+  table_->setToolTip(
+      tr("Suggested joint-rate changes Δq̇ (Eq. 36), platform velocity change Δξ, and σ, √σ and "
+         "TOM_max now and one period later with the suggestion followed."));
   auto* buttons = new QHBoxLayout;
   auto* step = new QPushButton(tr("Apply one step"));
-  step->setToolTip(tr("Follow the suggestion for one control period: the arm (or the platform) moves once."));
-  autoAvoid_->setToolTip(tr("Simulate the avoidance from the edited state (the arm holds its joints, the platform "
-                            "keeps its velocity, the scheme and period above) and play it on the timeline."));
+  step->setToolTip(
+      tr("Follow the suggestion for one control period: the arm (or the platform) moves once."));
+  autoAvoid_->setToolTip(
+      tr("Simulate the avoidance from the edited state (the arm holds its joints, the platform "
+         "keeps its velocity, the scheme and period above) and play it on the timeline."));
   duration_->setRange(0.1, 60.0);
   duration_->setDecimals(1);
   duration_->setValue(2.0);

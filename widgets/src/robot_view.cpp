@@ -1,15 +1,14 @@
 #include "tipover/widgets/robot_view.hpp"
 
-#include "tipover/render/scene_renderer.hpp"
-#include "tipover/widgets/studio_document.hpp"
-
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QPainter>
 #include <QWheelEvent>
-
 #include <limits>
+
+#include "tipover/render/scene_renderer.hpp"
+#include "tipover/widgets/studio_document.hpp"
 
 namespace tipover::studio {
 
@@ -43,9 +42,10 @@ RobotView::RobotView(StudioDocument* document, QWidget* parent)
     : QOpenGLWidget(parent), document_(document), overlay_(new LabelOverlay(this)) {
   setMinimumSize(320, 240);
   setFocusPolicy(Qt::StrongFocus);
-  setToolTip(tr("The robot on its ground. Drag to orbit, right-drag to pan, wheel to zoom; "
-                "drag an arm link to turn its joint. Support-polygon axes are coloured by their "
-                "tip-over moment: green below TOM_2, amber between TOM_2 and TOM_1, red past TOM_1."));
+  setToolTip(
+      tr("The robot on its ground. Drag to orbit, right-drag to pan, wheel to zoom; "
+         "drag an arm link to turn its joint. Support-polygon axes are coloured by their "
+         "tip-over moment: green below TOM_2, amber between TOM_2 and TOM_1, red past TOM_1."));
   connect(document_, &StudioDocument::evaluated, this, qOverload<>(&QWidget::update));
   connect(document_, &StudioDocument::robotChanged, this, &RobotView::onRobotChanged);
 }
@@ -64,8 +64,9 @@ void RobotView::onRobotChanged() {
   // Meshes are indexed per robot: the renderer starts afresh, then frames the new robot.
   if (renderer_ && context() != nullptr) {
     makeCurrent();
-    renderer_ = std::make_unique<SceneRenderer>(
-        [ctx = context()](const char* name) { return reinterpret_cast<void*>(ctx->getProcAddress(name)); });
+    renderer_ = std::make_unique<SceneRenderer>([ctx = context()](const char* name) {
+      return reinterpret_cast<void*>(ctx->getProcAddress(name));
+    });
     doneCurrent();
   }
   showPreset(Camera::Preset::Perspective);
@@ -74,8 +75,9 @@ void RobotView::onRobotChanged() {
 void RobotView::initializeGL() {
   connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &RobotView::releaseRenderer);
   try {
-    renderer_ = std::make_unique<SceneRenderer>(
-        [ctx = context()](const char* name) { return reinterpret_cast<void*>(ctx->getProcAddress(name)); });
+    renderer_ = std::make_unique<SceneRenderer>([ctx = context()](const char* name) {
+      return reinterpret_cast<void*>(ctx->getProcAddress(name));
+    });
   } catch (const std::exception& error) {
     rendererProblem_ = QString::fromStdString(error.what());
   }
@@ -99,12 +101,14 @@ void RobotView::paintGL() {
     QPainter painter(this);
     painter.fillRect(rect(), QColor(236, 239, 243));
     painter.drawText(rect(), Qt::AlignCenter,
-                     rendererProblem_.isEmpty() ? tr("No robot open") : tr("3D view unavailable: %1").arg(rendererProblem_));
+                     rendererProblem_.isEmpty()
+                         ? tr("No robot open")
+                         : tr("3D view unavailable: %1").arg(rendererProblem_));
     return;
   }
   const qreal ratio = devicePixelRatioF();
-  renderer_->render(document_->scene(), document_->meshes(), camera_, static_cast<int>(width() * ratio),
-                    static_cast<int>(height() * ratio));
+  renderer_->render(document_->scene(), document_->meshes(), camera_,
+                    static_cast<int>(width() * ratio), static_cast<int>(height() * ratio));
   overlay_->update();
   lastFrameMilliseconds_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
   emit frameRendered(lastFrameMilliseconds_);
@@ -135,11 +139,13 @@ void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
   font.setBold(false);
   painter.setFont(font);
   painter.setPen(QColor(40, 40, 48));
-  painter.drawText(QRect(QPoint(0, 0), size).adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignBottom,
-                   tr("● COM + plumb line   ● ZMP (magenta)   axes: green < TOM_2 ≤ amber ≤ TOM_1 < red"));
+  painter.drawText(
+      QRect(QPoint(0, 0), size).adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignBottom,
+      tr("● COM + plumb line   ● ZMP (magenta)   axes: green < TOM_2 ≤ amber ≤ TOM_1 < red"));
   if (const Playback* playback = document_->playback()) {
     // Which scenario and which instant the picture is.
-    const QString text = tr("%1   t = %2 s").arg(playback->source.title()).arg(playback->time(), 0, 'f', 3);
+    const QString text =
+        tr("%1   t = %2 s").arg(playback->source.title()).arg(playback->time(), 0, 'f', 3);
     font.setBold(true);
     painter.setFont(font);
     QRectF box = painter.fontMetrics().boundingRect(text);
@@ -193,7 +199,8 @@ void RobotView::mouseMoveEvent(QMouseEvent* event) {
   const QPoint delta = position - lastMouse_;
   lastMouse_ = position;
   if (draggedJoint_ >= 0 && (event->buttons() & Qt::LeftButton)) {
-    document_->setJointPosition(draggedJoint_, document_->state().q[draggedJoint_] + kJointDragRadiansPerPixel * delta.x());
+    document_->setJointPosition(
+        draggedJoint_, document_->state().q[draggedJoint_] + kJointDragRadiansPerPixel * delta.x());
   } else if (event->buttons() & Qt::LeftButton) {
     camera_.orbit(static_cast<float>(delta.x()), static_cast<float>(delta.y()));
     update();

@@ -1,11 +1,5 @@
 #include "tipover/widgets/sigma_history.hpp"
 
-#include "tipover/core/simulate.hpp"
-#include "tipover/io/csv.hpp"
-#include "tipover/widgets/playback.hpp"
-#include "tipover/widgets/report_models.hpp"
-#include "tipover/widgets/studio_document.hpp"
-
 #include <QChart>
 #include <QChartView>
 #include <QDoubleSpinBox>
@@ -13,12 +7,17 @@
 #include <QLabel>
 #include <QLineSeries>
 #include <QPushButton>
-#include <QValueAxis>
 #include <QVBoxLayout>
-
+#include <QValueAxis>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "tipover/core/simulate.hpp"
+#include "tipover/io/csv.hpp"
+#include "tipover/widgets/playback.hpp"
+#include "tipover/widgets/report_models.hpp"
+#include "tipover/widgets/studio_document.hpp"
 
 namespace tipover::studio {
 
@@ -68,17 +67,24 @@ double HistoryModel::value(int row, int column) const {
   if (simulation_ != nullptr) {
     const auto k = static_cast<std::size_t>(row);
     switch (column) {
-      case Time: return simulation_->time[k];
-      case SqrtSigma: return simulation_->sqrtSigma[k];
-      case TomMax: return simulation_->tomMax[k];
-      default: return simulation_->tom(column - FirstTom, row);
+      case Time:
+        return simulation_->time[k];
+      case SqrtSigma:
+        return simulation_->sqrtSigma[k];
+      case TomMax:
+        return simulation_->tomMax[k];
+      default:
+        return simulation_->tom(column - FirstTom, row);
     }
   }
   const HistorySample& s = live_[static_cast<std::size_t>(row)];
   switch (column) {
-    case Time: return s.time;
-    case SqrtSigma: return s.sqrtSigma;
-    case TomMax: return s.tomMax;
+    case Time:
+      return s.time;
+    case SqrtSigma:
+      return s.sqrtSigma;
+    case TomMax:
+      return s.tomMax;
     default: {
       const auto axis = static_cast<std::size_t>(column - FirstTom);
       return axis < s.tom.size() ? s.tom[axis] : std::numeric_limits<double>::quiet_NaN();
@@ -91,7 +97,9 @@ int HistoryModel::rowCount(const QModelIndex& parent) const {
   return simulation_ != nullptr ? simulationRows_ : static_cast<int>(live_.size());
 }
 
-int HistoryModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : FirstTom + axes_; }
+int HistoryModel::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : FirstTom + axes_;
+}
 
 QVariant HistoryModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() >= rowCount()) return {};
@@ -149,8 +157,9 @@ SigmaHistory::SigmaHistory(StudioDocument* document, QWidget* parent)
   view_->setChart(chart);
   view_->setRenderHint(QPainter::Antialiasing);
   view_->setMinimumSize(300, 200);
-  view_->setToolTip(tr("√σ, the TOM transfer away from the balanced configuration (Eq. 35), and the largest "
-                       "tip-over moment TOM_max, sampled at every change while you drag or a scenario plays."));
+  view_->setToolTip(
+      tr("√σ, the TOM transfer away from the balanced configuration (Eq. 35), and the largest "
+         "tip-over moment TOM_max, sampled at every change while you drag or a scenario plays."));
   layout->addWidget(view_);
 
   auto* controls = new QHBoxLayout;
@@ -201,7 +210,8 @@ void SigmaHistory::onEvaluated() {
     timeAxisEnd_ = playback->duration();
   } else if (!paused_ && document_->hasRobot()) {
     const Report& report = document_->report();
-    model_->append({static_cast<double>(clock_.nsecsElapsed()) / 1e9, std::sqrt(report.sigma), report.tomMax, report.tom});
+    model_->append({static_cast<double>(clock_.nsecsElapsed()) / 1e9, std::sqrt(report.sigma),
+                    report.tomMax, report.tom});
   } else {
     return;
   }
@@ -244,12 +254,15 @@ QString SigmaHistory::csv() const {
   // Time, √σ, TOM_max and the axes' TOM, as the history model holds them (NaN: an axis the
   // robot of that instant did not have, written as an empty field).
   const int axes = model_->columnCount() - HistoryModel::FirstTom;
-  std::vector<CsvColumn> columns{{"time_s", {}, {}}, {"sqrt_sigma_Nm", {}, {}}, {"tom_max_Nm", {}, {}}};
-  for (int i = 0; i < axes; ++i) columns.push_back({"tom_axis_" + std::to_string(i + 1) + "_Nm", {}, {}});
+  std::vector<CsvColumn> columns{
+      {"time_s", {}, {}}, {"sqrt_sigma_Nm", {}, {}}, {"tom_max_Nm", {}, {}}};
+  for (int i = 0; i < axes; ++i)
+    columns.push_back({"tom_axis_" + std::to_string(i + 1) + "_Nm", {}, {}});
   for (int row = 0; row < model_->rowCount(); ++row) {
     columns[0].numbers.push_back(model_->value(row, HistoryModel::Time));
     for (int column = HistoryModel::SqrtSigma; column < model_->columnCount(); ++column)
-      columns[static_cast<std::size_t>(1 + column - HistoryModel::SqrtSigma)].numbers.push_back(model_->value(row, column));
+      columns[static_cast<std::size_t>(1 + column - HistoryModel::SqrtSigma)].numbers.push_back(
+          model_->value(row, column));
   }
   return QString::fromStdString(csvText(columns));
 }

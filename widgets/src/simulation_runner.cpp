@@ -1,7 +1,6 @@
 #include "tipover/widgets/simulation_runner.hpp"
 
 #include <QElapsedTimer>
-
 #include <algorithm>
 #include <exception>
 
@@ -40,7 +39,8 @@ class SimulationWorker : public QObject {
   void failed(quint64 id, const QString& problem);
 };
 
-SimulationRunner::SimulationRunner(QObject* parent) : QObject(parent), worker_(new SimulationWorker) {
+SimulationRunner::SimulationRunner(QObject* parent)
+    : QObject(parent), worker_(new SimulationWorker) {
   thread_.setObjectName("tipover simulation");
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
@@ -63,7 +63,10 @@ void SimulationRunner::start(const Model& model, const Scenario& scenario) {
   // The worker's own copies: the document may change or drop its model while the run goes on.
   auto job = std::make_shared<std::pair<Model, Scenario>>(model, scenario);
   QMetaObject::invokeMethod(
-      worker_, [worker = worker_, id = current_, job, control = control_] { worker->run(id, job->first, job->second, *control); },
+      worker_,
+      [worker = worker_, id = current_, job, control = control_] {
+        worker->run(id, job->first, job->second, *control);
+      },
       Qt::QueuedConnection);
 }
 
@@ -77,7 +80,8 @@ void SimulationRunner::onProgressed(quint64 run, double fraction) {
   if (run == current_) emit progressed(fraction);
 }
 
-void SimulationRunner::onFinished(quint64 run, std::shared_ptr<Simulation> simulation, double milliseconds) {
+void SimulationRunner::onFinished(quint64 run, std::shared_ptr<Simulation> simulation,
+                                  double milliseconds) {
   if (run != current_) return;  // cancelled or superseded
   current_ = 0;
   control_.reset();

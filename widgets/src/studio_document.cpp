@@ -1,14 +1,13 @@
 #include "tipover/widgets/studio_document.hpp"
 
-#include "tipover/app/robot.hpp"
-#include "tipover/io/json_io.hpp"
-#include "tipover/core/paper_cases.hpp"
-#include "tipover/core/simulate.hpp"
-
 #include <QElapsedTimer>
-
 #include <algorithm>
 #include <filesystem>
+
+#include "tipover/app/robot.hpp"
+#include "tipover/core/paper_cases.hpp"
+#include "tipover/core/simulate.hpp"
+#include "tipover/io/json_io.hpp"
 
 namespace tipover::studio {
 
@@ -28,16 +27,19 @@ State initialStateFor(const LoadedRobot& robot, QStringList& problems) {
 }  // namespace
 
 bool sameState(const State& a, const State& b) {
-  return a.q == b.q && a.qd == b.qd && a.qdd == b.qdd && a.platform.velocity == b.platform.velocity &&
-         a.platform.acceleration == b.platform.acceleration && a.slope == b.slope && a.heading == b.heading &&
-         a.payload.mass == b.payload.mass && a.payload.com == b.payload.com && a.toolWrench == b.toolWrench;
+  return a.q == b.q && a.qd == b.qd && a.qdd == b.qdd &&
+         a.platform.velocity == b.platform.velocity &&
+         a.platform.acceleration == b.platform.acceleration && a.slope == b.slope &&
+         a.heading == b.heading && a.payload.mass == b.payload.mass &&
+         a.payload.com == b.payload.com && a.toolWrench == b.toolWrench;
 }
 
 std::string StudioDocument::scenarioWhere(const ScenarioSource& source) const {
   return source.file.isEmpty() ? robot_->urdfPath : source.file.toStdString();
 }
 
-StudioDocument::StudioDocument(QObject* parent) : QObject(parent), runner_(new SimulationRunner(this)) {
+StudioDocument::StudioDocument(QObject* parent)
+    : QObject(parent), runner_(new SimulationRunner(this)) {
   connect(runner_, &SimulationRunner::progressed, this, &StudioDocument::simulationProgressed);
   connect(runner_, &SimulationRunner::finished, this, &StudioDocument::showSimulation);
   connect(runner_, &SimulationRunner::failed, this, [this](const QString& problem) {
@@ -107,8 +109,10 @@ void StudioDocument::setModified(bool modified) {
 void StudioDocument::changeState(const State& state) {
   if (!robot_) return;
   // An edit while a scenario plays goes on live from the instant shown.
-  if (playback_) endPlayback();
-  else if (sameState(state, state_)) return;
+  if (playback_)
+    endPlayback();
+  else if (sameState(state, state_))
+    return;
   state_ = state;
   reevaluate();
   setModified(true);
@@ -196,7 +200,8 @@ void StudioDocument::setSceneOptions(const SceneOptions& options) {
 void StudioDocument::applySuggestion() {
   if (!robot_) return;
   const Suggestion& suggestion = avoidance_.suggestion;
-  if (suggestion.action == AvoidanceAction::Continue || suggestion.action == AvoidanceAction::Stop) return;
+  if (suggestion.action == AvoidanceAction::Continue || suggestion.action == AvoidanceAction::Stop)
+    return;
   advanceState(model(), parameters(), state_, suggestion, next_);
   // The task's rates and accelerations stay what the user set; q, ξ and φ_m move.
   next_.qd = state_.qd;
@@ -205,7 +210,8 @@ void StudioDocument::applySuggestion() {
   changeState(next_);
 }
 
-std::optional<QString> StudioDocument::openRobotNamedBy(const ScenarioRobot& named, const std::string& file) {
+std::optional<QString> StudioDocument::openRobotNamedBy(const ScenarioRobot& named,
+                                                        const std::string& file) {
   if (named.model.empty()) return std::nullopt;
   LoadOptions options;
   try {
@@ -214,7 +220,8 @@ std::optional<QString> StudioDocument::openRobotNamedBy(const ScenarioRobot& nam
     return QString::fromStdString(error.what());
   }
   std::error_code ignored;
-  if (std::filesystem::equivalent(options.urdfPath, loadOptions_.urdfPath, ignored)) return std::nullopt;
+  if (std::filesystem::equivalent(options.urdfPath, loadOptions_.urdfPath, ignored))
+    return std::nullopt;
   return open(options);
 }
 
@@ -224,10 +231,11 @@ std::optional<QString> StudioDocument::runScenario(const ScenarioSource& source,
   pending->source = source;
   try {
     if (source.isAutoAvoid()) {
-      pending->scenario = avoidanceScenario(robot_->model, parameters_, editedState(), source.autoAvoidSeconds);
-    } else if (source.isPaperCase()) {
       pending->scenario =
-          paperCase(robot_->model, robot_->parameters, source.paperCase, source.scheme, source.lambda);
+          avoidanceScenario(robot_->model, parameters_, editedState(), source.autoAvoidSeconds);
+    } else if (source.isPaperCase()) {
+      pending->scenario = paperCase(robot_->model, robot_->parameters, source.paperCase,
+                                    source.scheme, source.lambda);
     } else {
       const std::string file = source.file.toStdString();
       const std::string text = readInputFile(file);

@@ -1,7 +1,5 @@
 #include "tipover/widgets/timeline.hpp"
 
-#include "tipover/widgets/studio_document.hpp"
-
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
@@ -13,8 +11,9 @@
 #include <QStyle>
 #include <QToolButton>
 #include <QVBoxLayout>
-
 #include <array>
+
+#include "tipover/widgets/studio_document.hpp"
 
 namespace tipover::studio {
 
@@ -73,8 +72,9 @@ TimelinePanel::TimelinePanel(StudioDocument* document, QWidget* parent)
   for (double factor : kSpeeds) speed_->addItem(QString("%1×").arg(factor), factor);
   speed_->setCurrentIndex(kRealTimeSpeedIndex);
   speed_->setToolTip(tr("Playback speed: simulated seconds per second of wall-clock time."));
-  live_->setToolTip(tr("Stop showing the scenario and go on editing the state you had before it. "
-                       "Editing any value while a scenario is shown also goes live, from the instant shown."));
+  live_->setToolTip(
+      tr("Stop showing the scenario and go on editing the state you had before it. "
+         "Editing any value while a scenario is shown also goes live, from the instant shown."));
   transport->addWidget(back_);
   transport->addWidget(play_);
   transport->addWidget(forward_);
@@ -86,7 +86,8 @@ TimelinePanel::TimelinePanel(StudioDocument* document, QWidget* parent)
 
   frames_.setInterval(kFrameIntervalMs);
   connect(&frames_, &QTimer::timeout, this, &TimelinePanel::advance);
-  connect(case_, &QComboBox::currentIndexChanged, this, [this] { lambda_->setEnabled(case_->currentData().toInt() == 1); });
+  connect(case_, &QComboBox::currentIndexChanged, this,
+          [this] { lambda_->setEnabled(case_->currentData().toInt() == 1); });
   connect(run, &QPushButton::clicked, this, [this] { emit runRequested(selectedPaperCase()); });
   connect(open, &QPushButton::clicked, this, &TimelinePanel::openFileRequested);
   connect(play_, &QToolButton::clicked, this, [this] { isPlaying() ? pause() : play(); });
@@ -109,7 +110,8 @@ void TimelinePanel::fillCaseChoices() {
   case_->addItem(tr("case 2: 5° slope, tool on a circle"), 2);
   case_->addItem(tr("case 3: v_x = 0.1 m/s, arm at q0"), 3);
   case_->addItem(tr("case 4: as case 3 (the paper's scheme 3 run)"), 4);
-  case_->setToolTip(tr("The simulations of the paper's Section V.A: 2 s at the 1 ms planning cycle."));
+  case_->setToolTip(
+      tr("The simulations of the paper's Section V.A: 2 s at the 1 ms planning cycle."));
   scheme_->addItem(tr("scheme 1: no avoidance"), 1);
   scheme_->addItem(tr("scheme 2: arm adjustment (Eq. 36)"), 2);
   scheme_->addItem(tr("scheme 3: arm, then platform (Algorithm 1)"), 3);
@@ -147,7 +149,8 @@ void TimelinePanel::setSpeed(double factor) {
 void TimelinePanel::play() {
   const Playback* playback = document_->playback();
   if (!playback) return;
-  if (playback->sample == playback->samples() - 1) document_->showScenarioSample(0);  // replay from the start
+  if (playback->sample == playback->samples() - 1)
+    document_->showScenarioSample(0);  // replay from the start
   playedFrom_ = playback->time();
   clock_.start();
   frames_.start();
@@ -173,7 +176,8 @@ void TimelinePanel::advance() {
 
 void TimelinePanel::stepBy(int samples) {
   pause();
-  if (const Playback* playback = document_->playback()) document_->showScenarioSample(playback->sample + samples);
+  if (const Playback* playback = document_->playback())
+    document_->showScenarioSample(playback->sample + samples);
 }
 
 void TimelinePanel::seek(int sample) {
@@ -186,7 +190,8 @@ void TimelinePanel::seek(int sample) {
 void TimelinePanel::onScenarioChanged() {
   const Playback* playback = document_->playback();
   if (!playback) pause();
-  for (QWidget* control : std::initializer_list<QWidget*>{back_, play_, forward_, slider_, speed_, live_}) {
+  for (QWidget* control :
+       std::initializer_list<QWidget*>{back_, play_, forward_, slider_, speed_, live_}) {
     control->setEnabled(playback != nullptr);
   }
   if (playback) {
@@ -213,11 +218,15 @@ void TimelinePanel::showInstant() {
   }
   const QSignalBlocker blocker(slider_);
   slider_->setValue(playback->sample);
-  time_->setText(tr("t = %1 s / %2 s").arg(playback->time(), 0, 'f', 3).arg(playback->duration(), 0, 'f', 3));
+  time_->setText(
+      tr("t = %1 s / %2 s").arg(playback->time(), 0, 'f', 3).arg(playback->duration(), 0, 'f', 3));
 }
 
 SimulationProgress::SimulationProgress(StudioDocument* document, QWidget* parent)
-    : QWidget(parent), title_(new QLabel), bar_(new QProgressBar), cancel_(new QPushButton(tr("Cancel"))) {
+    : QWidget(parent),
+      title_(new QLabel),
+      bar_(new QProgressBar),
+      cancel_(new QPushButton(tr("Cancel"))) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(title_);
@@ -231,8 +240,9 @@ SimulationProgress::SimulationProgress(StudioDocument* document, QWidget* parent
   hide();
   connect(cancel_, &QPushButton::clicked, document, &StudioDocument::cancelSimulation);
   connect(document, &StudioDocument::simulationStarted, this, &SimulationProgress::onStarted);
-  connect(document, &StudioDocument::simulationProgressed, this,
-          [this](double fraction) { bar_->setValue(static_cast<int>(std::lround(fraction * 1000))); });
+  connect(document, &StudioDocument::simulationProgressed, this, [this](double fraction) {
+    bar_->setValue(static_cast<int>(std::lround(fraction * 1000)));
+  });
   for (auto done : {&StudioDocument::simulationFinished, &StudioDocument::simulationCancelled}) {
     connect(document, done, this, &QWidget::hide);
   }

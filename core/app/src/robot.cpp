@@ -80,8 +80,11 @@ std::string resolveModel(const std::string& model, const std::string& file,
   if (std::filesystem::exists(model, ignored)) return model;
   std::string builtin = builtinModelUrdf(model);
   if (!builtin.empty()) return builtin;
-  if (file.empty()) throw ModelError(ErrorKind::UnknownName, model, key, "no such file, and no built-in model of that name");
-  throw ModelError(ErrorKind::UnknownName, file, key, "'" + model + "': no such file, and no built-in model of that name");
+  if (file.empty())
+    throw ModelError(ErrorKind::UnknownName, model, key,
+                     "no such file, and no built-in model of that name");
+  throw ModelError(ErrorKind::UnknownName, file, key,
+                   "'" + model + "': no such file, and no built-in model of that name");
 }
 
 LoadOptions loadOptionsFor(const RobotRequest& request) {

@@ -10,9 +10,12 @@ VerdictLevel level(bool good) { return good ? VerdictLevel::Good : VerdictLevel:
 
 VerdictLevel statusLevel(TipOverStatus status) {
   switch (status) {
-    case TipOverStatus::Safe: return VerdictLevel::Good;
-    case TipOverStatus::Avoiding: return VerdictLevel::Caution;
-    case TipOverStatus::Stop: return VerdictLevel::Bad;
+    case TipOverStatus::Safe:
+      return VerdictLevel::Good;
+    case TipOverStatus::Avoiding:
+      return VerdictLevel::Caution;
+    case TipOverStatus::Stop:
+      return VerdictLevel::Bad;
   }
   return VerdictLevel::Bad;
 }
@@ -40,8 +43,8 @@ std::vector<CriterionVerdict> criteriaVerdicts(const Model& model, const Report&
   verdicts.push_back({"support_forces",
                       lifting == 0 ? "all loaded" : std::to_string(lifting) + " lift(s)",
                       level(lifting == 0)});
-  verdicts.push_back({"traction", report.tractionOk ? "enough grip" : "lacking: stop",
-                      level(report.tractionOk)});
+  verdicts.push_back(
+      {"traction", report.tractionOk ? "enough grip" : "lacking: stop", level(report.tractionOk)});
   return verdicts;
 }
 

@@ -38,8 +38,10 @@ std::string csvText(const std::vector<CsvColumn>& columns) {
     for (std::size_t c = 0; c < columns.size(); ++c) {
       if (c > 0) csv += ',';
       const CsvColumn& column = columns[c];
-      if (!column.text.empty()) csv += column.text[r];
-      else if (!std::isnan(column.numbers[r])) csv += shortestNumber(column.numbers[r]);
+      if (!column.text.empty())
+        csv += column.text[r];
+      else if (!std::isnan(column.numbers[r]))
+        csv += shortestNumber(column.numbers[r]);
     }
     csv += '\n';
   }

@@ -68,7 +68,8 @@ class TemporaryFile {
  private:
   [[noreturn]] void fail(const std::string& what) const {
     const int error = errno;
-    throw InputError(ErrorKind::Unreadable, target_, "", what + ": " + (error != 0 ? std::strerror(error) : "unknown error"));
+    throw InputError(ErrorKind::Unreadable, target_, "",
+                     what + ": " + (error != 0 ? std::strerror(error) : "unknown error"));
   }
 
   std::string target_;

@@ -1,4 +1,3 @@
-#include "tipover/core/geometry.hpp"
 #include "tipover/io/margins_json.hpp"
 
 #include <cmath>
@@ -7,10 +6,10 @@
 #include <string>
 
 #include "readable_json.hpp"
+#include "tipover/core/geometry.hpp"
 
 namespace tipover {
 namespace {
-
 
 // How one quantity is named in a reason, and the unit and scale of its numbers.
 struct Quantity {

@@ -10,7 +10,6 @@ namespace tipover {
 
 namespace {
 
-
 template <typename Derived>
 Json array(const Eigen::MatrixBase<Derived>& vector) {
   Json result = Json::array();
@@ -160,7 +159,8 @@ std::string modelJson(const LoadedRobot& robot, const std::string& initialState)
       {"arm_root_link", model.armRootLink()},
       {"joints", joints},
       {"tool_link", model.toolLink()},
-      {"frame_M", pose(model.platformToM().translation, rollPitchYaw(model.platformToM().rotation))},
+      {"frame_M",
+       pose(model.platformToM().translation, rollPitchYaw(model.platformToM().rotation))},
       {"frame_R", pose(model.originR(), Vec3::Zero())},  // R is parallel to M (Eq. 1)
       {"drive", toString(model.drive())},
       {"wheels", wheels},
@@ -175,10 +175,14 @@ std::string modelJson(const LoadedRobot& robot, const std::string& initialState)
 
 const char* toString(VerdictLevel level) {
   switch (level) {
-    case VerdictLevel::Good: return "good";
-    case VerdictLevel::Caution: return "caution";
-    case VerdictLevel::Bad: return "bad";
-    case VerdictLevel::Undefined: return "undefined";
+    case VerdictLevel::Good:
+      return "good";
+    case VerdictLevel::Caution:
+      return "caution";
+    case VerdictLevel::Bad:
+      return "bad";
+    case VerdictLevel::Undefined:
+      return "undefined";
   }
   return "undefined";
 }
@@ -220,7 +224,8 @@ std::string reportJson(const Model& model, const Report& report,
   if (!verdicts.empty()) {
     Json list = Json::array();
     for (const CriterionVerdict& v : verdicts) {
-      list.push_back({{"criterion", v.criterion}, {"verdict", v.verdict}, {"level", toString(v.level)}});
+      list.push_back(
+          {{"criterion", v.criterion}, {"verdict", v.verdict}, {"level", toString(v.level)}});
     }
     result["verdicts"] = list;
   }

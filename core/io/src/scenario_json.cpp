@@ -1,7 +1,6 @@
 #include "tipover/io/scenario_json.hpp"
 
-#include "strict_json.hpp"
-#include "tipover/core/geometry.hpp"
+#include <unistd.h>
 
 #include <cerrno>
 #include <charconv>
@@ -17,7 +16,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include <unistd.h>
+#include "strict_json.hpp"
+#include "tipover/core/geometry.hpp"
 
 namespace tipover {
 namespace {
@@ -79,8 +79,10 @@ class ScenarioReader : strict_json::Reader {
     for (int i = 0; i < model_.jointCount(); ++i)
       if (model_.joints()[static_cast<std::size_t>(i)].name == name) return i;
     std::string joints;
-    for (const ArmJoint& joint : model_.joints()) joints += (joints.empty() ? "" : ", ") + joint.name;
-    fail(ErrorKind::UnknownName, key + "." + name, "no arm joint of that name (the arm's joints: " + joints + ")");
+    for (const ArmJoint& joint : model_.joints())
+      joints += (joints.empty() ? "" : ", ") + joint.name;
+    fail(ErrorKind::UnknownName, key + "." + name,
+         "no arm joint of that name (the arm's joints: " + joints + ")");
   }
 
   // One value per joint: an array in the model's joint order, or an object keyed by joint
@@ -90,7 +92,8 @@ class ScenarioReader : strict_json::Reader {
       for (const auto& [name, entry] : value.items())
         values[jointIndex(name, key)] = number(entry, key + "." + name);
     } else {
-      values = numbers(value, key, static_cast<std::size_t>(model_.jointCount()), "one per arm joint");
+      values =
+          numbers(value, key, static_cast<std::size_t>(model_.jointCount()), "one per arm joint");
     }
   }
 
@@ -99,26 +102,32 @@ class ScenarioReader : strict_json::Reader {
     const Json* initial = find(root, "initial");
     if (initial == nullptr) return state;
     requireObject(*initial, "initial");
-    rejectUnknownKeys(*initial, "initial.", {"q", "slope_deg", "heading_deg", "payload", "tool_wrench"});
+    rejectUnknownKeys(*initial, "initial.",
+                      {"q", "slope_deg", "heading_deg", "payload", "tool_wrench"});
     if (const Json* q = find(*initial, "q")) {
       state.q.setZero();
       perJoint(*q, "initial.q", state.q);
     }
-    if (const Json* v = find(*initial, "slope_deg")) state.slope = radians(number(*v, "initial.slope_deg"));
+    if (const Json* v = find(*initial, "slope_deg"))
+      state.slope = radians(number(*v, "initial.slope_deg"));
     if (const Json* v = find(*initial, "heading_deg"))
       state.heading = radians(number(*v, "initial.heading_deg"));
     if (const Json* payload = find(*initial, "payload")) {
       requireObject(*payload, "initial.payload");
       rejectUnknownKeys(*payload, "initial.payload.", {"mass", "com"});
-      if (const Json* v = find(*payload, "mass")) state.payload.mass = number(*v, "initial.payload.mass");
-      if (const Json* v = find(*payload, "com")) state.payload.com = vec3(*v, "initial.payload.com");
+      if (const Json* v = find(*payload, "mass"))
+        state.payload.mass = number(*v, "initial.payload.mass");
+      if (const Json* v = find(*payload, "com"))
+        state.payload.com = vec3(*v, "initial.payload.com");
     }
-    if (const Json* v = find(*initial, "tool_wrench")) state.toolWrench = numbers(*v, "initial.tool_wrench", 6);
+    if (const Json* v = find(*initial, "tool_wrench"))
+      state.toolWrench = numbers(*v, "initial.tool_wrench", 6);
     return state;
   }
 
   PlatformProfile platform(const Json& value) const {
-    if (!value.is_array()) fail(ErrorKind::WrongType, "platform", "expected an array of pieces, got " + describe(value));
+    if (!value.is_array())
+      fail(ErrorKind::WrongType, "platform", "expected an array of pieces, got " + describe(value));
     PlatformProfile profile;
     for (std::size_t s = 0; s < value.size(); ++s) {
       const std::string key = "platform[" + std::to_string(s) + "]";
@@ -128,7 +137,8 @@ class ScenarioReader : strict_json::Reader {
       VelocitySegment segment;
       if (const Json* v = find(piece, "start")) segment.start = number(*v, key + ".start");
       if (const Json* v = find(piece, "velocity")) segment.velocity = vec3(*v, key + ".velocity");
-      if (const Json* v = find(piece, "acceleration")) segment.acceleration = vec3(*v, key + ".acceleration");
+      if (const Json* v = find(piece, "acceleration"))
+        segment.acceleration = vec3(*v, key + ".acceleration");
       profile.segments.push_back(segment);
     }
     return profile;
@@ -137,7 +147,9 @@ class ScenarioReader : strict_json::Reader {
   ArmTask arm(const Json& value, const Eigen::VectorXd& initialQ) const {
     requireObject(value, "arm");
     const Json* type = find(value, "type");
-    if (type == nullptr) fail(ErrorKind::MissingKey, "arm.type", "missing (one of: hold, joint_trajectory, tool_path)");
+    if (type == nullptr)
+      fail(ErrorKind::MissingKey, "arm.type",
+           "missing (one of: hold, joint_trajectory, tool_path)");
     const std::string kind = string(*type, "arm.type");
     ArmTask task;
     if (kind == "hold") {
@@ -150,12 +162,14 @@ class ScenarioReader : strict_json::Reader {
         if (interpolation == "smooth") {
           task.interpolation = JointInterpolation::Smooth;
         } else if (interpolation != "linear") {
-          fail(ErrorKind::OutOfRange, "arm.interpolation", "'" + interpolation + "' is not one of: linear, smooth");
+          fail(ErrorKind::OutOfRange, "arm.interpolation",
+               "'" + interpolation + "' is not one of: linear, smooth");
         }
       }
       const Json* waypoints = find(value, "waypoints");
       if (waypoints == nullptr || !waypoints->is_array())
-        fail(ErrorKind::WrongType, "arm.waypoints", "expected an array of {\"time\": s, \"q\": ...}");
+        fail(ErrorKind::WrongType, "arm.waypoints",
+             "expected an array of {\"time\": s, \"q\": ...}");
       Eigen::VectorXd previous = initialQ;
       for (std::size_t w = 0; w < waypoints->size(); ++w) {
         const std::string key = "arm.waypoints[" + std::to_string(w) + "]";
@@ -174,8 +188,9 @@ class ScenarioReader : strict_json::Reader {
         task.waypoints.push_back(waypoint);
       }
     } else if (kind == "tool_path") {
-      rejectUnknownKeys(value, "arm.", {"type", "center", "amplitude", "angular_frequency", "phase",
-                                        "start_at_tool", "gain", "damping"});
+      rejectUnknownKeys(value, "arm.",
+                        {"type", "center", "amplitude", "angular_frequency", "phase",
+                         "start_at_tool", "gain", "damping"});
       task.kind = ArmTaskKind::ToolPath;
       ToolPath& path = task.toolPath;
       if (const Json* v = find(value, "center")) path.center = vec3(*v, "arm.center");
@@ -184,21 +199,26 @@ class ScenarioReader : strict_json::Reader {
         path.angularFrequency = vec3(*v, "arm.angular_frequency");
       if (const Json* v = find(value, "phase")) path.phase = vec3(*v, "arm.phase");
       if (const Json* v = find(value, "start_at_tool")) {
-        if (!v->is_boolean()) fail(ErrorKind::WrongType, "arm.start_at_tool", "expected true or false, got " + describe(*v));
+        if (!v->is_boolean())
+          fail(ErrorKind::WrongType, "arm.start_at_tool",
+               "expected true or false, got " + describe(*v));
         path.startAtTool = v->get<bool>();
       }
       if (const Json* v = find(value, "gain")) task.inverseKinematics.gain = number(*v, "arm.gain");
-      if (const Json* v = find(value, "damping")) task.inverseKinematics.damping = number(*v, "arm.damping");
+      if (const Json* v = find(value, "damping"))
+        task.inverseKinematics.damping = number(*v, "arm.damping");
     } else {
-      fail(ErrorKind::OutOfRange, "arm.type", "'" + kind + "' is not one of: hold, joint_trajectory, tool_path");
+      fail(ErrorKind::OutOfRange, "arm.type",
+           "'" + kind + "' is not one of: hold, joint_trajectory, tool_path");
     }
     return task;
   }
 
   AvoidanceScheme scheme(const Json& value) const {
     if (!value.is_number_integer() || value.get<long>() < 1 || value.get<long>() > 3) {
-      fail(ErrorKind::OutOfRange, "scheme", "expected 1 (arm held), 2 (arm adjustment) or 3 (arm and platform), got " +
-                         describe(value));
+      fail(ErrorKind::OutOfRange, "scheme",
+           "expected 1 (arm held), 2 (arm adjustment) or 3 (arm and platform), got " +
+               describe(value));
     }
     return static_cast<AvoidanceScheme>(value.get<int>());
   }
@@ -231,14 +251,18 @@ ScenarioRobot parseScenarioRobot(const std::string& text, const std::string& fil
   const auto relative = [&](const std::string& path) {
     std::error_code ignored;
     const fs::path candidate = folder / path;
-    return fs::path(path).is_relative() && fs::exists(candidate, ignored) ? candidate.string() : path;
+    return fs::path(path).is_relative() && fs::exists(candidate, ignored) ? candidate.string()
+                                                                          : path;
   };
   const auto stringAt = [&](const Json& v, const std::string& key) {
     if (!v.is_string() || v.get<std::string>().empty())
-      throw InputError(ErrorKind::WrongType, fileName, key, "expected a non-empty string, got " + describe(v));
+      throw InputError(ErrorKind::WrongType, fileName, key,
+                       "expected a non-empty string, got " + describe(v));
     return v.get<std::string>();
   };
-  if (!value.is_object()) throw InputError(ErrorKind::WrongType, fileName, "robot", "expected an object, got " + describe(value));
+  if (!value.is_object())
+    throw InputError(ErrorKind::WrongType, fileName, "robot",
+                     "expected an object, got " + describe(value));
   for (const auto& [key, entry] : value.items()) {
     if (key == "model") {
       robot.model = relative(stringAt(entry, "robot.model"));
@@ -246,14 +270,18 @@ ScenarioRobot parseScenarioRobot(const std::string& text, const std::string& fil
       robot.profile = relative(stringAt(entry, "robot.profile"));
     } else if (key == "package_paths") {
       if (!entry.is_array())
-        throw InputError(ErrorKind::WrongType, fileName, "robot.package_paths", "expected an array of strings, got " + describe(entry));
+        throw InputError(ErrorKind::WrongType, fileName, "robot.package_paths",
+                         "expected an array of strings, got " + describe(entry));
       for (std::size_t i = 0; i < entry.size(); ++i)
-        robot.packagePaths.push_back(relative(stringAt(entry[i], "robot.package_paths[" + std::to_string(i) + "]")));
+        robot.packagePaths.push_back(
+            relative(stringAt(entry[i], "robot.package_paths[" + std::to_string(i) + "]")));
     } else {
-      throw InputError(ErrorKind::UnknownKey, fileName, "robot." + key, "unknown key (expected one of: model, profile, package_paths)");
+      throw InputError(ErrorKind::UnknownKey, fileName, "robot." + key,
+                       "unknown key (expected one of: model, profile, package_paths)");
     }
   }
-  if (robot.model.empty()) throw InputError(ErrorKind::MissingKey, fileName, "robot.model", "missing");
+  if (robot.model.empty())
+    throw InputError(ErrorKind::MissingKey, fileName, "robot.model", "missing");
   return robot;
 }
 
@@ -328,8 +356,8 @@ std::string table3Json(const std::vector<Table3Comparison>& rows) {
     nlohmann::ordered_json entry;
     entry["case"] = row.paper.caseNumber;
     entry["scheme"] = static_cast<int>(row.paper.scheme);
-    entry["ours"] = columns(row.ours.maxAbsDeltaTom, row.ours.tomMax, row.ours.rmsSqrtSigma,
-                            row.ours.stable);
+    entry["ours"] =
+        columns(row.ours.maxAbsDeltaTom, row.ours.tomMax, row.ours.rmsSqrtSigma, row.ours.stable);
     entry["paper"] = columns(row.paper.maxAbsDeltaTom, row.paper.tomMax, row.paper.rmsSqrtSigma,
                              row.paper.stable);
     list.push_back(entry);

@@ -28,18 +28,21 @@ class SessionReader : strict_json::Reader {
 
   Session read(const Json& root) const {
     requireObject(root, "");
-    rejectUnknownKeys(root, "", {"format", "version", "model", "state", "avoidance", "view", "scenario"});
+    rejectUnknownKeys(root, "",
+                      {"format", "version", "model", "state", "avoidance", "view", "scenario"});
     const Json* format = find(root, "format");
     if (format == nullptr || !format->is_string() || format->get<std::string>() != kFormat)
       fail(ErrorKind::WrongType, "format", std::string("expected \"") + kFormat + "\"");
-    if (const Json* version = find(root, "version"); version && number(*version, "version") != kVersion)
+    if (const Json* version = find(root, "version");
+        version && number(*version, "version") != kVersion)
       fail(ErrorKind::WrongType, "version", "expected 1, the only version there is");
     Session session;
     readModel(required(root, "model"), session);
     const Json& state = required(root, "state");
     requireObject(state, "state");
     session.stateJson = state.dump();
-    if (const Json* avoidance = find(root, "avoidance")) readAvoidance(*avoidance, session.avoidance);
+    if (const Json* avoidance = find(root, "avoidance"))
+      readAvoidance(*avoidance, session.avoidance);
     if (const Json* view = find(root, "view")) session.view = readView(*view);
     if (const Json* scenario = find(root, "scenario")) session.scenario = readScenario(*scenario);
     return session;
@@ -58,11 +61,14 @@ class SessionReader : strict_json::Reader {
     if (const Json* plate = find(model, "base_plate")) session.basePlate = readBasePlate(*plate);
     session.urdf = string(required(model, "urdf"), "model.urdf");
     if (session.urdf.empty()) fail(ErrorKind::WrongType, "model.urdf", "expected the URDF's path");
-    if (const Json* profile = find(model, "profile")) session.profile = string(*profile, "model.profile");
+    if (const Json* profile = find(model, "profile"))
+      session.profile = string(*profile, "model.profile");
     if (const Json* paths = find(model, "package_paths")) {
-      if (!paths->is_array()) fail(ErrorKind::WrongType, "model.package_paths", "expected an array of folders");
+      if (!paths->is_array())
+        fail(ErrorKind::WrongType, "model.package_paths", "expected an array of folders");
       for (std::size_t i = 0; i < paths->size(); ++i)
-        session.packagePaths.push_back(string((*paths)[i], "model.package_paths[" + std::to_string(i) + "]"));
+        session.packagePaths.push_back(
+            string((*paths)[i], "model.package_paths[" + std::to_string(i) + "]"));
     }
   }
 
@@ -71,8 +77,10 @@ class SessionReader : strict_json::Reader {
     requireObject(plate, "model.base_plate");
     rejectUnknownKeys(plate, "model.base_plate.", {"width", "depth"});
     BasePlateRequest request;
-    if (const Json* width = find(plate, "width")) request.width = side(*width, "model.base_plate.width");
-    if (const Json* depth = find(plate, "depth")) request.depth = side(*depth, "model.base_plate.depth");
+    if (const Json* width = find(plate, "width"))
+      request.width = side(*width, "model.base_plate.width");
+    if (const Json* depth = find(plate, "depth"))
+      request.depth = side(*depth, "model.base_plate.depth");
     return request;
   }
 
@@ -94,7 +102,8 @@ class SessionReader : strict_json::Reader {
     if (const Json* k = find(avoidance, "scheme")) options.scheme = scheme(*k, "avoidance.scheme");
     if (const Json* period = find(avoidance, "period_s")) {
       options.period = number(*period, "avoidance.period_s");
-      if (!(options.period > 0.0)) fail(ErrorKind::WrongType, "avoidance.period_s", "expected a positive number of seconds");
+      if (!(options.period > 0.0))
+        fail(ErrorKind::WrongType, "avoidance.period_s", "expected a positive number of seconds");
     }
   }
 
@@ -107,7 +116,8 @@ class SessionReader : strict_json::Reader {
     if (const Json* pitch = find(view, "pitch")) result.pitch = number(*pitch, "view.pitch");
     if (const Json* distance = find(view, "distance")) {
       result.distance = number(*distance, "view.distance");
-      if (!(*result.distance > 0.0)) fail(ErrorKind::WrongType, "view.distance", "expected a positive distance");
+      if (!(*result.distance > 0.0))
+        fail(ErrorKind::WrongType, "view.distance", "expected a positive distance");
     }
     return result;
   }
@@ -119,8 +129,10 @@ class SessionReader : strict_json::Reader {
     if (const Json* time = find(scenario, "time_s")) result.time = number(*time, "scenario.time_s");
     if (const Json* file = find(scenario, "file")) {
       result.file = string(*file, "scenario.file");
-      if (result.file.empty()) fail(ErrorKind::WrongType, "scenario.file", "expected the scenario file's path");
-      if (find(scenario, "paper_case")) fail(ErrorKind::WrongType, "scenario.file", "give either file or paper_case, not both");
+      if (result.file.empty())
+        fail(ErrorKind::WrongType, "scenario.file", "expected the scenario file's path");
+      if (find(scenario, "paper_case"))
+        fail(ErrorKind::WrongType, "scenario.file", "give either file or paper_case, not both");
       const std::filesystem::path folder = std::filesystem::path(fileName_).parent_path();
       result.file = (folder / result.file).lexically_normal().string();
       return result;
@@ -130,7 +142,8 @@ class SessionReader : strict_json::Reader {
       fail(ErrorKind::WrongType, "scenario.paper_case", "expected 1, 2, 3 or 4");
     result.paperCase = static_cast<int>(paperCase);
     result.scheme = scheme(required(scenario, "scheme"), "scenario.scheme");
-    if (const Json* lambda = find(scenario, "lambda")) result.lambda = number(*lambda, "scenario.lambda");
+    if (const Json* lambda = find(scenario, "lambda"))
+      result.lambda = number(*lambda, "scenario.lambda");
     return result;
   }
 };
@@ -145,7 +158,9 @@ std::string sessionJson(const Session& session) {
   nlohmann::ordered_json root;
   root["format"] = kFormat;
   root["version"] = kVersion;
-  root["model"] = {{"urdf", session.urdf}, {"profile", session.profile}, {"package_paths", session.packagePaths}};
+  root["model"] = {{"urdf", session.urdf},
+                   {"profile", session.profile},
+                   {"package_paths", session.packagePaths}};
   if (session.basePlate) {
     nlohmann::ordered_json plate = nlohmann::ordered_json::object();
     if (session.basePlate->width) plate["width"] = *session.basePlate->width;
@@ -153,7 +168,8 @@ std::string sessionJson(const Session& session) {
     root["model"]["base_plate"] = plate.empty() ? nlohmann::ordered_json(true) : plate;
   }
   root["state"] = nlohmann::ordered_json::parse(session.stateJson);
-  root["avoidance"] = {{"scheme", static_cast<int>(session.avoidance.scheme)}, {"period_s", session.avoidance.period}};
+  root["avoidance"] = {{"scheme", static_cast<int>(session.avoidance.scheme)},
+                       {"period_s", session.avoidance.period}};
   if (session.view) {
     const SessionView& v = *session.view;
     root["view"] = {{"target", array(v.target)}};
@@ -165,7 +181,9 @@ std::string sessionJson(const Session& session) {
     const SessionScenario& s = *session.scenario;
     nlohmann::ordered_json scenario;
     if (s.paperCase != 0) {
-      scenario = {{"paper_case", s.paperCase}, {"scheme", static_cast<int>(s.scheme)}, {"lambda", s.lambda}};
+      scenario = {{"paper_case", s.paperCase},
+                  {"scheme", static_cast<int>(s.scheme)},
+                  {"lambda", s.lambda}};
     } else {
       scenario = {{"file", s.file}};
     }

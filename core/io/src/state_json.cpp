@@ -19,7 +19,8 @@ class StateReader : strict_json::Reader {
       : Reader(std::move(fileName)), model_(model) {}
 
   State read(const Json& root) const {
-    if (!root.is_object()) fail(ErrorKind::WrongType, "", "expected a JSON object, got " + describe(root));
+    if (!root.is_object())
+      fail(ErrorKind::WrongType, "", "expected a JSON object, got " + describe(root));
     rejectUnknownKeys(
         root, "",
         {"q", "qd", "qdd", "platform", "slope_deg", "heading_deg", "payload", "tool_wrench"});
@@ -33,7 +34,8 @@ class StateReader : strict_json::Reader {
       requireObject(*platform, "platform");
       rejectUnknownKeys(*platform, "platform.", {"velocity", "acceleration"});
       state.platform.velocity = optionalVec3(*platform, "platform.", "velocity", Vec3::Zero());
-      state.platform.acceleration = optionalVec3(*platform, "platform.", "acceleration", Vec3::Zero());
+      state.platform.acceleration =
+          optionalVec3(*platform, "platform.", "acceleration", Vec3::Zero());
     }
     state.slope = radians(optionalNumber(root, "slope_deg"));
     state.heading = radians(optionalNumber(root, "heading_deg"));

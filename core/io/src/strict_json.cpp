@@ -14,7 +14,8 @@
 
 namespace tipover {
 
-InputError::InputError(ErrorKind kind, std::string file, std::string key, const std::string& problem)
+InputError::InputError(ErrorKind kind, std::string file, std::string key,
+                       const std::string& problem)
     : std::runtime_error(file + ": " + (key.empty() ? "" : key + ": ") + problem),
       kind_(kind),
       file_(std::move(file)),
@@ -29,7 +30,9 @@ std::string readInputFile(const std::string& path) {
     if (std::filesystem::is_directory(path, ignored))
       throw InputError(ErrorKind::Unreadable, fileName, "", "is a directory");
     file.open(path, std::ios::binary);
-    if (!file) throw InputError(ErrorKind::Unreadable, fileName, "", std::string("cannot open: ") + std::strerror(errno));
+    if (!file)
+      throw InputError(ErrorKind::Unreadable, fileName, "",
+                       std::string("cannot open: ") + std::strerror(errno));
   }
   std::istream& in = fromStdin ? std::cin : file;
   std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -97,10 +100,12 @@ InputError overflowError(const std::string& fileName, const std::string& text,
   const std::string what = error.what();
   const std::size_t open = what.find('\'');
   const std::size_t close = what.rfind('\'');
-  if (open == std::string::npos || close <= open) return InputError(ErrorKind::OutOfRange, fileName, "", what);
+  if (open == std::string::npos || close <= open)
+    return InputError(ErrorKind::OutOfRange, fileName, "", what);
   const std::string number = what.substr(open + 1, close - open - 1);
   const std::size_t at = text.find(number);
-  return InputError(ErrorKind::OutOfRange, fileName, at == std::string::npos ? "" : lineAndColumn(text, at),
+  return InputError(ErrorKind::OutOfRange, fileName,
+                    at == std::string::npos ? "" : lineAndColumn(text, at),
                     number + " is not a finite number (too large for a double)");
 }
 
@@ -181,7 +186,8 @@ const Json* Reader::find(const Json& object, const char* key) {
 }
 
 void Reader::requireObject(const Json& value, const std::string& key) const {
-  if (!value.is_object()) fail(ErrorKind::WrongType, key, "expected an object, got " + describe(value));
+  if (!value.is_object())
+    fail(ErrorKind::WrongType, key, "expected an object, got " + describe(value));
 }
 
 void Reader::rejectUnknownKeys(const Json& object, const std::string& prefix,
@@ -193,12 +199,14 @@ void Reader::rejectUnknownKeys(const Json& object, const std::string& prefix,
       isKnown = isKnown || key == name;
       expected += (expected.empty() ? "" : ", ") + std::string(name);
     }
-    if (!isKnown) fail(ErrorKind::UnknownKey, prefix + key, "unknown key (expected one of: " + expected + ")");
+    if (!isKnown)
+      fail(ErrorKind::UnknownKey, prefix + key, "unknown key (expected one of: " + expected + ")");
   }
 }
 
 double Reader::number(const Json& value, const std::string& key) const {
-  if (!value.is_number()) fail(ErrorKind::WrongType, key, "expected a number, got " + describe(value));
+  if (!value.is_number())
+    fail(ErrorKind::WrongType, key, "expected a number, got " + describe(value));
   return value.get<double>();
 }
 
@@ -206,7 +214,8 @@ Eigen::VectorXd Reader::numbers(const Json& value, const std::string& key, std::
                                 const std::string& meaning) const {
   const std::string wanted =
       std::to_string(count) + " numbers" + (meaning.empty() ? "" : " (" + meaning + ")");
-  if (!value.is_array()) fail(ErrorKind::WrongType, key, "expected an array of " + wanted + ", got " + describe(value));
+  if (!value.is_array())
+    fail(ErrorKind::WrongType, key, "expected an array of " + wanted + ", got " + describe(value));
   if (value.size() != count) {
     fail(ErrorKind::WrongType, key, "expected " + wanted + ", got " + std::to_string(value.size()));
   }
@@ -218,7 +227,8 @@ Eigen::VectorXd Reader::numbers(const Json& value, const std::string& key, std::
 }
 
 std::string Reader::string(const Json& value, const std::string& key) const {
-  if (!value.is_string()) fail(ErrorKind::WrongType, key, "expected a string, got " + describe(value));
+  if (!value.is_string())
+    fail(ErrorKind::WrongType, key, "expected a string, got " + describe(value));
   return value.get<std::string>();
 }
 

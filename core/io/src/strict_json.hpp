@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "tipover/io/json_io.hpp"
 #include "tipover/core/model.hpp"
+#include "tipover/io/json_io.hpp"
 
 namespace tipover::strict_json {
 

@@ -1,8 +1,7 @@
 #include "tipover/io/suggestion_json.hpp"
 
-#include "tipover/io/session_json.hpp"
-
 #include "readable_json.hpp"
+#include "tipover/io/session_json.hpp"
 
 namespace tipover {
 namespace {

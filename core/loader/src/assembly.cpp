@@ -118,7 +118,8 @@ ArmJoint RobotBuilder::armJoint(int i) const {
   result.type =
       source.kind == UrdfJointKind::Prismatic ? JointType::Prismatic : JointType::Revolute;
   result.parentToJoint = inBody(i == 0 ? kArmRootBody : i, source.child);
-  if (source.axis.norm() < 1e-9) throw ModelError(ErrorKind::OutOfRange, urdfFile(), element, "<axis> has zero length");
+  if (source.axis.norm() < 1e-9)
+    throw ModelError(ErrorKind::OutOfRange, urdfFile(), element, "<axis> has zero length");
   result.axis = source.axis.normalized();
   if (source.kind != UrdfJointKind::Continuous && source.hasLimits) {
     if (source.lower > source.upper)
@@ -136,8 +137,9 @@ void RobotBuilder::applyProfileLimits(ModelDescription& model) {
   const std::size_t n = model.joints.size();
   if (profile_->jointLimits) {
     if (profile_->jointLimits->size() != n) {
-      failInProfile(ErrorKind::WrongType, "joint_limits", std::to_string(profile_->jointLimits->size()) +
-                                        " entries for " + std::to_string(n) + " arm joints");
+      failInProfile(ErrorKind::WrongType, "joint_limits",
+                    std::to_string(profile_->jointLimits->size()) + " entries for " +
+                        std::to_string(n) + " arm joints");
     }
     for (std::size_t i = 0; i < n; ++i) {
       model.joints[i].lowerLimit = (*profile_->jointLimits)[i].first;
@@ -153,8 +155,9 @@ void RobotBuilder::applyProfileLimits(ModelDescription& model) {
 std::vector<double> RobotBuilder::perJoint(const PerJointValues& values, int n) const {
   if (values.single) return std::vector<double>(n, values.values.front());
   if (static_cast<int>(values.values.size()) != n) {
-    failInProfile(ErrorKind::WrongType, values.key, std::to_string(values.values.size()) + " values for " +
-                                  std::to_string(n) + " arm joints");
+    failInProfile(
+        ErrorKind::WrongType, values.key,
+        std::to_string(values.values.size()) + " values for " + std::to_string(n) + " arm joints");
   }
   return values.values;
 }

@@ -17,7 +17,7 @@ namespace {
 constexpr double kMinimumSide = 0.2;     // m
 constexpr double kSideStep = 0.01;       // m: sides are rounded up to whole centimetres
 constexpr double kRoundingSlack = 1e-6;  // in steps: 0.4000000001 m stays 0.40 m
-constexpr double kHeightStep = 1e-6;     // m: mesh vertices are floats, the height is kept to the µm
+constexpr double kHeightStep = 1e-6;  // m: mesh vertices are floats, the height is kept to the µm
 constexpr int kPlatformBody = -1;
 constexpr int kArmRootBody = 0;
 
@@ -103,7 +103,8 @@ LoadedRobot standInRobot(const detail::UrdfRobot& robot, std::optional<detail::P
 std::string detail::standOnPlate(const UrdfRobot& robot, std::optional<Profile>& profile,
                                  const BasePlateRequest& request) {
   if (profile && (profile->wheels || profile->supportPolygon)) {
-    throw ModelError(ErrorKind::Structure, profile->file, profile->wheels ? "wheels" : "support_polygon",
+    throw ModelError(ErrorKind::Structure, profile->file,
+                     profile->wheels ? "wheels" : "support_polygon",
                      "give either a base plate or the robot's ground contacts, not both");
   }
   BasePlate plate = basePlateFor(standInRobot(robot, profile));
@@ -111,9 +112,10 @@ std::string detail::standOnPlate(const UrdfRobot& robot, std::optional<Profile>&
   if (request.depth) plate.depth = *request.depth;
   if (!profile) profile.emplace().file = robot.file;
   profile->supportPolygon = plateCorners(plate);
-  return "base plate: " + number(plate.width) + " × " + number(plate.depth) + " m at z = " +
-         number(plate.height) + " m under '" + robot.links[static_cast<std::size_t>(robot.root)].name +
-         "'" + (request.width && request.depth ? "" : ", sized from its geometry");
+  return "base plate: " + number(plate.width) + " × " + number(plate.depth) +
+         " m at z = " + number(plate.height) + " m under '" +
+         robot.links[static_cast<std::size_t>(robot.root)].name + "'" +
+         (request.width && request.depth ? "" : ", sized from its geometry");
 }
 
 BasePlate basePlateFor(const LoadedRobot& robot) {
@@ -145,7 +147,8 @@ BasePlate suggestBasePlate(const LoadOptions& options) {
 std::vector<Vec3> plateCorners(const BasePlate& plate) {
   const double x = 0.5 * plate.width;
   const double y = 0.5 * plate.depth;
-  return {{x, -y, plate.height}, {x, y, plate.height}, {-x, y, plate.height}, {-x, -y, plate.height}};
+  return {
+      {x, -y, plate.height}, {x, y, plate.height}, {-x, y, plate.height}, {-x, -y, plate.height}};
 }
 
 std::string plateProfileJson(const BasePlate& plate) {

@@ -12,7 +12,7 @@ namespace tipover::detail {
 namespace {
 
 constexpr double kGroundBand = 0.02;  // m: contacts this close to the lowest one touch the ground
-constexpr double kFlatBand = 1e-3;    // m: a body's points this close to its lowest are its contacts
+constexpr double kFlatBand = 1e-3;  // m: a body's points this close to its lowest are its contacts
 
 Contact contactAt(std::string link, double radius, const Vec3& point) {
   Contact contact;
@@ -28,7 +28,8 @@ Contact contactAt(std::string link, double radius, const Vec3& point) {
 void RobotBuilder::chooseContacts() {
   const Vec3 down = -Vec3::UnitZ();
   if (profile_ && profile_->supportPolygon) {
-    for (const Vec3& point : *profile_->supportPolygon) contacts_.push_back(contactAt("", 0.0, point));
+    for (const Vec3& point : *profile_->supportPolygon)
+      contacts_.push_back(contactAt("", 0.0, point));
     nameContactsFromProfile();
     polygonFile_ = profileFile();
     polygonElement_ = "support_polygon";
@@ -41,13 +42,11 @@ void RobotBuilder::chooseContacts() {
                     "a support polygon needs at least 3 wheels");
     for (std::size_t i = 0; i < wheels.links.size(); ++i) {
       const int index = robot_.linkIndex.at(wheels.links[i]);
-      const std::optional<double> radius =
-          wheels.radius ? wheels.radius : link(index).roundRadius;
+      const std::optional<double> radius = wheels.radius ? wheels.radius : link(index).roundRadius;
       if (!radius) {
-        failInProfile(
-            ErrorKind::Structure, "wheels.links[" + std::to_string(i) + "]",
-            "link " + inQuotes(link(index).name) +
-                " has no cylinder or sphere to take the radius from; give wheels.radius");
+        failInProfile(ErrorKind::Structure, "wheels.links[" + std::to_string(i) + "]",
+                      "link " + inQuotes(link(index).name) +
+                          " has no cylinder or sphere to take the radius from; give wheels.radius");
       }
       contacts_.push_back(
           contactAt(link(index).name, *radius, inPlatform(index).translation + *radius * down));
@@ -65,7 +64,8 @@ void RobotBuilder::chooseContacts() {
 // The profile's contact_names, in the order its wheels or support_polygon list the contacts.
 void RobotBuilder::nameContactsFromProfile() {
   if (!profile_->contactNames) return;
-  for (std::size_t i = 0; i < contacts_.size(); ++i) contacts_[i].name = (*profile_->contactNames)[i];
+  for (std::size_t i = 0; i < contacts_.size(); ++i)
+    contacts_[i].name = (*profile_->contactNames)[i];
 }
 
 namespace {
@@ -88,10 +88,14 @@ bool passiveBelow(const UrdfRobot& robot, int linkIndex, int budget) {
 
 const char* shapeName(VisualGeometry::Kind kind) {
   switch (kind) {
-    case VisualGeometry::Kind::Mesh: return "mesh";
-    case VisualGeometry::Kind::Box: return "box";
-    case VisualGeometry::Kind::Cylinder: return "cylinder";
-    case VisualGeometry::Kind::Sphere: return "sphere";
+    case VisualGeometry::Kind::Mesh:
+      return "mesh";
+    case VisualGeometry::Kind::Box:
+      return "box";
+    case VisualGeometry::Kind::Cylinder:
+      return "cylinder";
+    case VisualGeometry::Kind::Sphere:
+      return "sphere";
   }
   return "shape";
 }
@@ -101,7 +105,8 @@ const char* shapeName(VisualGeometry::Kind kind) {
 // Links that may touch the ground: the platform, what is fixed to it, and what hangs below a
 // wheel (continuous, axis not vertical), a swivel (continuous, vertical) or a steering joint
 // (revolute, vertical, carrying a wheel), each with the joints above it.
-void RobotBuilder::collectGroundLinks(int linkIndex, GroundPath path, std::vector<GroundPath>& out) {
+void RobotBuilder::collectGroundLinks(int linkIndex, GroundPath path,
+                                      std::vector<GroundPath>& out) {
   path.link = linkIndex;
   out.push_back(path);
   for (int j : link(linkIndex).childJoints) {
@@ -140,7 +145,8 @@ void RobotBuilder::detectContacts() {
         // A round wheel's radius as written; otherwise its origin's height above the contact.
         const bool round = shape.kind == VisualGeometry::Kind::Cylinder ||
                            shape.kind == VisualGeometry::Kind::Sphere;
-        Contact c = contactAt(l.name, round ? shape.radius : frame.translation.z() - point.z(), point);
+        Contact c =
+            contactAt(l.name, round ? shape.radius : frame.translation.z() - point.z(), point);
         c.source = groundSource(path, shapeName(shape.kind));
         candidates.push_back({c, &path});
       }
@@ -151,18 +157,19 @@ void RobotBuilder::detectContacts() {
   bool wheelOnGround = false;
   for (const Candidate& c : candidates) {
     if (c.contact.point.z() > lowest + kGroundBand) continue;
-    const bool repeated = std::any_of(contacts_.begin(), contacts_.end(), [&](const Contact& other) {
-      return (other.point - c.contact.point).head<2>().norm() < kFlatBand;
-    });
+    const bool repeated =
+        std::any_of(contacts_.begin(), contacts_.end(), [&](const Contact& other) {
+          return (other.point - c.contact.point).head<2>().norm() < kFlatBand;
+        });
     if (repeated) continue;
     contacts_.push_back(c.contact);
     wheelLinks_.push_back(c.path->link);
     for (int j : c.path->joints) groundJoints_.push_back(j);
     wheelOnGround = wheelOnGround || c.path->wheel >= 0;
   }
-  const std::string profileHint =
-      "; name them (wheels), give a support_polygon in " + profileForHints() +
-      ", or stand the robot on a base plate (--base-plate)";
+  const std::string profileHint = "; name them (wheels), give a support_polygon in " +
+                                  profileForHints() +
+                                  ", or stand the robot on a base plate (--base-plate)";
   if (!wheelOnGround) {
     throw ModelError(ErrorKind::NoSupportPolygon, urdfFile(), "wheels",
                      "no link on a continuous joint reaches the ground" + profileHint);
@@ -175,7 +182,8 @@ void RobotBuilder::detectContacts() {
   polygonFile_ = urdfFile();
   polygonElement_ = "wheels";
   orderContactsCounterclockwise();
-  std::string sentence = "contacts: " + std::to_string(contacts_.size()) + " points reach the ground:";
+  std::string sentence =
+      "contacts: " + std::to_string(contacts_.size()) + " points reach the ground:";
   for (std::size_t i = 0; i < contacts_.size(); ++i) {
     sentence += (i == 0 ? " " : ", ") + inQuotes(contacts_[i].link) + " at " +
                 formatted(contacts_[i].point) + " (" + contacts_[i].source + ")";
@@ -209,8 +217,7 @@ std::string RobotBuilder::groundSource(const GroundPath& path, const char* shape
 // edge of, or inside, the others' hull (a six-wheeler's middle wheels) stays a wheel but is
 // no corner of the support polygon.
 void RobotBuilder::orderContactsCounterclockwise() {
-  const Mat3 mAxes =
-      (profile_ && profile_->frameM) ? profile_->frameM->rotation : Mat3::Identity();
+  const Mat3 mAxes = (profile_ && profile_->frameM) ? profile_->frameM->rotation : Mat3::Identity();
   Vec3 mean = Vec3::Zero();
   for (const Contact& c : contacts_) mean += c.point / static_cast<double>(contacts_.size());
   auto angle = [&](const Contact& c) {

@@ -34,7 +34,7 @@ struct UrdfLink {
   RigidBodyInertia inertia;  // in the link frame
   std::vector<VisualGeometry> visuals;
   std::vector<VisualGeometry> collisions;  // <collision> shapes (rgba unused)
-  std::optional<double> roundRadius;  // of the first cylinder or sphere (visual or collision)
+  std::optional<double> roundRadius;       // of the first cylinder or sphere (visual or collision)
   int parentJoint = -1;
   std::vector<int> childJoints;  // in document order
 };

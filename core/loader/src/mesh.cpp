@@ -1,11 +1,11 @@
 #include "tipover/loader/mesh.hpp"
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/Importer.hpp>
 #include <filesystem>
 
 namespace tipover {
@@ -28,7 +28,8 @@ Eigen::Vector4f diffuseOf(const aiMaterial* material) {
 }
 
 // Appends the triangles of `node` and its children, placed by the node transforms.
-void appendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, MeshData& out) {
+void appendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
+                MeshData& out) {
   const aiMatrix4x4 transform = parent * node.mTransformation;
   aiMatrix3x3 normalTransform(transform);
   normalTransform.Inverse().Transpose();
@@ -43,17 +44,19 @@ void appendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& par
       for (unsigned k = 0; k < 3; ++k) {
         const unsigned v = face.mIndices[k];
         const aiVector3D p = transform * mesh.mVertices[v];
-        aiVector3D normal = mesh.HasNormals() ? normalTransform * mesh.mNormals[v] : aiVector3D(0, 0, 1);
+        aiVector3D normal =
+            mesh.HasNormals() ? normalTransform * mesh.mNormals[v] : aiVector3D(0, 0, 1);
         normal.Normalize();
-        out.vertices.insert(out.vertices.end(),
-                            {p.x, p.y, p.z, normal.x, normal.y, normal.z, color[0], color[1], color[2], color[3]});
+        out.vertices.insert(out.vertices.end(), {p.x, p.y, p.z, normal.x, normal.y, normal.z,
+                                                 color[0], color[1], color[2], color[3]});
         const Eigen::Vector3f point(p.x, p.y, p.z);
         out.boundsMin = out.boundsMin.cwiseMin(point);
         out.boundsMax = out.boundsMax.cwiseMax(point);
       }
     }
   }
-  for (unsigned c = 0; c < node.mNumChildren; ++c) appendNode(scene, *node.mChildren[c], transform, out);
+  for (unsigned c = 0; c < node.mNumChildren; ++c)
+    appendNode(scene, *node.mChildren[c], transform, out);
 }
 
 }  // namespace

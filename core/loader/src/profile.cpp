@@ -92,7 +92,8 @@ std::string withoutExceptionTag(const std::string& message) {
 Json parseJson(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    throw ModelError(ErrorKind::Unreadable, path, "", std::string("cannot open the profile: ") + std::strerror(errno));
+    throw ModelError(ErrorKind::Unreadable, path, "",
+                     std::string("cannot open the profile: ") + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   try {
@@ -100,7 +101,8 @@ Json parseJson(const std::string& path) {
   } catch (const Json::exception& e) {
     KeyPathLocator locator;
     Json::sax_parse(text.str(), &locator);
-    throw ModelError(ErrorKind::Syntax, path, locator.failedPath().empty() ? "JSON" : locator.failedPath(),
+    throw ModelError(ErrorKind::Syntax, path,
+                     locator.failedPath().empty() ? "JSON" : locator.failedPath(),
                      withoutExceptionTag(e.what()));
   }
 }
@@ -136,7 +138,8 @@ class ProfileReader {
   }
 
   double number(const Json& value, const std::string& key) const {
-    if (!value.is_number()) fail(ErrorKind::WrongType, key, std::string("expected a number, found ") + value.type_name());
+    if (!value.is_number())
+      fail(ErrorKind::WrongType, key, std::string("expected a number, found ") + value.type_name());
     const double number = value.get<double>();
     if (!std::isfinite(number)) fail(ErrorKind::OutOfRange, key, "is not a finite number");
     return number;
@@ -144,7 +147,8 @@ class ProfileReader {
 
   double nonNegative(const Json& value, const std::string& key) const {
     const double number = this->number(value, key);
-    if (number < 0.0) fail(ErrorKind::OutOfRange, key, "must not be negative (" + std::to_string(number) + ")");
+    if (number < 0.0)
+      fail(ErrorKind::OutOfRange, key, "must not be negative (" + std::to_string(number) + ")");
     return number;
   }
 
@@ -166,7 +170,8 @@ class ProfileReader {
   }
 
   std::string text(const Json& value, const std::string& key) const {
-    if (!value.is_string()) fail(ErrorKind::WrongType, key, std::string("expected a string, found ") + value.type_name());
+    if (!value.is_string())
+      fail(ErrorKind::WrongType, key, std::string("expected a string, found ") + value.type_name());
     return value.get<std::string>();
   }
 
@@ -180,7 +185,8 @@ class ProfileReader {
   std::string jointName(const Json& value, const std::string& key) const {
     std::string name = text(value, key);
     if (robot_.jointIndex.count(name) == 0)
-      fail(ErrorKind::UnknownName, key, "no joint named '" + name + "' in " + fileName(robot_.file));
+      fail(ErrorKind::UnknownName, key,
+           "no joint named '" + name + "' in " + fileName(robot_.file));
     return name;
   }
 
@@ -205,7 +211,8 @@ class ProfileReader {
 
   double positive(const Json& value, const std::string& key) const {
     const double number = this->number(value, key);
-    if (!(number > 0.0)) fail(ErrorKind::OutOfRange, key, "must be positive (" + std::to_string(number) + ")");
+    if (!(number > 0.0))
+      fail(ErrorKind::OutOfRange, key, "must be positive (" + std::to_string(number) + ")");
     return number;
   }
 
@@ -242,11 +249,13 @@ class ProfileReader {
 // out to be sized; not beside wheels or support_polygon.
 BasePlateRequest readBasePlate(const ProfileReader& read, const Json& root) {
   if (root.contains("wheels") || root.contains("support_polygon"))
-    read.fail(ErrorKind::Structure, "base_plate", "give either base_plate or wheels/support_polygon, not both");
+    read.fail(ErrorKind::Structure, "base_plate",
+              "give either base_plate or wheels/support_polygon, not both");
   const Json& plate = root["base_plate"];
   BasePlateRequest request;
   if (plate.is_boolean()) {
-    if (!plate.get<bool>()) read.fail(ErrorKind::WrongType, "base_plate", "false asks for nothing: leave the key out");
+    if (!plate.get<bool>())
+      read.fail(ErrorKind::WrongType, "base_plate", "false asks for nothing: leave the key out");
     return request;
   }
   read.requireKeys(plate, "base_plate", {"width", "depth"});
@@ -276,7 +285,8 @@ void readRoles(const Json& root, const ProfileReader& read, Profile& profile) {
       std::string name = read.jointName(joints[i], indexed("arm_joints", i));
       for (std::size_t j = 0; j < profile.armJoints->size(); ++j) {
         if ((*profile.armJoints)[j] == name)
-          read.fail(ErrorKind::UnknownKey, indexed("arm_joints", i), "'" + name + "' is listed twice");
+          read.fail(ErrorKind::UnknownKey, indexed("arm_joints", i),
+                    "'" + name + "' is listed twice");
       }
       profile.armJoints->push_back(name);
     }
@@ -290,14 +300,15 @@ void readRoles(const Json& root, const ProfileReader& read, Profile& profile) {
     }
     if (!profile.drive) {
       read.fail(ErrorKind::OutOfRange, "drive",
-                "'" + drive + "' is no drive type (differential, skid_steer, omnidirectional, ackermann)");
+                "'" + drive +
+                    "' is no drive type (differential, skid_steer, omnidirectional, ackermann)");
     }
   }
 }
 
 void readContactNames(const Json& names, const ProfileReader& read, Profile& profile) {
   read.requireArray(names, "contact_names");
-  const std::size_t contacts = profile.wheels          ? profile.wheels->links.size()
+  const std::size_t contacts = profile.wheels           ? profile.wheels->links.size()
                                : profile.supportPolygon ? profile.supportPolygon->size()
                                : profile.basePlate      ? 4
                                                         : 0;
@@ -412,7 +423,8 @@ void readLimitsTerrain(const Json& root, const ProfileReader& read, Profile& pro
     if (limits.contains("max")) upper = read.vec3(limits["max"], "platform_velocity_limits.max");
     for (int i = 0; i < 3; ++i) {
       if (lower(i) > upper(i))
-        read.fail(ErrorKind::OutOfRange, indexed("platform_velocity_limits.min", i), "is above max");
+        read.fail(ErrorKind::OutOfRange, indexed("platform_velocity_limits.min", i),
+                  "is above max");
     }
     profile.platformVelocityLimits = std::make_pair(lower, upper);
   }
@@ -436,11 +448,11 @@ void readLimitsTerrain(const Json& root, const ProfileReader& read, Profile& pro
 Profile readProfile(const std::string& path, const UrdfRobot& robot) {
   const Json root = parseJson(path);
   const ProfileReader read(path, robot);
-  read.requireKeys(root, "",
-                   {"platform_link", "arm_joints", "tool_link", "drive", "wheels", "support_polygon",
-                    "contact_names", "frame_M", "payload", "margins", "joint_gains", "platform_gains",
-                    "joint_limits", "joint_rate_limits", "platform_velocity_limits", "terrain",
-                    "base_plate"});
+  read.requireKeys(
+      root, "",
+      {"platform_link", "arm_joints", "tool_link", "drive", "wheels", "support_polygon",
+       "contact_names", "frame_M", "payload", "margins", "joint_gains", "platform_gains",
+       "joint_limits", "joint_rate_limits", "platform_velocity_limits", "terrain", "base_plate"});
   Profile profile;
   profile.file = path;
   readRoles(root, read, profile);

@@ -1,11 +1,11 @@
 // Which links play which part: the platform, the arm and its bodies, the tool (given by the
 // profile or detected, docs/profile-format.md).
+#include "robot_builder.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
-
-#include "robot_builder.hpp"
 
 namespace tipover::detail {
 
@@ -67,10 +67,8 @@ void RobotBuilder::chooseArm() {
     for (std::size_t i = 0; i < names.size(); ++i) {
       const int index = robot_.jointIndex.at(names[i]);
       if (!isActuated(joint(index).kind)) {
-        failInProfile(
-            ErrorKind::UnsupportedJoint,
-            "arm_joints[" + std::to_string(i) + "]",
-            "joint " + inQuotes(names[i]) + " is not revolute, continuous or prismatic");
+        failInProfile(ErrorKind::UnsupportedJoint, "arm_joints[" + std::to_string(i) + "]",
+                      "joint " + inQuotes(names[i]) + " is not revolute, continuous or prismatic");
       }
       arm_.push_back(index);
     }
@@ -81,10 +79,9 @@ void RobotBuilder::chooseArm() {
   for (const UrdfJoint& j : robot_.joints) {
     if ((j.kind == UrdfJointKind::Floating || j.kind == UrdfJointKind::Planar) &&
         armIndexOf(robot_.jointIndex.at(j.name)) < 0) {
-      warnings_.push_back(
-          {urdfFile(), "joint " + inQuotes(j.name),
-           std::string(j.kind == UrdfJointKind::Floating ? "floating" : "planar") +
-               " joint held at its zero pose (treated as fixed)"});
+      warnings_.push_back({urdfFile(), "joint " + inQuotes(j.name),
+                           std::string(j.kind == UrdfJointKind::Floating ? "floating" : "planar") +
+                               " joint held at its zero pose (treated as fixed)"});
     }
   }
 }
@@ -184,9 +181,9 @@ void RobotBuilder::chooseTool() {
   if (profile_ && profile_->toolLink) {
     tool_ = robot_.linkIndex.at(*profile_->toolLink);
     if (bodyOf_[tool_] != lastBody) {
-      failInProfile(ErrorKind::Structure, "tool_link", "link " + inQuotes(*profile_->toolLink) +
-                                     " does not ride on the last arm joint " +
-                                     inQuotes(lastJoint));
+      failInProfile(ErrorKind::Structure, "tool_link",
+                    "link " + inQuotes(*profile_->toolLink) +
+                        " does not ride on the last arm joint " + inQuotes(lastJoint));
     }
     return;
   }
@@ -195,7 +192,8 @@ void RobotBuilder::chooseTool() {
     const std::string& name = link(l).name;
     if (bodyOf_[l] == lastBody && name.size() >= 5 && name.ends_with("tool0")) {
       tool_ = l;
-      noteDetected("tool: " + inQuotes(name) + ", riding on the last arm joint " + inQuotes(lastJoint));
+      noteDetected("tool: " + inQuotes(name) + ", riding on the last arm joint " +
+                   inQuotes(lastJoint));
       return;
     }
   }

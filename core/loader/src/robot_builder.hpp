@@ -27,7 +27,8 @@ struct Contact {
   Vec3 point = Vec3::Zero();
   bool onHull = true;  // a corner of the support polygon
   std::string name;    // the profile's contact_names entry; empty: numbered in polygon order
-  std::string source;  // detected contacts: what touches (wheel, caster, the platform) and its shape
+  std::string
+      source;  // detected contacts: what touches (wheel, caster, the platform) and its shape
 };
 
 // A link that may touch the ground and the joints between it and the platform.

@@ -62,7 +62,9 @@ std::string readText(const std::string& path) {
   if (std::filesystem::is_directory(path))
     throw ModelError(ErrorKind::Unreadable, path, "", "is a folder, not a URDF file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelError(ErrorKind::Unreadable, path, "", std::string("cannot open the file: ") + std::strerror(errno));
+  if (!in)
+    throw ModelError(ErrorKind::Unreadable, path, "",
+                     std::string("cannot open the file: ") + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
@@ -82,7 +84,8 @@ void requireFinite(const std::string& file, const std::string& element, const ch
                    std::initializer_list<double> values) {
   for (double v : values) {
     if (!std::isfinite(v))
-      throw ModelError(ErrorKind::OutOfRange, file, element, std::string(what) + " is not a finite number");
+      throw ModelError(ErrorKind::OutOfRange, file, element,
+                       std::string(what) + " is not a finite number");
   }
 }
 
@@ -269,7 +272,8 @@ UrdfRobot readUrdf(const LoadOptions& options, std::vector<LoadWarning>& warning
   }
   const TiXmlElement* robotElement = document.RootElement();
   if (robotElement == nullptr || robotElement->ValueStr() != "robot") {
-    throw ModelError(ErrorKind::Syntax, file, robotElement ? "<" + robotElement->ValueStr() + ">" : "",
+    throw ModelError(ErrorKind::Syntax, file,
+                     robotElement ? "<" + robotElement->ValueStr() + ">" : "",
                      "the root element is not <robot>");
   }
 
@@ -318,14 +322,14 @@ UrdfRobot readUrdf(const LoadOptions& options, std::vector<LoadWarning>& warning
   std::set<std::string> reported;
   for (UrdfLink& link : robot.links) {
     for (auto* shapes : {&link.visuals, &link.collisions})
-    for (VisualGeometry& shape : *shapes) {
-      if (shape.kind != VisualGeometry::Kind::Mesh) continue;
-      shape.meshPath = resolveMeshPath(shape.meshUri, file, options.packagePaths);
-      if (shape.meshPath.empty() && reported.insert(shape.meshUri).second) {
-        warnings.push_back(
-            {file, "link '" + link.name + "'", "mesh '" + shape.meshUri + "' not found"});
+      for (VisualGeometry& shape : *shapes) {
+        if (shape.kind != VisualGeometry::Kind::Mesh) continue;
+        shape.meshPath = resolveMeshPath(shape.meshUri, file, options.packagePaths);
+        if (shape.meshPath.empty() && reported.insert(shape.meshUri).second) {
+          warnings.push_back(
+              {file, "link '" + link.name + "'", "mesh '" + shape.meshUri + "' not found"});
+        }
       }
-    }
   }
   return robot;
 }

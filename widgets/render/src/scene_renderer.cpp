@@ -4,8 +4,8 @@
 
 #include <Eigen/Geometry>
 #include <array>
-#include <initializer_list>
 #include <cmath>
+#include <initializer_list>
 #include <stdexcept>
 #include <vector>
 
@@ -24,44 +24,44 @@ constexpr GLenum kCompileStatus = 0x8B81;
 constexpr GLenum kLinkStatus = 0x8B82;
 
 // Every GL function the renderer calls, looked up through the resolver.
-#define TIPOVER_GL_FUNCTIONS(X)                                                              \
-  X(void, Clear, (GLbitfield))                                                               \
-  X(void, ClearColor, (GLfloat, GLfloat, GLfloat, GLfloat))                                  \
-  X(void, Enable, (GLenum))                                                                  \
-  X(void, Disable, (GLenum))                                                                 \
-  X(void, Viewport, (GLint, GLint, GLsizei, GLsizei))                                        \
-  X(void, BlendFunc, (GLenum, GLenum))                                                       \
-  X(void, DepthMask, (GLboolean))                                                            \
-  X(void, LineWidth, (GLfloat))                                                              \
-  X(void, PolygonOffset, (GLfloat, GLfloat))                                                 \
-  X(void, DrawArrays, (GLenum, GLint, GLsizei))                                              \
-  X(const GLubyte*, GetString, (GLenum))                                                     \
-  X(GLuint, CreateShader, (GLenum))                                                          \
-  X(void, ShaderSource, (GLuint, GLsizei, const GLchar* const*, const GLint*))               \
-  X(void, CompileShader, (GLuint))                                                           \
-  X(void, GetShaderiv, (GLuint, GLenum, GLint*))                                             \
-  X(void, GetShaderInfoLog, (GLuint, GLsizei, GLsizei*, GLchar*))                            \
-  X(void, DeleteShader, (GLuint))                                                            \
-  X(GLuint, CreateProgram, ())                                                               \
-  X(void, AttachShader, (GLuint, GLuint))                                                    \
-  X(void, BindAttribLocation, (GLuint, GLuint, const GLchar*))                               \
-  X(void, LinkProgram, (GLuint))                                                             \
-  X(void, GetProgramiv, (GLuint, GLenum, GLint*))                                            \
-  X(void, GetProgramInfoLog, (GLuint, GLsizei, GLsizei*, GLchar*))                           \
-  X(void, UseProgram, (GLuint))                                                              \
-  X(void, DeleteProgram, (GLuint))                                                           \
-  X(GLint, GetUniformLocation, (GLuint, const GLchar*))                                      \
-  X(void, UniformMatrix4fv, (GLint, GLsizei, GLboolean, const GLfloat*))                     \
-  X(void, UniformMatrix3fv, (GLint, GLsizei, GLboolean, const GLfloat*))                     \
-  X(void, Uniform4fv, (GLint, GLsizei, const GLfloat*))                                      \
-  X(void, Uniform1f, (GLint, GLfloat))                                                       \
-  X(void, GenBuffers, (GLsizei, GLuint*))                                                    \
-  X(void, BindBuffer, (GLenum, GLuint))                                                      \
-  X(void, BufferData, (GLenum, GLsizeiptr, const void*, GLenum))                             \
-  X(void, DeleteBuffers, (GLsizei, const GLuint*))                                           \
-  X(void, VertexAttribPointer, (GLuint, GLint, GLenum, GLboolean, GLsizei, const void*))     \
-  X(void, EnableVertexAttribArray, (GLuint))                                                 \
-  X(void, DisableVertexAttribArray, (GLuint))                                                \
+#define TIPOVER_GL_FUNCTIONS(X)                                                          \
+  X(void, Clear, (GLbitfield))                                                           \
+  X(void, ClearColor, (GLfloat, GLfloat, GLfloat, GLfloat))                              \
+  X(void, Enable, (GLenum))                                                              \
+  X(void, Disable, (GLenum))                                                             \
+  X(void, Viewport, (GLint, GLint, GLsizei, GLsizei))                                    \
+  X(void, BlendFunc, (GLenum, GLenum))                                                   \
+  X(void, DepthMask, (GLboolean))                                                        \
+  X(void, LineWidth, (GLfloat))                                                          \
+  X(void, PolygonOffset, (GLfloat, GLfloat))                                             \
+  X(void, DrawArrays, (GLenum, GLint, GLsizei))                                          \
+  X(const GLubyte*, GetString, (GLenum))                                                 \
+  X(GLuint, CreateShader, (GLenum))                                                      \
+  X(void, ShaderSource, (GLuint, GLsizei, const GLchar* const*, const GLint*))           \
+  X(void, CompileShader, (GLuint))                                                       \
+  X(void, GetShaderiv, (GLuint, GLenum, GLint*))                                         \
+  X(void, GetShaderInfoLog, (GLuint, GLsizei, GLsizei*, GLchar*))                        \
+  X(void, DeleteShader, (GLuint))                                                        \
+  X(GLuint, CreateProgram, ())                                                           \
+  X(void, AttachShader, (GLuint, GLuint))                                                \
+  X(void, BindAttribLocation, (GLuint, GLuint, const GLchar*))                           \
+  X(void, LinkProgram, (GLuint))                                                         \
+  X(void, GetProgramiv, (GLuint, GLenum, GLint*))                                        \
+  X(void, GetProgramInfoLog, (GLuint, GLsizei, GLsizei*, GLchar*))                       \
+  X(void, UseProgram, (GLuint))                                                          \
+  X(void, DeleteProgram, (GLuint))                                                       \
+  X(GLint, GetUniformLocation, (GLuint, const GLchar*))                                  \
+  X(void, UniformMatrix4fv, (GLint, GLsizei, GLboolean, const GLfloat*))                 \
+  X(void, UniformMatrix3fv, (GLint, GLsizei, GLboolean, const GLfloat*))                 \
+  X(void, Uniform4fv, (GLint, GLsizei, const GLfloat*))                                  \
+  X(void, Uniform1f, (GLint, GLfloat))                                                   \
+  X(void, GenBuffers, (GLsizei, GLuint*))                                                \
+  X(void, BindBuffer, (GLenum, GLuint))                                                  \
+  X(void, BufferData, (GLenum, GLsizeiptr, const void*, GLenum))                         \
+  X(void, DeleteBuffers, (GLsizei, const GLuint*))                                       \
+  X(void, VertexAttribPointer, (GLuint, GLint, GLenum, GLboolean, GLsizei, const void*)) \
+  X(void, EnableVertexAttribArray, (GLuint))                                             \
+  X(void, DisableVertexAttribArray, (GLuint))                                            \
   X(void, VertexAttrib4f, (GLuint, GLfloat, GLfloat, GLfloat, GLfloat))
 
 struct GlApi {
@@ -70,8 +70,8 @@ struct GlApi {
 #undef TIPOVER_GL_MEMBER
 
   explicit GlApi(const GlFunctionResolver& resolve) {
-#define TIPOVER_GL_RESOLVE(ret, name, args)                                          \
-  name = reinterpret_cast<ret(*) args>(resolve("gl" #name));                         \
+#define TIPOVER_GL_RESOLVE(ret, name, args)                  \
+  name = reinterpret_cast<ret(*) args>(resolve("gl" #name)); \
   if (name == nullptr) throw std::runtime_error("OpenGL function gl" #name " is not available");
     TIPOVER_GL_FUNCTIONS(TIPOVER_GL_RESOLVE)
 #undef TIPOVER_GL_RESOLVE
@@ -131,7 +131,8 @@ Triangles unitBox() {
       u[(axis + 1) % 3] = 0.5f;
       v[(axis + 2) % 3] = 0.5f * sign;
       const Eigen::Vector3f c = 0.5f * n;
-      for (const Eigen::Vector3f& p : std::initializer_list<Eigen::Vector3f>{c - u - v, c + u - v, c + u + v, c - u - v, c + u + v, c - u + v}) {
+      for (const Eigen::Vector3f& p : std::initializer_list<Eigen::Vector3f>{
+               c - u - v, c + u - v, c + u + v, c - u - v, c + u + v, c - u + v}) {
         addVertex(t, p, n);
       }
     }
@@ -149,12 +150,20 @@ Triangles unitCylinder(int segments) {
     const Eigen::Vector3f r1(std::cos(a1), std::sin(a1), 0.0f);
     const Eigen::Vector3f top(0, 0, 0.5f);
     const Eigen::Vector3f bottom(0, 0, -0.5f);
-    for (const auto& [p, n] : std::initializer_list<std::pair<Eigen::Vector3f, Eigen::Vector3f>>{{r0 + bottom, r0}, {r1 + bottom, r1}, {r1 + top, r1},
-                               {r0 + bottom, r0}, {r1 + top, r1}, {r0 + top, r0}}) {
+    for (const auto& [p, n] :
+         std::initializer_list<std::pair<Eigen::Vector3f, Eigen::Vector3f>>{{r0 + bottom, r0},
+                                                                            {r1 + bottom, r1},
+                                                                            {r1 + top, r1},
+                                                                            {r0 + bottom, r0},
+                                                                            {r1 + top, r1},
+                                                                            {r0 + top, r0}}) {
       addVertex(t, p, n);
     }
-    for (const Eigen::Vector3f& p : std::initializer_list<Eigen::Vector3f>{top, r0 + top, r1 + top}) addVertex(t, p, Eigen::Vector3f::UnitZ());
-    for (const Eigen::Vector3f& p : std::initializer_list<Eigen::Vector3f>{bottom, r1 + bottom, r0 + bottom}) addVertex(t, p, -Eigen::Vector3f::UnitZ());
+    for (const Eigen::Vector3f& p : std::initializer_list<Eigen::Vector3f>{top, r0 + top, r1 + top})
+      addVertex(t, p, Eigen::Vector3f::UnitZ());
+    for (const Eigen::Vector3f& p :
+         std::initializer_list<Eigen::Vector3f>{bottom, r1 + bottom, r0 + bottom})
+      addVertex(t, p, -Eigen::Vector3f::UnitZ());
   }
   return t;
 }
@@ -164,12 +173,15 @@ Triangles unitSphere(int rings, int segments) {
   auto point = [&](int ring, int segment) {
     const float polar = static_cast<float>(M_PI) * ring / rings;
     const float azimuth = 2.0f * static_cast<float>(M_PI) * segment / segments;
-    return Eigen::Vector3f(std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth), std::cos(polar));
+    return Eigen::Vector3f(std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth),
+                           std::cos(polar));
   };
   for (int r = 0; r < rings; ++r) {
     for (int s = 0; s < segments; ++s) {
-      const Eigen::Vector3f a = point(r, s), b = point(r + 1, s), c = point(r + 1, s + 1), d = point(r, s + 1);
-      for (const Eigen::Vector3f& p : std::initializer_list<Eigen::Vector3f>{a, b, c, a, c, d}) addVertex(t, p, p);
+      const Eigen::Vector3f a = point(r, s), b = point(r + 1, s), c = point(r + 1, s + 1),
+                            d = point(r, s + 1);
+      for (const Eigen::Vector3f& p : std::initializer_list<Eigen::Vector3f>{a, b, c, a, c, d})
+        addVertex(t, p, p);
     }
   }
   return t;
@@ -181,7 +193,8 @@ constexpr float kPlaceholderEdge = 0.08f;  // m
 
 Eigen::Matrix4f placeholderTransform(const Eigen::Matrix4f& meshTransform) {
   Eigen::Matrix4f box = Eigen::Matrix4f::Identity();
-  box.topLeftCorner<3, 3>() = meshTransform.topLeftCorner<3, 3>().colwise().normalized() * kPlaceholderEdge;
+  box.topLeftCorner<3, 3>() =
+      meshTransform.topLeftCorner<3, 3>().colwise().normalized() * kPlaceholderEdge;
   box.topRightCorner<3, 1>() = meshTransform.topRightCorner<3, 1>();
   return box;
 }
@@ -191,7 +204,8 @@ Eigen::Matrix4f placeholderTransform(const Eigen::Matrix4f& meshTransform) {
 struct SceneRenderer::Impl {
   GlApi gl;
   GLuint program = 0;
-  GLint uModelViewProjection = -1, uModelView = -1, uNormalMatrix = -1, uColor = -1, uUseVertexColor = -1, uLit = -1;
+  GLint uModelViewProjection = -1, uModelView = -1, uNormalMatrix = -1, uColor = -1,
+        uUseVertexColor = -1, uLit = -1;
 
   struct Buffer {
     GLuint id = 0;
@@ -260,7 +274,8 @@ struct SceneRenderer::Impl {
     Buffer buffer;
     gl.GenBuffers(1, &buffer.id);
     gl.BindBuffer(kArrayBuffer, buffer.id);
-    gl.BufferData(kArrayBuffer, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), kStaticDraw);
+    gl.BufferData(kArrayBuffer, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
+                  kStaticDraw);
     buffer.vertexCount = static_cast<GLsizei>(data.size() / floatsPerVertex);
     return buffer;
   }
@@ -285,10 +300,12 @@ struct SceneRenderer::Impl {
     gl.EnableVertexAttribArray(kPositionAttribute);
     gl.VertexAttribPointer(kPositionAttribute, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
     gl.EnableVertexAttribArray(kNormalAttribute);
-    gl.VertexAttribPointer(kNormalAttribute, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
+    gl.VertexAttribPointer(kNormalAttribute, 3, GL_FLOAT, GL_FALSE, stride,
+                           reinterpret_cast<void*>(3 * sizeof(float)));
     if (useVertexColor) {
       gl.EnableVertexAttribArray(kColorAttribute);
-      gl.VertexAttribPointer(kColorAttribute, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
+      gl.VertexAttribPointer(kColorAttribute, 4, GL_FLOAT, GL_FALSE, stride,
+                             reinterpret_cast<void*>(6 * sizeof(float)));
       gl.Uniform1f(uUseVertexColor, 1.0f);
     } else {
       gl.DisableVertexAttribArray(kColorAttribute);
@@ -302,13 +319,16 @@ struct SceneRenderer::Impl {
   void drawScratch(const std::vector<float>& data, GLenum mode, const Color& color) {
     if (data.empty()) return;
     gl.BindBuffer(kArrayBuffer, scratch);
-    gl.BufferData(kArrayBuffer, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), 0x88E8 /* STREAM_DRAW */);
-    draw({scratch, static_cast<GLsizei>(data.size() / 6)}, mode, 6, Eigen::Matrix4f::Identity(), color, false);
+    gl.BufferData(kArrayBuffer, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
+                  0x88E8 /* STREAM_DRAW */);
+    draw({scratch, static_cast<GLsizei>(data.size() / 6)}, mode, 6, Eigen::Matrix4f::Identity(),
+         color, false);
   }
 
   void uploadNewMeshes(const MeshLibrary& library) {
     while (static_cast<int>(meshes.size()) < library.size()) {
-      meshes.push_back(upload(library.mesh(static_cast<int>(meshes.size())).vertices, MeshData::kFloatsPerVertex));
+      meshes.push_back(upload(library.mesh(static_cast<int>(meshes.size())).vertices,
+                              MeshData::kFloatsPerVertex));
     }
   }
 
@@ -316,7 +336,8 @@ struct SceneRenderer::Impl {
     const float half = scene.groundHalfSize;
     Eigen::Matrix4f plate = scene.ground;
     plate.block<3, 3>(0, 0) *= Eigen::Vector3f(2 * half, 2 * half, 0.004f).asDiagonal();
-    plate.topRightCorner<3, 1>() = scene.ground.topLeftCorner<3, 3>() * Eigen::Vector3f(0, 0, -0.0025f);
+    plate.topRightCorner<3, 1>() =
+        scene.ground.topLeftCorner<3, 3>() * Eigen::Vector3f(0, 0, -0.0025f);
     draw(box, GL_TRIANGLES, 6, plate, Color(0.80f, 0.82f, 0.84f, 1.0f), true);
 
     // A 0.25 m grid on the ground, in frame S.
@@ -324,8 +345,9 @@ struct SceneRenderer::Impl {
     const Eigen::Matrix3f r = scene.ground.topLeftCorner<3, 3>();
     const Eigen::Vector3f up = r.col(2);
     for (float s = -half; s <= half + 1e-4f; s += 0.25f) {
-      for (const Eigen::Vector3f& p : std::initializer_list<Eigen::Vector3f>{Eigen::Vector3f(s, -half, 0.0005f), Eigen::Vector3f(s, half, 0.0005f),
-                                       Eigen::Vector3f(-half, s, 0.0005f), Eigen::Vector3f(half, s, 0.0005f)}) {
+      for (const Eigen::Vector3f& p : std::initializer_list<Eigen::Vector3f>{
+               Eigen::Vector3f(s, -half, 0.0005f), Eigen::Vector3f(s, half, 0.0005f),
+               Eigen::Vector3f(-half, s, 0.0005f), Eigen::Vector3f(half, s, 0.0005f)}) {
         addVertex(grid, r * p, up);
       }
     }
@@ -358,7 +380,8 @@ struct SceneRenderer::Impl {
       const Eigen::Vector3f along = (b - a).normalized();
       const Eigen::Vector3f across = up.cross(along) * 0.012f;
       std::vector<float> ribbon;
-      for (const Eigen::Vector3f& p : std::initializer_list<Eigen::Vector3f>{a - across, b - across, b + across, a - across, b + across, a + across}) {
+      for (const Eigen::Vector3f& p : std::initializer_list<Eigen::Vector3f>{
+               a - across, b - across, b + across, a - across, b + across, a + across}) {
         addVertex(ribbon, p + 2.0f * lift, up);
       }
       drawScratch(ribbon, GL_TRIANGLES, scene.axisColors[i]);
@@ -367,18 +390,22 @@ struct SceneRenderer::Impl {
 
   void drawMarkers(const Scene& scene) {
     const Eigen::Matrix3f groundRotation = scene.ground.topLeftCorner<3, 3>();
-    auto placed = [](const Eigen::Matrix3f& rotation, const Eigen::Vector3f& at, const Eigen::Vector3f& size) {
+    auto placed = [](const Eigen::Matrix3f& rotation, const Eigen::Vector3f& at,
+                     const Eigen::Vector3f& size) {
       Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
       m.topLeftCorner<3, 3>() = rotation * size.asDiagonal();
       m.topRightCorner<3, 1>() = at;
       return m;
     };
     // COM: a dark sphere; its plumb line's foot and the ZMP as discs on the ground.
-    draw(sphere, GL_TRIANGLES, 6, placed(Eigen::Matrix3f::Identity(), scene.com, Eigen::Vector3f::Constant(0.03f)),
+    draw(sphere, GL_TRIANGLES, 6,
+         placed(Eigen::Matrix3f::Identity(), scene.com, Eigen::Vector3f::Constant(0.03f)),
          Color(0.12f, 0.12f, 0.15f, 1.0f), true);
-    draw(cylinder, GL_TRIANGLES, 6, placed(groundRotation, scene.comOnGround, Eigen::Vector3f(0.025f, 0.025f, 0.006f)),
+    draw(cylinder, GL_TRIANGLES, 6,
+         placed(groundRotation, scene.comOnGround, Eigen::Vector3f(0.025f, 0.025f, 0.006f)),
          Color(0.12f, 0.12f, 0.15f, 1.0f), false);
-    draw(cylinder, GL_TRIANGLES, 6, placed(groundRotation, scene.zmp, Eigen::Vector3f(0.03f, 0.03f, 0.008f)),
+    draw(cylinder, GL_TRIANGLES, 6,
+         placed(groundRotation, scene.zmp, Eigen::Vector3f(0.03f, 0.03f, 0.008f)),
          Color(0.85f, 0.15f, 0.75f, 1.0f), false);
 
     for (const SceneLine& line : scene.lines) {
@@ -402,7 +429,8 @@ struct SceneRenderer::Impl {
   }
 };
 
-SceneRenderer::SceneRenderer(const GlFunctionResolver& resolve) : impl_(std::make_unique<Impl>(resolve)) {}
+SceneRenderer::SceneRenderer(const GlFunctionResolver& resolve)
+    : impl_(std::make_unique<Impl>(resolve)) {}
 
 SceneRenderer::~SceneRenderer() { release(); }
 
@@ -417,7 +445,8 @@ std::string SceneRenderer::glVersion() const {
          (renderer ? reinterpret_cast<const char*>(renderer) : "?");
 }
 
-void SceneRenderer::render(const Scene& scene, MeshLibrary& meshes, const Camera& camera, int width, int height) {
+void SceneRenderer::render(const Scene& scene, MeshLibrary& meshes, const Camera& camera, int width,
+                           int height) {
   Impl& r = *impl_;
   if (r.released) return;
   r.view = camera.view();
@@ -434,19 +463,26 @@ void SceneRenderer::render(const Scene& scene, MeshLibrary& meshes, const Camera
   r.drawPolygon(scene);
   for (const SceneShape& shape : scene.shapes) {
     switch (shape.kind) {
-      case SceneShape::Kind::Box: r.draw(r.box, GL_TRIANGLES, 6, shape.transform, shape.color, true); break;
-      case SceneShape::Kind::Cylinder: r.draw(r.cylinder, GL_TRIANGLES, 6, shape.transform, shape.color, true); break;
-      case SceneShape::Kind::Sphere: r.draw(r.sphere, GL_TRIANGLES, 6, shape.transform, shape.color, true); break;
+      case SceneShape::Kind::Box:
+        r.draw(r.box, GL_TRIANGLES, 6, shape.transform, shape.color, true);
+        break;
+      case SceneShape::Kind::Cylinder:
+        r.draw(r.cylinder, GL_TRIANGLES, 6, shape.transform, shape.color, true);
+        break;
+      case SceneShape::Kind::Sphere:
+        r.draw(r.sphere, GL_TRIANGLES, 6, shape.transform, shape.color, true);
+        break;
       case SceneShape::Kind::Mesh: {
         const int mesh = meshes.load(shape.meshPath, shape.meshUri);
         if (mesh < 0) {
-          r.draw(r.box, GL_TRIANGLES, 6, placeholderTransform(shape.transform), kPlaceholderColor, true);
+          r.draw(r.box, GL_TRIANGLES, 6, placeholderTransform(shape.transform), kPlaceholderColor,
+                 true);
           break;
         }
         r.uploadNewMeshes(meshes);
         // The file's own material colours where it has them, else the URDF's colour.
-        r.draw(r.meshes[mesh], GL_TRIANGLES, MeshData::kFloatsPerVertex, shape.transform, shape.color, true,
-               meshes.mesh(mesh).hasMaterialColor);
+        r.draw(r.meshes[mesh], GL_TRIANGLES, MeshData::kFloatsPerVertex, shape.transform,
+               shape.color, true, meshes.mesh(mesh).hasMaterialColor);
         break;
       }
     }
@@ -456,7 +492,8 @@ void SceneRenderer::render(const Scene& scene, MeshLibrary& meshes, const Camera
   r.drawMarkers(scene);
   r.gl.Enable(GL_DEPTH_TEST);
   // Leave the state QPainter's GL engine expects: no buffer bound, no attribute arrays on.
-  for (GLuint attribute : {kPositionAttribute, kNormalAttribute, kColorAttribute}) r.gl.DisableVertexAttribArray(attribute);
+  for (GLuint attribute : {kPositionAttribute, kNormalAttribute, kColorAttribute})
+    r.gl.DisableVertexAttribArray(attribute);
   r.gl.BindBuffer(kArrayBuffer, 0);
   r.gl.Disable(GL_DEPTH_TEST);
   r.gl.UseProgram(0);

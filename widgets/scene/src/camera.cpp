@@ -16,26 +16,40 @@ Camera Camera::framing(const Eigen::Vector3f& center, float radius, Preset prese
   camera.target = center;
   camera.distance = 1.15f * radius / std::sin(0.5f * camera.fieldOfViewY);
   switch (preset) {
-    case Preset::Perspective: camera.yaw = -0.75f; camera.pitch = 0.42f; break;
-    case Preset::Top: camera.yaw = kPi; camera.pitch = kMaxPitch; break;  // front (+x) up
-    case Preset::Side: camera.yaw = -0.5f * kPi; camera.pitch = 0.0f; break;
-    case Preset::Front: camera.yaw = 0.0f; camera.pitch = 0.0f; break;
+    case Preset::Perspective:
+      camera.yaw = -0.75f;
+      camera.pitch = 0.42f;
+      break;
+    case Preset::Top:
+      camera.yaw = kPi;
+      camera.pitch = kMaxPitch;
+      break;  // front (+x) up
+    case Preset::Side:
+      camera.yaw = -0.5f * kPi;
+      camera.pitch = 0.0f;
+      break;
+    case Preset::Front:
+      camera.yaw = 0.0f;
+      camera.pitch = 0.0f;
+      break;
   }
   return camera;
 }
 
 Eigen::Vector3f Camera::eye() const {
   // yaw 0: the eye is on +x, looking back along −x at the robot's front.
-  const Eigen::Vector3f direction(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch));
+  const Eigen::Vector3f direction(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
+                                  std::sin(pitch));
   return target + distance * direction;
 }
 
 Eigen::Matrix4f Camera::view() const {
   const Eigen::Vector3f forward = (target - eye()).normalized();
   // Looking straight down, "up" on the screen is +x of W (the robot's front at heading 0).
-  const Eigen::Vector3f worldUp = std::abs(forward.z()) > 0.999f
-                                      ? Eigen::Vector3f(std::cos(yaw + kPi), std::sin(yaw + kPi), 0.0f)
-                                      : Eigen::Vector3f::UnitZ();
+  const Eigen::Vector3f worldUp =
+      std::abs(forward.z()) > 0.999f
+          ? Eigen::Vector3f(std::cos(yaw + kPi), std::sin(yaw + kPi), 0.0f)
+          : Eigen::Vector3f::UnitZ();
   const Eigen::Vector3f right = forward.cross(worldUp).normalized();
   const Eigen::Vector3f up = right.cross(forward);
   Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
@@ -65,7 +79,8 @@ void Camera::orbit(float dx, float dy) {
 }
 
 void Camera::pan(float dx, float dy, int viewportHeight) {
-  const float metresPerPixel = 2.0f * distance * std::tan(0.5f * fieldOfViewY) / std::max(1, viewportHeight);
+  const float metresPerPixel =
+      2.0f * distance * std::tan(0.5f * fieldOfViewY) / std::max(1, viewportHeight);
   const Eigen::Matrix4f v = view();
   const Eigen::Vector3f right = v.row(0).head<3>();
   const Eigen::Vector3f up = v.row(1).head<3>();
@@ -74,8 +89,10 @@ void Camera::pan(float dx, float dy, int viewportHeight) {
 
 void Camera::zoom(float factor) { distance = std::clamp(distance * factor, 0.05f, 100.0f); }
 
-std::optional<Eigen::Vector2f> Camera::project(const Eigen::Vector3f& point, int width, int height) const {
-  const Eigen::Vector4f clip = projection(static_cast<float>(width) / std::max(1, height)) * view() * point.homogeneous();
+std::optional<Eigen::Vector2f> Camera::project(const Eigen::Vector3f& point, int width,
+                                               int height) const {
+  const Eigen::Vector4f clip =
+      projection(static_cast<float>(width) / std::max(1, height)) * view() * point.homogeneous();
   if (clip.w() <= 1e-6f) return std::nullopt;
   const Eigen::Vector3f ndc = clip.head<3>() / clip.w();
   return Eigen::Vector2f(0.5f * (ndc.x() + 1.0f) * width, 0.5f * (1.0f - ndc.y()) * height);

@@ -65,8 +65,8 @@ SceneShape shapeOf(const VisualGeometry& visual, const Eigen::Matrix4f& linkInWo
 }
 
 // An arrow from `from` along `vector` (m), as a shaft and two barbs.
-void addArrow(std::vector<SceneLine>& lines, const Eigen::Vector3f& from, const Eigen::Vector3f& vector,
-              const Color& color) {
+void addArrow(std::vector<SceneLine>& lines, const Eigen::Vector3f& from,
+              const Eigen::Vector3f& vector, const Color& color) {
   const float length = vector.norm();
   if (length < 1e-4f) return;
   const Eigen::Vector3f to = from + vector;
@@ -84,18 +84,24 @@ void addArrow(std::vector<SceneLine>& lines, const Eigen::Vector3f& from, const 
 
 Color axisColor(AxisState state) {
   switch (state) {
-    case AxisState::Safe: return {0.13f, 0.70f, 0.25f, 1.0f};
-    case AxisState::TriggerBand: return {1.0f, 0.70f, 0.0f, 1.0f};
-    case AxisState::PastTom1: return {0.90f, 0.10f, 0.10f, 1.0f};
+    case AxisState::Safe:
+      return {0.13f, 0.70f, 0.25f, 1.0f};
+    case AxisState::TriggerBand:
+      return {1.0f, 0.70f, 0.0f, 1.0f};
+    case AxisState::PastTom1:
+      return {0.90f, 0.10f, 0.10f, 1.0f};
   }
   return {1, 1, 1, 1};
 }
 
 const char* toString(AxisState state) {
   switch (state) {
-    case AxisState::Safe: return "safe (below TOM_2)";
-    case AxisState::TriggerBand: return "in the trigger band (TOM_2 to TOM_1)";
-    case AxisState::PastTom1: return "past TOM_1";
+    case AxisState::Safe:
+      return "safe (below TOM_2)";
+    case AxisState::TriggerBand:
+      return "in the trigger band (TOM_2 to TOM_1)";
+    case AxisState::PastTom1:
+      return "past TOM_1";
   }
   return "";
 }
@@ -106,7 +112,9 @@ Scene buildScene(const LoadedRobot& robot, const Parameters& parameters, const S
   const Report& report = ws.report;
   const Pose mInWorld = vehicleInWorld(state.slope, state.heading);
   const Eigen::Matrix4f mToWorld = toMatrix(mInWorld);
-  auto toWorld = [&](const Vec3& pointInM) { return mInWorld.apply(pointInM).cast<float>().eval(); };
+  auto toWorld = [&](const Vec3& pointInM) {
+    return mInWorld.apply(pointInM).cast<float>().eval();
+  };
 
   Scene scene;
 
@@ -114,7 +122,8 @@ Scene buildScene(const LoadedRobot& robot, const Parameters& parameters, const S
   Eigen::Vector3f boundsMin = Eigen::Vector3f::Constant(1e9f);
   Eigen::Vector3f boundsMax = Eigen::Vector3f::Constant(-1e9f);
   for (const LinkDescription& link : robot.description.links) {
-    const Pose linkInM = link.body < 0 ? link.poseInBody : ws.linkPose[link.body].compose(link.poseInBody);
+    const Pose linkInM =
+        link.body < 0 ? link.poseInBody : ws.linkPose[link.body].compose(link.poseInBody);
     const Eigen::Matrix4f linkInWorld = mToWorld * toMatrix(linkInM);
     for (const VisualGeometry& visual : link.visuals) {
       SceneShape shape = shapeOf(visual, linkInWorld);
@@ -160,7 +169,8 @@ Scene buildScene(const LoadedRobot& robot, const Parameters& parameters, const S
     const Mat3 rToWorld = mInWorld.rotation;
     addArrow(scene.lines, originR, (rToWorld * report.baseForce * options.forceScale).cast<float>(),
              kWrenchForceColor);
-    addArrow(scene.lines, originR, (rToWorld * report.baseMoment * options.momentScale).cast<float>(),
+    addArrow(scene.lines, originR,
+             (rToWorld * report.baseMoment * options.momentScale).cast<float>(),
              kWrenchMomentColor);
   }
 

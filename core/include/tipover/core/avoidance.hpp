@@ -10,12 +10,12 @@
 // computeSigmaGradients check the state and the workspace against the model (evaluate.hpp).
 #pragma once
 
+#include <Eigen/Core>
+
 #include "tipover/core/evaluate.hpp"
 #include "tipover/core/model.hpp"
 #include "tipover/core/parameters.hpp"
 #include "tipover/core/state.hpp"
-
-#include <Eigen/Core>
 
 namespace tipover {
 
@@ -23,22 +23,22 @@ namespace tipover {
 // platform's velocity, AdjustArmAndPlatform both (scheme 3 by default); Continue and Stop
 // move nothing.
 enum class AvoidanceAction {
-  Continue,        // go on with the task unchanged
-  AdjustArm,       // add jointRates to the joint rates (Algorithm 1, line 11)
-  AdjustPlatform,  // add platformVelocityChange to the platform's velocity (line 10)
-  Stop,            // stop request (lines 15, 17): traction lacking or TOM_max > TOM_1
+  Continue,              // go on with the task unchanged
+  AdjustArm,             // add jointRates to the joint rates (Algorithm 1, line 11)
+  AdjustPlatform,        // add platformVelocityChange to the platform's velocity (line 10)
+  Stop,                  // stop request (lines 15, 17): traction lacking or TOM_max > TOM_1
   AdjustArmAndPlatform,  // both, every period (the paper's case 4, scheme 3)
 };
 [[nodiscard]] const char* toString(AvoidanceAction action);
 
 // Why the action is what it is.
 enum class AvoidanceReason {
-  MarginAboveTom2,      // TOM_max < TOM_2: nothing to do (line 19)
-  TractionLacking,      // the ground cannot supply the traction needed (line 17)
-  PastTom1,             // TOM_max > TOM_1 (line 15)
-  SchemeHoldsArm,       // inside the band, but scheme 1 moves nothing
-  ArmNotOptimal,        // inside the band, the arm can still lower σ: adjust it (line 11)
-  ArmOptimal,           // inside the band, the arm is optimal: change the platform's velocity (line 10)
+  MarginAboveTom2,  // TOM_max < TOM_2: nothing to do (line 19)
+  TractionLacking,  // the ground cannot supply the traction needed (line 17)
+  PastTom1,         // TOM_max > TOM_1 (line 15)
+  SchemeHoldsArm,   // inside the band, but scheme 1 moves nothing
+  ArmNotOptimal,    // inside the band, the arm can still lower σ: adjust it (line 11)
+  ArmOptimal,       // inside the band, the arm is optimal: change the platform's velocity (line 10)
   ArmOptimalSchemeHoldsPlatform,  // inside the band, the arm is optimal and scheme 2 may not
                                   // touch the platform: the arm keeps its (small) step
   ArmAndPlatform,  // inside the band, scheme 3: the arm and the platform step together
@@ -55,7 +55,7 @@ enum class AvoidanceReason {
 // suggestions in q and ξ (where advanceState puts it) and passes the task's rates and
 // accelerations again each period, not last period's sums.
 struct Suggestion {
-  TipOverStatus status = TipOverStatus::Safe;          // Algorithm 1's verdict, as Report::status
+  TipOverStatus status = TipOverStatus::Safe;  // Algorithm 1's verdict, as Report::status
   StatusReason statusReason = StatusReason::MarginAboveTom2;
   AvoidanceAction action = AvoidanceAction::Continue;
   AvoidanceReason reason = AvoidanceReason::MarginAboveTom2;
@@ -119,12 +119,12 @@ struct Suggestion {
 
 // Buffers sized once for a model. Read `suggestion`; the rest is scratch.
 struct AvoidanceWorkspace {
-  Workspace evaluation;   // evaluations of the state and of the probes
-  State probe;            // the state with one variable perturbed
-  State next;             // the state advanced by one period with the suggestion
-  State without;          // the same period holding the current command
-  State along;            // a state along the horizon
-  Eigen::VectorXd held;   // the avoidance rate already in state.qd (see suggestAvoidance)
+  Workspace evaluation;         // evaluations of the state and of the probes
+  State probe;                  // the state with one variable perturbed
+  State next;                   // the state advanced by one period with the suggestion
+  State without;                // the same period holding the current command
+  State along;                  // a state along the horizon
+  Eigen::VectorXd held;         // the avoidance rate already in state.qd (see suggestAvoidance)
   Eigen::VectorXd fullArmStep;  // the limited step before stepScale
   Eigen::VectorXd tomWithout;   // TOM per axis one period on, without the step
   // The step's components (joint rates, then ξ) and, for reshaping it, the Eq. 36 step, a
@@ -168,8 +168,8 @@ void verifyPlan(const Model& model, const Parameters& parameters, const State& s
                 const Vec3& platformStep, AvoidanceWorkspace& ws);
 
 // The state one period later with the suggestion followed: q + (qd + Δq̇)·Δt, qd + Δq̇,
-// qdd (the state one period on, once the rate is reached: the task's accelerations); ξ + ξ̇·Δt + Δξ, ξ̇ + Δξ/Δt;
-// heading + ω_z·Δt; slope, payload and tool wrench unchanged. q and ξ stay within their
+// qdd (the state one period on, once the rate is reached: the task's accelerations); ξ + ξ̇·Δt + Δξ,
+// ξ̇ + Δξ/Δt; heading + ω_z·Δt; slope, payload and tool wrench unchanged. q and ξ stay within their
 // limits (one the task is already past is not made worse); Δt is parameters.period. `next`
 // must be sized for the model (makeState). Applying a suggestion is this function: it gives
 // exactly the state the suggestion predicted.
@@ -181,7 +181,7 @@ void advanceState(const Model& model, const Parameters& parameters, const State&
 // state's acceleration ξ̇ within ξ_min … ξ_max; heading + ω_z·t. With jointRates and
 // platformVelocityChange zero it is holding the current command.
 void planStateAt(const Model& model, const Parameters& parameters, const State& state,
-                 const Eigen::VectorXd& jointRates, const Vec3& platformVelocityChange,
-                 double time, State& out);
+                 const Eigen::VectorXd& jointRates, const Vec3& platformVelocityChange, double time,
+                 State& out);
 
 }  // namespace tipover

@@ -11,12 +11,12 @@
 // does not, with the sizes; the steps after them assume it (debug asserts).
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "tipover/core/model.hpp"
 #include "tipover/core/parameters.hpp"
 #include "tipover/core/state.hpp"
-
-#include <string>
-#include <vector>
 
 namespace tipover {
 
@@ -26,17 +26,17 @@ enum class TipOverStatus { Safe, Avoiding, Stop };
 
 // Why the status is what it is.
 enum class StatusReason {
-  MarginAboveTom2,     // TOM_max < TOM_2: far from tipping, nothing to do
-  InsideTriggerBand,   // TOM_2 <= TOM_max <= TOM_1: avoidance runs
-  PastTom1,            // TOM_max > TOM_1: stop requested
-  TractionLacking,     // the ground cannot supply the traction needed (Algorithm 1, step 3)
+  MarginAboveTom2,    // TOM_max < TOM_2: far from tipping, nothing to do
+  InsideTriggerBand,  // TOM_2 <= TOM_max <= TOM_1: avoidance runs
+  PastTom1,           // TOM_max > TOM_1: stop requested
+  TractionLacking,    // the ground cannot supply the traction needed (Algorithm 1, step 3)
 };
 [[nodiscard]] const char* toString(StatusReason reason);
 
 struct Report {
   // Whole robot with the state's payload, frame M.
-  double mass = 0.0;         // kg
-  Vec3 com = Vec3::Zero();   // m
+  double mass = 0.0;        // kg
+  Vec3 com = Vec3::Zero();  // m
 
   // What the arm subtree (arm root link on, payload and tool wrench included) exerts on the
   // platform, about O_R, in frame R (Eq. 29: [F_R, M_R] = -w_1).
@@ -93,9 +93,9 @@ struct Report {
   Vec2 tractionForce = Vec2::Zero();  // in-plane force the wheels must transmit, frame M, N
   double normalForce = 0.0;           // total normal force the ground supplies, N
   bool tractionOk = true;
-  bool icrDefined = false;            // false when ω_z = 0
-  double icrOffsetX = 0.0;            // d_0: ICR x offset from O_R, frame M (Eq. 16), m
-  double icrOffsetY = 0.0;            // b_0: ICR y offset from O_R (Eq. 17), m
+  bool icrDefined = false;  // false when ω_z = 0
+  double icrOffsetX = 0.0;  // d_0: ICR x offset from O_R, frame M (Eq. 16), m
+  double icrOffsetY = 0.0;  // b_0: ICR y offset from O_R (Eq. 17), m
 };
 
 // Buffers of one evaluation, sized once for a model. Body 0 is the arm root link, body i
@@ -115,14 +115,14 @@ struct Workspace {
   Vec3 gravity = Vec3::Zero();      // g in frame M (Eq. 14), m/s²
 
   // Filled by computeArmBaseWrench (Eqs. 24–28), in frame B_i.
-  std::vector<Vec3> jointForce;     // force body i-1 exerts on body i (gravity folded in), N
-  std::vector<Vec3> jointMoment;    // its moment about B_i's origin, N·m
-  std::vector<double> subtreeMass;  // mass of bodies i..n and the payload, kg
+  std::vector<Vec3> jointForce;         // force body i-1 exerts on body i (gravity folded in), N
+  std::vector<Vec3> jointMoment;        // its moment about B_i's origin, N·m
+  std::vector<double> subtreeMass;      // mass of bodies i..n and the payload, kg
   std::vector<Vec3> subtreeMassMoment;  // Σ m c of those bodies about B_i's origin, kg·m
 
   // Filled by computeBodyPoses only (drawing, tests): link frames in frame M.
-  std::vector<Pose> linkPose;       // body i's link frame (the URDF child link of joint i)
-  Pose toolPose;                    // the tool link frame
+  std::vector<Pose> linkPose;  // body i's link frame (the URDF child link of joint i)
+  Pose toolPose;               // the tool link frame
 
   Report report;
 };

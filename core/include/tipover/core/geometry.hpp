@@ -37,7 +37,8 @@ struct PolygonDefect {
 };
 // Strictly convex and counterclockwise seen from +z: at least 3 vertices, none coinciding
 // with the next, every turn to the left (turnsLeft), turning once around in total.
-[[nodiscard]] std::optional<PolygonDefect> convexCounterclockwiseDefect(const std::vector<Vec2>& polygon);
+[[nodiscard]] std::optional<PolygonDefect> convexCounterclockwiseDefect(
+    const std::vector<Vec2>& polygon);
 
 // The polygon's signed area (positive counterclockwise), m², and its area centroid (shoelace
 // formula). The centroid of a polygon with no area is the mean of its vertices.
@@ -52,7 +53,8 @@ struct PolygonDefect {
 // Eq. 1: the pose of frame M in W for a vehicle at `positionInWorld` (O_M in W) on a slope of
 // pitch θ_m = `slope` about y_W, yawed by φ_m = `heading` in the slope plane:
 // W_M T = W_S T(θ_m) · S_M T(φ_m) with S tilted about y.
-[[nodiscard]] Pose vehicleInWorld(double slope, double heading, const Vec3& positionInWorld = Vec3::Zero());
+[[nodiscard]] Pose vehicleInWorld(double slope, double heading,
+                                  const Vec3& positionInWorld = Vec3::Zero());
 
 // Where a TOM lies against Algorithm 1's margins.
 enum class MarginBand {

@@ -57,10 +57,10 @@ enum class JointType { Revolute, Prismatic };
 struct ArmJoint {
   std::string name;
   JointType type = JointType::Revolute;
-  Pose parentToJoint;          // joint frame at q = 0, in the parent arm body's frame
-  Vec3 axis = Vec3::UnitZ();   // unit axis in the joint frame
-  double lowerLimit = -std::numeric_limits<double>::infinity();  // rad or m
-  double upperLimit = std::numeric_limits<double>::infinity();   // rad or m
+  Pose parentToJoint;         // joint frame at q = 0, in the parent arm body's frame
+  Vec3 axis = Vec3::UnitZ();  // unit axis in the joint frame
+  double lowerLimit = -std::numeric_limits<double>::infinity();    // rad or m
+  double upperLimit = std::numeric_limits<double>::infinity();     // rad or m
   double velocityLimit = std::numeric_limits<double>::infinity();  // max |q̇|, rad/s or m/s
   double effortLimit = std::numeric_limits<double>::infinity();    // N·m or N
 };
@@ -68,7 +68,7 @@ struct ArmJoint {
 // A wheel and the point where it touches the ground, in frame M.
 struct Wheel {
   std::string link;
-  double radius = 0.0;     // m; 0 for a contact given as an explicit polygon vertex
+  double radius = 0.0;  // m; 0 for a contact given as an explicit polygon vertex
   Vec3 contact = Vec3::Zero();
 };
 
@@ -100,15 +100,15 @@ struct ModelDescription {
   std::string armRootLink;  // the link the first arm joint hangs from (the paper's m0)
   std::string toolLink;     // where the payload and the tool wrench act
 
-  Pose platformToM;         // frame M in the platform link's frame
-  Vec3 originR = Vec3::Zero();  // O_R in frame M (frame R is parallel to M, Eq. 1)
+  Pose platformToM;                         // frame M in the platform link's frame
+  Vec3 originR = Vec3::Zero();              // O_R in frame M (frame R is parallel to M, Eq. 1)
   Mat3 armRootRotation = Mat3::Identity();  // arm root link's axes in frame M
 
-  RigidBodyInertia platform;  // everything outside the arm subtree, in frame M
-  RigidBodyInertia armRoot;   // the arm root link with what rides on it, in its own frame
-  std::vector<ArmJoint> joints;             // root to tip; axes need not be unit length
+  RigidBodyInertia platform;     // everything outside the arm subtree, in frame M
+  RigidBodyInertia armRoot;      // the arm root link with what rides on it, in its own frame
+  std::vector<ArmJoint> joints;  // root to tip; axes need not be unit length
   std::vector<RigidBodyInertia> armBodies;  // body i moves with joint i, in joint i's frame
-  Pose toolInLastBody;      // tool link frame in the last arm body's frame
+  Pose toolInLastBody;                      // tool link frame in the last arm body's frame
 
   std::vector<Wheel> wheels;
   std::vector<Vec2> polygon;  // support polygon vertices [x, y] in frame M, counterclockwise

@@ -82,8 +82,9 @@ struct Parameters {
 // Checks `parameters` against `model`: one finite, non-negative gain per joint, finite
 // non-negative platform gains, ξ_min <= ξ_max, finite TOM_2 < TOM_1, μ >= 0, a positive
 // traction coefficient, a positive finite period, a non-negative arm-optimal rate, a
-// positive acceleration limit, positive platform acceleration limits and a finite horizon >= 0. Throws DescriptionError naming the key as the profile and
-// scenario files spell it (joint_gains[2], margins, period, ...).
+// positive acceleration limit, positive platform acceleration limits and a finite horizon >= 0.
+// Throws DescriptionError naming the key as the profile and scenario files spell it
+// (joint_gains[2], margins, period, ...).
 void validateParameters(const Model& model, const Parameters& parameters);
 
 }  // namespace tipover

@@ -86,7 +86,7 @@ struct ArmTask {
   ArmTaskKind kind = ArmTaskKind::Hold;
   std::vector<JointWaypoint> waypoints;  // JointTrajectory
   JointInterpolation interpolation = JointInterpolation::Linear;
-  ToolPath toolPath;                     // ToolPath
+  ToolPath toolPath;  // ToolPath
   InverseKinematicsGains inverseKinematics;
 };
 
@@ -111,24 +111,24 @@ struct Scenario {
 // for the parameters) naming the offending value.
 void validateScenario(const Model& model, const Scenario& scenario);
 
-// One column per recorded instant t_k = k · Δt (Δt = parameters.period), k = 0 … steps: the state at t_k and what
-// was commanded for the period [t_k, t_k+1). Rates and accelerations are those of the
-// integrated motion (see docs/theory.md): qd is (q_{k+1} − q_k)/Δt, qdd is
-// (qd_k − qd_{k−1})/Δt, platformAcceleration is (ξ_{k+1} − ξ_k)/Δt.
+// One column per recorded instant t_k = k · Δt (Δt = parameters.period), k = 0 … steps: the state
+// at t_k and what was commanded for the period [t_k, t_k+1). Rates and accelerations are those of
+// the integrated motion (see docs/theory.md): qd is (q_{k+1} − q_k)/Δt, qdd is (qd_k −
+// qd_{k−1})/Δt, platformAcceleration is (ξ_{k+1} − ξ_k)/Δt.
 struct SimulationHistory {
-  std::vector<double> time;                 // s
-  Eigen::MatrixXd q, qd, qdd;               // joints × samples
-  Eigen::Matrix3Xd platformVelocity;        // ξ: m/s, m/s, rad/s
-  Eigen::Matrix3Xd platformAcceleration;    // dξ/dt
-  std::vector<double> heading;              // φ_m, rad (integrated from ω_z)
-  Eigen::MatrixXd tom, deltaTom;            // axes × samples, N·m
-  Eigen::MatrixXd supportForces;            // contacts × samples, N
-  Eigen::MatrixXd jointTorque;              // joints × samples: Report::jointTorque, N·m or N
+  std::vector<double> time;               // s
+  Eigen::MatrixXd q, qd, qdd;             // joints × samples
+  Eigen::Matrix3Xd platformVelocity;      // ξ: m/s, m/s, rad/s
+  Eigen::Matrix3Xd platformAcceleration;  // dξ/dt
+  std::vector<double> heading;            // φ_m, rad (integrated from ω_z)
+  Eigen::MatrixXd tom, deltaTom;          // axes × samples, N·m
+  Eigen::MatrixXd supportForces;          // contacts × samples, N
+  Eigen::MatrixXd jointTorque;            // joints × samples: Report::jointTorque, N·m or N
   std::vector<double> tomMax, sigma, sqrtSigma;  // N·m, N²·m², N·m
   std::vector<TipOverStatus> status;
-  std::vector<AvoidanceAction> action;      // Continue when the scheme is None
-  Eigen::Matrix3Xd toolPosition;            // tool link origin, frame R, m
-  Eigen::Matrix3Xd toolTarget;              // the path's point at t_k (ToolPath only), m
+  std::vector<AvoidanceAction> action;  // Continue when the scheme is None
+  Eigen::Matrix3Xd toolPosition;        // tool link origin, frame R, m
+  Eigen::Matrix3Xd toolTarget;          // the path's point at t_k (ToolPath only), m
 
   [[nodiscard]] int samples() const { return static_cast<int>(time.size()); }
 };
@@ -162,7 +162,7 @@ struct Simulation {
 // once at the end. Neither allocates.
 struct SimulationControl {
   std::atomic<bool> cancelRequested{false};
-  long progressInterval = 100;  // periods, > 0
+  long progressInterval = 100;                          // periods, > 0
   std::function<void(long done, long total)> progress;  // may be empty
 };
 
@@ -173,7 +173,8 @@ struct SimulationControl {
 
 // The state the simulator evaluated at `sample`: the scenario's initial state (slope, payload,
 // tool wrench) with the history's q, q̇, q̈, ξ, dξ/dt and heading at that instant.
-[[nodiscard]] State recordedState(const Scenario& scenario, const SimulationHistory& history, int sample);
+[[nodiscard]] State recordedState(const Scenario& scenario, const SimulationHistory& history,
+                                  int sample);
 
 // The geometric Jacobian of the tool link origin's position in frame M (3 × joints):
 // column i is z_i × (p − o_i) for a revolute joint, z_i for a prismatic one, with z_i and o_i

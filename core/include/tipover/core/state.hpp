@@ -1,10 +1,11 @@
 // The per-instant state of the robot: everything that changes from one evaluation to the
-// next. Sizes follow the model's arm joints; make one with makeState(model). As a file: docs/state-format.md.
+// next. Sizes follow the model's arm joints; make one with makeState(model). As a file:
+// docs/state-format.md.
 #pragma once
 
-#include "tipover/core/model.hpp"
-
 #include <Eigen/Core>
+
+#include "tipover/core/model.hpp"
 
 namespace tipover {
 

@@ -64,8 +64,8 @@ struct SweepResult {
   std::vector<double> tomMax, sigma;  // N·m, N²·m²
   std::vector<int> tomMaxAxis;
   std::vector<TipOverStatus> status;
-  Eigen::MatrixXd q;       // joints × cells: the cell's joint positions
-  Eigen::MatrixXd torque;  // joints × cells: Report::jointTorque of the cell (N·m, N)
+  Eigen::MatrixXd q;                // joints × cells: the cell's joint positions
+  Eigen::MatrixXd torque;           // joints × cells: Report::jointTorque of the cell (N·m, N)
   std::vector<double> torqueRatio;  // max over joints of |torque| / effort limit (0: no limits)
   std::vector<int> torqueJoint;     // the joint of that maximum
   // margins: (kCellMarginCount · 3) × cells, row 3 m + t is cellMargin(m)[t]

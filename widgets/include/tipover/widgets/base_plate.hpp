@@ -4,13 +4,12 @@
 // user's data folder, so the robot then loads through the ordinary profile path.
 #pragma once
 
-#include "tipover/loader/base_plate.hpp"
-#include "tipover/loader/loader.hpp"
-
 #include <QDialog>
 #include <QString>
-
 #include <optional>
+
+#include "tipover/loader/base_plate.hpp"
+#include "tipover/loader/loader.hpp"
 
 class QDoubleSpinBox;
 

@@ -1,18 +1,17 @@
 // Tipover Studio's main window: the 3D view in the middle, dockable panels around it (joints,
 // motion and environment, support polygon, TOM bars, σ history, criteria, avoidance, the
-// scenario timeline), files, scenarios and export in the menus, the core's evaluation time and the frame time in the status bar.
-// It wires the panels to one StudioDocument and does little else.
+// scenario timeline), files, scenarios and export in the menus, the core's evaluation time and the
+// frame time in the status bar. It wires the panels to one StudioDocument and does little else.
 #pragma once
-
-#include "tipover/app/robot.hpp"
-#include "tipover/loader/loader.hpp"
 
 #include <QImage>
 #include <QMainWindow>
 #include <QString>
 #include <QStringList>
-
 #include <optional>
+
+#include "tipover/app/robot.hpp"
+#include "tipover/loader/loader.hpp"
 
 class QLabel;
 class QMenu;
@@ -59,9 +58,10 @@ class MainWindow : public QMainWindow {
   bool exportScenarioCsv(const QString& path);
   bool exportHistoryCsv(const QString& path);
   bool exportReportJson(const QString& path);
-  bool exportChart(const QString& which, const QString& path);  // which: "tom" or "sigma"; .png or .svg
-  bool exportView(const QString& path);                         // the 3D view as PNG
-  bool saveScreenshot(const QString& path);                     // the whole window as PNG
+  bool exportChart(const QString& which,
+                   const QString& path);     // which: "tom" or "sigma"; .png or .svg
+  bool exportView(const QString& path);      // the 3D view as PNG
+  bool saveScreenshot(const QString& path);  // the whole window as PNG
   [[nodiscard]] QString lastError() const { return lastError_; }
 
   [[nodiscard]] StudioDocument* document() const { return document_; }
@@ -93,7 +93,8 @@ class MainWindow : public QMainWindow {
   bool confirmDiscard();  // false: the user cancelled
   // The plate profile's path for a URDF without wheels (asked for unless quiet), or nothing
   // when cancelled or failed (lastError() says why).
-  std::optional<QString> chooseBasePlate(const LoadOptions& options, const QString& loadProblem, bool quiet);
+  std::optional<QString> chooseBasePlate(const LoadOptions& options, const QString& loadProblem,
+                                         bool quiet);
   bool saveFile(const QString& path, const QByteArray& data);
   bool savePng(const QImage& picture, const QString& path);
 

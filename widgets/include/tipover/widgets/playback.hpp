@@ -4,12 +4,12 @@
 // core like any edited state.
 #pragma once
 
+#include <QString>
+
 #include "tipover/core/avoidance.hpp"
 #include "tipover/core/paper_cases.hpp"
 #include "tipover/core/simulate.hpp"
 #include "tipover/core/state.hpp"
-
-#include <QString>
 
 namespace tipover::studio {
 
@@ -31,13 +31,15 @@ struct ScenarioSource {
 
 struct Playback {
   ScenarioSource source;
-  Scenario scenario;      // with the parameters it runs under
+  Scenario scenario;  // with the parameters it runs under
   Simulation simulation;
-  int sample = 0;         // the instant shown, 0 … samples − 1
+  int sample = 0;                       // the instant shown, 0 … samples − 1
   double simulationMilliseconds = 0.0;  // wall time simulate() took on the worker
 
   [[nodiscard]] int samples() const { return simulation.history.samples(); }
-  [[nodiscard]] double time() const { return simulation.history.time[static_cast<std::size_t>(sample)]; }
+  [[nodiscard]] double time() const {
+    return simulation.history.time[static_cast<std::size_t>(sample)];
+  }
   [[nodiscard]] double duration() const { return simulation.history.time.back(); }
   // The recorded sample nearest to `seconds`, clamped to the run.
   [[nodiscard]] int sampleAt(double seconds) const;

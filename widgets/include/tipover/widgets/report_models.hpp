@@ -5,15 +5,14 @@
 // number unformatted.
 #pragma once
 
-#include "tipover/core/evaluate.hpp"
-#include "tipover/core/model.hpp"
-
 #include <QAbstractTableModel>
 #include <QColor>
 #include <QString>
-
 #include <functional>
 #include <vector>
+
+#include "tipover/core/evaluate.hpp"
+#include "tipover/core/model.hpp"
 
 namespace tipover::studio {
 
@@ -47,13 +46,25 @@ class AxesModel : public DocumentTableModel {
   Q_OBJECT
 
  public:
-  enum Column { Axis, Tom, TomOpt, DeltaTom, SupportForce, State, TomSafe, TomTriggerBand, TomPastTom1, ColumnCount };
+  enum Column {
+    Axis,
+    Tom,
+    TomOpt,
+    DeltaTom,
+    SupportForce,
+    State,
+    TomSafe,
+    TomTriggerBand,
+    TomPastTom1,
+    ColumnCount
+  };
 
   explicit AxesModel(StudioDocument* document, QObject* parent = nullptr);
   [[nodiscard]] int rowCount(const QModelIndex& parent = {}) const override;
   [[nodiscard]] int columnCount(const QModelIndex& parent = {}) const override;
   [[nodiscard]] QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
-  [[nodiscard]] QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
+  [[nodiscard]] QVariant headerData(int section, Qt::Orientation orientation,
+                                    int role = Qt::DisplayRole) const override;
 
  private:
   [[nodiscard]] double value(int axis, int column) const;
@@ -80,7 +91,8 @@ class CriteriaModel : public DocumentTableModel {
   [[nodiscard]] int rowCount(const QModelIndex& parent = {}) const override;
   [[nodiscard]] int columnCount(const QModelIndex& parent = {}) const override;
   [[nodiscard]] QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
-  [[nodiscard]] QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
+  [[nodiscard]] QVariant headerData(int section, Qt::Orientation orientation,
+                                    int role = Qt::DisplayRole) const override;
 
  private:
   void onEvaluated();
@@ -99,7 +111,8 @@ class SuggestionModel : public DocumentTableModel {
   [[nodiscard]] int rowCount(const QModelIndex& parent = {}) const override;
   [[nodiscard]] int columnCount(const QModelIndex& parent = {}) const override;
   [[nodiscard]] QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
-  [[nodiscard]] QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
+  [[nodiscard]] QVariant headerData(int section, Qt::Orientation orientation,
+                                    int role = Qt::DisplayRole) const override;
 
  private:
   struct Row {

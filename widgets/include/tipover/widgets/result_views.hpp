@@ -4,15 +4,15 @@
 // (a single-shot QTimer gathers the evaluations of one frame).
 #pragma once
 
-#include "tipover/core/model.hpp"
-#include "tipover/scene/scene.hpp"
-#include "tipover/widgets/playback.hpp"
-
 #include <QPointF>
-#include <array>
 #include <QStringList>
 #include <QTimer>
 #include <QWidget>
+#include <array>
+
+#include "tipover/core/model.hpp"
+#include "tipover/scene/scene.hpp"
+#include "tipover/widgets/playback.hpp"
 
 class QBarSet;
 class QChart;
@@ -65,7 +65,7 @@ class TomBarsChart : public QWidget {
  public:
   explicit TomBarsChart(StudioDocument* document, QWidget* parent = nullptr);
   void refreshNow();
-  [[nodiscard]] double barValue(int axis) const;   // N·m
+  [[nodiscard]] double barValue(int axis) const;  // N·m
   [[nodiscard]] AxisState barState(int axis) const;
   [[nodiscard]] QChart* chart() const;
   [[nodiscard]] QChartView* chartView() const { return view_; }

@@ -3,13 +3,12 @@
 // from the top, side and front. Axis margins are written over the picture with QPainter.
 #pragma once
 
-#include "tipover/scene/camera.hpp"
-
 #include <QImage>
 #include <QOpenGLWidget>
 #include <QPoint>
-
 #include <memory>
+
+#include "tipover/scene/camera.hpp"
 
 class QPainter;
 

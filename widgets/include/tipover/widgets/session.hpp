@@ -3,16 +3,15 @@
 // the scenario as a ScenarioSource.
 #pragma once
 
-#include "tipover/core/avoidance.hpp"
-#include "tipover/loader/loader.hpp"
-#include "tipover/core/state.hpp"
-#include "tipover/scene/camera.hpp"
-#include "tipover/widgets/playback.hpp"
-
 #include <QByteArray>
 #include <QString>
-
 #include <optional>
+
+#include "tipover/core/avoidance.hpp"
+#include "tipover/core/state.hpp"
+#include "tipover/loader/loader.hpp"
+#include "tipover/scene/camera.hpp"
+#include "tipover/widgets/playback.hpp"
 
 namespace tipover::studio {
 

@@ -6,10 +6,9 @@
 #pragma once
 
 #include <QAbstractTableModel>
+#include <QElapsedTimer>
 #include <QTimer>
 #include <QWidget>
-
-#include <QElapsedTimer>
 #include <vector>
 
 class QChart;
@@ -29,10 +28,10 @@ namespace tipover::studio {
 class StudioDocument;
 
 struct HistorySample {
-  double time = 0.0;       // s
-  double sqrtSigma = 0.0;  // √σ, N·m
-  double tomMax = 0.0;     // N·m
-  std::vector<double> tom; // per axis, N·m
+  double time = 0.0;        // s
+  double sqrtSigma = 0.0;   // √σ, N·m
+  double tomMax = 0.0;      // N·m
+  std::vector<double> tom;  // per axis, N·m
 };
 
 // The samples as a table, one row each: time (s), √σ, TOM_max and the TOM of every axis
@@ -55,7 +54,8 @@ class HistoryModel : public QAbstractTableModel {
   [[nodiscard]] int rowCount(const QModelIndex& parent = {}) const override;
   [[nodiscard]] int columnCount(const QModelIndex& parent = {}) const override;
   [[nodiscard]] QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
-  [[nodiscard]] QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
+  [[nodiscard]] QVariant headerData(int section, Qt::Orientation orientation,
+                                    int role = Qt::DisplayRole) const override;
 
  private:
   std::vector<HistorySample> live_;

@@ -6,14 +6,13 @@
 // its way is dropped. One run at a time: start() cancels a run still going.
 #pragma once
 
-#include "tipover/core/model.hpp"
-#include "tipover/core/simulate.hpp"
-
 #include <QObject>
 #include <QString>
 #include <QThread>
-
 #include <memory>
+
+#include "tipover/core/model.hpp"
+#include "tipover/core/simulate.hpp"
 
 namespace tipover::studio {
 
@@ -38,7 +37,8 @@ class SimulationRunner : public QObject {
 
  private:
   void onProgressed(quint64 run, double fraction);
-  void onFinished(quint64 run, std::shared_ptr<tipover::Simulation> simulation, double milliseconds);
+  void onFinished(quint64 run, std::shared_ptr<tipover::Simulation> simulation,
+                  double milliseconds);
   void onFailed(quint64 run, const QString& problem);
 
   QThread thread_;

@@ -9,22 +9,21 @@
 // or any setter, which return to live editing.
 #pragma once
 
-#include "tipover/core/avoidance.hpp"
-#include "tipover/core/evaluate.hpp"
-#include "tipover/loader/loader.hpp"
-#include "tipover/io/scenario_json.hpp"
-#include "tipover/render/mesh_library.hpp"
-#include "tipover/widgets/playback.hpp"
-#include "tipover/widgets/simulation_runner.hpp"
-#include "tipover/scene/scene.hpp"
-
 #include <QObject>
 #include <QString>
 #include <QStringList>
-
 #include <memory>
 #include <optional>
 #include <string>
+
+#include "tipover/core/avoidance.hpp"
+#include "tipover/core/evaluate.hpp"
+#include "tipover/io/scenario_json.hpp"
+#include "tipover/loader/loader.hpp"
+#include "tipover/render/mesh_library.hpp"
+#include "tipover/scene/scene.hpp"
+#include "tipover/widgets/playback.hpp"
+#include "tipover/widgets/simulation_runner.hpp"
 
 namespace tipover::studio {
 
@@ -103,7 +102,8 @@ class StudioDocument : public QObject {
   // case the arm cannot do) is returned as one line naming the file and the key, and what was
   // shown stays (but a robot the file names stays open); one found by simulate() comes as
   // simulationFailed().
-  [[nodiscard]] std::optional<QString> runScenario(const ScenarioSource& source, double showTime = 0.0);
+  [[nodiscard]] std::optional<QString> runScenario(const ScenarioSource& source,
+                                                   double showTime = 0.0);
   // Drops the run going on (its result never shows); what is shown stays.
   void cancelSimulation();
   [[nodiscard]] bool isSimulating() const;

@@ -5,11 +5,11 @@
 // playback; every other view follows the document.
 #pragma once
 
-#include "tipover/widgets/playback.hpp"
-
 #include <QElapsedTimer>
 #include <QTimer>
 #include <QWidget>
+
+#include "tipover/widgets/playback.hpp"
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -34,8 +34,8 @@ class TimelinePanel : public QWidget {
 
   void play();
   void pause();
-  void stepBy(int samples);        // ± samples from the one shown; pauses
-  void setSpeed(double factor);    // simulated seconds per wall-clock second
+  void stepBy(int samples);      // ± samples from the one shown; pauses
+  void setSpeed(double factor);  // simulated seconds per wall-clock second
   [[nodiscard]] double speed() const;
   [[nodiscard]] bool isPlaying() const { return clock_.isValid(); }
 
@@ -68,7 +68,7 @@ class TimelinePanel : public QWidget {
   QComboBox* speed_;
   QPushButton* live_;
   QTimer frames_;
-  QElapsedTimer clock_;   // valid while playing
+  QElapsedTimer clock_;      // valid while playing
   double playedFrom_ = 0.0;  // s, the simulated time when the clock started
 };
 

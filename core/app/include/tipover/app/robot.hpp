@@ -53,7 +53,8 @@ struct RobotOption {
 [[nodiscard]] RobotRequest simulationRobot(const RobotRequest& given, const ScenarioRobot& named);
 // The loader's options for that robot. A model the scenario file names that is neither a file
 // nor a built-in model is refused with ModelError naming `scenarioFile` and "robot.model".
-[[nodiscard]] LoadOptions simulationLoadOptions(const RobotRequest& given, const ScenarioRobot& named,
+[[nodiscard]] LoadOptions simulationLoadOptions(const RobotRequest& given,
+                                                const ScenarioRobot& named,
                                                 const std::string& scenarioFile);
 
 // The robot's initial state file: states/q0-rest.json beside the URDF, or empty when there is

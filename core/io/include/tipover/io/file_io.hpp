@@ -2,10 +2,10 @@
 // profiles, CSV, exports). Reading is readInputFile (json_io.hpp).
 #pragma once
 
+#include <sys/types.h>
+
 #include <cstddef>
 #include <string>
-
-#include <sys/types.h>
 
 namespace tipover {
 

@@ -8,9 +8,9 @@
 
 #include "tipover/core/errors.hpp"
 #include "tipover/core/evaluate.hpp"
-#include "tipover/loader/loader.hpp"
 #include "tipover/core/model.hpp"
 #include "tipover/core/state.hpp"
+#include "tipover/loader/loader.hpp"
 
 namespace tipover {
 

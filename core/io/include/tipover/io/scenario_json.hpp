@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "tipover/io/csv.hpp"
-#include "tipover/io/file_io.hpp"
-#include "tipover/io/json_io.hpp"
 #include "tipover/core/model.hpp"
 #include "tipover/core/paper_cases.hpp"
 #include "tipover/core/simulate.hpp"
+#include "tipover/io/csv.hpp"
+#include "tipover/io/file_io.hpp"
+#include "tipover/io/json_io.hpp"
 
 namespace tipover {
 
@@ -25,7 +25,8 @@ struct ScenarioRobot {
 
 // The "robot" key of a scenario, without the model. Throws InputError naming `fileName` and
 // the key for malformed JSON or a malformed "robot".
-[[nodiscard]] ScenarioRobot parseScenarioRobot(const std::string& text, const std::string& fileName);
+[[nodiscard]] ScenarioRobot parseScenarioRobot(const std::string& text,
+                                               const std::string& fileName);
 
 // A scenario for `model`, its parameters `parameters` (the robot's) with what the file
 // changes (time_step, scheme — 1 when not given —, avoidance, gains, margins,
@@ -41,8 +42,8 @@ struct ScenarioRobot {
 //   support_1 … support_m, tau_1 … tau_n, status
 // (n arm joints in the model's order, m polygon axes: tom_i is axis i − 1, from polygon vertex
 // i − 1 to i; support_i the contact at vertex i − 1; tau_i joint i's torque or force). Units:
-// s, rad or m, rad/s or m/s, m/s, m/s, rad/s, N·m, N·m, N²·m², N·m, N, N·m or N; status is safe, avoiding or stop. Numbers are written
-// in the shortest form that reads back to the same double.
+// s, rad or m, rad/s or m/s, m/s, m/s, rad/s, N·m, N·m, N²·m², N·m, N, N·m or N; status is safe,
+// avoiding or stop. Numbers are written in the shortest form that reads back to the same double.
 [[nodiscard]] std::string simulationCsv(const Model& model, const SimulationHistory& history);
 
 // The summary as one indented JSON object: scenario, duration, steps, samples,

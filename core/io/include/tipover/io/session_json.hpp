@@ -54,7 +54,7 @@ struct Session {
   std::string profile;
   std::vector<std::string> packagePaths;
   std::optional<BasePlateRequest> basePlate;  // as LoadOptions::basePlate
-  std::string stateJson = "{}";  // the "state" object as JSON text, for parseStateJson
+  std::string stateJson = "{}";               // the "state" object as JSON text, for parseStateJson
   SessionAvoidance avoidance;
   std::optional<SessionView> view;
   std::optional<SessionScenario> scenario;

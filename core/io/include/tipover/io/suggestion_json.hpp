@@ -15,6 +15,7 @@ namespace tipover {
 // joint_rates, platform_velocity_change, platform_velocity), next_state and
 // next_state_without (full states), predicted {sigma, tom_max} for both, and the horizon's
 // {seconds, tom_max, sigma} for both. `ws` is the workspace suggestAvoidance filled.
-[[nodiscard]] std::string suggestionJson(const Parameters& parameters, const AvoidanceWorkspace& ws);
+[[nodiscard]] std::string suggestionJson(const Parameters& parameters,
+                                         const AvoidanceWorkspace& ws);
 
 }  // namespace tipover

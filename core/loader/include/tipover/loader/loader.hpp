@@ -3,15 +3,15 @@
 // the .cpp.
 #pragma once
 
-#include "tipover/core/errors.hpp"
-#include "tipover/core/model.hpp"
-#include "tipover/core/parameters.hpp"
-
 #include <Eigen/Core>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "tipover/core/errors.hpp"
+#include "tipover/core/model.hpp"
+#include "tipover/core/parameters.hpp"
 
 namespace tipover {
 
@@ -47,12 +47,12 @@ struct LoadWarning {
 struct VisualGeometry {
   enum class Kind { Mesh, Box, Cylinder, Sphere };
   Kind kind = Kind::Box;
-  Pose origin;                       // in the link frame
-  Vec3 size = Vec3::Zero();          // box edge lengths, m
-  double radius = 0.0;               // cylinder, sphere, m
-  double length = 0.0;               // cylinder, along its z, m
-  std::string meshUri;               // as written in the URDF
-  std::string meshPath;              // resolved file, empty when not found
+  Pose origin;               // in the link frame
+  Vec3 size = Vec3::Zero();  // box edge lengths, m
+  double radius = 0.0;       // cylinder, sphere, m
+  double length = 0.0;       // cylinder, along its z, m
+  std::string meshUri;       // as written in the URDF
+  std::string meshPath;      // resolved file, empty when not found
   Vec3 meshScale = Vec3::Ones();
   Eigen::Vector4d rgba = Eigen::Vector4d(0.7, 0.7, 0.7, 1.0);
 };
@@ -79,8 +79,9 @@ struct BasePlateRequest {
 
 struct LoadOptions {
   std::string urdfPath;
-  std::string profilePath;                // empty: <urdf stem>.profile.json beside the URDF if present
-  std::vector<std::string> packagePaths;  // roots searched for package://PKG/... (PKG/ under a root)
+  std::string profilePath;  // empty: <urdf stem>.profile.json beside the URDF if present
+  std::vector<std::string>
+      packagePaths;  // roots searched for package://PKG/... (PKG/ under a root)
   // Stand the robot on a base plate (as the profile key "base_plate" does); the profile then
   // gives no wheels or support_polygon.
   std::optional<BasePlateRequest> basePlate;
@@ -95,9 +96,9 @@ struct LoadedRobot {
   Parameters parameters;  // the profile's margins, gains, limits and terrain; defaults otherwise
   RobotDescription description;
   std::vector<LoadWarning> warnings;
-  std::vector<std::string> detected;      // what was found without a profile, one sentence each
+  std::vector<std::string> detected;  // what was found without a profile, one sentence each
   std::string urdfPath;
-  std::string profilePath;                // empty when none was used
+  std::string profilePath;  // empty when none was used
 };
 
 // Throws ModelError for a file that cannot be used.

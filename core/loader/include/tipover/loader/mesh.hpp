@@ -19,7 +19,9 @@ struct MeshData {
   Eigen::Vector3f boundsMax = Eigen::Vector3f::Zero();
 
   static constexpr int kFloatsPerVertex = 10;
-  [[nodiscard]] int vertexCount() const { return static_cast<int>(vertices.size()) / kFloatsPerVertex; }
+  [[nodiscard]] int vertexCount() const {
+    return static_cast<int>(vertices.size()) / kFloatsPerVertex;
+  }
 };
 
 // The triangles of the mesh file at `path`; nothing when it cannot be used, with the problem

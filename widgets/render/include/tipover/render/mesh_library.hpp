@@ -3,12 +3,12 @@
 // in problems(), however often it is asked for: the scene then draws a placeholder box.
 #pragma once
 
-#include "tipover/loader/mesh.hpp"
-
 #include <Eigen/Core>
 #include <map>
 #include <string>
 #include <vector>
+
+#include "tipover/loader/mesh.hpp"
 
 namespace tipover::studio {
 

@@ -4,13 +4,13 @@
 // context current.
 #pragma once
 
-#include "tipover/scene/camera.hpp"
-#include "tipover/render/mesh_library.hpp"
-#include "tipover/scene/scene.hpp"
-
 #include <functional>
 #include <memory>
 #include <string>
+
+#include "tipover/render/mesh_library.hpp"
+#include "tipover/scene/camera.hpp"
+#include "tipover/scene/scene.hpp"
 
 namespace tipover::studio {
 
@@ -32,8 +32,7 @@ class SceneRenderer {
 
   // Draws the scene into the bound framebuffer (viewport width × height pixels). Mesh files
   // are read through `meshes` on first use and uploaded once.
-  void render(const Scene& scene, MeshLibrary& meshes, const Camera& camera, int width,
-              int height);
+  void render(const Scene& scene, MeshLibrary& meshes, const Camera& camera, int width, int height);
 
   [[nodiscard]] std::string glVersion() const;
 

@@ -11,9 +11,9 @@ struct Camera {
   enum class Preset { Perspective, Top, Side, Front };
 
   Eigen::Vector3f target = Eigen::Vector3f(0.0f, 0.0f, 0.4f);  // m
-  float yaw = -0.9f;      // rad, 0 looks along −x (from the front)
-  float pitch = 0.45f;    // rad above the horizon
-  float distance = 2.5f;  // m
+  float yaw = -0.9f;          // rad, 0 looks along −x (from the front)
+  float pitch = 0.45f;        // rad above the horizon
+  float distance = 2.5f;      // m
   float fieldOfViewY = 0.7f;  // rad
 
   // A camera looking at a sphere (centre, radius m) from one of the standard directions.

@@ -9,15 +9,15 @@
 // φ_m on it (S_M T). Lengths in metres.
 #pragma once
 
-#include "tipover/core/evaluate.hpp"
-#include "tipover/loader/loader.hpp"
-#include "tipover/core/model.hpp"
-#include "tipover/core/geometry.hpp"
-#include "tipover/core/state.hpp"
-
 #include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include "tipover/core/evaluate.hpp"
+#include "tipover/core/geometry.hpp"
+#include "tipover/core/model.hpp"
+#include "tipover/core/state.hpp"
+#include "tipover/loader/loader.hpp"
 
 namespace tipover::studio {
 
@@ -57,25 +57,25 @@ struct SceneLabel {
 };
 
 struct Scene {
-  std::vector<SceneShape> shapes;     // robot visuals; a missing mesh is a placeholder box
+  std::vector<SceneShape> shapes;  // robot visuals; a missing mesh is a placeholder box
   Eigen::Matrix4f ground = Eigen::Matrix4f::Identity();  // frame S in W
-  float groundHalfSize = 2.0f;        // m, the square drawn around O_M
+  float groundHalfSize = 2.0f;                           // m, the square drawn around O_M
   std::vector<Eigen::Vector3f> polygon;  // support polygon vertices in W, polygon order
   std::vector<Color> axisColors;         // axis i from vertex i to i+1
   std::vector<AxisState> axisStates;
-  Eigen::Vector3f com = Eigen::Vector3f::Zero();       // system COM, W
+  Eigen::Vector3f com = Eigen::Vector3f::Zero();          // system COM, W
   Eigen::Vector3f comOnGround = Eigen::Vector3f::Zero();  // its plumb line's foot (along −z_W)
-  Eigen::Vector3f zmp = Eigen::Vector3f::Zero();       // on the ground, W
-  std::vector<SceneLine> lines;     // plumb line, wrench arrows
-  std::vector<SceneLabel> labels;   // axis margins
+  Eigen::Vector3f zmp = Eigen::Vector3f::Zero();          // on the ground, W
+  std::vector<SceneLine> lines;                           // plumb line, wrench arrows
+  std::vector<SceneLabel> labels;                         // axis margins
   Eigen::Vector3f boundsCenter = Eigen::Vector3f::Zero();
-  float boundsRadius = 1.0f;        // m, a sphere holding the robot
+  float boundsRadius = 1.0f;  // m, a sphere holding the robot
 };
 
 struct SceneOptions {
-  bool showWrench = false;  // the arm's base force and moment on the platform as arrows
-  double forceScale = 1.0 / 2000.0;   // m per N
-  double momentScale = 1.0 / 400.0;   // m per N·m
+  bool showWrench = false;           // the arm's base force and moment on the platform as arrows
+  double forceScale = 1.0 / 2000.0;  // m per N
+  double momentScale = 1.0 / 400.0;  // m per N·m
 };
 
 // The scene for one evaluated instant. `ws` must hold computeBodyPoses and evaluate() results
