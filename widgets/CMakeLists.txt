@@ -23,6 +23,7 @@ add_library(tipover_widgets STATIC
   include/tipover/widgets/timeline.hpp
   src/base_plate.cpp
   src/main_window.cpp
+  src/main_window_exports.cpp
   src/panels.cpp
   src/playback.cpp
   src/criteria_rows.cpp

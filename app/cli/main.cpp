@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "fig5_command.hpp"
+#include "figure_csv.hpp"
 #include "margins_command.hpp"
 #include "model_text.hpp"
 #include "suggest_command.hpp"
@@ -447,34 +448,8 @@ int runTable3(const tipover::LoadedRobot& robot, bool json) {
   return 0;
 }
 
-// Columns of several runs side by side: t, then each run's columns under its prefix.
-struct FigureRun {
-  std::string prefix;
-  tipover::Simulation simulation;
-};
-
-std::string figureCsv(const tipover::Model& model, const std::vector<FigureRun>& runs,
-                      bool allColumns) {
-  const int n = model.jointCount(), axes = model.axisCount();
-  std::vector<tipover::CsvColumn> columns{{"t", runs.front().simulation.history.time, {}}};
-  for (const FigureRun& run : runs) {
-    const tipover::SimulationHistory& h = run.simulation.history;
-    if (!allColumns) {
-      columns.push_back({run.prefix, {h.tom.row(0).begin(), h.tom.row(0).end()}, {}});
-      continue;
-    }
-    tipover::appendRowColumns(columns, run.prefix + "tom_", h.tom.topRows(axes));
-    tipover::appendRowColumns(columns, run.prefix + "dtom_", h.deltaTom.topRows(axes));
-    tipover::appendRowColumns(columns, run.prefix + "support_", h.supportForces.topRows(axes));
-    tipover::appendRowColumns(columns, run.prefix + "q", h.q.topRows(n));
-    tipover::appendRowColumns(columns, run.prefix + "qd", h.qd.topRows(n));
-    columns.push_back({run.prefix + "sqrt_sigma", h.sqrtSigma, {}});
-  }
-  return tipover::csvText(columns);
-}
-
 int runFigure(const tipover::LoadedRobot& robot, const Options& options) {
-  std::vector<FigureRun> runs;
+  std::vector<tipover::FigureRun> runs;
   const bool fig5a = options.figure == "fig5a";
   if (fig5a) {
     for (double lambda : tipover::kPaperCase1Lambdas) {
