@@ -95,60 +95,61 @@ void JointPanel::rebuild() {
   rates->addWidget(new QLabel(tr("q̇")), 0, 1);
   rates->addWidget(new QLabel(tr("q̈")), 0, 2);
 
-  const Model& model = document_->model();
-  for (int i = 0; i < model.jointCount(); ++i) {
-    const ArmJoint& joint = model.joints()[i];
-    const bool revolute = joint.type == JointType::Revolute;
-    Row row;
-    row.displayPerSi = revolute ? degrees(1.0) : 1000.0;
-    const QString unit = revolute ? QStringLiteral(" °") : QStringLiteral(" mm");
-    const double lower =
-        displayLimit(joint.lowerLimit, revolute ? -2 * 3.14159265358979 : -2.0) * row.displayPerSi;
-    const double upper =
-        displayLimit(joint.upperLimit, revolute ? 2 * 3.14159265358979 : 2.0) * row.displayPerSi;
-    const QString name = QString::fromStdString(joint.name);
-    const QString tip = tr("%1: position of this arm joint, %2 to %3%4 (its limits).")
-                            .arg(name)
-                            .arg(lower, 0, 'f', 1)
-                            .arg(upper, 0, 'f', 1)
-                            .arg(unit);
-
-    auto* label = new QLabel(name);
-    label->setToolTip(tip);
-    row.slider = new QSlider(Qt::Horizontal);
-    // A limit a rounding error short of a slider step (−2π/3 rad is −119.99…°) still reaches it.
-    row.slider->setRange(
-        static_cast<int>(std::ceil(lower * kSliderStepsPerUnit - kSliderStepTolerance)),
-        static_cast<int>(std::floor(upper * kSliderStepsPerUnit + kSliderStepTolerance)));
-    row.slider->setToolTip(tip);
-    row.slider->setMinimumWidth(140);
-    row.position = makeBox(lower, upper, 1.0, 2, unit, tip);
-    positions->addWidget(label, i, 0);
-    positions->addWidget(row.slider, i, 1);
-    positions->addWidget(row.position, i, 2);
-
-    const QString rateUnit = revolute ? QStringLiteral(" °/s") : QStringLiteral(" mm/s");
-    const QString accelerationUnit = revolute ? QStringLiteral(" °/s²") : QStringLiteral(" mm/s²");
-    row.rate = makeBox(-1e5, 1e5, 5.0, 1, rateUnit, tr("%1: joint velocity q̇.").arg(name));
-    row.acceleration =
-        makeBox(-1e6, 1e6, 10.0, 1, accelerationUnit, tr("%1: joint acceleration q̈.").arg(name));
-    rates->addWidget(new QLabel(name), i + 1, 0);
-    rates->addWidget(row.rate, i + 1, 1);
-    rates->addWidget(row.acceleration, i + 1, 2);
-
-    const double scale = row.displayPerSi;
-    connect(row.slider, &QSlider::valueChanged, this, [this, i, scale](int value) {
-      document_->setJointPosition(i, value / static_cast<double>(kSliderStepsPerUnit) / scale);
-    });
-    connect(row.position, &QDoubleSpinBox::valueChanged, this,
-            [this, i, scale](double value) { document_->setJointPosition(i, value / scale); });
-    connect(row.rate, &QDoubleSpinBox::valueChanged, this,
-            [this, i, scale](double value) { document_->setJointRate(i, value / scale); });
-    connect(row.acceleration, &QDoubleSpinBox::valueChanged, this,
-            [this, i, scale](double value) { document_->setJointAcceleration(i, value / scale); });
-    rows_.push_back(row);
-  }
+  for (int i = 0; i < document_->model().jointCount(); ++i) addJointRow(i, positions, rates);
   showState();
+}
+
+void JointPanel::addJointRow(int i, QGridLayout* positions, QGridLayout* rates) {
+  const ArmJoint& joint = document_->model().joints()[i];
+  const bool revolute = joint.type == JointType::Revolute;
+  Row row;
+  row.displayPerSi = revolute ? degrees(1.0) : 1000.0;
+  const QString unit = revolute ? QStringLiteral(" °") : QStringLiteral(" mm");
+  const double lower =
+      displayLimit(joint.lowerLimit, revolute ? -2 * 3.14159265358979 : -2.0) * row.displayPerSi;
+  const double upper =
+      displayLimit(joint.upperLimit, revolute ? 2 * 3.14159265358979 : 2.0) * row.displayPerSi;
+  const QString name = QString::fromStdString(joint.name);
+  const QString tip = tr("%1: position of this arm joint, %2 to %3%4 (its limits).")
+                          .arg(name)
+                          .arg(lower, 0, 'f', 1)
+                          .arg(upper, 0, 'f', 1)
+                          .arg(unit);
+
+  auto* label = new QLabel(name);
+  label->setToolTip(tip);
+  row.slider = new QSlider(Qt::Horizontal);
+  // A limit a rounding error short of a slider step (−2π/3 rad is −119.99…°) still reaches it.
+  row.slider->setRange(
+      static_cast<int>(std::ceil(lower * kSliderStepsPerUnit - kSliderStepTolerance)),
+      static_cast<int>(std::floor(upper * kSliderStepsPerUnit + kSliderStepTolerance)));
+  row.slider->setToolTip(tip);
+  row.slider->setMinimumWidth(140);
+  row.position = makeBox(lower, upper, 1.0, 2, unit, tip);
+  positions->addWidget(label, i, 0);
+  positions->addWidget(row.slider, i, 1);
+  positions->addWidget(row.position, i, 2);
+
+  const QString rateUnit = revolute ? QStringLiteral(" °/s") : QStringLiteral(" mm/s");
+  const QString accelerationUnit = revolute ? QStringLiteral(" °/s²") : QStringLiteral(" mm/s²");
+  row.rate = makeBox(-1e5, 1e5, 5.0, 1, rateUnit, tr("%1: joint velocity q̇.").arg(name));
+  row.acceleration =
+      makeBox(-1e6, 1e6, 10.0, 1, accelerationUnit, tr("%1: joint acceleration q̈.").arg(name));
+  rates->addWidget(new QLabel(name), i + 1, 0);
+  rates->addWidget(row.rate, i + 1, 1);
+  rates->addWidget(row.acceleration, i + 1, 2);
+
+  const double scale = row.displayPerSi;
+  connect(row.slider, &QSlider::valueChanged, this, [this, i, scale](int value) {
+    document_->setJointPosition(i, value / static_cast<double>(kSliderStepsPerUnit) / scale);
+  });
+  connect(row.position, &QDoubleSpinBox::valueChanged, this,
+          [this, i, scale](double value) { document_->setJointPosition(i, value / scale); });
+  connect(row.rate, &QDoubleSpinBox::valueChanged, this,
+          [this, i, scale](double value) { document_->setJointRate(i, value / scale); });
+  connect(row.acceleration, &QDoubleSpinBox::valueChanged, this,
+          [this, i, scale](double value) { document_->setJointAcceleration(i, value / scale); });
+  rows_.push_back(row);
 }
 
 void JointPanel::showState() {
@@ -168,87 +169,115 @@ void JointPanel::showState() {
 MotionPanel::MotionPanel(StudioDocument* document, QWidget* parent)
     : QWidget(parent), document_(document) {
   auto* layout = new QVBoxLayout(this);
+  layout->addWidget(buildMotion());
+  layout->addWidget(buildGround());
+  layout->addWidget(buildPayload());
+  layout->addStretch(1);
+  connect(document_, &StudioDocument::evaluated, this, &MotionPanel::showState);
+  showState();
+}
 
-  // One box per state component; a box writes only its own component, so the values the
-  // others show rounded are never written back.
-  auto bind = [this](QDoubleSpinBox* box, std::function<void(State&, double)> write) {
-    connect(box, &QDoubleSpinBox::valueChanged, this, [this, write](double value) {
-      if (showing_ || !document_->hasRobot()) return;
-      State s = document_->state();
-      write(s, value);
-      document_->setState(s);
-    });
-  };
-  auto triple = [&](QFormLayout* form, const QString& title, std::vector<QDoubleSpinBox*>& boxes,
-                    const std::array<QString, 3>& names, const std::array<QString, 3>& units,
-                    const std::array<QString, 3>& tips, double range, double step,
-                    const std::function<void(State&, int, double)>& write) {
-    for (int k = 0; k < 3; ++k) {
-      QDoubleSpinBox* box = makeBox(-range, range, step, 3, units[k], tips[k]);
-      boxes.push_back(box);
-      auto* label = new QLabel(k == 0 ? title + "  " + names[k] : names[k]);
-      label->setToolTip(tips[k]);
-      form->addRow(label, box);
-      bind(box, [write, k](State& s, double value) { write(s, k, value); });
-    }
-  };
+void MotionPanel::bind(QDoubleSpinBox* box, std::function<void(State&, double)> write) {
+  connect(box, &QDoubleSpinBox::valueChanged, this, [this, write](double value) {
+    if (showing_ || !document_->hasRobot()) return;
+    State s = document_->state();
+    write(s, value);
+    document_->setState(s);
+  });
+}
 
+void MotionPanel::addTriple(QFormLayout* form, std::vector<QDoubleSpinBox*>& boxes,
+                            const Triple& triple) {
+  for (int k = 0; k < 3; ++k) {
+    QDoubleSpinBox* box =
+        makeBox(-triple.range, triple.range, triple.step, 3, triple.units[k], triple.tips[k]);
+    boxes.push_back(box);
+    auto* label = new QLabel(k == 0 ? triple.title + "  " + triple.names[k] : triple.names[k]);
+    label->setToolTip(triple.tips[k]);
+    form->addRow(label, box);
+    bind(box, [write = triple.write, k](State& s, double value) { write(s, k, value); });
+  }
+}
+
+QGroupBox* MotionPanel::buildMotion() {
   auto* motion = new QGroupBox(tr("Platform motion (frame M)"));
-  auto* motionForm = new QFormLayout(motion);
-  triple(motionForm, tr("velocity"), velocity_, {tr("v_x"), tr("v_y"), tr("ω_z")},
-         {" m/s", " m/s", " rad/s"},
-         {tr("Forward velocity of O_M, the vehicle centre on the ground."),
-          tr("Sideways velocity of O_M (to the left)."),
-          tr("Yaw rate of the vehicle: with v_x it makes centrifugal loads.")},
-         5.0, 0.05, [](State& s, int k, double v) { s.platform.velocity[k] = v; });
-  triple(motionForm, tr("rate"), acceleration_, {tr("v̇_x"), tr("v̇_y"), tr("ω̇_z")},
-         {" m/s²", " m/s²", " rad/s²"},
-         {tr("Rate of change of v_x: braking (negative) pitches the robot forward."),
-          tr("Rate of change of v_y."), tr("Rate of change of the yaw rate ω_z.")},
-         20.0, 0.1, [](State& s, int k, double v) { s.platform.acceleration[k] = v; });
-  layout->addWidget(motion);
+  auto* form = new QFormLayout(motion);
+  addTriple(form, velocity_,
+            {tr("velocity"),
+             {tr("v_x"), tr("v_y"), tr("ω_z")},
+             {" m/s", " m/s", " rad/s"},
+             {tr("Forward velocity of O_M, the vehicle centre on the ground."),
+              tr("Sideways velocity of O_M (to the left)."),
+              tr("Yaw rate of the vehicle: with v_x it makes centrifugal loads.")},
+             5.0,
+             0.05,
+             [](State& s, int k, double v) { s.platform.velocity[k] = v; }});
+  addTriple(form, acceleration_,
+            {tr("rate"),
+             {tr("v̇_x"), tr("v̇_y"), tr("ω̇_z")},
+             {" m/s²", " m/s²", " rad/s²"},
+             {tr("Rate of change of v_x: braking (negative) pitches the robot forward."),
+              tr("Rate of change of v_y."), tr("Rate of change of the yaw rate ω_z.")},
+             20.0,
+             0.1,
+             [](State& s, int k, double v) { s.platform.acceleration[k] = v; }});
+  return motion;
+}
 
+QGroupBox* MotionPanel::buildGround() {
   auto* ground = new QGroupBox(tr("Ground"));
-  auto* groundForm = new QFormLayout(ground);
+  auto* form = new QFormLayout(ground);
   slope_ = makeBox(-45, 45, 1, 2, " °",
                    tr("θ_m: pitch of the ground plane; positive raises +x of the ground."));
   heading_ =
       makeBox(-360, 360, 5, 2, " °",
               tr("φ_m: the vehicle's yaw on the slope; 0 with a positive slope faces uphill."));
-  groundForm->addRow(tr("slope θ_m"), slope_);
-  groundForm->addRow(tr("heading φ_m"), heading_);
+  form->addRow(tr("slope θ_m"), slope_);
+  form->addRow(tr("heading φ_m"), heading_);
   bind(slope_, [](State& s, double v) { s.slope = radians(v); });
   bind(heading_, [](State& s, double v) { s.heading = radians(v); });
-  layout->addWidget(ground);
+  return ground;
+}
 
+QGroupBox* MotionPanel::buildPayload() {
   auto* payload = new QGroupBox(tr("Payload and tool"));
-  auto* payloadForm = new QFormLayout(payload);
+  auto* form = new QFormLayout(payload);
   payloadMass_ = makeBox(0, 1000, 0.5, 2, " kg",
                          tr("Mass of the payload, a point mass carried by the tool link."));
-  payloadForm->addRow(tr("payload mass"), payloadMass_);
+  form->addRow(tr("payload mass"), payloadMass_);
   bind(payloadMass_, [](State& s, double v) { s.payload.mass = v; });
-  triple(payloadForm, tr("COM"), payloadCom_, {"x", "y", "z"}, {" m", " m", " m"},
-         {tr("Payload centre of mass, x in the tool link's frame."),
-          tr("Payload centre of mass, y in the tool link's frame."),
-          tr("Payload centre of mass, z in the tool link's frame.")},
-         5.0, 0.01, [](State& s, int k, double v) { s.payload.com[k] = v; });
-  triple(payloadForm, tr("tool force"), toolForce_, {"f_x", "f_y", "f_z"}, {" N", " N", " N"},
-         {tr("Force the environment applies to the tool, x of the tool link's frame."),
-          tr("Force on the tool, y of the tool link's frame."),
-          tr("Force on the tool, z of the tool link's frame.")},
-         1e4, 5.0, [](State& s, int k, double v) { s.toolWrench[k] = v; });
-  triple(payloadForm, tr("tool moment"), toolMoment_, {"n_x", "n_y", "n_z"},
-         {" N·m", " N·m", " N·m"},
-         {tr("Moment the environment applies to the tool about its origin, x of the tool link's "
-             "frame."),
-          tr("Moment on the tool, y of the tool link's frame."),
-          tr("Moment on the tool, z of the tool link's frame.")},
-         1e4, 1.0, [](State& s, int k, double v) { s.toolWrench[3 + k] = v; });
-  layout->addWidget(payload);
-  layout->addStretch(1);
-
-  connect(document_, &StudioDocument::evaluated, this, &MotionPanel::showState);
-  showState();
+  addTriple(form, payloadCom_,
+            {tr("COM"),
+             {"x", "y", "z"},
+             {" m", " m", " m"},
+             {tr("Payload centre of mass, x in the tool link's frame."),
+              tr("Payload centre of mass, y in the tool link's frame."),
+              tr("Payload centre of mass, z in the tool link's frame.")},
+             5.0,
+             0.01,
+             [](State& s, int k, double v) { s.payload.com[k] = v; }});
+  addTriple(form, toolForce_,
+            {tr("tool force"),
+             {"f_x", "f_y", "f_z"},
+             {" N", " N", " N"},
+             {tr("Force the environment applies to the tool, x of the tool link's frame."),
+              tr("Force on the tool, y of the tool link's frame."),
+              tr("Force on the tool, z of the tool link's frame.")},
+             1e4,
+             5.0,
+             [](State& s, int k, double v) { s.toolWrench[k] = v; }});
+  addTriple(form, toolMoment_,
+            {tr("tool moment"),
+             {"n_x", "n_y", "n_z"},
+             {" N·m", " N·m", " N·m"},
+             {tr("Moment the environment applies to the tool about its origin, x of the tool "
+                 "link's frame."),
+              tr("Moment on the tool, y of the tool link's frame."),
+              tr("Moment on the tool, z of the tool link's frame.")},
+             1e4,
+             1.0,
+             [](State& s, int k, double v) { s.toolWrench[3 + k] = v; }});
+  return payload;
 }
 
 void MotionPanel::showState() {

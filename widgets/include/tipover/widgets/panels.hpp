@@ -3,12 +3,23 @@
 // value changed elsewhere (a reset, a session, the avoidance) shows here at once.
 #pragma once
 
+#include <QString>
 #include <QWidget>
+#include <array>
+#include <functional>
 #include <vector>
 
 class QDoubleSpinBox;
+class QFormLayout;
+class QGridLayout;
+class QGroupBox;
 class QSlider;
+class QVBoxLayout;
 class QWidget;
+
+namespace tipover {
+struct State;
+}
 
 namespace tipover::studio {
 
@@ -33,6 +44,8 @@ class JointPanel : public QWidget {
     double displayPerSi = 1.0;  // degrees per radian or mm per metre
   };
   void rebuild();
+  // Joint i's slider and position box in `positions`, its rate and acceleration in `rates`.
+  void addJointRow(int joint, QGridLayout* positions, QGridLayout* rates);
   void showState();
 
   StudioDocument* document_;
@@ -47,6 +60,21 @@ class MotionPanel : public QWidget {
   explicit MotionPanel(StudioDocument* document, QWidget* parent = nullptr);
 
  private:
+  // Three boxes, one per component, under `title`; `write` sets component k of the state.
+  struct Triple {
+    QString title;
+    std::array<QString, 3> names, units, tips;
+    double range = 1.0;
+    double step = 1.0;
+    std::function<void(State&, int, double)> write;
+  };
+  // A box writes only its own component, so values the others show rounded are never
+  // written back.
+  void bind(QDoubleSpinBox* box, std::function<void(State&, double)> write);
+  void addTriple(QFormLayout* form, std::vector<QDoubleSpinBox*>& boxes, const Triple& triple);
+  QGroupBox* buildMotion();
+  QGroupBox* buildGround();
+  QGroupBox* buildPayload();
   void showState();
 
   StudioDocument* document_;
