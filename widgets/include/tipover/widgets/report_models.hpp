@@ -78,8 +78,9 @@ struct CriterionRow {
   QString name, value, verdict, tip;
   Tone tone = Tone::Neutral;
 };
-// The criteria side by side and each verdict (TOM, √σ, ZMP, force-angle, moment-height,
-// support forces, traction): the one place the verdicts are decided.
+// The criteria side by side (TOM, √σ, ZMP, force-angle, moment-height, support forces,
+// traction) as the table shows them: numbers formatted, verdicts as the app layer decides them
+// (tipover/app/verdicts.hpp).
 [[nodiscard]] std::vector<CriterionRow> criteriaRows(const Model& model, const Report& report);
 
 // criteriaRows() for the document's report: criterion, value, verdict.
