@@ -18,6 +18,7 @@ add_library(tipover_loader STATIC
   src/drive.cpp
   src/ground_points.cpp
   src/assembly.cpp
+  src/urdf_checks.cpp
   src/urdf_reader.cpp
 )
 target_include_directories(tipover_loader

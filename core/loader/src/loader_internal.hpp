@@ -2,6 +2,7 @@
 // parsed profile, and the functions that produce them.
 #pragma once
 
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <string>
@@ -9,6 +10,8 @@
 
 #include "tipover/loader/base_plate.hpp"
 #include "tipover/loader/loader.hpp"
+
+class TiXmlElement;
 
 namespace tipover::detail {
 
@@ -53,6 +56,18 @@ struct UrdfRobot {
 // Reads and checks a URDF; mesh URIs are resolved with `options.packagePaths`. Throws
 // ModelError; appends warnings (missing meshes, suspicious inertias, unsupported joints).
 UrdfRobot readUrdf(const LoadOptions& options, std::vector<LoadWarning>& warnings);
+
+// Refuses a URDF text with a NUL byte, past the size or depth limit or declaring entities
+// (before an XML parser sees it), and a tree with an unnamed or twice-named link or joint, a
+// link with two parent joints or two roots. Throws ModelError.
+void checkUrdfText(const std::string& text, const std::string& file);
+void checkUrdfTree(const TiXmlElement& robot, const std::string& file);
+// Refuses a number of `element` not finite or outside [low, high]: "<what> 1e+30 is above...".
+void checkWithin(const std::string& file, const std::string& element, const std::string& what,
+                 std::initializer_list<double> values, double low, double high);
+
+// Why a package:// URI leaves its package's folder ("..", an absolute rest); empty if not.
+std::string packageUriProblem(const std::string& uri);
 
 // The file a mesh URI names (relative to the URDF's folder, package://, file://), or empty.
 std::string resolveMeshPath(const std::string& uri, const std::string& urdfPath,

@@ -38,6 +38,18 @@ std::vector<fs::path> packageRoots(const fs::path& urdfFolder,
 
 }  // namespace
 
+std::string packageUriProblem(const std::string& uri) {
+  const std::string packageScheme = "package://";
+  if (!startsWith(uri, packageScheme)) return {};
+  const fs::path packageAndRest(uri.substr(packageScheme.size()));
+  const fs::path package = packageAndRest.empty() ? fs::path() : *packageAndRest.begin();
+  if (package.empty() || package == "." || package == ".." || packageAndRest.is_absolute())
+    return "names no package folder";
+  const fs::path normal = packageAndRest.lexically_normal();
+  if (*normal.begin() != package) return "leads outside its package folder ('..')";
+  return {};
+}
+
 std::string resolveMeshPath(const std::string& uri, const std::string& urdfPath,
                             const std::vector<std::string>& packagePaths) {
   const fs::path urdfFolder = fs::absolute(fs::path(urdfPath)).parent_path();

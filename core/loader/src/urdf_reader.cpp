@@ -17,9 +17,13 @@
 #include <sstream>
 
 #include "loader_internal.hpp"
+#include "tipover/core/input_limits.hpp"
 
 namespace tipover::detail {
 namespace {
+
+// A wheel's radius or a sphere's must be positive; below a micrometre is taken as a typo.
+constexpr double kSmallestLength = 1e-6;
 
 // Collects what urdfdom reports through console_bridge instead of printing it.
 class CapturedConsole : public console_bridge::OutputHandler {
@@ -80,19 +84,12 @@ std::vector<std::string> namesInOrder(const TiXmlElement& robot, const char* tag
   return names;
 }
 
-void requireFinite(const std::string& file, const std::string& element, const char* what,
-                   std::initializer_list<double> values) {
-  for (double v : values) {
-    if (!std::isfinite(v))
-      throw ModelError(ErrorKind::OutOfRange, file, element,
-                       std::string(what) + " is not a finite number");
-  }
-}
-
 Pose toPose(const urdf::Pose& p, const std::string& file, const std::string& element) {
   double x = 0, y = 0, z = 0, w = 1;
   p.rotation.getQuaternion(x, y, z, w);
-  requireFinite(file, element, "<origin>", {p.position.x, p.position.y, p.position.z, x, y, z, w});
+  checkWithin(file, element, "<origin>", {p.position.x, p.position.y, p.position.z},
+              -limits::kLength, limits::kLength);
+  checkWithin(file, element, "<origin> rotation", {x, y, z, w}, -1.0, 1.0);
   Pose pose;
   pose.rotation = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
   pose.translation = Vec3(p.position.x, p.position.y, p.position.z);
@@ -141,10 +138,26 @@ VisualGeometry toShape(const urdf::Geometry& geometry, const urdf::Pose& origin,
     shape.kind = VisualGeometry::Kind::Sphere;
     shape.radius = sphere->radius;
   }
-  requireFinite(file, element, "geometry",
-                {shape.size.x(), shape.size.y(), shape.size.z(), shape.radius, shape.length,
-                 shape.meshScale.x(), shape.meshScale.y(), shape.meshScale.z()});
+  checkWithin(file, element, "size", {shape.size.x(), shape.size.y(), shape.size.z()}, 0.0,
+              limits::kLength);
+  checkWithin(file, element, "length", {shape.length}, 0.0, limits::kLength);
+  checkWithin(file, element, "scale",
+              {shape.meshScale.x(), shape.meshScale.y(), shape.meshScale.z()}, -limits::kLength,
+              limits::kLength);
+  const bool round =
+      shape.kind == VisualGeometry::Kind::Cylinder || shape.kind == VisualGeometry::Kind::Sphere;
+  checkWithin(file, element, "radius", {shape.radius}, round ? kSmallestLength : 0.0,
+              limits::kLength);
   return shape;
+}
+
+// The robot needs mass to stand: a total of 0 kg gives a TOM of 0 for every state.
+void requirePositiveMass(const UrdfRobot& robot) {
+  double total = 0.0;
+  for (const UrdfLink& link : robot.links) total += link.inertia.mass;
+  if (!(total > 0.0))
+    throw ModelError(ErrorKind::OutOfRange, robot.file, "<robot>",
+                     "total mass is 0 kg: no link has an <inertial> mass");
 }
 
 UrdfLink toLink(const urdf::Link& source, const urdf::ModelInterface& model,
@@ -155,13 +168,15 @@ UrdfLink toLink(const urdf::Link& source, const urdf::ModelInterface& model,
 
   // Mass properties: the inertia tensor is given in the inertial frame placed by <origin>.
   if (const auto& inertial = source.inertial) {
-    requireFinite(file, element, "<inertial>",
-                  {inertial->mass, inertial->ixx, inertial->ixy, inertial->ixz, inertial->iyy,
-                   inertial->iyz, inertial->izz});
     if (inertial->mass < 0.0) {
       throw ModelError(ErrorKind::OutOfRange, file, element,
                        "<inertial> mass is negative (" + std::to_string(inertial->mass) + " kg)");
     }
+    checkWithin(file, element, "<inertial> mass", {inertial->mass}, 0.0, limits::kMass);
+    checkWithin(
+        file, element, "<inertia>",
+        {inertial->ixx, inertial->ixy, inertial->ixz, inertial->iyy, inertial->iyz, inertial->izz},
+        -limits::kInertia, limits::kInertia);
     RigidBodyInertia principal;
     principal.mass = inertial->mass;
     principal.inertiaAboutCom << inertial->ixx, inertial->ixy, inertial->ixz,  //
@@ -241,15 +256,21 @@ UrdfJoint toJoint(const urdf::Joint& source, const UrdfRobot& robot, const std::
   joint.child = robot.linkIndex.at(source.child_link_name);
   joint.origin = toPose(source.parent_to_joint_origin_transform, file, element);
   joint.axis = Vec3(source.axis.x, source.axis.y, source.axis.z);
-  requireFinite(file, element, "<axis>", {joint.axis.x(), joint.axis.y(), joint.axis.z()});
-  if (const auto& limits = source.limits) {
+  checkWithin(file, element, "<axis>", {joint.axis.x(), joint.axis.y(), joint.axis.z()}, -1e3, 1e3);
+  if (const auto& limit = source.limits) {
     joint.hasLimits = true;
-    joint.lower = limits->lower;
-    joint.upper = limits->upper;
-    joint.velocity = limits->velocity;
-    joint.effort = limits->effort;
-    requireFinite(file, element, "<limit>",
-                  {joint.lower, joint.upper, joint.velocity, joint.effort});
+    joint.lower = limit->lower;
+    joint.upper = limit->upper;
+    joint.velocity = limit->velocity;
+    joint.effort = limit->effort;
+    constexpr double kMax = limits::kJointValue;
+    checkWithin(file, element, "<limit> lower/upper", {joint.lower, joint.upper}, -kMax, kMax);
+    checkWithin(file, element, "<limit> velocity", {joint.velocity}, 0.0, kMax);
+    checkWithin(file, element, "<limit> effort", {joint.effort}, 0.0, kMax);
+  }
+  if (const auto& mimic = source.mimic) {
+    checkWithin(file, element, "<mimic> multiplier/offset", {mimic->multiplier, mimic->offset},
+                -limits::kJointValue, limits::kJointValue);
   }
   return joint;
 }
@@ -260,6 +281,7 @@ UrdfRobot readUrdf(const LoadOptions& options, std::vector<LoadWarning>& warning
   const std::string& file = options.urdfPath;
   if (file.empty()) throw ModelError(ErrorKind::Unreadable, "(no file)", "", "no URDF file given");
   const std::string text = readText(file);
+  checkUrdfText(text, file);
 
   // Well-formed XML with a <robot> root.
   TiXmlDocument document;
@@ -276,6 +298,7 @@ UrdfRobot readUrdf(const LoadOptions& options, std::vector<LoadWarning>& warning
                      robotElement ? "<" + robotElement->ValueStr() + ">" : "",
                      "the root element is not <robot>");
   }
+  checkUrdfTree(*robotElement, file);
 
   // The robot through urdfdom, its console output captured.
   urdf::ModelInterfaceSharedPtr model;
@@ -287,7 +310,7 @@ UrdfRobot readUrdf(const LoadOptions& options, std::vector<LoadWarning>& warning
     } catch (const std::exception& e) {
       console.errors.emplace_back(e.what());
     }
-    if (!model) {
+    if (!model || !console.errors.empty()) {
       throw ModelError(
           ErrorKind::Syntax, file, "<robot>",
           console.errors.empty() ? "urdfdom cannot read the robot" : joined(console.errors));
@@ -317,6 +340,7 @@ UrdfRobot readUrdf(const LoadOptions& options, std::vector<LoadWarning>& warning
     robot.links[robot.joints.back().parent].childJoints.push_back(index);
   }
   robot.root = robot.linkIndex.at(model->getRoot()->name);
+  requirePositiveMass(robot);
 
   // Mesh files: a missing one is drawn as nothing, reported once.
   std::set<std::string> reported;
@@ -324,6 +348,9 @@ UrdfRobot readUrdf(const LoadOptions& options, std::vector<LoadWarning>& warning
     for (auto* shapes : {&link.visuals, &link.collisions})
       for (VisualGeometry& shape : *shapes) {
         if (shape.kind != VisualGeometry::Kind::Mesh) continue;
+        if (const std::string problem = packageUriProblem(shape.meshUri); !problem.empty())
+          throw ModelError(ErrorKind::OutOfRange, file, "link '" + link.name + "'",
+                           "mesh '" + shape.meshUri + "' " + problem);
         shape.meshPath = resolveMeshPath(shape.meshUri, file, options.packagePaths);
         if (shape.meshPath.empty() && reported.insert(shape.meshUri).second) {
           warnings.push_back(
