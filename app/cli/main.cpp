@@ -416,6 +416,7 @@ int runSimulate(const Options& options) {
                           options.lambda.value_or(tipover::kPaperCase1DefaultLambda))
           : tipover::parseScenarioJson(robot.model, robot.parameters, text, fileName);
   const TimedSimulation run = runTimed(robot.model, scenario);
+  tipover::requireFiniteSummary(run.simulation.summary, fileName.empty() ? "--case" : fileName);
   if (!options.csv.empty()) {
     tipover::writeFileAtomically(options.csv,
                                  tipover::simulationCsv(robot.model, run.simulation.history));
@@ -512,6 +513,7 @@ int runEval(const Options& options) {
   tipover::Workspace workspace = tipover::makeWorkspace(robot.model);
   const tipover::Report& report =
       tipover::evaluate(robot.model, robot.parameters, state, workspace);
+  tipover::requireFiniteReport(report, options.state == "-" ? "<stdin>" : options.state);
   std::cout << tipover::reportJson(robot.model, report,
                                    tipover::criteriaVerdicts(robot.model, report));
   return 0;

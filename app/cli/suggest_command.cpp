@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "tipover/app/robot.hpp"
+#include "tipover/app/verdicts.hpp"
 #include "tipover/core/avoidance.hpp"
 #include "tipover/io/json_io.hpp"
 #include "tipover/io/suggestion_json.hpp"
@@ -150,6 +151,7 @@ int runSuggest(const std::vector<std::string>& args) {
   parameters.horizon = o.horizon;
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(robot.model);
   suggestAvoidance(robot.model, parameters, state, ws);
+  requireFiniteSuggestion(ws.suggestion, o.state == "-" ? "<stdin>" : o.state);
   std::cout << (o.json ? suggestionJson(parameters, ws) : suggestionText(parameters, ws));
   return 0;
 }

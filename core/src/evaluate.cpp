@@ -14,6 +14,11 @@ namespace tipover {
 namespace {
 
 constexpr double kGravity = 9.81;  // m/s², as in the paper (Section II.B)
+// A normal load below this fraction of the robot's weight is zero to rounding: the ZMP is
+// then undefined and traction lacking, whatever the sign of the noise (docs/theory.md).
+constexpr double kUnloadedFraction = 1e-9;
+
+bool groundLoaded(const Report& r) { return r.normalForce > kUnloadedFraction * r.mass * kGravity; }
 
 Vec3 planar(const Vec2& p) { return {p.x(), p.y(), 0.0}; }
 
@@ -282,7 +287,7 @@ void computeWheelTerrain(const Model& model, const Parameters& parameters, const
       speed > 1e-9 ? Vec2(parameters.terrain.rollingFriction * r.normalForce * travel / speed)
                    : Vec2::Zero();
   r.tractionForce = -r.appliedForce.head<2>() + resistance;
-  r.tractionOk = r.normalForce > 0.0 &&
+  r.tractionOk = groundLoaded(r) &&
                  r.tractionForce.norm() <= parameters.terrain.tractionCoefficient * r.normalForce;
 
   // ICR offsets from O_R (Eqs. 16–17), from O_R's velocity in frame M.
@@ -355,7 +360,7 @@ void computeStabilityCriteria(const Model& model, Workspace& ws) {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
   // ZMP: the ground point about which the applied moment has no in-plane part.
-  const bool loaded = r.normalForce > 0.0;
+  const bool loaded = groundLoaded(r);
   r.zmp = loaded ? Vec2(-moment.y() / force.z(), moment.x() / force.z()) : Vec2(nan, nan);
 
   // Force-angle (Papadopoulos–Rey): net force and moment at the COM, per axis.
@@ -370,7 +375,7 @@ void computeStabilityCriteria(const Model& model, Workspace& ws) {
     const Vec2& o2 = model.axisDirections()[i];
     const Vec2 inward(-o2.y(), o2.x());
     r.zmpDistance[i] = loaded ? inward.dot(r.zmp - p2) : nan;
-    r.zmpMargin = std::min(r.zmpMargin, r.zmpDistance[i]);
+    r.zmpMargin = loaded ? std::min(r.zmpMargin, r.zmpDistance[i]) : nan;
 
     // Force-angle: the force normal to the axis plus the couple about it as a force pair,
     // f* = (1 − â âᵀ) f_r + l × (â âᵀ n_r) / |l|², against l, the perpendicular from the COM

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "tipover/core/errors.hpp"
+#include "tipover/core/input_limits.hpp"
 
 namespace tipover {
 namespace {
@@ -106,9 +107,9 @@ void validateParameters(const Model& model, const Parameters& parameters) {
   requireFinite(p.margins.tom1, "margins.tom1");
   requireFinite(p.margins.tom2, "margins.tom2");
   if (!(p.margins.tom2 < p.margins.tom1)) {
-    fail(ErrorKind::OutOfRange, "margins",
-         "tom2 (" + std::to_string(p.margins.tom2) + ") must be below tom1 (" +
-             std::to_string(p.margins.tom1) + ")");
+    fail(ErrorKind::OutOfRange, "margins.tom2",
+         limits::shown(p.margins.tom2) + " must be below margins.tom1 (" +
+             limits::shown(p.margins.tom1) + ")");
   }
   checkGains(model, p);
   checkLimitsAndTerrain(p);

@@ -44,8 +44,11 @@ void requireJointPositions(const Model& model, const Eigen::VectorXd& q, const s
   }
 }
 
+// The steps a scenario runs; more than kMaxSteps + 1 (a number std::lround could overflow on)
+// is returned as kMaxSteps + 1, which validateScenario refuses.
 long stepCount(const Scenario& scenario) {
-  return std::lround(scenario.duration / scenario.parameters.period);
+  const double steps = scenario.duration / scenario.parameters.period;
+  return steps < static_cast<double>(kMaxSteps) ? std::lround(steps) : kMaxSteps + 1;
 }
 
 // The scenario's joint trajectory as positions in time, with the initial q as a waypoint at 0.
@@ -386,8 +389,9 @@ void validateScenario(const Model& model, const Scenario& scenario) {
   if (scenario.duration < scenario.parameters.period)
     throw std::invalid_argument("duration: must be at least one time_step");
   if (stepCount(scenario) > kMaxSteps) {
-    throw std::invalid_argument("duration: " + std::to_string(stepCount(scenario)) +
-                                " steps; at most " + std::to_string(kMaxSteps) + " are simulated");
+    throw std::invalid_argument("duration: more than " + std::to_string(kMaxSteps) +
+                                " steps of time_step; at most " + std::to_string(kMaxSteps) +
+                                " are simulated");
   }
 
   try {

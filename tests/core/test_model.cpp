@@ -106,7 +106,7 @@ TEST(ModelParameters, BadParametersAreRefusedNamingTheKey) {
   EXPECT_EQ(refused([](Parameters& p) {
               p.margins = {-600.0, -10.0};
             }),
-            Result(ErrorKind::OutOfRange, "margins"));
+            Result(ErrorKind::OutOfRange, "margins.tom2"));
   EXPECT_EQ(refused([](Parameters& p) { p.period = 0.0; }),
             Result(ErrorKind::OutOfRange, "time_step"));
   EXPECT_EQ(refused([](Parameters& p) { p.platformVelocityMin.x() = 1.0; }),

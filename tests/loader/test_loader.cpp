@@ -286,6 +286,7 @@ TEST(MeshPaths, FileUris) {
       fs::path(testModel("meshes/pkg_a/meshes/part.stl")).lexically_normal().string();
   const std::string urdf = folder.write("file_uris.urdf", R"(<robot name="file_uris">
     <link name="base_link">
+      <inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>
       <visual><geometry><mesh filename="file://)" + part + R"("/></geometry></visual>
       <visual><geometry><mesh filename="file:///nonexistent/part.stl"/></geometry></visual>
     </link>

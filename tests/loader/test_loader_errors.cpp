@@ -152,7 +152,7 @@ INSTANTIATE_TEST_SUITE_P(
                  ErrorKind::OutOfRange,
                  kSmall,
                  R"({"margins": {"tom1": -600, "tom2": -10}})",
-                 {"margins: tom2"}},
+                 {"margins.tom2: -10 must be below margins.tom1 (-600)"}},
         BadInput{
             "ContactNamesLength",
             ErrorKind::WrongType,

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "tipover/core/input_limits.hpp"
+
 namespace tipover {
 
 InputError::InputError(ErrorKind kind, std::string file, std::string key,
@@ -37,6 +39,9 @@ std::string readInputFile(const std::string& path) {
   std::istream& in = fromStdin ? std::cin : file;
   std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   if (in.bad()) throw InputError(ErrorKind::Unreadable, fileName, "", "cannot read the file");
+  if (const auto nul = limits::nulByte(text))
+    throw InputError(ErrorKind::Syntax, fileName, "byte " + std::to_string(*nul),
+                     "a NUL byte: not a text file");
   return text;
 }
 
@@ -207,7 +212,12 @@ void Reader::rejectUnknownKeys(const Json& object, const std::string& prefix,
 double Reader::number(const Json& value, const std::string& key) const {
   if (!value.is_number())
     fail(ErrorKind::WrongType, key, "expected a number, got " + describe(value));
-  return value.get<double>();
+  const double number = value.get<double>();
+  if (const std::string problem =
+          limits::rangeProblem(number, -limits::kMagnitude, limits::kMagnitude);
+      !problem.empty())
+    fail(ErrorKind::OutOfRange, key, problem);
+  return number;
 }
 
 Eigen::VectorXd Reader::numbers(const Json& value, const std::string& key, std::size_t count,

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "loader_internal.hpp"
+#include "tipover/core/input_limits.hpp"
 
 namespace tipover::detail {
 namespace {
@@ -96,6 +97,9 @@ Json parseJson(const std::string& path) {
                      std::string("cannot open the profile: ") + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
+  if (const auto nul = limits::nulByte(text.str()))
+    throw ModelError(ErrorKind::Syntax, path, "byte " + std::to_string(*nul),
+                     "a NUL byte: not a text file");
   try {
     return Json::parse(text.str());
   } catch (const Json::exception& e) {
@@ -141,7 +145,10 @@ class ProfileReader {
     if (!value.is_number())
       fail(ErrorKind::WrongType, key, std::string("expected a number, found ") + value.type_name());
     const double number = value.get<double>();
-    if (!std::isfinite(number)) fail(ErrorKind::OutOfRange, key, "is not a finite number");
+    if (const std::string problem =
+            limits::rangeProblem(number, -limits::kMagnitude, limits::kMagnitude);
+        !problem.empty())
+      fail(ErrorKind::OutOfRange, key, problem);
     return number;
   }
 
@@ -382,9 +389,9 @@ void readPayloadMarginsGains(const Json& root, const ProfileReader& read, Profil
     if (margins.contains("tom2"))
       profile.margins->tom2 = read.number(margins["tom2"], "margins.tom2");
     if (!(profile.margins->tom2 < profile.margins->tom1)) {
-      read.fail(ErrorKind::OutOfRange, "margins",
-                "tom2 (" + std::to_string(profile.margins->tom2) + ") must be below tom1 (" +
-                    std::to_string(profile.margins->tom1) + ")");
+      read.fail(ErrorKind::OutOfRange, "margins.tom2",
+                limits::shown(profile.margins->tom2) + " must be below margins.tom1 (" +
+                    limits::shown(profile.margins->tom1) + ")");
     }
   }
   if (root.contains("joint_gains"))

@@ -3,9 +3,8 @@
 // no result is computed from a number the arithmetic cannot carry.
 #pragma once
 
+#include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <optional>
 #include <string>
 
@@ -27,12 +26,9 @@ inline constexpr int kUrdfDepth = 100;
 
 // A number as the messages show it: shortest round-trip text ("1e+30", "-0.1").
 [[nodiscard]] inline std::string shown(double value) {
-  char text[32] = "";
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(text, sizeof text, "%.*g", digits, value);
-    if (std::strtod(text, nullptr) == value) break;
-  }
-  return text;
+  char text[32];
+  const std::to_chars_result end = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, end.ptr);
 }
 
 // Why `value` is not in [low, high] (empty when it is): "is not a finite number" or

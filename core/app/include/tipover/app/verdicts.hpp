@@ -2,10 +2,13 @@
 // (`tipover eval`'s "verdicts") and the GUI's criteria table.
 #pragma once
 
+#include <string>
 #include <vector>
 
+#include "tipover/core/avoidance.hpp"
 #include "tipover/core/evaluate.hpp"
 #include "tipover/core/model.hpp"
+#include "tipover/core/simulate.hpp"
 #include "tipover/io/json_io.hpp"
 
 namespace tipover {
@@ -20,5 +23,13 @@ namespace tipover {
 //   traction        enough grip / lacking: stop
 [[nodiscard]] std::vector<CriterionVerdict> criteriaVerdicts(const Model& model,
                                                              const Report& report);
+
+// Throw InputError (OutOfRange) naming `input` and the quantity when a number a verdict is
+// drawn from is not finite (an input too large or too small for double arithmetic): such a
+// result is never shown as a verdict. The ZMP may be undefined (no normal load); it is not
+// a verdict's number.
+void requireFiniteReport(const Report& report, const std::string& input);
+void requireFiniteSummary(const SimulationSummary& summary, const std::string& input);
+void requireFiniteSuggestion(const Suggestion& suggestion, const std::string& input);
 
 }  // namespace tipover

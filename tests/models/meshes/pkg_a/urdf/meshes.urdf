@@ -4,6 +4,7 @@
      ../../other_root), and a package nobody has (pkg_c), used twice. -->
 <robot name="meshes">
   <link name="base_link">
+    <inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>
     <visual>
       <geometry><mesh filename="package://pkg_a/meshes/part.stl"/></geometry>
     </visual>
