@@ -7,6 +7,7 @@ add_executable(tipover
   batch_command.cpp
   progress.cpp
   fig5_command.cpp
+  internal_error.cpp
   figure_csv.cpp
   suggest_command.cpp
 )

@@ -9,7 +9,8 @@
 //   tipover paper    table3 [--json] | fig5a | fig5 | fig6 [--csv PATH]  [--model ...]
 //   tipover map      --spec FILE [--csv PATH] [--png PATH] [--svg PATH] [--shard I/N --out PART]
 //   tipover batch    --scenarios LIST [--shard I/N] [--out PATH]   (and 'map merge', 'batch merge')
-// Exit codes: 0 success, 2 bad usage or an unusable input file, 1 an unexpected failure.
+// Exit codes: 0 success, 2 bad usage or an unusable input file, 3 an internal error (a bug:
+// any other exception that reaches main, reported with the command line that caused it).
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -24,6 +25,7 @@
 
 #include "fig5_command.hpp"
 #include "figure_csv.hpp"
+#include "internal_error.hpp"
 #include "margins_command.hpp"
 #include "model_text.hpp"
 #include "suggest_command.hpp"
@@ -42,7 +44,6 @@ namespace {
 
 constexpr int kExitUsage = 2;
 constexpr int kExitInput = 2;
-constexpr int kExitFailure = 1;
 
 constexpr std::string_view kMainUsage =
     "Usage: tipover <command> [options]\n"
@@ -576,8 +577,10 @@ int main(int argc, char** argv) {
   } catch (const tipover::InputError& error) {
     std::cerr << "tipover: " << error.what() << "\n";
     return kExitInput;
-  } catch (const std::exception& error) {
-    std::cerr << "tipover: unexpected failure: " << error.what() << "\n";
-    return kExitFailure;
+  } catch (const tipover::DescriptionError& error) {
+    std::cerr << "tipover: " << error.what() << "\n";
+    return kExitInput;
+  } catch (...) {
+    return tipover::reportInternalError(argc, argv);
   }
 }

@@ -1,2 +1,3 @@
 # The app layer: model names, opening robots (base plates), initial states, verdicts.
 tipover_add_test(test_app SOURCES test_app.cpp LIBS tipover_app)
+tipover_add_test(test_unloaded_ground SOURCES test_unloaded_ground.cpp LIBS tipover_app)

@@ -167,5 +167,17 @@ TEST_F(HostileNumbers, MoreStepsThanALongHoldsAreRefused) {
   }
 }
 
+// A URDF urdfdom cannot index (a <link> without a name) is bad input, exit 2; it was a
+// std::out_of_range reaching main.
+TEST_F(HostileNumbers, UnnamedLinkIsBadInputNotAFailure) {
+  const std::string urdf = write("robot.urdf", R"(<robot name="r"><link/>
+    <link name="base"><inertial><mass value="1"/>
+      <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link></robot>)")
+                               .string();
+  const CliRun result = run("model --model '" + urdf + "'");
+  EXPECT_EQ(result.exitCode, 2) << result.err;
+  EXPECT_EQ(result.err, "tipover: " + urdf + ": <link> at line 1: has no name\n");
+}
+
 }  // namespace
 }  // namespace tipover
