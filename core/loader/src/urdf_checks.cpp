@@ -1,6 +1,6 @@
 // What a URDF must be before urdfdom reads it (issue 12): text of a bounded size and depth
 // with no entity declarations, and one tree of named links and joints. Limits:
-// tipover/core/input_limits.hpp, documented in docs/robot-profile.md.
+// tipover/core/input_limits.hpp, documented in docs/profile-format.md.
 #include <tinyxml.h>
 
 #include <map>
