@@ -126,6 +126,36 @@ TEST_F(HostileNumbers, StateKeysGiveAFiniteVerdictOrNameTheKey) {
                  "suggest --model paper-wmm --state - --json"});
 }
 
+// A map's cells are the state's evaluations: a CSV of finite numbers, or one line naming the
+// key of the base state.
+TEST_F(HostileNumbers, MapBaseStateKeysGiveFiniteCellsOrNameTheKey) {
+  std::vector<std::string> keys;
+  numericKeys(kState, "", keys);
+  for (const std::string& pointer : keys) {
+    for (const double value : kHostileValues) {
+      Json state = kState;
+      state[Json::json_pointer(pointer)] = value;
+      const Json spec = {
+          {"robot", {{"model", "paper-wmm"}}},
+          {"base_state", state},
+          {"axes", {{{"parameter", "payload_mass"}, {"from", 0}, {"to", 1}, {"step", 1}}}}};
+      const std::string specPath = write("spec.json", spec.dump()).string();
+      const std::string csvPath = (dir_ / "cells.csv").string();
+      const CliRun result = run("map --spec '" + specPath + "' --csv '" + csvPath + "' --quiet");
+      SCOPED_TRACE(spec.dump());
+      if (result.exitCode == 2) {
+        EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << result.err;
+        EXPECT_NE(result.err.find(keyName(pointer)), std::string::npos) << result.err;
+        continue;
+      }
+      ASSERT_EQ(result.exitCode, 0) << result.err;
+      const std::string csv = test_support::readText(csvPath);
+      for (const char* bad : {"nan", "inf", "null", ",,"})
+        EXPECT_EQ(csv.find(bad), std::string::npos) << bad << " in\n" << csv;
+    }
+  }
+}
+
 const Json kToolPathScenario = Json::parse(R"({
   "duration": 0.05, "time_step": 0.01, "scheme": 3,
   "avoidance": {"acceleration_limit": 2, "arm_optimal_rate": 0.05},
