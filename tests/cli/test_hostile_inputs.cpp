@@ -8,6 +8,7 @@
 #include <cctype>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "support/cli_fixture.hpp"
@@ -153,6 +154,35 @@ TEST_F(HostileNumbers, MapBaseStateKeysGiveFiniteCellsOrNameTheKey) {
       for (const char* bad : {"nan", "inf", "null", ",,"})
         EXPECT_EQ(csv.find(bad), std::string::npos) << bad << " in\n" << csv;
     }
+  }
+}
+
+// A part file's indices and statuses name an axis, a joint or a status, or are refused: never
+// a float truncated to an int, an index past the names, or a status no enum has.
+TEST_F(HostileNumbers, MapPartIndicesOutOfRangeAreRefused) {
+  const Json spec = {{"robot", {{"model", "paper-wmm"}}},
+                     {"axes", {{{"parameter", "slope"}, {"from", 0}, {"to", 1}, {"step", 1}}}}};
+  const std::string specPath = write("spec.json", spec.dump()).string();
+  const std::string partPath = (dir_ / "part.jsonl").string();
+  ASSERT_EQ(run("map --spec '" + specPath + "' --shard 0/1 --out '" + partPath + "'").exitCode, 0);
+  const std::string part = test_support::readText(partPath);
+  const std::size_t cellStart = part.find('\n') + 1, cellEnd = part.find('\n', cellStart);
+  const Json cell = Json::parse(part.substr(cellStart, cellEnd - cellStart));
+  const std::pair<const char*, Json> changes[] = {
+      {"tom_max_axis", 1e30}, {"tom_max_axis", 4},
+      {"tom_max_axis", -1},   {"tom_max_axis", 18446744073709551615u},
+      {"status", 3},          {"status", 0.5},
+      {"torque_joint", 6},    {"torque_joint", -2}};
+  for (const auto& [key, value] : changes) {
+    Json changed = cell;
+    changed[key] = value;
+    write("part.jsonl", part.substr(0, cellStart) + changed.dump() + part.substr(cellEnd));
+    const CliRun result =
+        run("map merge '" + partPath + "' --csv '" + (dir_ / "m.csv").string() + "'");
+    EXPECT_EQ(result.exitCode, 2) << key << " " << value << ": " << result.err;
+    EXPECT_NE(result.err.find(std::string("line 2: ") + key + ": expected a whole number"),
+              std::string::npos)
+        << result.err;
   }
 }
 

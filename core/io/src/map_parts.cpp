@@ -1,5 +1,6 @@
 // The JSONL parts of a sharded map and their merge.
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -84,6 +85,21 @@ class PartReader {
     }
   }
 
+  // A whole number in [low, high]: a count, an index or a status, never a truncated float.
+  int whole(const Json& object, const char* key, const std::string& where, int low = 0,
+            int high = std::numeric_limits<int>::max()) const {
+    const Json value = get<Json>(object, key, where);
+    const bool integer = value.is_number_integer();
+    const bool tooLarge =
+        value.is_number_unsigned() && value.get<std::uint64_t>() > static_cast<std::uint64_t>(high);
+    const std::int64_t n = integer ? value.get<std::int64_t>() : 0;
+    if (!integer || tooLarge || n < low || n > high)
+      fail(ErrorKind::OutOfRange, where + key,
+           "expected a whole number from " + std::to_string(low) + " to " + std::to_string(high) +
+               ", got " + value.dump());
+    return static_cast<int>(n);
+  }
+
   double value(const Json& v) const {
     return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
   }
@@ -117,18 +133,23 @@ class PartReader {
     return layout;
   }
 
-  void cell(const Json& json, long expected, SweepResult& result, const std::string& where) const {
+  // One cell of `layout`: its axis and joint indices name one of the layout's.
+  void cell(const Json& json, long expected, const MapLayout& layout, SweepResult& result,
+            const std::string& where) const {
     if (get<long>(json, "cell", where) != expected)
       fail(ErrorKind::Structure, where + "cell", "expected cell " + std::to_string(expected));
     const Eigen::Index c = expected - result.first;
     const auto s = static_cast<std::size_t>(c);
     result.reached[s] = get<bool>(json, "reached", where) ? 1 : 0;
     result.tomMax[s] = value(get<Json>(json, "tom_max", where));
-    result.tomMaxAxis[s] = get<int>(json, "tom_max_axis", where);
-    result.status[s] = static_cast<TipOverStatus>(get<int>(json, "status", where));
+    result.tomMaxAxis[s] =
+        whole(json, "tom_max_axis", where, 0, static_cast<int>(layout.axisNames.size()) - 1);
+    result.status[s] = static_cast<TipOverStatus>(
+        whole(json, "status", where, 0, static_cast<int>(TipOverStatus::Stop)));
     result.sigma[s] = value(get<Json>(json, "sigma", where));
     result.torqueRatio[s] = value(get<Json>(json, "torque_ratio", where));
-    result.torqueJoint[s] = get<int>(json, "torque_joint", where);
+    result.torqueJoint[s] =
+        whole(json, "torque_joint", where, -1, static_cast<int>(layout.jointNames.size()) - 1);
     column(get<Json>(json, "q", where), result.q, c, where + "q");
     column(get<Json>(json, "torque", where), result.torque, c, where + "torque");
     if (result.marginChange.rows() == 0) return;
@@ -182,7 +203,7 @@ MergedMap mergeMapParts(const std::vector<std::string>& texts,
     for (long k = 0; k < h.count; ++k) {
       const std::string where = "line " + std::to_string(k + 2) + ": ";
       const Json cell = parts::line(split[p].lines[static_cast<std::size_t>(k)], files[p], k + 2);
-      reader.cell(cell, h.first + k, merged.result, where);
+      reader.cell(cell, h.first + k, merged.layout, merged.result, where);
     }
   }
   return merged;
