@@ -1,9 +1,12 @@
 // A GoogleTest fixture that runs the `tipover` executable (TIPOVER_CLI_PATH) in a scratch
-// folder of its own and captures its exit code, standard output and standard error.
+// folder of its own (named by the test and the process, so that two checkouts running the
+// same test at once do not share it) and captures its exit code, standard output and standard
+// error.
 #pragma once
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -29,7 +32,8 @@ class CliFixture : public ::testing::Test {
   void SetUp() override {
     const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
     dir_ = std::filesystem::temp_directory_path() /
-           ("tipover_test_" + std::string(test->test_suite_name()) + "_" + test->name());
+           ("tipover_test_" + std::string(test->test_suite_name()) + "_" + test->name() + "_" +
+            std::to_string(::getpid()));
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }

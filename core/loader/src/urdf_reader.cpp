@@ -275,6 +275,27 @@ UrdfJoint toJoint(const urdf::Joint& source, const UrdfRobot& robot, const std::
   return joint;
 }
 
+// Mesh files: a package:// path leaving its package is refused; a missing file is drawn as
+// nothing, reported once.
+void resolveMeshes(UrdfRobot& robot, const LoadOptions& options,
+                   std::vector<LoadWarning>& warnings) {
+  std::set<std::string> reported;
+  for (UrdfLink& link : robot.links) {
+    for (auto* shapes : {&link.visuals, &link.collisions})
+      for (VisualGeometry& shape : *shapes) {
+        if (shape.kind != VisualGeometry::Kind::Mesh) continue;
+        if (const std::string problem = packageUriProblem(shape.meshUri); !problem.empty())
+          throw ModelError(ErrorKind::OutOfRange, robot.file, "link '" + link.name + "'",
+                           "mesh '" + shape.meshUri + "' " + problem);
+        shape.meshPath = resolveMeshPath(shape.meshUri, robot.file, options.packagePaths);
+        if (shape.meshPath.empty() && reported.insert(shape.meshUri).second) {
+          warnings.push_back(
+              {robot.file, "link '" + link.name + "'", "mesh '" + shape.meshUri + "' not found"});
+        }
+      }
+  }
+}
+
 }  // namespace
 
 UrdfRobot readUrdf(const LoadOptions& options, std::vector<LoadWarning>& warnings) {
@@ -342,22 +363,7 @@ UrdfRobot readUrdf(const LoadOptions& options, std::vector<LoadWarning>& warning
   robot.root = robot.linkIndex.at(model->getRoot()->name);
   requirePositiveMass(robot);
 
-  // Mesh files: a missing one is drawn as nothing, reported once.
-  std::set<std::string> reported;
-  for (UrdfLink& link : robot.links) {
-    for (auto* shapes : {&link.visuals, &link.collisions})
-      for (VisualGeometry& shape : *shapes) {
-        if (shape.kind != VisualGeometry::Kind::Mesh) continue;
-        if (const std::string problem = packageUriProblem(shape.meshUri); !problem.empty())
-          throw ModelError(ErrorKind::OutOfRange, file, "link '" + link.name + "'",
-                           "mesh '" + shape.meshUri + "' " + problem);
-        shape.meshPath = resolveMeshPath(shape.meshUri, file, options.packagePaths);
-        if (shape.meshPath.empty() && reported.insert(shape.meshUri).second) {
-          warnings.push_back(
-              {file, "link '" + link.name + "'", "mesh '" + shape.meshUri + "' not found"});
-        }
-      }
-  }
+  resolveMeshes(robot, options, warnings);
   return robot;
 }
 
