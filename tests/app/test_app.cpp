@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "support/scratch_folder.hpp"
 #include "tipover/app/robot.hpp"
 #include "tipover/app/verdicts.hpp"
 #include "tipover/loader/base_plate.hpp"
@@ -28,9 +29,7 @@ std::string armOnBox() {
 class AppTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("tipover_app_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = test_support::scratchFolderPath("tipover_app");
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

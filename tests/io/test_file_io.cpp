@@ -9,6 +9,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "support/scratch_folder.hpp"
 #include "tipover/io/csv.hpp"
 #include "tipover/io/file_io.hpp"
 #include "tipover/io/json_io.hpp"
@@ -26,9 +27,7 @@ std::string readText(const fs::path& path) {
 class AtomicWriteTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("tipover_atomic_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = test_support::scratchFolderPath("tipover_atomic");
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     target_ = dir_ / "session.json";

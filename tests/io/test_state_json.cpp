@@ -13,6 +13,7 @@
 #include <set>
 #include <string>
 
+#include "support/scratch_folder.hpp"
 #include "tipover/io/json_io.hpp"
 
 namespace tipover {
@@ -202,7 +203,7 @@ TEST(StateJson, RejectsANegativeMass) {
 
 TEST(StateJson, ReadsAFileAndNamesOneThatCannotBeRead) {
   const Model model = twoJointModel();
-  const auto path = std::filesystem::temp_directory_path() / "tipover_test_state.json";
+  const auto path = test_support::scratchFolderPath("tipover_state") += ".json";
   std::ofstream(path) << R"({"q": [0.25, 0.1], "slope_deg": 90e-1})";
   const State state = readStateFile(model, path.string());
   EXPECT_EQ(state.q, Eigen::Vector2d(0.25, 0.1));

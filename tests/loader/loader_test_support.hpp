@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "support/checks.hpp"
+#include "support/scratch_folder.hpp"
 #include "tipover/loader/loader.hpp"
 
 namespace tipover::loader_test {
@@ -105,10 +106,7 @@ inline const LinkDescription& describedLink(const LoadedRobot& robot, const std:
 class TemporaryFolder {
  public:
   TemporaryFolder() {
-    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    std::replace(name.begin(), name.end(), '/', '_');  // parameterized tests: "Test/Case"
-    path_ = fs::temp_directory_path() /
-            ("tipover_test_loader_" + name + "_" + std::to_string(::getpid()));
+    path_ = test_support::scratchFolderPath("tipover_test_loader");
     fs::create_directories(path_);
   }
   ~TemporaryFolder() { fs::remove_all(path_); }

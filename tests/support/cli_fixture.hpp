@@ -11,6 +11,7 @@
 #include <iterator>
 #include <string>
 
+#include "support/scratch_folder.hpp"
 namespace tipover::test_support {
 
 struct CliRun {
@@ -27,9 +28,7 @@ inline std::string readText(const std::filesystem::path& path) {
 class CliFixture : public ::testing::Test {
  protected:
   void SetUp() override {
-    const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = std::filesystem::temp_directory_path() /
-           ("tipover_test_" + std::string(test->test_suite_name()) + "_" + test->name());
+    dir_ = scratchFolderPath("tipover_test");
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
