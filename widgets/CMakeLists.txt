@@ -12,6 +12,9 @@ find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Charts OpenGL OpenGLWidgets Svg
 add_library(tipover_widgets STATIC
   include/tipover/widgets/base_plate.hpp
   include/tipover/widgets/main_window.hpp
+  include/tipover/widgets/map_panel.hpp
+  include/tipover/widgets/map_runner.hpp
+  include/tipover/widgets/margins_panel.hpp
   include/tipover/widgets/panels.hpp
   include/tipover/widgets/playback.hpp
   include/tipover/widgets/report_models.hpp
@@ -24,6 +27,11 @@ add_library(tipover_widgets STATIC
   src/base_plate.cpp
   src/main_window.cpp
   src/main_window_exports.cpp
+  src/heat_map_view.cpp
+  src/map_panel.cpp
+  src/map_panel_ground.cpp
+  src/map_runner.cpp
+  src/margins_panel.cpp
   src/panels.cpp
   src/playback.cpp
   src/criteria_rows.cpp
@@ -39,5 +47,5 @@ add_library(tipover_widgets STATIC
 set_target_properties(tipover_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(tipover_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tipover_widgets
-  PUBLIC tipover_scene tipover_render tipover_app Qt6::Widgets Qt6::Charts Qt6::OpenGL Qt6::OpenGLWidgets
+  PUBLIC tipover_scene tipover_render tipover_app tipover_picture Qt6::Widgets Qt6::Charts Qt6::OpenGL Qt6::OpenGLWidgets
   PRIVATE Qt6::Svg tipover_warnings)

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "tipover/app/margin_words.hpp"
 #include "tipover/core/geometry.hpp"
 #include "tipover/core/margins.hpp"
 #include "tipover/io/margins_json.hpp"
@@ -16,26 +17,6 @@ namespace {
 
 constexpr int kLabelWidth = 40;
 constexpr int kCellWidth = 24;
-
-// A number with three significant digits or more, without an exponent: 12.3, 0.0421, 31000.
-std::string number(double value) {
-  if (value == 0.0) return "0";
-  const double magnitude = std::abs(value);
-  const int digits = magnitude >= 100.0 ? 0 : magnitude >= 10.0 ? 1 : magnitude >= 1.0 ? 2 : 3;
-  const int decimals = magnitude > 0.0 && magnitude < 0.01
-                           ? std::min(8, 2 - static_cast<int>(std::floor(std::log10(magnitude))))
-                           : digits;
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  return text;
-}
-
-// A heading or a direction's component as short as it is: 15, 7.5, -1.
-std::string shortNumber(double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.6g", value == 0.0 ? 0.0 : value);
-  return text;
-}
 
 std::string padded(std::string text, int width) {
   // Column widths count characters, not the bytes of "°" or "²".
@@ -58,7 +39,7 @@ std::string cell(const Model& model, const Row& row, const Margin& margin) {
     case MarginStatus::Bounded: {
       const double shown = (row.showValue ? margin.value : margin.change) * row.scale;
       std::string text = row.showValue && shown > 0.0 ? "+" : "";
-      text += number(shown);
+      text += marginNumber(shown);
       text += " (" + model.axisName(margin.axis) + ")";
       return text;
     }
@@ -89,17 +70,18 @@ std::string header(const char* first) {
 
 std::string quantityTable(const Model& model, const State& state, const MarginOptions& options,
                           const Margins& m) {
-  const auto beyond = [](double range) { return std::string("none up to ") + number(range); };
+  const auto beyond = [](double range) { return std::string("none up to ") + marginNumber(range); };
   const double a = options.accelerationRange, w = options.yawRateRange;
   const Vec3 d = options.toolForceDirection.normalized();
   std::string direction = "(";  // += sidesteps a false -Wrestrict of GCC 12 on "(" + string
-  direction += shortNumber(d.x()) + ", " + shortNumber(d.y()) + ", " + shortNumber(d.z()) + ")";
+  direction +=
+      compactNumber(d.x()) + ", " + compactNumber(d.y()) + ", " + compactNumber(d.z()) + ")";
   const bool reversing = state.platform.velocity.x() < 0.0;
   const char* forward =
       reversing ? "dv_x/dt +x, braking (m/s²)" : "dv_x/dt +x, accelerating (m/s²)";
   const char* backward =
       reversing ? "dv_x/dt -x, accelerating (m/s²)" : "dv_x/dt -x, braking (m/s²)";
-  const std::string speed = number(state.platform.velocity.head<2>().norm());
+  const std::string speed = marginNumber(state.platform.velocity.head<2>().norm());
   std::string text = header("");
   text += line(model, {"payload mass, kg more", false, 1.0, beyond(options.payloadRange)},
                m.payloadMass);
@@ -119,7 +101,7 @@ std::string quantityTable(const Model& model, const State& state, const MarginOp
   text += line(model, {"turning radius right at " + speed + " m/s (m)", false, 1.0, anyRadius},
                m.turningRadiusRight);
   text += line(model,
-               {"slope at heading " + shortNumber(degrees(state.heading)) + "° (°)", true,
+               {"slope at heading " + compactNumber(degrees(state.heading)) + "° (°)", true,
                 degrees(1.0), "none up to 90"},
                m.slopeAtHeading);
   return text;
@@ -134,14 +116,14 @@ std::string slopeTable(const Model& model, const Margins& m) {
   const std::size_t step = count % 24 == 0 ? count / 24 : 1;
   for (std::size_t k = 0; k < count; k += step) {
     text +=
-        line(model, {shortNumber(degrees(m.slopeHeadings[k])) + "°", true, row.scale, row.beyond},
+        line(model, {compactNumber(degrees(m.slopeHeadings[k])) + "°", true, row.scale, row.beyond},
              m.slopeByHeading[k]);
   }
   std::string worst = padded("worst heading", kLabelWidth);
   for (int k = 0; k < kMarginThresholdCount; ++k) {
     const Margin& margin = m.worstSlope[k];
     const std::string at = margin.status == MarginStatus::Bounded
-                               ? " at " + shortNumber(degrees(m.worstHeading[k])) + "°"
+                               ? " at " + compactNumber(degrees(m.worstHeading[k])) + "°"
                                : "";
     worst += padded(cell(model, row, margin) + at, kCellWidth);
   }
@@ -151,9 +133,10 @@ std::string slopeTable(const Model& model, const Margins& m) {
 
 std::string marginsText(const Model& model, const State& state, const MarginOptions& options,
                         const Margins& m) {
-  std::string text = "TOM_max " + number(m.tomMax) + " N·m on " + model.axisName(m.tomMaxAxis) +
-                     ". Avoidance starts at TOM_2 = " + number(m.thresholds[0]) +
-                     " N·m, stop at TOM_1 = " + number(m.thresholds[1]) +
+  std::string text = "TOM_max " + marginNumber(m.tomMax) + " N·m on " +
+                     model.axisName(m.tomMaxAxis) +
+                     ". Avoidance starts at TOM_2 = " + marginNumber(m.thresholds[0]) +
+                     " N·m, stop at TOM_1 = " + marginNumber(m.thresholds[1]) +
                      " N·m, tipping at 0.\n"
                      "How far each may change, all else held, before each (limiting axis):\n\n";
   text += quantityTable(model, state, options, m);

@@ -1,11 +1,16 @@
 // tipover-studio [--model M] [--profile P] [--package-path DIR]... [--base-plate[=WxD]]
-//                [--session S] [--screenshot FILE]
+//                [--session S] [--screenshot FILE] [--show-dock NAME]... [--map]
+//                [--workspace-map Z,KG]
 // Opens the main window on a model (the model options as `tipover` takes them,
 // tipover/app/robot.hpp; paper-wmm by default) or a session. With --screenshot it renders
 // the window once, writes it as PNG and exits; a URDF without wheels or profile then stands
-// on the suggested base plate without asking (one line on stderr says so).
+// on the suggested base plate without asking (one line on stderr says so). --show-dock raises
+// a dock (its object name: margins, map, avoidance, ...), --map computes the Map panel's map
+// and --workspace-map the workspace map on the ground (tool height z in m, payload in kg),
+// each before the screenshot is taken.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <cstdio>
@@ -14,6 +19,7 @@
 #include <stdexcept>
 
 #include "tipover/widgets/main_window.hpp"
+#include "tipover/widgets/map_panel.hpp"
 #include "tipover/widgets/studio_document.hpp"
 
 namespace {
@@ -88,7 +94,13 @@ int main(int argc, char** argv) {
   const QCommandLineOption session("session", "Session file to open (model, state, view).", "S");
   const QCommandLineOption screenshot("screenshot",
                                       "Render the window once, write it as PNG and exit.", "FILE");
-  parser.addOptions({session, screenshot});
+  const QCommandLineOption showDock("show-dock", "Raise the dock NAME (margins, map, ...).",
+                                    "NAME");
+  const QCommandLineOption map("map", "Compute the Map panel's map (payload × slope).");
+  const QCommandLineOption workspaceMap(
+      "workspace-map", "Compute the workspace map at tool height Z (m) with KG of payload.",
+      "Z,KG");
+  parser.addOptions({session, screenshot, showDock, map, workspaceMap});
   const std::optional<QString> plateSize = takeBasePlateSize(arguments);
   parser.process(arguments);
 
@@ -113,6 +125,27 @@ int main(int argc, char** argv) {
     ok = window.openRobot(request, quiet);
   }
   window.show();
+  for (const QString& name : parser.values(showDock)) {
+    auto* dock = window.findChild<QDockWidget*>(name);
+    if (dock == nullptr) {
+      std::fprintf(stderr, "tipover-studio: --show-dock: no dock '%s'\n", qPrintable(name));
+      return 2;
+    }
+    dock->raise();
+  }
+  auto* mapPanel = window.findChild<tipover::studio::MapPanel*>();
+  if (ok && parser.isSet(map)) mapPanel->compute();
+  if (ok && parser.isSet(workspaceMap)) {
+    const QStringList numbers = parser.value(workspaceMap).split(',');
+    bool zOk = false, kgOk = false;
+    const double z = numbers.value(0).toDouble(&zOk), kg = numbers.value(1).toDouble(&kgOk);
+    if (numbers.size() != 2 || !zOk || !kgOk) {
+      std::fprintf(stderr, "tipover-studio: --workspace-map: expected Z,KG, got '%s'\n",
+                   qPrintable(parser.value(workspaceMap)));
+      return 2;
+    }
+    mapPanel->computeWorkspaceMap(z, kg, 80);
+  }
 
   if (parser.isSet(screenshot)) {
     if (!ok) {
@@ -123,7 +156,8 @@ int main(int argc, char** argv) {
     // charts redraw once, then write it.
     int status = 0;
     std::function<void()> shoot = [&] {
-      if (window.document()->isSimulating()) {
+      if (window.document()->isSimulating() || mapPanel->isComputing() ||
+          mapPanel->isComputingWorkspace()) {
         QTimer::singleShot(100, &window, shoot);
         return;
       }

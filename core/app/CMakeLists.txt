@@ -3,6 +3,8 @@
 # names, and the criteria's verdicts on a report. No Qt.
 add_library(tipover_app STATIC
   src/robot.cpp
+  src/map_request.cpp
+  src/margin_words.cpp
   src/verdicts.cpp
 )
 target_include_directories(tipover_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

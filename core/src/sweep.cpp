@@ -1,5 +1,6 @@
 #include "tipover/core/sweep.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -97,6 +98,33 @@ void storeMargins(const Margins& margins, SweepResult& result, Eigen::Index c) {
 
 }  // namespace
 
+double sweepValue(const Model& model, const SweepAxis& axis, const State& state,
+                  PositionIkWorkspace& ik) {
+  switch (axis.parameter) {
+    case SweepParameter::JointPosition:
+      return state.q[axis.joint];
+    case SweepParameter::PayloadMass:
+      return state.payload.mass;
+    case SweepParameter::Slope:
+      return state.slope;
+    case SweepParameter::Heading:
+      return state.heading;
+    case SweepParameter::Speed:
+      return state.platform.velocity.x();
+    case SweepParameter::Acceleration:
+      return state.platform.acceleration.x();
+    case SweepParameter::LateralAcceleration:
+      return state.platform.acceleration.y();
+    case SweepParameter::YawRate:
+      return state.platform.velocity.z();
+    case SweepParameter::ToolX:
+    case SweepParameter::ToolY:
+    case SweepParameter::ToolZ:
+      return toolPositionInR(model, state.q, ik)[toolCoordinate(axis.parameter)];
+  }
+  return 0.0;
+}
+
 long cellCount(const SweepSpec& spec) {
   long cells = 1;
   for (const SweepAxis& axis : spec.axes) cells *= static_cast<long>(axis.values.size());
@@ -144,14 +172,18 @@ SweepWorkspace::SweepWorkspace(const Model& model, const SweepSpec& spec)
     : evaluation(makeWorkspace(model)),
       margins(makeMarginWorkspace(model, spec.marginOptions)),
       ik(model),
-      state(spec.base) {
+      state(spec.base),
+      seed(spec.base.q) {
   if (spec.base.q.size() != model.jointCount())
     throw std::invalid_argument("base state: sized for another model");
   baseTool = toolPositionInR(model, spec.base.q, ik);
 }
 
-bool cellState(const Model& model, const SweepSpec& spec, long cell, SweepWorkspace& ws,
-               State& state) {
+namespace {
+
+// Sets the non-tool parameters of cell k in `state` (from the base state) and returns the
+// tool's target (the base state's tool where no tool axis says otherwise).
+Vec3 setCell(const SweepSpec& spec, long cell, const SweepWorkspace& ws, State& state) {
   state = spec.base;
   Vec3 target = ws.baseTool;
   long rest = cell;
@@ -165,8 +197,42 @@ bool cellState(const Model& model, const SweepSpec& spec, long cell, SweepWorksp
       setParameter(axis, value, state);
     }
   }
-  if (!hasToolAxis(spec)) return true;
-  return solvePositionIk(model, spec.base.q, target, spec.ik, ws.ik, state.q);
+  return target;
+}
+
+// The IK of cell k from ws.seed (the line's last reached cell), then, failing that, from the
+// base state; the seed moves to the answer when reached, and back to the base state at the
+// end of the line.
+bool solveToolCell(const Model& model, const SweepSpec& spec, long cell, SweepWorkspace& ws,
+                   State& state) {
+  const Vec3 target = setCell(spec, cell, ws, state);
+  bool reached = solvePositionIk(model, ws.seed, target, spec.ik, ws.ik, state.q);
+  if (!reached && ws.seed != spec.base.q)
+    reached = solvePositionIk(model, spec.base.q, target, spec.ik, ws.ik, state.q);
+  if (reached) ws.seed = state.q;
+  ws.nextCell = cell + 1;
+  if (ws.nextCell % lineLength(spec) == 0) ws.seed = spec.base.q;
+  return reached;
+}
+
+}  // namespace
+
+long lineLength(const SweepSpec& spec) {
+  return spec.axes.empty() ? 0 : static_cast<long>(spec.axes[0].values.size());
+}
+
+bool cellState(const Model& model, const SweepSpec& spec, long cell, SweepWorkspace& ws,
+               State& state) {
+  if (!hasToolAxis(spec)) {
+    (void)setCell(spec, cell, ws, state);
+    return true;
+  }
+  if (cell != ws.nextCell) {  // another line, or a jump: replay this line up to the cell
+    ws.seed = spec.base.q;
+    for (long c = cell - cell % lineLength(spec); c < cell; ++c)
+      (void)solveToolCell(model, spec, c, ws, state);
+  }
+  return solveToolCell(model, spec, cell, ws, state);
 }
 
 void computeCell(const Model& model, const Parameters& parameters, const SweepSpec& spec, long cell,
@@ -221,11 +287,25 @@ bool runSweep(const Model& model, const Parameters& parameters, const SweepSpec&
   std::vector<SweepWorkspace> workspaces;
   workspaces.reserve(static_cast<std::size_t>(count));
   for (int w = 0; w < count; ++w) workspaces.emplace_back(model, spec);
+  if (!hasToolAxis(spec)) {
+    const auto body = [&](int worker, long item) {
+      computeCell(model, parameters, spec, result.first + item,
+                  workspaces[static_cast<std::size_t>(worker)], result);
+    };
+    return parallelFor(result.count, count, body, control);
+  }
+  // A tool map runs line by line, each line in order, so that every cell is seeded from its
+  // neighbour (cellState); the lines the block only partly covers start at the line's first cell.
+  const long line = lineLength(spec), end = result.first + result.count;
+  const long firstLine = result.first / line, lines = (end - 1) / line - firstLine + 1;
   const auto body = [&](int worker, long item) {
-    computeCell(model, parameters, spec, result.first + item,
-                workspaces[static_cast<std::size_t>(worker)], result);
+    const long lineStart = (firstLine + item) * line;
+    for (long cell = std::max(result.first, lineStart); cell < std::min(end, lineStart + line);
+         ++cell)
+      computeCell(model, parameters, spec, cell, workspaces[static_cast<std::size_t>(worker)],
+                  result);
   };
-  return parallelFor(result.count, count, body, control);
+  return parallelFor(result.count == 0 ? 0 : lines, count, body, control);
 }
 
 CellRange shardRange(long cells, int index, int shards) {

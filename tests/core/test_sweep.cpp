@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <numbers>
 
@@ -162,6 +163,58 @@ TEST(Sweep, ShardsAndThreadsChangeNoNumber) {
         EXPECT_TRUE(whole.marginStatus.col(range.first + k) == part.marginStatus.col(k));
       }
     }
+  }
+}
+
+std::vector<double> evenly(double from, double to, int count) {
+  std::vector<double> values;
+  for (int k = 0; k < count; ++k) values.push_back(from + (to - from) * k / (count - 1));
+  return values;
+}
+
+// Seeding each cell's IK from its solved neighbour reaches every target the IK reaches from
+// the base state (solved here, cell by cell, from the base state alone), and more: targets
+// only the other branch of the elbow reaches, where the neighbours lead. Every reached cell
+// puts the tool on its target, and cellState of any cell alone gives the map's joints.
+TEST(Sweep, NeighbourSeedingReachesWhatTheBaseStateReachesAndMore) {
+  const Model& model = test_support::paperRobot();
+  for (const SweepParameter second : {SweepParameter::ToolY, SweepParameter::ToolZ}) {
+    SweepSpec spec;
+    spec.base = q0State(model);
+    spec.base.q[2] = model.joints()[2].lowerLimit;
+    spec.axes = {axis(SweepParameter::ToolX, evenly(-0.6, 0.9, 31)),
+                 axis(second, evenly(second == SweepParameter::ToolY ? -0.75 : 0.0, 0.75, 31))};
+    SweepResult result = makeSweepResult(model.jointCount(), false, 0, cellCount(spec));
+    ASSERT_TRUE(runSweep(model, test_support::paperParameters(), spec, 2, result));
+    PositionIkWorkspace ik(model);
+    Eigen::VectorXd q(model.jointCount());
+    long fromBase = 0, seeded = 0;
+    for (long c = 0; c < result.count; ++c) {
+      const auto s = static_cast<std::size_t>(c);
+      Vec3 target = toolPositionInR(model, spec.base.q, ik);
+      target.x() = spec.axes[0].values[static_cast<std::size_t>(c % 31)];
+      target[second == SweepParameter::ToolY ? 1 : 2] =
+          spec.axes[1].values[static_cast<std::size_t>(c / 31)];
+      const bool base = solvePositionIk(model, spec.base.q, target, spec.ik, ik, q);
+      fromBase += base ? 1 : 0;
+      seeded += result.reached[s];
+      if (base) {
+        EXPECT_EQ(result.reached[s], 1) << "cell " << c;
+      }
+      if (result.reached[s] == 0) continue;
+      EXPECT_LT((toolPositionInR(model, result.q.col(c), ik) - target).norm(), spec.ik.tolerance);
+      if (c % 7 != 0) continue;
+      SweepWorkspace alone(model, spec);
+      State state = spec.base;
+      ASSERT_TRUE(cellState(model, spec, c, alone, state));
+      EXPECT_TRUE(state.q == result.q.col(c)) << "cell " << c;
+    }
+    // In the vertical plane the elbow must flip to reach low and near the base.
+    if (second == SweepParameter::ToolZ) {
+      EXPECT_GT(seeded, fromBase + 50);
+    }
+    std::printf("tool x × %s: %ld of %ld cells reached from the base state, %ld seeded\n",
+                second == SweepParameter::ToolY ? "y" : "z", fromBase, result.count, seeded);
   }
 }
 

@@ -27,6 +27,8 @@
 #include "tipover/io/scenario_json.hpp"
 #include "tipover/render/mesh_library.hpp"
 #include "tipover/widgets/base_plate.hpp"
+#include "tipover/widgets/map_panel.hpp"
+#include "tipover/widgets/margins_panel.hpp"
 #include "tipover/widgets/panels.hpp"
 #include "tipover/widgets/result_views.hpp"
 #include "tipover/widgets/robot_view.hpp"
@@ -123,6 +125,9 @@ void MainWindow::buildDocks() {
   QDockWidget* bars = dock(this, tr("TOM bars"), "tomBars", tomBars_, Qt::RightDockWidgetArea);
   QDockWidget* avoidance =
       dock(this, tr("Avoidance suggestion"), "avoidance", avoidancePanel_, Qt::RightDockWidgetArea);
+  QDockWidget* margins = dock(this, tr("Margins"), "margins", new MarginsPanel(document_),
+                              Qt::RightDockWidgetArea, true);
+  QDockWidget* map = dock(this, tr("Map"), "map", new MapPanel(document_), Qt::RightDockWidgetArea);
   QDockWidget* timeline =
       dock(this, tr("Scenario and timeline"), "timeline", timeline_, Qt::BottomDockWidgetArea);
   QDockWidget* history =
@@ -134,6 +139,8 @@ void MainWindow::buildDocks() {
   joints->raise();
   splitDockWidget(polygon, bars, Qt::Vertical);
   tabifyDockWidget(bars, avoidance);
+  tabifyDockWidget(avoidance, margins);
+  tabifyDockWidget(margins, map);
   bars->raise();
   splitDockWidget(history, criteria, Qt::Horizontal);
   resizeDocks({joints, polygon}, {380, 420}, Qt::Horizontal);

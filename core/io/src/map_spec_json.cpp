@@ -41,6 +41,17 @@ constexpr ParameterInfo kParameters[] = {
     {"yaw_rate", SweepParameter::YawRate, "rad/s", "yaw rate", 1.0},
 };
 
+}  // namespace
+
+std::vector<MapParameterInfo> mapParameters() {
+  std::vector<MapParameterInfo> parameters;
+  for (const ParameterInfo& info : kParameters)
+    parameters.push_back({info.name, info.parameter, info.unit, info.label, info.toSi});
+  return parameters;
+}
+
+namespace {
+
 std::string parameterNames() {
   std::string names;
   for (const ParameterInfo& info : kParameters)
@@ -239,34 +250,8 @@ class MapSpecReader : strict_json::Reader {
   }
 
   double baseValue(const SweepAxis& axis, const State& base) const {
-    switch (axis.parameter) {
-      case SweepParameter::JointPosition:
-        return base.q[axis.joint];
-      case SweepParameter::PayloadMass:
-        return base.payload.mass;
-      case SweepParameter::Slope:
-        return base.slope;
-      case SweepParameter::Heading:
-        return base.heading;
-      case SweepParameter::Speed:
-        return base.platform.velocity.x();
-      case SweepParameter::Acceleration:
-        return base.platform.acceleration.x();
-      case SweepParameter::LateralAcceleration:
-        return base.platform.acceleration.y();
-      case SweepParameter::YawRate:
-        return base.platform.velocity.z();
-      case SweepParameter::ToolX:
-      case SweepParameter::ToolY:
-      case SweepParameter::ToolZ: {
-        PositionIkWorkspace ik(model_);
-        const int k = axis.parameter == SweepParameter::ToolX   ? 0
-                      : axis.parameter == SweepParameter::ToolY ? 1
-                                                                : 2;
-        return toolPositionInR(model_, base.q, ik)[k];
-      }
-    }
-    return 0.0;
+    PositionIkWorkspace ik(model_);
+    return sweepValue(model_, axis, base, ik);
   }
 
   void fillLayout(const strict_json::Json& root, const std::string& robotName,

@@ -18,7 +18,7 @@ namespace {
 using picture::Frame;
 using picture::Range;
 
-constexpr int kWidth = 1000, kHeight = 700;
+constexpr int kWidth = kHeatMapWidth, kHeight = kHeatMapHeight;
 
 void quiet(QtMsgType, const QMessageLogContext&, const QString&) {}
 
@@ -44,14 +44,6 @@ QPen levelPen(std::size_t k, const QColor& colour) {
   if (k == 0) pen.setStyle(Qt::DashLine);
   pen.setCosmetic(true);
   return pen;
-}
-
-// Cell i spans from the midpoint to its left neighbour to the one to its right.
-double edge(const std::vector<double>& centres, std::size_t i) {
-  if (centres.size() == 1) return centres[0] + (i == 0 ? -0.5 : 0.5);
-  if (i == 0) return centres[0] - 0.5 * (centres[1] - centres[0]);
-  if (i == centres.size()) return centres[i - 1] + 0.5 * (centres[i - 1] - centres[i - 2]);
-  return 0.5 * (centres[i - 1] + centres[i]);
 }
 
 void drawAxes(QPainter& p, const Frame& f, const HeatMap& map) {
@@ -92,8 +84,8 @@ void drawCells(QPainter& p, const Frame& f, const HeatMap& map, const Range& ran
   for (std::size_t j = 0; j < map.y.size(); ++j) {
     for (std::size_t i = 0; i < nx; ++i) {
       const double v = map.values[i + nx * j];
-      const QPointF a = f.at(edge(map.x, i), edge(map.y, j + 1));
-      const QPointF b = f.at(edge(map.x, i + 1), edge(map.y, j));
+      const QPointF a = f.at(picture::edge(map.x, i), picture::edge(map.y, j + 1));
+      const QPointF b = f.at(picture::edge(map.x, i + 1), picture::edge(map.y, j));
       p.fillRect(QRectF(a, b),
                  std::isfinite(v) ? picture::colourAt(range.fraction(v)) : QColor(200, 200, 200));
     }
@@ -180,18 +172,23 @@ void drawMark(QPainter& p, const Frame& f, const HeatMap& map) {
   p.drawText(at + QPointF(11, -9), text(map.markLabel));
 }
 
-void paint(QPainter& p, const HeatMap& map) {
-  p.setRenderHint(QPainter::Antialiasing, true);
-  p.fillRect(QRectF(0, 0, kWidth, kHeight), Qt::white);
-  QFont font("DejaVu Sans");
-  font.setPixelSize(15);
-  p.setFont(font);
+}  // namespace
+
+namespace picture {
+
+double edge(const std::vector<double>& centres, std::size_t i) {
+  if (centres.size() == 1) return centres[0] + (i == 0 ? -0.5 : 0.5);
+  if (i == 0) return centres[0] - 0.5 * (centres[1] - centres[0]);
+  if (i == centres.size()) return centres[i - 1] + 0.5 * (centres[i - 1] - centres[i - 2]);
+  return 0.5 * (centres[i - 1] + centres[i]);
+}
+
+Frame frameOf(const HeatMap& map, const Range& range) {
   const bool curve = map.y.empty();
-  const Range range = picture::valueRange(map);
   Frame f{QRectF(110, 90, kWidth - (curve ? 150 : 300), kHeight - 170), edge(map.x, 0),
           edge(map.x, map.x.size()), 0, 0};
   if (curve) {
-    const std::vector<double> ticks = picture::niceTicks(range.low, range.high, 6);
+    const std::vector<double> ticks = niceTicks(range.low, range.high, 6);
     f.x0 = map.x.front();
     f.x1 = map.x.back();
     f.y0 = std::min(range.low, ticks.front());
@@ -200,6 +197,22 @@ void paint(QPainter& p, const HeatMap& map) {
     f.y0 = edge(map.y, 0);
     f.y1 = edge(map.y, map.y.size());
   }
+  return f;
+}
+
+}  // namespace picture
+
+namespace {
+
+void paint(QPainter& p, const HeatMap& map) {
+  p.setRenderHint(QPainter::Antialiasing, true);
+  p.fillRect(QRectF(0, 0, kWidth, kHeight), Qt::white);
+  QFont font("DejaVu Sans");
+  font.setPixelSize(15);
+  p.setFont(font);
+  const bool curve = map.y.empty();
+  const Range range = picture::valueRange(map);
+  const Frame f = picture::frameOf(map, range);
   p.setPen(Qt::black);
   QFont titleFont = font;
   titleFont.setPixelSize(19);
@@ -226,6 +239,32 @@ void check(const HeatMap& map) {
 }
 
 }  // namespace
+
+void paintHeatMap(QPainter& painter, const HeatMap& map) {
+  check(map);
+  paint(painter, map);
+}
+
+long heatMapCellAt(const HeatMap& map, double px, double py) {
+  if (map.x.empty()) return -1;
+  const Frame f = picture::frameOf(map, picture::valueRange(map));
+  const QPointF p(px, py);
+  if (!f.plot.contains(p)) return -1;
+  const double x = f.x0 + (p.x() - f.plot.left()) / f.plot.width() * (f.x1 - f.x0);
+  const double y = f.y0 + (f.plot.bottom() - p.y()) / f.plot.height() * (f.y1 - f.y0);
+  const auto index = [](const std::vector<double>& centres, double v) {
+    std::size_t k = 0;
+    while (k + 1 < centres.size() && picture::edge(centres, k + 1) <= v) ++k;
+    return k;
+  };
+  if (map.y.empty()) return static_cast<long>(index(map.x, x));
+  return static_cast<long>(index(map.x, x) + map.x.size() * index(map.y, y));
+}
+
+HeatMapPoint heatMapPointAt(const HeatMap& map, double x, double y) {
+  const QPointF p = picture::frameOf(map, picture::valueRange(map)).at(x, y);
+  return {p.x(), p.y()};
+}
 
 std::string heatMapPng(const HeatMap& map) {
   check(map);

@@ -34,6 +34,11 @@ struct Frame {
   }
 };
 
+// The plot's frame in the picture (kHeatMapWidth × kHeatMapHeight) and the cell edges.
+[[nodiscard]] Frame frameOf(const HeatMap& map, const Range& range);
+// Cell i spans from the midpoint to its left neighbour to the one to its right.
+[[nodiscard]] double edge(const std::vector<double>& centres, std::size_t i);
+
 // The segments of the level's contour over the cell centres (marching squares), in data
 // coordinates.
 [[nodiscard]] std::vector<QLineF> contourSegments(const HeatMap& map, double level);

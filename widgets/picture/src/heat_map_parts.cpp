@@ -22,7 +22,11 @@ std::vector<double> niceTicks(double low, double high, int wanted) {
   return ticks;
 }
 
-QColor colourAt(double t) {
+}  // namespace tipover::picture
+
+namespace tipover {
+
+HeatMapColour heatMapColour(double t) {
   static constexpr std::array<std::array<double, 3>, 5> kStops = {
       {{49, 54, 149}, {116, 173, 209}, {255, 255, 191}, {244, 109, 67}, {165, 0, 38}}};
   t = std::clamp(t, 0.0, 1.0) * (kStops.size() - 1);
@@ -32,6 +36,20 @@ QColor colourAt(double t) {
     return static_cast<int>(std::lround(kStops[k][c] + f * (kStops[k + 1][c] - kStops[k][c])));
   };
   return {mix(0), mix(1), mix(2)};
+}
+
+HeatMapColour heatMapColour(const HeatMap& map, double value) {
+  const picture::Range range = picture::valueRange(map);
+  return heatMapColour(range.fraction(value));
+}
+
+}  // namespace tipover
+
+namespace tipover::picture {
+
+QColor colourAt(double t) {
+  const HeatMapColour c = heatMapColour(t);
+  return {c.red, c.green, c.blue};
 }
 
 Range valueRange(const HeatMap& map) {

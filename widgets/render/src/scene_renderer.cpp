@@ -355,6 +355,34 @@ struct SceneRenderer::Impl {
     drawScratch(grid, GL_LINES, Color(0.62f, 0.64f, 0.67f, 1.0f));
   }
 
+  // The ground map's cells, each quad in its own colour, just above the ground.
+  void drawGroundMap(const Scene& scene) {
+    const std::size_t cells = scene.groundMapColors.size();
+    if (cells == 0 || scene.groundMapCorners.size() < 4 * cells) return;
+    const Eigen::Vector3f up = scene.ground.topLeftCorner<3, 3>().col(2);
+    const Eigen::Vector3f lift = 0.001f * up;
+    std::vector<float> data;
+    data.reserve(cells * 6 * 10);
+    for (std::size_t k = 0; k < cells; ++k) {
+      const Color& c = scene.groundMapColors[k];
+      for (const int corner : {0, 1, 2, 0, 2, 3}) {
+        const Eigen::Vector3f p = scene.groundMapCorners[4 * k + corner] + lift;
+        data.insert(data.end(),
+                    {p.x(), p.y(), p.z(), up.x(), up.y(), up.z(), c[0], c[1], c[2], c[3]});
+      }
+    }
+    gl.BindBuffer(kArrayBuffer, scratch);
+    gl.BufferData(kArrayBuffer, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
+                  0x88E8 /* STREAM_DRAW */);
+    gl.Enable(GL_BLEND);
+    gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    gl.DepthMask(GL_FALSE);
+    draw({scratch, static_cast<GLsizei>(data.size() / 10)}, GL_TRIANGLES, 10,
+         Eigen::Matrix4f::Identity(), Color(1, 1, 1, 1), false, true);
+    gl.DepthMask(GL_TRUE);
+    gl.Disable(GL_BLEND);
+  }
+
   void drawPolygon(const Scene& scene) {
     const int n = static_cast<int>(scene.polygon.size());
     if (n < 3) return;
@@ -460,6 +488,7 @@ void SceneRenderer::render(const Scene& scene, MeshLibrary& meshes, const Camera
   r.gl.UseProgram(r.program);
 
   r.drawGround(scene);
+  r.drawGroundMap(scene);
   r.drawPolygon(scene);
   for (const SceneShape& shape : scene.shapes) {
     switch (shape.kind) {

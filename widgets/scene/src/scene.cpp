@@ -106,6 +106,24 @@ const char* toString(AxisState state) {
   return "";
 }
 
+namespace {
+
+// The map's cells on the ground plane (z_M = 0), as quads in W.
+void addGroundMap(const GroundMap& map, const Pose& mInWorld, Scene& scene) {
+  const Eigen::Vector2d half = 0.5 * map.cellSize;
+  for (std::size_t k = 0; k < map.centres.size() && k < map.colors.size(); ++k) {
+    const Eigen::Vector2d& c = map.centres[k];
+    for (const Eigen::Vector2d& corner :
+         {Eigen::Vector2d(c - half), Eigen::Vector2d(c.x() + half.x(), c.y() - half.y()),
+          Eigen::Vector2d(c + half), Eigen::Vector2d(c.x() - half.x(), c.y() + half.y())})
+      scene.groundMapCorners.push_back(
+          mInWorld.apply(Vec3(corner.x(), corner.y(), 0.0)).cast<float>());
+    scene.groundMapColors.push_back(map.colors[k]);
+  }
+}
+
+}  // namespace
+
 Scene buildScene(const LoadedRobot& robot, const Parameters& parameters, const State& state,
                  const Workspace& ws, const SceneOptions& options) {
   const Model& model = robot.model;
@@ -173,6 +191,8 @@ Scene buildScene(const LoadedRobot& robot, const Parameters& parameters, const S
              (rToWorld * report.baseMoment * options.momentScale).cast<float>(),
              kWrenchMomentColor);
   }
+
+  if (options.groundMap) addGroundMap(*options.groundMap, mInWorld, scene);
 
   scene.boundsCenter = 0.5f * (boundsMin + boundsMax);
   scene.boundsRadius = std::max(0.3f, 0.5f * (boundsMax - boundsMin).norm() + 0.15f);

@@ -50,6 +50,10 @@ struct SweepSpec {
 };
 
 [[nodiscard]] long cellCount(const SweepSpec& spec);
+
+// The value (SI) the axis's parameter has in `state`: what a cell sets, read back.
+[[nodiscard]] double sweepValue(const Model& model, const SweepAxis& axis, const State& state,
+                                PositionIkWorkspace& ik);
 [[nodiscard]] bool hasToolAxis(const SweepSpec& spec);
 
 // The margins a cell keeps, in this order, each before TOM_2, TOM_1 and 0.
@@ -85,9 +89,18 @@ struct SweepWorkspace {
   PositionIkWorkspace ik;
   State state;
   Vec3 baseTool = Vec3::Zero();  // the base state's tool position, frame R
+  Eigen::VectorXd seed;          // the IK's start for cell nextCell
+  long nextCell = 0;
 };
 
+// The cells along the first axis: a line, cells [l · n_0, (l + 1) · n_0).
+[[nodiscard]] long lineLength(const SweepSpec& spec);
+
 // The state of cell k: false when its tool target is out of reach (state.q the IK's last try).
+// A tool target is solved from the joint positions of the last reached cell before it in its
+// line, else (or when that fails) from the base state's: a function of k alone, so shards and
+// threads agree. Called for cells in order along a line this costs one IK per cell; a jump
+// replays the line up to k.
 bool cellState(const Model& model, const SweepSpec& spec, long cell, SweepWorkspace& ws,
                State& state);
 

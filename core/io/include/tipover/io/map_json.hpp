@@ -15,6 +15,18 @@
 
 namespace tipover {
 
+// The parameters a spec may sweep, in the order of docs/map-spec.md: the spec's name, its
+// unit and label ("joint": the joint's name is the label; degrees, or m for a prismatic
+// joint), and the factor from the unit to SI.
+struct MapParameterInfo {
+  std::string name;  // "payload_mass"
+  SweepParameter parameter = SweepParameter::PayloadMass;
+  std::string unit;   // "kg"
+  std::string label;  // "payload mass"
+  double toSi = 1.0;
+};
+[[nodiscard]] std::vector<MapParameterInfo> mapParameters();
+
 // One axis as the user reads it: its parameter, unit and values in that unit.
 struct MapAxisLayout {
   std::string parameter;  // the spec's name: "payload_mass", "joint", ...

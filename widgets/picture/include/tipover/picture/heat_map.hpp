@@ -27,8 +27,27 @@ struct HeatMap {
   std::string markLabel;
 };
 
-// The picture's bytes (PNG, 1000 × 700 pixels; or SVG text). Throws std::runtime_error when
-// Qt cannot encode it. Creates an offscreen QGuiApplication when there is none.
+// The colour of t in [0, 1] on the maps' scale: blue (far from tipping) through pale yellow
+// to red; and the colour of a value of `map` (its finite values' range spans the scale).
+struct HeatMapColour {
+  int red = 0, green = 0, blue = 0;
+};
+[[nodiscard]] HeatMapColour heatMapColour(double t);
+[[nodiscard]] HeatMapColour heatMapColour(const HeatMap& map, double value);
+
+// The picture's size in pixels, and the cell (i + x.size() · j) under the point (px, py) of
+// it; -1 outside the cells.
+inline constexpr int kHeatMapWidth = 1000, kHeatMapHeight = 700;
+[[nodiscard]] long heatMapCellAt(const HeatMap& map, double px, double py);
+// Where the point (x, y) in the map's units is drawn in the picture.
+struct HeatMapPoint {
+  double px = 0.0, py = 0.0;
+};
+[[nodiscard]] HeatMapPoint heatMapPointAt(const HeatMap& map, double x, double y);
+
+// The picture's bytes (PNG, kHeatMapWidth × kHeatMapHeight pixels; or SVG text). Throws
+// std::runtime_error when Qt cannot encode it. Creates an offscreen QGuiApplication when there is
+// none.
 [[nodiscard]] std::string heatMapPng(const HeatMap& map);
 [[nodiscard]] std::string heatMapSvg(const HeatMap& map);
 

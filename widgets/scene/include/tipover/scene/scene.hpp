@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -70,12 +71,24 @@ struct Scene {
   std::vector<SceneLabel> labels;                         // axis margins
   Eigen::Vector3f boundsCenter = Eigen::Vector3f::Zero();
   float boundsRadius = 1.0f;  // m, a sphere holding the robot
+  // SceneOptions::groundMap on the ground: four corners per cell (W), one colour per cell.
+  std::vector<Eigen::Vector3f> groundMapCorners;
+  std::vector<Color> groundMapColors;
+};
+
+// A map drawn flat on the ground under the robot (the studio's workspace map): cells over
+// frame M's x–y plane, each with its colour; it moves with the vehicle.
+struct GroundMap {
+  std::vector<Eigen::Vector2d> centres;  // cell centres in frame M (m)
+  Eigen::Vector2d cellSize = Eigen::Vector2d::Zero();
+  std::vector<Color> colors;  // one per cell
 };
 
 struct SceneOptions {
   bool showWrench = false;           // the arm's base force and moment on the platform as arrows
   double forceScale = 1.0 / 2000.0;  // m per N
   double momentScale = 1.0 / 400.0;  // m per N·m
+  std::shared_ptr<const GroundMap> groundMap;  // none when null
 };
 
 // The scene for one evaluated instant. `ws` must hold computeBodyPoses and evaluate() results
