@@ -1,13 +1,14 @@
 // tipover-studio [--model M] [--profile P] [--package-path DIR]... [--base-plate[=WxD]]
-//                [--session S] [--screenshot FILE] [--show-dock NAME]... [--map]
+//                [--session S] [--screenshot FILE] [--show-dock NAME]... [--hide-dock NAME]...
+//                [--map]
 //                [--workspace-map Z,KG]
 // Opens the main window on a model (the model options as `tipover` takes them,
 // tipover/app/robot.hpp; paper-wmm by default) or a session. With --screenshot it renders
 // the window once, writes it as PNG and exits; a URDF without wheels or profile then stands
 // on the suggested base plate without asking (one line on stderr says so). --show-dock raises
-// a dock (its object name: margins, map, avoidance, ...), --map computes the Map panel's map
-// and --workspace-map the workspace map on the ground (tool height z in m, payload in kg),
-// each before the screenshot is taken.
+// a dock (its object name: margins, map, polygon, ...) and --hide-dock hides one, --map computes
+// the Map panel's map and --workspace-map the workspace map on the ground (tool height z in m,
+// payload in kg), each before the screenshot is taken.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDockWidget>
@@ -96,11 +97,12 @@ int main(int argc, char** argv) {
                                       "Render the window once, write it as PNG and exit.", "FILE");
   const QCommandLineOption showDock("show-dock", "Raise the dock NAME (margins, map, ...).",
                                     "NAME");
+  const QCommandLineOption hideDock("hide-dock", "Hide the dock NAME.", "NAME");
   const QCommandLineOption map("map", "Compute the Map panel's map (payload × slope).");
   const QCommandLineOption workspaceMap(
       "workspace-map", "Compute the workspace map at tool height Z (m) with KG of payload.",
       "Z,KG");
-  parser.addOptions({session, screenshot, showDock, map, workspaceMap});
+  parser.addOptions({session, screenshot, showDock, hideDock, map, workspaceMap});
   const std::optional<QString> plateSize = takeBasePlateSize(arguments);
   parser.process(arguments);
 
@@ -125,13 +127,16 @@ int main(int argc, char** argv) {
     ok = window.openRobot(request, quiet);
   }
   window.show();
-  for (const QString& name : parser.values(showDock)) {
-    auto* dock = window.findChild<QDockWidget*>(name);
-    if (dock == nullptr) {
-      std::fprintf(stderr, "tipover-studio: --show-dock: no dock '%s'\n", qPrintable(name));
-      return 2;
+  for (const QCommandLineOption* option : {&showDock, &hideDock}) {
+    for (const QString& name : parser.values(*option)) {
+      auto* dock = window.findChild<QDockWidget*>(name);
+      if (dock == nullptr) {
+        std::fprintf(stderr, "tipover-studio: --%s: no dock '%s'\n",
+                     qPrintable(option->names().front()), qPrintable(name));
+        return 2;
+      }
+      option == &showDock ? dock->raise() : dock->hide();
     }
-    dock->raise();
   }
   auto* mapPanel = window.findChild<tipover::studio::MapPanel*>();
   if (ok && parser.isSet(map)) mapPanel->compute();
@@ -147,6 +152,9 @@ int main(int argc, char** argv) {
     mapPanel->computeWorkspaceMap(z, kg, 80);
   }
 
+  // Alive until exec() returns: the timer's copy of `shoot` calls it again while work goes on.
+  int status = 0;
+  std::function<void()> shoot;
   if (parser.isSet(screenshot)) {
     if (!ok) {
       std::fprintf(stderr, "tipover-studio: %s\n", qPrintable(window.lastError()));
@@ -154,8 +162,7 @@ int main(int argc, char** argv) {
     }
     // Let the window lay out, a session's scenario finish simulating, the 3D view draw and the
     // charts redraw once, then write it.
-    int status = 0;
-    std::function<void()> shoot = [&] {
+    shoot = [&] {
       if (window.document()->isSimulating() || mapPanel->isComputing() ||
           mapPanel->isComputingWorkspace()) {
         QTimer::singleShot(100, &window, shoot);

@@ -77,10 +77,14 @@ class MapsPanelTest : public QObject {
     // An unbounded margin is said as such.
     QVERIFY(m.payloadMass[2].status != MarginStatus::Unbounded ||
             lines[1].contains("unbounded before tipping (none up to 10000 kg)"));
-    // The polar plot's worst heading is the core's.
-    QVERIFY(m.worstSlope[0].status != MarginStatus::Bounded ||
-            panel->plot()->worstLabel().contains(
-                QString::fromStdString(marginNumber(m.worstSlope[0].value * 180.0 / kPi))));
+    // The polar plot labels the core's worst heading for the first threshold still ahead.
+    int t = 0;
+    while (t < 2 && m.worstSlope[static_cast<std::size_t>(t)].status != MarginStatus::Bounded) ++t;
+    const Margin& worst = m.worstSlope[static_cast<std::size_t>(t)];
+    QVERIFY(worst.status == MarginStatus::Bounded);
+    QVERIFY2(panel->plot()->worstLabel().contains(
+                 QString::fromStdString(marginNumber(worst.value * 180.0 / kPi)) + "° slope"),
+             qPrintable(panel->plot()->worstLabel()));
   }
 
   void aMapInThePanelIsTheCoresSweepAndACellClickSetsItsState() {

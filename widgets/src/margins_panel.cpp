@@ -40,7 +40,7 @@ double outerRing(const std::vector<std::array<double, kMarginThresholdCount>>& s
 
 }  // namespace
 
-SlopePolarPlot::SlopePolarPlot(QWidget* parent) : QWidget(parent) { setMinimumSize(240, 240); }
+SlopePolarPlot::SlopePolarPlot(QWidget* parent) : QWidget(parent) { setMinimumSize(260, 300); }
 
 void SlopePolarPlot::show(const Margins& margins, double heading) {
   headings_ = margins.slopeHeadings;
@@ -50,15 +50,22 @@ void SlopePolarPlot::show(const Margins& margins, double heading) {
       slopes_[k][static_cast<std::size_t>(t)] =
           shownSlope(margins.slopeByHeading[k][static_cast<std::size_t>(t)]);
   heading_ = heading;
-  const Margin& worst = margins.worstSlope[0];  // the worst heading before avoidance
+  // The worst heading of the first threshold still ahead (avoidance, else stop, else tipping).
+  int t = 0;
+  while (t + 1 < kMarginThresholdCount &&
+         margins.worstSlope[static_cast<std::size_t>(t)].status != MarginStatus::Bounded)
+    ++t;
+  const Margin& worst = margins.worstSlope[static_cast<std::size_t>(t)];
   hasWorst_ = worst.status == MarginStatus::Bounded;
   worstSlope_ = hasWorst_ ? degrees(worst.value) : 0.0;
-  worstHeading_ = margins.worstHeading[0];
-  worstLabel_ = hasWorst_ ? tr("worst heading %1°: avoidance from %2°")
+  worstHeading_ = margins.worstHeading[static_cast<std::size_t>(t)];
+  const QString threshold = QString::fromUtf8(toString(static_cast<MarginThreshold>(t)));
+  worstLabel_ = hasWorst_ ? tr("worst heading %1°: %2 from a %3° slope")
                                 .arg(QString::fromStdString(compactNumber(
                                     std::round(degrees(worstHeading_) * 10.0) / 10.0)))
-                                .arg(QString::fromStdString(marginNumber(degrees(worst.value))))
-                          : tr("no slope up to 90° starts avoidance at any heading");
+                                .arg(threshold)
+                                .arg(QString::fromStdString(marginNumber(worstSlope_)))
+                          : tr("no slope up to 90° tips it at any heading");
   update();
 }
 
@@ -80,7 +87,7 @@ void SlopePolarPlot::paintEvent(QPaintEvent*) {
   p.setPen(QPen(QColor(200, 200, 200), 1.0));
   for (double s = ring / 3.0; s <= ring + 1e-9; s += ring / 3.0) {
     p.drawEllipse(centre, radius * s / ring, radius * s / ring);
-    p.drawText(at(0.0, s) + QPointF(3, -2), QString::number(s, 'g', 3) + "°");
+    p.drawText(at(-0.4, s) + QPointF(3, -2), QString::number(s, 'g', 3) + "°");
   }
   for (int d = 0; d < 360; d += 90) {
     const double phi = d * std::numbers::pi / 180.0;

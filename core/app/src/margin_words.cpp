@@ -44,6 +44,11 @@ std::string phrase(const Model& model, const Wording& w, const Margin& margin, i
 MarginSentence sentence(const Model& model, const Wording& w, const MarginSet& set,
                         const std::array<std::string, kMarginThresholdCount>& where = {}) {
   MarginSentence s{w.quantity, "", false};
+  if (std::all_of(set.begin(), set.end(),
+                  [](const Margin& m) { return m.status == MarginStatus::Undefined; })) {
+    s.text = "undefined at this state";
+    return s;
+  }
   for (int t = 0; t < kMarginThresholdCount; ++t) {
     const Margin& margin = set[static_cast<std::size_t>(t)];
     if (t > 0) s.text += "; ";
