@@ -72,6 +72,47 @@ void useOpenGl21() {
   QSurfaceFormat::setDefaultFormat(format);
 }
 
+// The options that arrange the window before a screenshot.
+struct ViewOptions {
+  QCommandLineOption showDock{"show-dock", "Raise the dock NAME (margins, map, ...).", "NAME"};
+  QCommandLineOption hideDock{"hide-dock", "Hide the dock NAME.", "NAME"};
+  QCommandLineOption map{"map", "Compute the Map panel's map (payload × slope)."};
+  QCommandLineOption workspaceMap{
+      "workspace-map", "Compute the workspace map at tool height Z (m) with KG of payload.",
+      "Z,KG"};
+};
+
+// Raises and hides the docks and starts the maps the options ask for: 0, or 2 after one line
+// on stderr for a bad value.
+int arrangeView(const QCommandLineParser& parser, const ViewOptions& o,
+                tipover::studio::MainWindow& window, bool opened) {
+  for (const QCommandLineOption* option : {&o.showDock, &o.hideDock}) {
+    for (const QString& name : parser.values(*option)) {
+      auto* dock = window.findChild<QDockWidget*>(name);
+      if (dock == nullptr) {
+        std::fprintf(stderr, "tipover-studio: --%s: no dock '%s'\n",
+                     qPrintable(option->names().front()), qPrintable(name));
+        return 2;
+      }
+      option == &o.showDock ? dock->raise() : dock->hide();
+    }
+  }
+  auto* mapPanel = window.findChild<tipover::studio::MapPanel*>();
+  if (opened && parser.isSet(o.map)) mapPanel->compute();
+  if (opened && parser.isSet(o.workspaceMap)) {
+    const QStringList numbers = parser.value(o.workspaceMap).split(',');
+    bool zOk = false, kgOk = false;
+    const double z = numbers.value(0).toDouble(&zOk), kg = numbers.value(1).toDouble(&kgOk);
+    if (numbers.size() != 2 || !zOk || !kgOk) {
+      std::fprintf(stderr, "tipover-studio: --workspace-map: expected Z,KG, got '%s'\n",
+                   qPrintable(parser.value(o.workspaceMap)));
+      return 2;
+    }
+    mapPanel->computeWorkspaceMap(z, kg, 80);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -95,14 +136,9 @@ int main(int argc, char** argv) {
   const QCommandLineOption session("session", "Session file to open (model, state, view).", "S");
   const QCommandLineOption screenshot("screenshot",
                                       "Render the window once, write it as PNG and exit.", "FILE");
-  const QCommandLineOption showDock("show-dock", "Raise the dock NAME (margins, map, ...).",
-                                    "NAME");
-  const QCommandLineOption hideDock("hide-dock", "Hide the dock NAME.", "NAME");
-  const QCommandLineOption map("map", "Compute the Map panel's map (payload × slope).");
-  const QCommandLineOption workspaceMap(
-      "workspace-map", "Compute the workspace map at tool height Z (m) with KG of payload.",
-      "Z,KG");
-  parser.addOptions({session, screenshot, showDock, hideDock, map, workspaceMap});
+  const ViewOptions view;
+  parser.addOptions(
+      {session, screenshot, view.showDock, view.hideDock, view.map, view.workspaceMap});
   const std::optional<QString> plateSize = takeBasePlateSize(arguments);
   parser.process(arguments);
 
@@ -120,37 +156,11 @@ int main(int argc, char** argv) {
                      std::fprintf(stderr, "tipover-studio: %s\n", qPrintable(sentence));
                    });
   const bool quiet = parser.isSet(screenshot);
-  bool ok = true;
-  if (parser.isSet(session)) {
-    ok = window.openSession(parser.value(session), quiet);
-  } else {
-    ok = window.openRobot(request, quiet);
-  }
+  const bool ok = parser.isSet(session) ? window.openSession(parser.value(session), quiet)
+                                        : window.openRobot(request, quiet);
   window.show();
-  for (const QCommandLineOption* option : {&showDock, &hideDock}) {
-    for (const QString& name : parser.values(*option)) {
-      auto* dock = window.findChild<QDockWidget*>(name);
-      if (dock == nullptr) {
-        std::fprintf(stderr, "tipover-studio: --%s: no dock '%s'\n",
-                     qPrintable(option->names().front()), qPrintable(name));
-        return 2;
-      }
-      option == &showDock ? dock->raise() : dock->hide();
-    }
-  }
+  if (const int bad = arrangeView(parser, view, window, ok); bad != 0) return bad;
   auto* mapPanel = window.findChild<tipover::studio::MapPanel*>();
-  if (ok && parser.isSet(map)) mapPanel->compute();
-  if (ok && parser.isSet(workspaceMap)) {
-    const QStringList numbers = parser.value(workspaceMap).split(',');
-    bool zOk = false, kgOk = false;
-    const double z = numbers.value(0).toDouble(&zOk), kg = numbers.value(1).toDouble(&kgOk);
-    if (numbers.size() != 2 || !zOk || !kgOk) {
-      std::fprintf(stderr, "tipover-studio: --workspace-map: expected Z,KG, got '%s'\n",
-                   qPrintable(parser.value(workspaceMap)));
-      return 2;
-    }
-    mapPanel->computeWorkspaceMap(z, kg, 80);
-  }
 
   // Alive until exec() returns: the timer's copy of `shoot` calls it again while work goes on.
   int status = 0;
