@@ -95,10 +95,10 @@ class RendererTest : public ::testing::Test {
   }
 
   // Evaluates the state, builds the scene and draws it from straight above the polygon.
-  Scene drawFromAbove(bool withRobot) {
+  Scene drawFromAbove(bool withRobot, const SceneOptions& options = {}) {
     evaluate(robot_.model, robot_.parameters, state_, ws_);
     computeBodyPoses(robot_.model, state_, ws_);
-    Scene scene = buildScene(robot_, robot_.parameters, state_, ws_);
+    Scene scene = buildScene(robot_, robot_.parameters, state_, ws_, options);
     if (!withRobot) scene.shapes.clear();
     camera_ = Camera::framing(Eigen::Vector3f(0, 0, 0), 0.45f, Camera::Preset::Top);
     renderer_->render(scene, meshes_, camera_, kSize, kSize);
@@ -160,6 +160,24 @@ TEST_F(RendererTest, AxesOfThePaperPolygonCarryTheirMarginColoursWhereTheContact
   const Eigen::Vector3f inside = context_.colorAt(pixelOf(Vec3(-0.12, -0.12, 0.0)));
   EXPECT_GT(inside.z() - inside.x(), outside.z() - outside.x() + 0.03f)
       << "polygon fill not where the contacts are";
+}
+
+// A ground map (the studio's workspace map) colours the ground under each cell, in the cell's
+// colour, where the cell's centre in frame M lands; the ground between cells stays plain.
+TEST_F(RendererTest, AGroundMapColoursTheGroundUnderItsCells) {
+  auto map = std::make_shared<GroundMap>();
+  map->cellSize = Eigen::Vector2d(0.08, 0.08);
+  map->centres = {Eigen::Vector2d(0.38, 0.0), Eigen::Vector2d(0.38, 0.24)};
+  map->colors = {Color(0.9f, 0.1f, 0.2f, 1.0f), Color(0.2f, 0.3f, 0.8f, 1.0f)};
+  SceneOptions options;
+  options.groundMap = map;
+  const Scene scene = drawFromAbove(false, options);
+  ASSERT_EQ(scene.groundMapColors.size(), 2U);
+  expectColor(context_.colorAt(pixelOf(Vec3(0.38, 0.0, 0.0))), map->colors[0], "first cell");
+  expectColor(context_.colorAt(pixelOf(Vec3(0.38, 0.24, 0.0))), map->colors[1], "second cell");
+  const Eigen::Vector3f between = context_.colorAt(pixelOf(Vec3(0.38, 0.12, 0.0)));
+  EXPECT_LT((between - between.mean() * Eigen::Vector3f::Ones()).cwiseAbs().maxCoeff(), 0.05f)
+      << "the ground between the cells is grey: " << between.transpose();
 }
 
 TEST_F(RendererTest, RobotIsDrawnOverItsPlatformAndArmBase) {
