@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -29,7 +30,8 @@ class CliFixture : public ::testing::Test {
   void SetUp() override {
     const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
     dir_ = std::filesystem::temp_directory_path() /
-           ("tipover_test_" + std::string(test->test_suite_name()) + "_" + test->name());
+           ("tipover_test_" + std::string(test->test_suite_name()) + "_" + test->name() + "_" +
+            std::to_string(::getpid()));  // worktrees built side by side run the same test
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
