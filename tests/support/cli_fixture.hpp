@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +11,7 @@
 #include <iterator>
 #include <string>
 
+#include "support/scratch_folder.hpp"
 namespace tipover::test_support {
 
 struct CliRun {
@@ -28,10 +28,7 @@ inline std::string readText(const std::filesystem::path& path) {
 class CliFixture : public ::testing::Test {
  protected:
   void SetUp() override {
-    const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = std::filesystem::temp_directory_path() /
-           ("tipover_test_" + std::string(test->test_suite_name()) + "_" + test->name() + "_" +
-            std::to_string(::getpid()));  // worktrees built side by side run the same test
+    dir_ = scratchFolderPath("tipover_test");
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
