@@ -57,11 +57,10 @@ class OffscreenContext {
 
   // Colour (0..1) at a pixel given with its origin top left, as Camera::project returns it.
   [[nodiscard]] Eigen::Vector3f colorAt(const Eigen::Vector2f& at) const {
-    const int x = static_cast<int>(std::lround(at.x()));
-    const int row = kSize - 1 - static_cast<int>(std::lround(at.y()));  // OSMesa rows go up
-    const unsigned char* p = &pixels_[(static_cast<size_t>(row) * kSize + x) * 4];
-    return Eigen::Vector3f(p[0], p[1], p[2]) / 255.0f;
+    return rgbaAt(at).head<3>();
   }
+  // The framebuffer's alpha (0..1) there: the window composes the picture as premultiplied.
+  [[nodiscard]] float alphaAt(const Eigen::Vector2f& at) const { return rgbaAt(at).w(); }
 
   // With TIPOVER_TEST_IMAGE_DIR set, writes the image there as a PPM for a person to look at.
   void saveForInspection(const std::string& name) const {
@@ -77,6 +76,13 @@ class OffscreenContext {
   }
 
  private:
+  [[nodiscard]] Eigen::Vector4f rgbaAt(const Eigen::Vector2f& at) const {
+    const int x = static_cast<int>(std::lround(at.x()));
+    const int row = kSize - 1 - static_cast<int>(std::lround(at.y()));  // OSMesa rows go up
+    const unsigned char* p = &pixels_[(static_cast<size_t>(row) * kSize + x) * 4];
+    return Eigen::Vector4f(p[0], p[1], p[2], p[3]) / 255.0f;
+  }
+
   OSMesaContext context_ = nullptr;
   std::vector<unsigned char> pixels_;
 };
@@ -178,6 +184,35 @@ TEST_F(RendererTest, AGroundMapColoursTheGroundUnderItsCells) {
   const Eigen::Vector3f between = context_.colorAt(pixelOf(Vec3(0.38, 0.12, 0.0)));
   EXPECT_LT((between - between.mean() * Eigen::Vector3f::Ones()).cwiseAbs().maxCoeff(), 0.05f)
       << "the ground between the cells is grey: " << between.transpose();
+}
+
+// The studio's cells are translucent (alpha 0.85) and lie under the translucent polygon fill:
+// blended over the ground, each keeps its own hue, and the framebuffer's alpha stays 1 (the
+// window composes it as premultiplied alpha: below 1, a bright cell came out pure red, blue,
+// magenta or black).
+TEST_F(RendererTest, TranslucentGroundMapCellsUnderThePolygonKeepTheirHueAndAnOpaquePicture) {
+  auto map = std::make_shared<GroundMap>();
+  map->cellSize = Eigen::Vector2d(0.08, 0.08);
+  map->centres = {Eigen::Vector2d(-0.12, -0.12), Eigen::Vector2d(0.38, 0.0)};
+  map->colors = {Color(0.96f, 0.43f, 0.26f, 0.85f), Color(0.45f, 0.68f, 0.82f, 0.85f)};
+  SceneOptions options;
+  options.groundMap = map;
+  drawFromAbove(false, options);
+  const Eigen::Vector2f underPolygon = pixelOf(Vec3(-0.12, -0.12, 0.0));
+  const Eigen::Vector2f outside = pixelOf(Vec3(0.38, 0.0, 0.0));
+  const Eigen::Vector2f bare = pixelOf(Vec3(0.38, 0.12, 0.0));
+  for (const Eigen::Vector2f& at : {underPolygon, outside, bare})
+    EXPECT_EQ(context_.alphaAt(at), 1.0f) << "at pixel " << at.transpose();
+  // Orange under the blue-tinted fill stays orange: red above green above blue, not saturated.
+  const Eigen::Vector3f orange = context_.colorAt(underPolygon);
+  EXPECT_GT(orange.x(), orange.y() + 0.15f) << orange.transpose();
+  EXPECT_GT(orange.y(), orange.z()) << orange.transpose();
+  EXPECT_LT(orange.x(), 0.99f) << orange.transpose();
+  // The light blue cell outside the polygon: its colour over the plain ground, 85 % to 15 %.
+  const Eigen::Vector3f ground = context_.colorAt(bare);
+  const Eigen::Vector3f blended = 0.85f * map->colors[1].head<3>() + 0.15f * ground;
+  expectColor(context_.colorAt(outside), Color(blended.x(), blended.y(), blended.z(), 1.0f),
+              "translucent cell over the ground");
 }
 
 TEST_F(RendererTest, RobotIsDrawnOverItsPlatformAndArmBase) {

@@ -30,7 +30,7 @@ constexpr GLenum kLinkStatus = 0x8B82;
   X(void, Enable, (GLenum))                                                              \
   X(void, Disable, (GLenum))                                                             \
   X(void, Viewport, (GLint, GLint, GLsizei, GLsizei))                                    \
-  X(void, BlendFunc, (GLenum, GLenum))                                                   \
+  X(void, BlendFuncSeparate, (GLenum, GLenum, GLenum, GLenum))                           \
   X(void, DepthMask, (GLboolean))                                                        \
   X(void, LineWidth, (GLfloat))                                                          \
   X(void, PolygonOffset, (GLfloat, GLfloat))                                             \
@@ -355,6 +355,19 @@ struct SceneRenderer::Impl {
     drawScratch(grid, GL_LINES, Color(0.62f, 0.64f, 0.67f, 1.0f));
   }
 
+  // Translucent ground overlays blend their colour over what lies below but leave the
+  // framebuffer's alpha at 1: the window composes the picture as premultiplied alpha, and a
+  // pixel with alpha < 1 under a bright colour came out in pure red, blue, magenta or black.
+  void beginTranslucent() {
+    gl.Enable(GL_BLEND);
+    gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    gl.DepthMask(GL_FALSE);
+  }
+  void endTranslucent() {
+    gl.DepthMask(GL_TRUE);
+    gl.Disable(GL_BLEND);
+  }
+
   // The ground map's cells, each quad in its own colour, just above the ground.
   void drawGroundMap(const Scene& scene) {
     const std::size_t cells = scene.groundMapColors.size();
@@ -374,13 +387,10 @@ struct SceneRenderer::Impl {
     gl.BindBuffer(kArrayBuffer, scratch);
     gl.BufferData(kArrayBuffer, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
                   0x88E8 /* STREAM_DRAW */);
-    gl.Enable(GL_BLEND);
-    gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    gl.DepthMask(GL_FALSE);
+    beginTranslucent();
     draw({scratch, static_cast<GLsizei>(data.size() / 10)}, GL_TRIANGLES, 10,
          Eigen::Matrix4f::Identity(), Color(1, 1, 1, 1), false, true);
-    gl.DepthMask(GL_TRUE);
-    gl.Disable(GL_BLEND);
+    endTranslucent();
   }
 
   void drawPolygon(const Scene& scene) {
@@ -394,12 +404,9 @@ struct SceneRenderer::Impl {
     for (int i = 1; i + 1 < n; ++i) {
       for (const int k : {0, i, i + 1}) addVertex(fill, scene.polygon[k] + lift, up);
     }
-    gl.Enable(GL_BLEND);
-    gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    gl.DepthMask(GL_FALSE);
+    beginTranslucent();
     drawScratch(fill, GL_TRIANGLES, Color(0.25f, 0.45f, 0.85f, 0.22f));
-    gl.DepthMask(GL_TRUE);
-    gl.Disable(GL_BLEND);
+    endTranslucent();
 
     // Each axis as a flat ribbon 2.4 cm wide, coloured by its margin.
     for (int i = 0; i < n && i < static_cast<int>(scene.axisColors.size()); ++i) {
