@@ -75,6 +75,23 @@ TEST_F(MapCli, FourShardsThroughXargsMergeToTheUnshardedRun) {
   EXPECT_EQ(readText(dir_ / "whole.png").substr(1, 3), "PNG");
 }
 
+// The picture's title names the axes as the axes' labels do, not by the spec's keys.
+TEST_F(MapCli, ThePictureTitleNamesTheAxesAsTheirLabelsDo) {
+  write("spec.json", spec(kPayloadSlope));
+  ASSERT_EQ(shell("$T map --spec spec.json --svg map.svg --quiet > /dev/null"), 0);
+  const std::string svg = readText(dir_ / "map.svg");
+  EXPECT_NE(svg.find("payload mass (kg)"), std::string::npos) << "the x axis's label";
+  EXPECT_NE(svg.find("TOM_max of paper-wmm over payload mass × slope<"), std::string::npos)
+      << svg.substr(0, 2000);
+  EXPECT_EQ(svg.find("payload_mass"), std::string::npos) << "a spec key in the picture";
+
+  write("joint.json",
+        spec(R"({"parameter": "joint", "joint": "joint_2", "from": 80, "to": 100, "count": 3})"));
+  ASSERT_EQ(shell("$T map --spec joint.json --svg joint.svg --quiet > /dev/null"), 0);
+  EXPECT_NE(readText(dir_ / "joint.svg").find("TOM_max of paper-wmm over joint_2<"),
+            std::string::npos);
+}
+
 TEST_F(MapCli, ACellIsWhatEvalSaysOfItsState) {
   write("spec.json", spec(kPayloadSlope));
   ASSERT_EQ(shell("$T map --spec spec.json --csv map.csv > /dev/null"), 0);

@@ -3,15 +3,29 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 
 namespace tipover {
+
+namespace {
+
+// The axis's readable name: its label without the unit ("payload mass (kg)" → "payload mass").
+std::string readableName(const MapAxisLayout& axis) {
+  const std::string suffix = " (" + axis.unit + ")";
+  const std::string& label = axis.label;
+  if (label.size() > suffix.size() && label.ends_with(suffix))
+    return label.substr(0, label.size() - suffix.size());
+  return label;
+}
+
+}  // namespace
 
 HeatMap heatMapOf(const MapLayout& layout, const SweepResult& result) {
   HeatMap map;
   const MapAxisLayout& x = layout.axes[0];
   map.x = x.values;
   map.xLabel = x.label;
-  map.title = "TOM_max of " + layout.robot + " over " + (x.joint.empty() ? x.parameter : x.joint);
+  map.title = "TOM_max of " + layout.robot + " over " + readableName(x);
   map.valueLabel = "TOM_max (N·m)";
   map.values = result.tomMax;
   map.marked = x.base >= x.values.front() && x.base <= x.values.back();
@@ -20,7 +34,7 @@ HeatMap heatMapOf(const MapLayout& layout, const SweepResult& result) {
     const MapAxisLayout& y = layout.axes[1];
     map.y = y.values;
     map.yLabel = y.label;
-    map.title += " × " + (y.joint.empty() ? y.parameter : y.joint);
+    map.title += " × " + readableName(y);
     map.marked = map.marked && y.base >= y.values.front() && y.base <= y.values.back();
     map.markY = y.base;
   } else {
