@@ -51,6 +51,32 @@ class StudioWindowTest : public QObject {
  private slots:
   void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
 
+  // A tool pull that lifts the ground's whole load (the normal force is affine in the tool
+  // force, so the force is read off the unit pulls): the core has no ZMP, and the criteria
+  // table says "undefined" rather than "nan".
+  void criteriaRowsSayUndefinedWhenTheGroundCarriesNoLoad() {
+    State state = makeState(loadRobot({builtinModelUrdf("paper-wmm"), "", {}, {}}).model);
+    state.q << 0.26, 1.57, -2.09, 0.0, 0.52, 0.0;
+    const auto pulled = [&state](const Vec3& force) {
+      State s = state;
+      s.toolWrench.head<3>() = force;
+      return truthFor(s);
+    };
+    const double n0 = pulled(Vec3::Zero()).ws.report.normalForce;
+    Vec3 gradient;
+    for (int k = 0; k < 3; ++k) gradient[k] = pulled(Vec3::Unit(k)).ws.report.normalForce - n0;
+    const CoreTruth truth = pulled(-n0 * gradient / gradient.squaredNorm());
+    const Report& report = truth.ws.report;
+    QVERIFY2(std::abs(report.normalForce) < 1e-9 * n0, qPrintable(QString::number(n0)));
+    QVERIFY(std::isnan(report.zmpMargin));
+    const std::vector<CriterionRow> rows = criteriaRows(truth.robot.model, report);
+    QCOMPARE(rows[2].name, QString("ZMP margin"));
+    QCOMPARE(rows[2].value, QString("undefined"));
+    QCOMPARE(rows[2].verdict, QString("undefined: no normal load on the ground"));
+    for (const CriterionRow& row : rows)
+      QVERIFY2(!row.value.contains("nan", Qt::CaseInsensitive), qPrintable(row.value));
+  }
+
   void movingAJointSliderUpdatesBarsPolygonAndSuggestions() {
     MainWindow window;
     QVERIFY2(window.openModel("paper-wmm", {}, true), qPrintable(window.lastError()));

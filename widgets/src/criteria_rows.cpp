@@ -15,6 +15,12 @@ QString tr(const char* text) { return QCoreApplication::translate("CriteriaModel
 
 QString number(double value, int decimals) { return QString::number(value, 'f', decimals); }
 
+// A value with its unit ("%1 m"), or "undefined" where the core has none (a NaN ZMP margin
+// when the ground carries no normal load).
+QString measure(const QString& format, double value, int decimals) {
+  return std::isfinite(value) ? format.arg(number(value, decimals)) : tr("undefined");
+}
+
 Tone toneOf(VerdictLevel level) {
   switch (level) {
     case VerdictLevel::Good:
@@ -52,15 +58,15 @@ std::vector<CriterionRow> criteriaRows(const Model& model, const Report& r) {
        tr("Square root of σ = ½ Σ ΔTOM_i² (Eq. 35): how far the loads are shifted from the "
           "balanced configuration."),
        Tone::Neutral},
-      {tr("ZMP margin"), tr("%1 m").arg(number(r.zmpMargin, 3)), verdict(1),
+      {tr("ZMP margin"), measure(tr("%1 m"), r.zmpMargin, 3), verdict(1),
        tr("Smallest distance of the zero moment point from an axis, positive inside the support "
           "polygon."),
        tone(1)},
-      {tr("Force-angle β"), tr("%1 N·rad").arg(number(r.forceAngleMeasure, 1)), verdict(2),
+      {tr("Force-angle β"), measure(tr("%1 N·rad"), r.forceAngleMeasure, 1), verdict(2),
        tr("Papadopoulos–Rey force-angle measure: smallest angle between the net force and an "
           "axis's lever, times |f|."),
        tone(2)},
-      {tr("Moment-height α"), tr("%1 kg·m²·N·m").arg(number(r.momentHeightMeasure, 1)), verdict(3),
+      {tr("Moment-height α"), measure(tr("%1 kg·m²·N·m"), r.momentHeightMeasure, 1), verdict(3),
        tr("Moosavian–Alipour moment-height measure: restoring moment about each axis weighted by "
           "the vehicle's inertia about it."),
        tone(3)},
