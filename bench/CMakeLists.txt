@@ -10,3 +10,6 @@ add_executable(tipover-bench
   bench_sweep.cpp
 )
 target_link_libraries(tipover-bench PRIVATE tipover_test_support tipover_kdl_arm benchmark::benchmark tipover_warnings)
+# The tree robot written for the tests (BM_EvaluateDualArm).
+target_compile_definitions(tipover-bench PRIVATE
+  TIPOVER_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/tests/models")

@@ -1,5 +1,6 @@
 // Timings on the paper robot: a whole evaluation, the arm's Newton–Euler recursion alone
-// (moving and static platform), and, with orocos KDL, KDL's RNE on the same arm.
+// (moving and static platform), and, with orocos KDL, KDL's RNE on the same arm; and a whole
+// evaluation of the 25-joint tree robot of the tests (two arms, torso, head, mimic fingers).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -57,6 +58,20 @@ void BM_Evaluate(benchmark::State& bench) {
   }
 }
 BENCHMARK(BM_Evaluate);
+
+void BM_EvaluateDualArm(benchmark::State& bench) {
+  tipover::LoadOptions options;
+  options.urdfPath = std::string(TIPOVER_TEST_MODELS_DIR) + "/trees/dual_arm.urdf";
+  const tipover::LoadedRobot robot = tipover::loadRobot(options);
+  const tipover::State state = movingState(robot.model);
+  tipover::Workspace ws = tipover::makeWorkspace(robot.model);
+  for (auto _ : bench) {
+    const tipover::Report& report = tipover::evaluate(robot.model, robot.parameters, state, ws);
+    benchmark::DoNotOptimize(&report);
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_EvaluateDualArm);
 
 void armBaseWrench(benchmark::State& bench, const tipover::State& state) {
   const tipover::Model& model = paperRobot();

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "tipover/app/robot.hpp"
 #include "tipover/core/geometry.hpp"
 
 namespace tipover {
@@ -81,6 +82,43 @@ class Table {
   std::vector<std::vector<std::string>> rows_;
 };
 
+// The state joints grouped by chain, and the mimic joints that follow them.
+std::string jointTables(const Model& model) {
+  std::string text;
+  text += "\nArm joints (" + std::to_string(model.jointCount()) +
+          ", in state order, grouped by chain)\n";
+  Table joints({true, false, false, true, true, true, true});
+  joints.addRow({"#", "name", "type", "lower", "upper", "velocity", "effort"});
+  for (const JointChain& chain : jointChains(model)) {
+    joints.addRow({"", "chain " + chain.name, "", "", "", "", ""});
+    for (const int i : chain.joints) {
+      const ArmJoint& joint = model.joints()[static_cast<std::size_t>(i)];
+      const bool revolute = joint.type == JointType::Revolute;
+      joints.addRow({std::to_string(i), joint.name, revolute ? "revolute" : "prismatic",
+                     jointQuantity(joint.lowerLimit, joint.type, "°", " m"),
+                     jointQuantity(joint.upperLimit, joint.type, "°", " m"),
+                     jointQuantity(joint.velocityLimit, joint.type, "°/s", " m/s"),
+                     std::isfinite(joint.effortLimit)
+                         ? fixed(joint.effortLimit, 2) + (revolute ? " N·m" : " N")
+                         : "none"});
+    }
+  }
+  text += joints.render("  ");
+  if (!model.mimics().empty()) {
+    text += "\nMimic joints (" + std::to_string(model.mimics().size()) +
+            ", q = multiplier · q_leader + offset)\n";
+    Table mimics({false, false, true, true});
+    mimics.addRow({"name", "follows", "multiplier", "offset"});
+    for (const MimicJoint& mimic : model.mimics()) {
+      const ArmJoint& leader = model.joints()[static_cast<std::size_t>(mimic.leader)];
+      mimics.addRow({mimic.joint.name, leader.name, fixed(mimic.multiplier, 4),
+                     jointQuantity(mimic.offset, mimic.joint.type, "°", " m")});
+    }
+    text += mimics.render("  ");
+  }
+  return text;
+}
+
 }  // namespace
 
 std::string modelText(const LoadedRobot& robot, const MassProperties& unloaded) {
@@ -107,21 +145,7 @@ std::string modelText(const LoadedRobot& robot, const MassProperties& unloaded) 
                                          model.toolLink() + ")"});
   text += summary.render("");
 
-  text += "\nArm joints (" + std::to_string(model.jointCount()) + ", in state order)\n";
-  Table joints({true, false, false, true, true, true, true});
-  joints.addRow({"#", "name", "type", "lower", "upper", "velocity", "effort"});
-  for (std::size_t i = 0; i < model.joints().size(); ++i) {
-    const ArmJoint& joint = model.joints()[i];
-    const bool revolute = joint.type == JointType::Revolute;
-    joints.addRow({std::to_string(i), joint.name, revolute ? "revolute" : "prismatic",
-                   jointQuantity(joint.lowerLimit, joint.type, "°", " m"),
-                   jointQuantity(joint.upperLimit, joint.type, "°", " m"),
-                   jointQuantity(joint.velocityLimit, joint.type, "°/s", " m/s"),
-                   std::isfinite(joint.effortLimit)
-                       ? fixed(joint.effortLimit, 2) + (revolute ? " N·m" : " N")
-                       : "none"});
-  }
-  text += joints.render("  ");
+  text += jointTables(model);
 
   text += "\nWheels (" + std::to_string(model.wheels().size()) + ")\n";
   Table wheels({false, true, false});

@@ -49,6 +49,50 @@ void jointTransform(const Model::AxisAlignedJoint& aligned, JointType type, doub
   }
 }
 
+// What acts on the tool's body beyond its own inertia: the payload point mass and the
+// environment's wrench on the tool (Eq. 26), both in that body's frame.
+void addToolLoads(const Model& model, const State& state, Workspace& ws) {
+  const auto i = static_cast<std::size_t>(model.toolBody() + 1);
+  const Pose& tool = model.toolInAxisFrame();
+  const Vec3 envForce = tool.rotation * state.toolWrench.head<3>();
+  const Vec3 envMoment =
+      tool.rotation * state.toolWrench.tail<3>() + tool.translation.cross(envForce);
+  const Vec3 payloadCom = tool.apply(state.payload.com);
+  const Vec3& w = ws.omega[i];
+  const Vec3 payloadForce =
+      state.payload.mass *
+      (ws.accelMinusG[i] + ws.omegaDot[i].cross(payloadCom) + w.cross(w.cross(payloadCom)));
+  ws.jointForce[i] += payloadForce - envForce;
+  ws.jointMoment[i] += payloadCom.cross(payloadForce) - envMoment;
+  ws.subtreeMass[i] += state.payload.mass;
+  ws.subtreeMassMoment[i] += state.payload.mass * payloadCom;
+}
+
+// Body i's own gravity and inertia (Eqs. 11, 24–25) added to what its children pass it.
+void addBodyLoads(const RigidBodyInertia& body, std::size_t i, Workspace& ws) {
+  const Vec3& omega = ws.omega[i];
+  const Vec3& omegaDot = ws.omegaDot[i];
+  const Vec3 comAccel =
+      ws.accelMinusG[i] + omegaDot.cross(body.com) + omega.cross(omega.cross(body.com));  // Eq. 11
+  const Vec3 inertialForce = body.mass * comAccel;
+  ws.jointForce[i] += inertialForce;
+  ws.jointMoment[i] += body.inertiaAboutCom * omegaDot + omega.cross(body.inertiaAboutCom * omega) +
+                       body.com.cross(inertialForce);
+  ws.subtreeMass[i] += body.mass;
+  ws.subtreeMassMoment[i] += body.mass * body.com;
+}
+
+// Body i's wrench and mass moment carried into its parent p's frame (Eqs. 27–28).
+void passToParent(std::size_t i, std::size_t p, Workspace& ws) {
+  const Mat3& rotation = ws.jointRotation[i];
+  const Vec3& offset = ws.jointOffset[i];
+  const Vec3 carriedForce = rotation * ws.jointForce[i];
+  ws.jointForce[p] += carriedForce;
+  ws.jointMoment[p] += rotation * ws.jointMoment[i] + offset.cross(carriedForce);
+  ws.subtreeMass[p] += ws.subtreeMass[i];
+  ws.subtreeMassMoment[p] += rotation * ws.subtreeMassMoment[i] + ws.subtreeMass[i] * offset;
+}
+
 }  // namespace
 
 const char* toString(TipOverStatus status) {
@@ -78,7 +122,7 @@ const char* toString(StatusReason reason) {
 }
 
 Workspace makeWorkspace(const Model& model) {
-  const auto bodies = static_cast<size_t>(model.jointCount() + 1);
+  const auto bodies = static_cast<size_t>(model.treeJointCount() + 1);
   const auto axes = static_cast<size_t>(model.axisCount());
   Workspace ws;
   ws.joints = model.jointCount();
@@ -135,22 +179,28 @@ void computeArmKinematics(const Model& model, const State& state, Workspace& ws)
   ws.omegaDot[0] = toRoot.col(2) * motion.acceleration.z();
   ws.accelMinusG[0] = toRoot * (rootAcceleration - ws.gravity);
 
-  // Outward recursion over the arm, each body in its axis-aligned frame (Eqs. 7–10).
-  for (int i = 1; i <= model.jointCount(); ++i) {
-    const JointType type = model.joints()[i - 1].type;
-    const double q = state.q[i - 1], qd = state.qd[i - 1], qdd = state.qdd[i - 1];
+  // Outward recursion over the tree, parents first, each body in its axis-aligned frame
+  // (Eqs. 7–10); a mimic body takes its leader's q, q̇, q̈ scaled (URDF <mimic>).
+  for (const int k : model.treeOrder()) {
+    const Model::AxisAlignedJoint& aligned = model.axisAlignedJoints()[k];
+    const auto i = static_cast<std::size_t>(k + 1),
+               p = static_cast<std::size_t>(aligned.parentBody);
+    const double scale = aligned.multiplier;
+    const double q = scale * state.q[aligned.stateJoint] + aligned.qOffset;
+    const double qd = scale * state.qd[aligned.stateJoint];
+    const double qdd = scale * state.qdd[aligned.stateJoint];
     Mat3& rotation = ws.jointRotation[i];
     Vec3& offset = ws.jointOffset[i];
-    jointTransform(model.axisAlignedJoints()[i - 1], type, q, rotation, offset);
+    jointTransform(aligned, aligned.type, q, rotation, offset);
 
-    const Vec3& omegaParent = ws.omega[i - 1];
+    const Vec3& omegaParent = ws.omega[p];
     const Vec3 carriedOmega = rotation.transpose() * omegaParent;
-    const Vec3 carriedOmegaDot = rotation.transpose() * ws.omegaDot[i - 1];
+    const Vec3 carriedOmegaDot = rotation.transpose() * ws.omegaDot[p];
     const Vec3 carriedCrossZ(carriedOmega.y(), -carriedOmega.x(), 0.0);  // ω × z
     const Vec3 originAccel =
-        rotation.transpose() * (ws.accelMinusG[i - 1] + ws.omegaDot[i - 1].cross(offset) +
+        rotation.transpose() * (ws.accelMinusG[p] + ws.omegaDot[p].cross(offset) +
                                 omegaParent.cross(omegaParent.cross(offset)));  // Eq. 10
-    if (type == JointType::Revolute) {
+    if (aligned.type == JointType::Revolute) {
       ws.omega[i] = carriedOmega + Vec3(0.0, 0.0, qd);                              // Eq. 7
       ws.omegaDot[i] = carriedOmegaDot + qd * carriedCrossZ + Vec3(0.0, 0.0, qdd);  // Eq. 8
       ws.accelMinusG[i] = originAccel;
@@ -164,77 +214,58 @@ void computeArmKinematics(const Model& model, const State& state, Workspace& ws)
 
 void computeBodyPoses(const Model& model, const State& state, Workspace& ws) {
   requireFits(model, state, ws, "computeBodyPoses");
-  // Eq. 6 without the world part: B_0 is the arm root's link frame at O_R.
-  Pose axisFrame{model.armRootRotation(), model.originR()};
-  ws.linkPose[0] = axisFrame;
-  for (int i = 1; i <= model.jointCount(); ++i) {
-    const Model::AxisAlignedJoint& aligned = model.axisAlignedJoints()[i - 1];
+  // Eq. 6 without the world part: B_0 is the arm root's link frame at O_R. linkPose holds the
+  // axis-aligned frames B_k until every child has used its parent's, then the link frames.
+  ws.linkPose[0] = {model.armRootRotation(), model.originR()};
+  for (const int k : model.treeOrder()) {
+    const Model::AxisAlignedJoint& aligned = model.axisAlignedJoints()[k];
+    const double q = aligned.multiplier * state.q[aligned.stateJoint] + aligned.qOffset;
     Pose step;
-    jointTransform(aligned, model.joints()[i - 1].type, state.q[i - 1], step.rotation,
-                   step.translation);
-    axisFrame = axisFrame.compose(step);
-    ws.linkPose[i] = {axisFrame.rotation * aligned.axisFrameInLink.transpose(),
-                      axisFrame.translation};
+    jointTransform(aligned, aligned.type, q, step.rotation, step.translation);
+    ws.linkPose[static_cast<std::size_t>(k + 1)] =
+        ws.linkPose[static_cast<std::size_t>(aligned.parentBody)].compose(step);
   }
-  ws.toolPose = axisFrame.compose(model.toolInAxisFrame());
+  const auto toolFrame = static_cast<std::size_t>(model.toolBody() + 1);
+  ws.toolPose = ws.linkPose[toolFrame].compose(model.toolInAxisFrame());
+  for (int k = 0; k < model.treeJointCount(); ++k) {
+    Pose& pose = ws.linkPose[static_cast<std::size_t>(k + 1)];
+    pose.rotation = pose.rotation * model.axisAlignedJoints()[k].axisFrameInLink.transpose();
+  }
 }
 
 void computeArmBaseWrench(const Model& model, const State& state, Workspace& ws) {
-  const int last = model.jointCount();
-  assert(ws.joints == last && "computeArmKinematics checks the workspace first");
-
-  // What acts on the last body beyond its own inertia: the payload point mass and the
-  // environment's wrench on the tool (Eq. 26), both in the last body's frame.
-  const Pose& tool = model.toolInAxisFrame();
-  const Vec3 envForce = tool.rotation * state.toolWrench.head<3>();
-  const Vec3 envMoment =
-      tool.rotation * state.toolWrench.tail<3>() + tool.translation.cross(envForce);
-  const Vec3 payloadCom = tool.apply(state.payload.com);
-  const Vec3& w = ws.omega[last];
-  const Vec3 payloadForce =
-      state.payload.mass *
-      (ws.accelMinusG[last] + ws.omegaDot[last].cross(payloadCom) + w.cross(w.cross(payloadCom)));
-  Vec3 childForce = payloadForce - envForce;  // what body `last` supplies beyond itself
-  Vec3 childMoment = payloadCom.cross(payloadForce) - envMoment;
-  double childMass = state.payload.mass;
-  Vec3 childMassMoment = state.payload.mass * payloadCom;
-  Vec3 childOffset = Vec3::Zero();
-  Mat3 childRotation = Mat3::Identity();
-
-  // Inward recursion (Eqs. 11, 24–28): f_i = m_i (a_ci − g) + R f_{i+1},
-  // n_i = I_ci ω̇_i + ω_i × I_ci ω_i + c_i × m_i (a_ci − g) + R n_{i+1} + p_{i+1} × R f_{i+1}.
-  for (int i = last; i >= 0; --i) {
-    const RigidBodyInertia& body = i == 0 ? model.armRoot() : model.axisAlignedJoints()[i - 1].body;
-    const Vec3& omega = ws.omega[i];
-    const Vec3& omegaDot = ws.omegaDot[i];
-    const Vec3 comAccel = ws.accelMinusG[i] + omegaDot.cross(body.com) +
-                          omega.cross(omega.cross(body.com));  // Eq. 11
-    const Vec3 inertialForce = body.mass * comAccel;
-    const Vec3 inertialMoment =
-        body.inertiaAboutCom * omegaDot + omega.cross(body.inertiaAboutCom * omega);
-    const Vec3 carriedForce = childRotation * childForce;
-    ws.jointForce[i] = inertialForce + carriedForce;
-    ws.jointMoment[i] = inertialMoment + body.com.cross(inertialForce) +
-                        childRotation * childMoment + childOffset.cross(carriedForce);
-    ws.subtreeMass[i] = body.mass + childMass;
-    ws.subtreeMassMoment[i] =
-        body.mass * body.com + childRotation * childMassMoment + childMass * childOffset;
-    childForce = ws.jointForce[i];
-    childMoment = ws.jointMoment[i];
-    childMass = ws.subtreeMass[i];
-    childMassMoment = ws.subtreeMassMoment[i];
-    childRotation = ws.jointRotation[i];
-    childOffset = ws.jointOffset[i];
+  assert(ws.joints == model.jointCount() && "computeArmKinematics checks the workspace first");
+  for (std::size_t i = 0; i < ws.jointForce.size(); ++i) {
+    ws.jointForce[i].setZero();
+    ws.jointMoment[i].setZero();
+    ws.subtreeMass[i] = 0.0;
+    ws.subtreeMassMoment[i].setZero();
   }
+  addToolLoads(model, state, ws);
+  // Inward recursion (Eqs. 11, 24–28), children before parents: each body's
+  // f_k = m_k (a_ck − g) + Σ_children R f_c,
+  // n_k = I_ck ω̇_k + ω_k × I_ck ω_k + c_k × m_k (a_ck − g) + Σ_children (R n_c + p_c × R f_c).
+  const std::vector<int>& order = model.treeOrder();
+  for (auto k = order.rbegin(); k != order.rend(); ++k) {
+    const Model::AxisAlignedJoint& aligned = model.axisAlignedJoints()[*k];
+    const auto i = static_cast<std::size_t>(*k + 1);
+    addBodyLoads(aligned.body, i, ws);
+    passToParent(i, static_cast<std::size_t>(aligned.parentBody), ws);
+  }
+  addBodyLoads(model.armRoot(), 0, ws);
 
-  // Eq. 29: the arm's wrench on the platform is −w, here about O_R in frame R (parallel to M).
   Report& r = ws.report;
-  // Joint torques: the wrench on body i along its axis, z of the axis-aligned frame (Eq. 28).
-  for (int i = 1; i <= last; ++i) {
-    const bool revolute = model.joints()[static_cast<size_t>(i - 1)].type == JointType::Revolute;
-    r.jointTorque[static_cast<size_t>(i - 1)] =
-        revolute ? ws.jointMoment[i].z() : ws.jointForce[i].z();
+  // Joint torques: the wrench on body k along its axis, z of the axis-aligned frame (Eq. 28).
+  // A mimic joint's load is its leader's too, by virtual work: τ_leader += multiplier · τ_k.
+  std::fill(r.jointTorque.begin(), r.jointTorque.end(), 0.0);
+  for (int k = 0; k < model.treeJointCount(); ++k) {
+    const Model::AxisAlignedJoint& aligned = model.axisAlignedJoints()[k];
+    const auto i = static_cast<std::size_t>(k + 1);
+    const double alongAxis =
+        aligned.type == JointType::Revolute ? ws.jointMoment[i].z() : ws.jointForce[i].z();
+    r.jointTorque[static_cast<std::size_t>(aligned.stateJoint)] += aligned.multiplier * alongAxis;
   }
+  // Eq. 29: the arm's wrench on the platform is −w, here about O_R in frame R (parallel to M).
   r.baseForce = -(model.armRootRotation() * ws.jointForce[0]);
   r.baseMoment = -(model.armRootRotation() * ws.jointMoment[0]);
 }

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include "tipover/core/errors.hpp"
 #include "tipover/core/geometry.hpp"
@@ -109,20 +110,45 @@ void checkJoint(const ArmJoint& joint, const RigidBodyInertia& body) {
   }
 }
 
+void checkMimic(const MimicJoint& mimic, int stateJoints) {
+  const std::string what = "mimic joint '" + mimic.joint.name + "'";
+  if (mimic.leader < 0 || mimic.leader >= stateJoints) {
+    fail(ErrorKind::Structure, what, what + " follows no state joint");
+  }
+  requireFinite(mimic.multiplier, what, what + " multiplier");
+  requireFinite(mimic.offset, what, what + " offset");
+}
+
 void checkDescription(const ModelDescription& d) {
   const int n = static_cast<int>(d.joints.size());
+  const int tree = n + static_cast<int>(d.mimics.size());
   if (n < 1) fail(ErrorKind::Structure, "arm", "the arm has no joints");
-  if (static_cast<int>(d.armBodies.size()) != n) {
+  if (static_cast<int>(d.armBodies.size()) != tree) {
     fail(ErrorKind::WrongType, "arm",
-         "the arm has " + std::to_string(n) + " joints but " + std::to_string(d.armBodies.size()) +
-             " bodies");
+         "the arm has " + std::to_string(tree) + " joints but " +
+             std::to_string(d.armBodies.size()) + " bodies");
+  }
+  if (!d.parents.empty() && static_cast<int>(d.parents.size()) != tree) {
+    fail(ErrorKind::WrongType, "arm",
+         "the arm has " + std::to_string(tree) + " joints but " + std::to_string(d.parents.size()) +
+             " parents");
+  }
+  if (d.parents.empty() && !d.mimics.empty()) {
+    fail(ErrorKind::Structure, "arm", "mimic joints need the tree's parents");
+  }
+  if (d.toolBody < -1 || d.toolBody >= tree) {
+    fail(ErrorKind::Structure, "tool", "the tool rides on no joint of the tree");
   }
   checkInertia(d.platform, "platform");
   checkInertia(d.armRoot, "arm root");
   for (int i = 0; i < n; ++i) checkJoint(d.joints[i], d.armBodies[i]);
+  for (int k = n; k < tree; ++k) {
+    checkJoint(d.mimics[k - n].joint, d.armBodies[k]);
+    checkMimic(d.mimics[k - n], n);
+  }
   requireFinite(d.originR, "O_R", "O_R");
   requireFinite(d.armRootRotation, "arm root", "arm root orientation");
-  requireFinite(d.toolInLastBody.translation, "tool", "tool pose");
+  requireFinite(d.toolInBody.translation, "tool", "tool pose");
   checkInertia({d.defaultPayload.mass, d.defaultPayload.com, Mat3::Zero()}, "payload");
   checkPolygon(d);
 }
@@ -159,7 +185,9 @@ RigidBodyInertia RigidBodyInertia::expressedIn(const Pose& pose) const {
 Model::Model(ModelDescription description) : d_(std::move(description)) {
   checkDescription(d_);
   for (ArmJoint& joint : d_.joints) joint.axis.normalize();
+  for (MimicJoint& mimic : d_.mimics) mimic.joint.axis.normalize();
   derivePolygonData();
+  deriveTree();
   alignJointAxes();
 }
 
@@ -190,23 +218,66 @@ void Model::derivePolygonData() {
   supportForceMap_ = balance.transpose() * gram.inverse();
 }
 
-// Re-expresses every arm body in a frame whose z is its joint axis (B_i = C_i A_i, with C_i
-// the link frame): B_{i-1} → B_i is then fixedRotation · Rz(q), or a shift along z.
+// The parents (a serial arm's when none are given), an order with every parent before its
+// children (refusing a cycle), and the path from the arm root to the tool.
+void Model::deriveTree() {
+  const int tree = static_cast<int>(d_.armBodies.size());
+  parents_ = d_.parents;
+  if (parents_.empty()) {
+    for (int k = 0; k < tree; ++k) parents_.push_back(k - 1);
+  }
+  std::vector<std::vector<int>> children(static_cast<std::size_t>(tree) + 1);
+  for (int k = 0; k < tree; ++k) {
+    const int p = parents_[static_cast<std::size_t>(k)];
+    if (p < -1 || p >= tree || p == k) {
+      fail(ErrorKind::Structure, "arm", "tree joint " + std::to_string(k) + " has no parent");
+    }
+    children[static_cast<std::size_t>(p + 1)].push_back(k);
+  }
+  // Depth-first from the arm root, children in index order: a serial arm stays 0, 1, ..., n−1.
+  std::vector<int> stack{-1};
+  while (!stack.empty()) {
+    const int k = stack.back();
+    stack.pop_back();
+    if (k >= 0) treeOrder_.push_back(k);
+    const auto& below = children[static_cast<std::size_t>(k + 1)];
+    stack.insert(stack.end(), below.rbegin(), below.rend());
+  }
+  if (static_cast<int>(treeOrder_.size()) != tree) {
+    fail(ErrorKind::Structure, "arm", "the tree's parents form a cycle");
+  }
+  toolBody_ = d_.toolBody < 0 ? jointCount() - 1 : d_.toolBody;
+  for (int k = toolBody_; k >= 0; k = parents_[static_cast<std::size_t>(k)]) {
+    toolPath_.insert(toolPath_.begin(), k);
+  }
+}
+
+// Re-expresses every tree body in a frame whose z is its joint axis (B_k = C_k A_k, with C_k
+// the link frame): B_parent → B_k is then fixedRotation · Rz(q), or a shift along z.
 void Model::alignJointAxes() {
   const int n = jointCount();
-  axisAlignedJoints_.resize(n);
-  Mat3 parentAxisFrame = Mat3::Identity();  // the arm root keeps its link frame
-  for (int i = 0; i < n; ++i) {
-    const ArmJoint& joint = d_.joints[i];
-    AxisAlignedJoint& aligned = axisAlignedJoints_[i];
+  const int tree = treeJointCount();
+  axisAlignedJoints_.resize(static_cast<std::size_t>(tree));
+  for (int k : treeOrder_) {
+    const bool mimic = k >= n;
+    const ArmJoint& joint = mimic ? d_.mimics[k - n].joint : d_.joints[k];
+    AxisAlignedJoint& aligned = axisAlignedJoints_[k];
+    const int p = parents_[static_cast<std::size_t>(k)];
+    // The arm root keeps its link frame.
+    const Mat3 parentAxisFrame = p < 0 ? Mat3::Identity() : axisAlignedJoints_[p].axisFrameInLink;
     aligned.axisFrameInLink = frameWithZAlong(joint.axis);
     aligned.fixedRotation =
         parentAxisFrame.transpose() * joint.parentToJoint.rotation * aligned.axisFrameInLink;
     aligned.offset = parentAxisFrame.transpose() * joint.parentToJoint.translation;
-    aligned.body = d_.armBodies[i].expressedIn({aligned.axisFrameInLink.transpose(), Vec3::Zero()});
-    parentAxisFrame = aligned.axisFrameInLink;
+    aligned.body = d_.armBodies[k].expressedIn({aligned.axisFrameInLink.transpose(), Vec3::Zero()});
+    aligned.type = joint.type;
+    aligned.parentBody = p + 1;
+    aligned.stateJoint = mimic ? d_.mimics[k - n].leader : k;
+    aligned.multiplier = mimic ? d_.mimics[k - n].multiplier : 1.0;
+    aligned.qOffset = mimic ? d_.mimics[k - n].offset : 0.0;
   }
-  toolInAxisFrame_ = Pose{parentAxisFrame.transpose(), Vec3::Zero()}.compose(d_.toolInLastBody);
+  const Mat3 toolAxisFrame = axisAlignedJoints_[toolBody_].axisFrameInLink;
+  toolInAxisFrame_ = Pose{toolAxisFrame.transpose(), Vec3::Zero()}.compose(d_.toolInBody);
 }
 
 }  // namespace tipover

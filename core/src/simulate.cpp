@@ -366,17 +366,17 @@ Vec3 ToolPath::position(double time) const {
   return center + amplitude.cwiseProduct((angularFrequency * time + phase).array().sin().matrix());
 }
 
+// Only the joints on the tool's path move it; a mimic there moves it with its leader.
 void toolPositionJacobian(const Model& model, const Workspace& ws, PositionJacobian& jacobian) {
   const Vec3& tool = ws.toolPose.translation;
-  for (int i = 0; i < model.jointCount(); ++i) {
-    const auto body = static_cast<std::size_t>(i + 1);
-    const Vec3 axis = ws.linkPose[body].rotation *
-                      model.axisAlignedJoints()[static_cast<std::size_t>(i)].axisFrameInLink.col(2);
-    if (model.joints()[static_cast<std::size_t>(i)].type == JointType::Revolute) {
-      jacobian.col(i) = axis.cross(tool - ws.linkPose[body].translation);
-    } else {
-      jacobian.col(i) = axis;
-    }
+  jacobian.setZero();
+  for (const int k : model.toolPath()) {
+    const Model::AxisAlignedJoint& aligned = model.axisAlignedJoints()[static_cast<std::size_t>(k)];
+    const Pose& link = ws.linkPose[static_cast<std::size_t>(k + 1)];
+    const Vec3 axis = link.rotation * aligned.axisFrameInLink.col(2);
+    const Vec3 column =
+        aligned.type == JointType::Revolute ? Vec3(axis.cross(tool - link.translation)) : axis;
+    jacobian.col(aligned.stateJoint) += aligned.multiplier * column;
   }
 }
 

@@ -212,6 +212,31 @@ TEST_F(Cli, LoadsAThirdPartyMobileManipulator) {
   EXPECT_EQ(Json::parse(eval.out)["tom"].size(), 4u);
 }
 
+// A tree: the state joints grouped by chain, the mimics, every joint settable by name.
+TEST_F(Cli, ListsAndTakesEveryJointOfATree) {
+  const std::string model =
+      "--model '" + std::string(TIPOVER_TEST_MODELS_DIR) + "/trees/dual_arm.urdf'";
+  const CliRun text = run("model " + model);
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  for (const char* part :
+       {"Arm joints (19, in state order, grouped by chain)", "chain left_shoulder_pan_joint",
+        "chain head_pan_joint", "Mimic joints (6", "left_gripper_r_finger_tip_joint"}) {
+    EXPECT_NE(text.out.find(part), std::string::npos) << part << "\n" << text.out;
+  }
+  const Json json = Json::parse(run("model " + model + " --json").out);
+  EXPECT_EQ(json["joints"][1]["hangs_from"], "torso_lift_joint");
+  EXPECT_EQ(json["mimics"].size(), 6u);
+  const CliRun eval = run("eval " + model + " --state -",
+                          R"({"q": {"right_elbow_flex_joint": -1.2, "torso_lift_joint": 0.3}})");
+  ASSERT_EQ(eval.exitCode, 0) << eval.err;
+  EXPECT_EQ(Json::parse(eval.out)["joint_torques"].size(), 19u);
+  const CliRun unknown = run("eval " + model + " --state -", R"({"q": {"elbow": 1}})");
+  EXPECT_EQ(unknown.exitCode, 2);
+  EXPECT_EQ(lineCount(unknown.err), 1) << unknown.err;
+  EXPECT_NE(unknown.err.find("q.elbow: no state joint of that name"), std::string::npos)
+      << unknown.err;
+}
+
 // ---- Fixed-base arms on a base plate, the initial state, verdicts ----
 
 std::string sharedUrdf(const std::string& relative) {

@@ -24,15 +24,6 @@ constexpr double kPositionStep = 1e-3;
 // Relative to loadScale, as in test_dynamics (the same finite-difference error budget).
 constexpr double kFiniteDifferenceTolerance = 1e-8;
 
-// V(q) = −Σ m g·c over every body and the payload.
-double potential(const Model& model, const Eigen::VectorXd& q, const Payload& payload,
-                 const Vec3& gravity) {
-  double energy = 0.0;
-  for (const BodyInM& body : bodiesInM(model, q, payload))
-    energy -= body.mass * gravity.dot(body.com);
-  return energy;
-}
-
 std::vector<double> reportedTorques(const Model& model, const State& state) {
   Workspace ws = makeWorkspace(model);
   return evaluate(model, Parameters{}, state, ws).jointTorque;
@@ -46,7 +37,7 @@ void expectVirtualWork(const Model& model, State state) {
     const auto at = [&](double offset) {
       Eigen::VectorXd q = state.q;
       q[i] += offset;
-      return potential(model, q, state.payload, gravity);
+      return potentialEnergy(model, q, state.payload, gravity);
     };
     const double h = kPositionStep;
     expected[static_cast<std::size_t>(i)] =

@@ -53,7 +53,7 @@ Model twoJointModel() {
   model.joints = {shoulder, slide};
   model.armBodies = {{2.0, Vec3(0.15, 0.0, 0.0), 0.02 * Mat3::Identity()},
                      {1.0, Vec3(0.05, 0.0, 0.0), 0.01 * Mat3::Identity()}};
-  model.toolInLastBody.translation = Vec3(0.1, 0.0, 0.0);
+  model.toolInBody.translation = Vec3(0.1, 0.0, 0.0);
 
   model.polygon = {Vec2(-0.3, -0.25), Vec2(0.3, -0.25), Vec2(0.3, 0.25), Vec2(-0.3, 0.25)};
   for (const Vec2& vertex : model.polygon)
@@ -110,6 +110,18 @@ TEST(StateJson, KeysLeftOutAreZeroExceptThePayload) {
   EXPECT_EQ(state.toolWrench, Vec6::Zero());
   EXPECT_EQ(state.payload.mass, model.defaultPayload().mass);
   EXPECT_EQ(state.payload.com, model.defaultPayload().com);
+}
+
+TEST(StateJson, JointsMayBeGivenByName) {
+  const State state = parse(R"({"q": {"slide": 0.25}, "qd": {"shoulder": -1, "slide": 0.1}})");
+  EXPECT_EQ(state.q[0], 0.0);
+  EXPECT_EQ(state.q[1], 0.25);
+  EXPECT_EQ(state.qd[0], -1.0);
+  EXPECT_EQ(state.qd[1], 0.1);
+  EXPECT_EQ(state.qdd.norm(), 0.0);
+  EXPECT_EQ(errorOf(R"({"q": {"elbow": 1}})"),
+            std::string(kFile) + ": q.elbow: no state joint of that name");
+  EXPECT_NE(errorOf(R"({"q": {"slide": "far"}})").find("q.slide"), std::string::npos);
 }
 
 TEST(StateJson, APayloadKeyLeftOutTakesTheDefault) {
@@ -266,10 +278,10 @@ TEST(ModelJson, DescribesTheRobotWithoutPayload) {
   robot.warnings = {{"robot.urdf", "link 'tool'", "no <inertial>"}};
   const Json json = Json::parse(modelJson(robot));
 
-  EXPECT_EQ(keysOf(json),
-            (std::set<std::string>{"mass", "com", "platform_link", "arm_root_link", "joints",
-                                   "tool_link", "frame_M", "frame_R", "drive", "wheels", "polygon",
-                                   "contact_names", "detected", "warnings", "initial_state"}));
+  EXPECT_EQ(keysOf(json), (std::set<std::string>{
+                              "mass", "com", "platform_link", "arm_root_link", "joints", "mimics",
+                              "tool_link", "frame_M", "frame_R", "drive", "wheels", "polygon",
+                              "contact_names", "detected", "warnings", "initial_state"}));
   EXPECT_EQ(json["drive"], toString(robot.model.drive()));
   EXPECT_TRUE(json["initial_state"].is_null());
   EXPECT_EQ(Json::parse(modelJson(robot, "states/q0-rest.json"))["initial_state"],
@@ -291,13 +303,16 @@ TEST(ModelJson, DescribesTheRobotWithoutPayload) {
   EXPECT_EQ(json["arm_root_link"], "arm_base");
   EXPECT_EQ(json["tool_link"], "tool");
   ASSERT_EQ(json["joints"].size(), 2u);
+  EXPECT_EQ(json["mimics"], Json::array());
   EXPECT_EQ(json["joints"][0], Json({{"name", "shoulder"},
                                      {"type", "revolute"},
                                      {"lower", -kPi / 2},
                                      {"upper", kPi / 2},
                                      {"velocity", 2.0},
-                                     {"effort", 50.0}}));
+                                     {"effort", 50.0},
+                                     {"hangs_from", nullptr}}));
   EXPECT_EQ(json["joints"][1], Json({{"name", "slide"},
+                                     {"hangs_from", "shoulder"},
                                      {"type", "prismatic"},
                                      {"lower", -0.1},
                                      {"upper", 0.5},

@@ -81,7 +81,7 @@ TEST(SmallWmm, TotalMassAndComAreTheSumOverLinks) {
 TEST(SmallWmm, CollapsesLinksIntoTheBodiesTheyRideOn) {
   const Model& model = load(smallWmm()).model;
 
-  // Platform: chassis, wheels (spin ignored), battery and the lidar held at zero tilt.
+  // Platform: chassis, wheels (spin ignored), battery and the lidar on its fixed mount.
   MassSum platform;
   platform.add(20.0, kBaseCom - kMInBase);
   for (double x : {0.2, -0.2}) {
@@ -167,8 +167,8 @@ TEST(SmallWmm, FrameMSitsOnTheGroundBetweenTheWheels) {
 
 TEST(SmallWmm, ToolPoseInTheLastBody) {
   const Model& model = load(smallWmm()).model;
-  EXPECT_TRUE(allNear(Vec3(0.1, 0.0, 0.0), model.toolInLastBody().translation, kTight));
-  EXPECT_TRUE(allNear(rotY(kQuarterTurn), model.toolInLastBody().rotation, kTight));
+  EXPECT_TRUE(allNear(Vec3(0.1, 0.0, 0.0), model.toolInBody().translation, kTight));
+  EXPECT_TRUE(allNear(rotY(kQuarterTurn), model.toolInBody().rotation, kTight));
 }
 
 TEST(SmallWmm, DescriptionPlacesEveryLinkOnItsBody) {

@@ -50,6 +50,16 @@ std::vector<MobileBase> bases() {
        {{0.22, 0, 0}, {c, s, 0}, {c, -s, 0}},
        {{0.22, 0, 0}, {c, s, 0}, {c, -s, 0}},
        {"wheel on continuous joint 'omni_wheel_3_joint'"}},
+      {"mecanum_base",
+       DriveType::Omnidirectional,
+       {{0.25, 0.2, 0}, {0.25, -0.2, 0}, {-0.25, 0.2, 0}, {-0.25, -0.2, 0}},
+       {{0.25, -0.2, 0}, {0.25, 0.2, 0}, {-0.25, 0.2, 0}, {-0.25, -0.2, 0}},
+       {"wheel on continuous joint 'front_left_mecanum_wheel_joint'"}},
+      {"ackermann_base",
+       DriveType::Ackermann,
+       {{0.3, 0.25, 0}, {0.3, -0.25, 0}, {-0.3, 0.25, 0}, {-0.3, -0.25, 0}},
+       {{0.3, -0.25, 0}, {0.3, 0.25, 0}, {-0.3, 0.25, 0}, {-0.3, -0.25, 0}},
+       {"wheel on continuous joint 'rear_left_wheel_joint'"}},
   };
 }
 

@@ -31,7 +31,7 @@ TEST(Profile, OverridesEveryKey) {
   EXPECT_TRUE(
       allNear(Vec3((1.0 * Vec3(0.15, 0, 0) + 0.2 * Vec3(0.1, 0, 0.05) + 0.5 * link3Com) / 1.7),
               model.armBodies()[1].com, kTight));
-  EXPECT_TRUE(allNear(Vec3(0.3, 0.0, 0.0), model.toolInLastBody().translation, kTight));
+  EXPECT_TRUE(allNear(Vec3(0.3, 0.0, 0.0), model.toolInBody().translation, kTight));
 
   // Wheels named with a radius of 0.12 m; frame M 0.17 m below base_link, yawed 90°.
   EXPECT_TRUE(allNear(Vec3(0.0, 0.0, -0.17), model.platformToM().translation, kTight));

@@ -114,9 +114,13 @@ TEST_P(SharedModels, MassComAndInertiaEqualTheSumOverInertials) {
   auto inRoot = [&](const Vec3& pInPlatform) {
     return toVec3(platform.apply(urdf::Vector3(pInPlatform.x(), pInPlatform.y(), pInPlatform.z())));
   };
-  std::vector<Pose> bodies{{model.armRootRotation(), model.originR()}};  // in M
-  for (const ArmJoint& joint : model.joints())
-    bodies.push_back(bodies.back().compose(joint.parentToJoint));
+  // Tree joint k (state joints, then mimics) hangs from body parent(k) + 1, in M.
+  std::vector<Pose> bodies{{model.armRootRotation(), model.originR()}};
+  for (int k = 0; k < model.treeJointCount(); ++k) {
+    const ArmJoint& joint =
+        k < model.jointCount() ? model.joints()[k] : model.mimics()[k - model.jointCount()].joint;
+    bodies.push_back(bodies[model.parent(k) + 1].compose(joint.parentToJoint));
+  }
   double modelMass = model.platform().mass + model.armRoot().mass;
   Vec3 modelMoment =
       model.platform().mass * inRoot(model.platformToM().apply(model.platform().com)) +
@@ -198,7 +202,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(SharedModel{"diff_casters", "mobile_bases/diff_casters.urdf", "", true},
                       SharedModel{"mesh_base", "mobile_bases/mesh_base.urdf", "", true},
                       SharedModel{"skid_six", "mobile_bases/skid_six.urdf", "", true},
-                      SharedModel{"omni_base", "mobile_bases/omni_base.urdf", "", true}),
+                      SharedModel{"omni_base", "mobile_bases/omni_base.urdf", "", true},
+                      SharedModel{"mecanum_base", "mobile_bases/mecanum_base.urdf", "", true},
+                      SharedModel{"ackermann_base", "mobile_bases/ackermann_base.urdf", "", true},
+                      SharedModel{"dual_arm", "trees/dual_arm.urdf", "", true}),
     [](const ::testing::TestParamInfo<SharedModel>& info) { return info.param.name; });
 
 // The Husky without a profile: wheels, arm and polygon found from the URDF alone.

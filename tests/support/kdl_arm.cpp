@@ -59,7 +59,7 @@ KDL::Chain kdlArmChain(const Model& model, const Payload& payload, bool withVirt
                               type);
     KDL::RigidBodyInertia inertia = toKdl(model.armBodies()[static_cast<std::size_t>(i)]);
     if (i + 1 == model.jointCount()) {
-      const Vec3 payloadCom = model.toolInLastBody().apply(payload.com);
+      const Vec3 payloadCom = model.toolInBody().apply(payload.com);
       inertia = inertia + KDL::RigidBodyInertia(payload.mass, kdlVector(payloadCom));
     }
     chain.addSegment(KDL::Segment(joint.name, kdlJoint, parentToJoint, inertia));
@@ -67,12 +67,65 @@ KDL::Chain kdlArmChain(const Model& model, const Payload& payload, bool withVirt
   return chain;
 }
 
+KDL::Wrench kdlToolWrench(const Model& model, const Vec6& toolWrench) {
+  const KDL::Wrench onTool(kdlVector(toolWrench.head<3>()), kdlVector(toolWrench.tail<3>()));
+  return toKdl(model.toolInBody()) * onTool;
+}
+
 std::vector<KDL::Wrench> kdlExternalWrenches(const KDL::Chain& chain, const Model& model,
                                              const Vec6& toolWrench) {
   std::vector<KDL::Wrench> wrenches(chain.getNrOfSegments(), KDL::Wrench::Zero());
-  const KDL::Wrench onTool(kdlVector(toolWrench.head<3>()), kdlVector(toolWrench.tail<3>()));
-  wrenches.back() = toKdl(model.toolInLastBody()) * onTool;  // into the last body, about its origin
+  wrenches.back() = kdlToolWrench(model, toolWrench);  // into the last body, about its origin
   return wrenches;
+}
+
+const std::string& kdlSegmentName(const Model& model, int k) {
+  const int n = model.jointCount();
+  return k < n ? model.joints()[static_cast<std::size_t>(k)].name
+               : model.mimics()[static_cast<std::size_t>(k - n)].joint.name;
+}
+
+KDL::Tree kdlArmTree(const Model& model, const Payload& payload) {
+  KDL::Tree tree("R");
+  // The virtual base and the arm root: the chain's first segments.
+  const KDL::Chain base = kdlArmChain(model, payload, true);
+  std::string hook = "R";
+  for (unsigned s = 0; s < kKdlVirtualBaseJoints; ++s) {
+    const KDL::Segment& segment = base.getSegment(s);
+    // A tree's segments need names; the last is the arm root's.
+    const std::string name = segment.getName() == model.armRootLink()
+                                 ? model.armRootLink()
+                                 : "virtual_base_" + std::to_string(s);
+    tree.addSegment(
+        KDL::Segment(name, segment.getJoint(), segment.getFrameToTip(), segment.getInertia()),
+        hook);
+    hook = name;
+  }
+  const ModelDescription& d = model.description();
+  const auto n = static_cast<std::size_t>(model.jointCount());
+  std::vector<bool> added(d.armBodies.size(), false);
+  // Each segment once its parent's is in (parents need not come first).
+  for (std::size_t sweep = 0; sweep < added.size(); ++sweep) {
+    for (std::size_t k = 0; k < added.size(); ++k) {
+      const int parent = model.parent(static_cast<int>(k));
+      if (added[k] || (parent >= 0 && !added[static_cast<std::size_t>(parent)])) continue;
+      const ArmJoint& joint = k < n ? d.joints[k] : d.mimics[k - n].joint;
+      const KDL::Frame parentToJoint = toKdl(joint.parentToJoint);
+      const KDL::Joint kdlJoint(
+          joint.name, parentToJoint.p, parentToJoint.M * kdlVector(joint.axis.normalized()),
+          joint.type == JointType::Revolute ? KDL::Joint::RotAxis : KDL::Joint::TransAxis);
+      KDL::RigidBodyInertia inertia = toKdl(d.armBodies[k]);
+      if (static_cast<int>(k) == model.toolBody()) {
+        const Vec3 payloadCom = model.toolInBody().apply(payload.com);
+        inertia = inertia + KDL::RigidBodyInertia(payload.mass, kdlVector(payloadCom));
+      }
+      const std::string& parentSegment =
+          parent < 0 ? model.armRootLink() : kdlSegmentName(model, parent);
+      tree.addSegment(KDL::Segment(joint.name, kdlJoint, parentToJoint, inertia), parentSegment);
+      added[k] = true;
+    }
+  }
+  return tree;
 }
 
 }  // namespace tipover

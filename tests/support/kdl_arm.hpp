@@ -10,6 +10,8 @@
 
 #include <kdl/chain.hpp>
 #include <kdl/frames.hpp>
+#include <kdl/tree.hpp>
+#include <string>
 #include <vector>
 
 #include "tipover/core/model.hpp"
@@ -29,6 +31,16 @@ constexpr unsigned kKdlVirtualBaseJoints = 6;
 [[nodiscard]] std::vector<KDL::Wrench> kdlExternalWrenches(const KDL::Chain& chain,
                                                            const Model& model,
                                                            const Vec6& toolWrench);
+
+// The whole tree for KDL::TreeIdSolver_RNE: the virtual base and the arm root as in
+// kdlArmChain, then one segment per tree joint (state joints, then mimics), named after its
+// joint and hung from its parent's; the payload is a point mass on the tool's body. KDL knows
+// no mimic: a mimic is an independent joint there, its q set from its leader's.
+[[nodiscard]] KDL::Tree kdlArmTree(const Model& model, const Payload& payload);
+// The segment of tree joint k (state joints, then mimics) and of the tool's body.
+[[nodiscard]] const std::string& kdlSegmentName(const Model& model, int k);
+// The environment's wrench on the tool in the tool body's segment frame, about its origin.
+[[nodiscard]] KDL::Wrench kdlToolWrench(const Model& model, const Vec6& toolWrench);
 
 [[nodiscard]] KDL::Vector kdlVector(const Vec3& v);
 

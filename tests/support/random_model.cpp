@@ -130,7 +130,7 @@ Model randomModel(Rng& rng) {
     model.joints.push_back(makeJoint(i, type, parentToJoint, randomUnitVector(rng)));
     model.armBodies.push_back(randomBody(rng, 0.3, 8.0, 0.15, randomRotation(rng)));
   }
-  model.toolInLastBody = Pose{randomRotation(rng), symmetricVector(rng, 0.15)};
+  model.toolInBody = Pose{randomRotation(rng), symmetricVector(rng, 0.15)};
 
   // Support polygon: points on a turned, offset ellipse are in strictly convex position.
   const int vertexCount = uniformInt(rng, 3, 8);
@@ -188,7 +188,7 @@ void randomSymmetricArm(Rng& rng, ModelDescription& model, std::vector<double>& 
     const bool keepsSign = (type == JointType::Revolute) == alongY;
     jointMirrorSign.push_back(keepsSign ? 1.0 : -1.0);
   }
-  model.toolInLastBody = symmetricPose(0.15);
+  model.toolInBody = symmetricPose(0.15);
 }
 
 // A polygon on an ellipse centred on the x axis: optional vertices at angles 0 and π, and

@@ -39,7 +39,7 @@ BodyFrames bodyFrames(const Model& model, const Eigen::VectorXd& q, const Payloa
   frames.localCom.push_back(model.platform().com);
   frames.frame.push_back(poses.body[0]);
   frames.localCom.push_back(model.armRoot().com);
-  for (int i = 0; i < model.jointCount(); ++i) {
+  for (std::size_t i = 0; i < model.armBodies().size(); ++i) {
     frames.frame.push_back(poses.body[i + 1]);
     frames.localCom.push_back(model.armBodies()[i].com);
   }
@@ -131,14 +131,42 @@ Pose jointMotion(const ArmJoint& joint, double q) {
 }
 
 ArmPoses armPoses(const Model& model, const Eigen::VectorXd& q) {
+  // The description's plain data: tree joint k (state joints, then mimics) hangs from
+  // parents[k] (−1 the arm root; none given: k − 1); a mimic's q is multiplier·q_leader + offset.
+  const ModelDescription& d = model.description();
+  const auto n = d.joints.size();
+  const std::size_t tree = n + d.mimics.size();
+  const auto parentOf = [&](std::size_t k) {
+    return d.parents.empty() ? static_cast<int>(k) - 1 : d.parents[k];
+  };
+  const auto jointOf = [&](std::size_t k) -> const ArmJoint& {
+    return k < n ? d.joints[k] : d.mimics[k - n].joint;
+  };
+  const auto positionOf = [&](std::size_t k) {
+    if (k < n) return q[static_cast<Eigen::Index>(k)];
+    const MimicJoint& mimic = d.mimics[k - n];
+    return mimic.multiplier * q[mimic.leader] + mimic.offset;
+  };
   ArmPoses poses;
-  poses.body.push_back(Pose{model.armRootRotation(), model.originR()});
-  for (int i = 0; i < model.jointCount(); ++i) {
-    const ArmJoint& joint = model.joints()[i];
-    poses.body.push_back(
-        poses.body.back().compose(joint.parentToJoint).compose(jointMotion(joint, q[i])));
+  poses.body.assign(tree + 1, Pose{});
+  std::vector<bool> done(tree + 1, false);
+  poses.body[0] = Pose{model.armRootRotation(), model.originR()};
+  done[0] = true;
+  // Each body once its parent is placed (no order assumed; a cycle would stop the sweep).
+  for (std::size_t sweep = 0; sweep < tree; ++sweep) {
+    for (std::size_t k = 0; k < tree; ++k) {
+      const auto parent = static_cast<std::size_t>(parentOf(k) + 1);
+      if (done[k + 1] || !done[parent]) continue;
+      ArmJoint joint = jointOf(k);
+      joint.axis.normalize();
+      poses.body[k + 1] = poses.body[parent]
+                              .compose(joint.parentToJoint)
+                              .compose(jointMotion(joint, positionOf(k)));
+      done[k + 1] = true;
+    }
   }
-  poses.tool = poses.body.back().compose(model.toolInLastBody());
+  const int toolBody = d.toolBody < 0 ? static_cast<int>(n) - 1 : d.toolBody;
+  poses.tool = poses.body[static_cast<std::size_t>(toolBody) + 1].compose(model.toolInBody());
   return poses;
 }
 
@@ -153,12 +181,19 @@ std::vector<BodyInM> bodiesInM(const Model& model, const Eigen::VectorXd& q,
   };
   add(0, model.platform().mass, model.platform().inertiaAboutCom);
   add(1, model.armRoot().mass, model.armRoot().inertiaAboutCom);
-  for (int i = 0; i < model.jointCount(); ++i) {
-    add(static_cast<std::size_t>(i) + 2, model.armBodies()[i].mass,
-        model.armBodies()[i].inertiaAboutCom);
+  for (std::size_t i = 0; i < model.armBodies().size(); ++i) {
+    add(i + 2, model.armBodies()[i].mass, model.armBodies()[i].inertiaAboutCom);
   }
   add(frames.frame.size() - 1, payload.mass, Mat3::Zero());
   return bodies;
+}
+
+double potentialEnergy(const Model& model, const Eigen::VectorXd& q, const Payload& payload,
+                       const Vec3& gravity) {
+  double energy = 0.0;
+  for (const BodyInM& body : bodiesInM(model, q, payload))
+    energy -= body.mass * gravity.dot(body.com);
+  return energy;
 }
 
 double totalMass(const std::vector<BodyInM>& bodies) {

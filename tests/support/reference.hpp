@@ -24,7 +24,8 @@ inline constexpr double kGravity = 9.81;  // m/s²
 [[nodiscard]] Pose jointMotion(const ArmJoint& joint, double q);
 
 // Frames in frame M at configuration q: body 0 is the arm root link (axes armRootRotation,
-// origin O_R), body i (1..n) moves with joint i; tool is the tool link frame.
+// origin O_R), body k + 1 moves with tree joint k (state joints, then mimics); tool is the tool
+// link frame.
 struct ArmPoses {
   std::vector<Pose> body;
   Pose tool;
@@ -41,6 +42,9 @@ struct BodyInM {
 // Platform, arm root, arm bodies 1..n, then the payload point mass, in that order.
 [[nodiscard]] std::vector<BodyInM> bodiesInM(const Model& model, const Eigen::VectorXd& q,
                                              const Payload& payload);
+// V(q) = −Σ m g·c over every body and the payload (virtual work: τ_i = ∂V/∂q_i at rest).
+[[nodiscard]] double potentialEnergy(const Model& model, const Eigen::VectorXd& q,
+                                     const Payload& payload, const Vec3& gravity);
 [[nodiscard]] double totalMass(const std::vector<BodyInM>& bodies);
 [[nodiscard]] Vec3 centerOfMass(const std::vector<BodyInM>& bodies);
 

@@ -127,4 +127,38 @@ State initialState(const LoadedRobot& robot) {
   return file.empty() ? makeState(robot.model) : readStateFile(robot.model, file);
 }
 
+namespace {
+
+// The nearest state joint above tree joint k (through mimics), or −1.
+int stateParent(const Model& model, int k) {
+  for (int p = model.parent(k); p >= 0; p = model.parent(p)) {
+    if (p < model.jointCount()) return p;
+  }
+  return -1;
+}
+
+}  // namespace
+
+std::vector<JointChain> jointChains(const Model& model) {
+  const auto n = static_cast<std::size_t>(model.jointCount());
+  const auto index = [](int i) { return static_cast<std::size_t>(i); };
+  std::vector<int> parent(n), children(n, 0), chainOf(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    parent[i] = stateParent(model, static_cast<int>(i));
+    if (parent[i] >= 0) ++children[index(parent[i])];
+  }
+  std::vector<JointChain> chains;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int p = parent[i];
+    if (p >= 0 && children[index(p)] == 1) {
+      chainOf[i] = chainOf[index(p)];
+    } else {
+      chainOf[i] = static_cast<int>(chains.size());
+      chains.push_back({model.joints()[i].name, {}});
+    }
+    chains[index(chainOf[i])].joints.push_back(static_cast<int>(i));
+  }
+  return chains;
+}
+
 }  // namespace tipover

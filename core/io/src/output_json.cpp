@@ -134,8 +134,29 @@ std::string modelJson(const LoadedRobot& robot, const std::string& initialState)
   const Model& model = robot.model;
   const MassProperties unloaded = massWithoutPayload(model);
 
+  // Tree joint k's name: state joints, then mimics.
+  const auto treeJointName = [&](int k) -> const std::string& {
+    const int n = model.jointCount();
+    return k < n ? model.joints()[static_cast<std::size_t>(k)].name
+                 : model.mimics()[static_cast<std::size_t>(k - n)].joint.name;
+  };
+  const auto hangsFrom = [&](int k) {
+    return model.parent(k) < 0 ? Json(nullptr) : Json(treeJointName(model.parent(k)));
+  };
   Json joints = Json::array();
-  for (const ArmJoint& armJoint : model.joints()) joints.push_back(joint(armJoint));
+  for (int i = 0; i < model.jointCount(); ++i) {
+    joints.push_back(joint(model.joints()[static_cast<std::size_t>(i)]));
+    joints.back()["hangs_from"] = hangsFrom(i);
+  }
+  Json mimics = Json::array();
+  for (std::size_t m = 0; m < model.mimics().size(); ++m) {
+    const MimicJoint& mimic = model.mimics()[m];
+    mimics.push_back({{"name", mimic.joint.name},
+                      {"follows", model.joints()[static_cast<std::size_t>(mimic.leader)].name},
+                      {"multiplier", mimic.multiplier},
+                      {"offset", mimic.offset},
+                      {"hangs_from", hangsFrom(model.jointCount() + static_cast<int>(m))}});
+  }
   Json wheels = Json::array();
   for (const Wheel& wheel : model.wheels()) {
     wheels.push_back(
@@ -158,6 +179,7 @@ std::string modelJson(const LoadedRobot& robot, const std::string& initialState)
       {"platform_link", model.platformLink()},
       {"arm_root_link", model.armRootLink()},
       {"joints", joints},
+      {"mimics", mimics},
       {"tool_link", model.toolLink()},
       {"frame_M",
        pose(model.platformToM().translation, rollPitchYaw(model.platformToM().rotation))},

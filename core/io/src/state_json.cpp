@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <numbers>
 #include <string>
 
@@ -58,10 +59,23 @@ class StateReader : strict_json::Reader {
     return value == nullptr ? 0.0 : number(*value, key);
   }
 
+  // A list in state order, or an object keyed by state joint name (those left out are 0).
   Eigen::VectorXd jointVector(const Json& object, const char* key, std::size_t joints) const {
     const Json* value = find(object, key);
-    if (value == nullptr) return Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints));
-    return numbers(*value, key, joints, "one per arm joint");
+    if (value == nullptr || !value->is_object()) {
+      if (value == nullptr) return Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints));
+      return numbers(*value, key, joints, "one per arm joint");
+    }
+    Eigen::VectorXd result = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints));
+    for (const auto& [name, entry] : value->items()) {
+      const std::string entryKey = std::string(key) + "." + name;
+      const auto& all = model_.joints();
+      const auto found = std::find_if(all.begin(), all.end(),
+                                      [&](const ArmJoint& joint) { return joint.name == name; });
+      if (found == all.end()) fail(ErrorKind::UnknownName, entryKey, "no state joint of that name");
+      result[found - all.begin()] = number(entry, entryKey);
+    }
+    return result;
   }
 
   Vec3 optionalVec3(const Json& object, const std::string& prefix, const char* key,

@@ -36,7 +36,7 @@ BuiltRobot RobotBuilder::build() {
 Pose RobotBuilder::bodyFrame(int body) const {
   if (body == kPlatformBody) return linkInRoot_[platform_].compose(platformToM_);
   if (body == kArmRootBody) return linkInRoot_[armRoot_];
-  return linkInRoot_[joint(arm_[body - 1]).child];
+  return linkInRoot_[joint(treeJoint(body - 1)).child];
 }
 
 Pose RobotBuilder::inBody(int body, int linkIndex) const {
@@ -46,6 +46,7 @@ Pose RobotBuilder::inBody(int body, int linkIndex) const {
 void RobotBuilder::fillModel() {
   ModelDescription& model = result_.model;
   const int n = static_cast<int>(arm_.size());
+  const int tree = n + static_cast<int>(mimics_.size());
   model.name = robot_.name;
   model.platformLink = link(platform_).name;
   model.armRootLink = link(armRoot_).name;
@@ -56,10 +57,11 @@ void RobotBuilder::fillModel() {
   const Pose armRootInM = inBody(kPlatformBody, armRoot_);
   model.originR = armRootInM.translation;
   model.armRootRotation = armRootInM.rotation;
-  model.toolInLastBody = inBody(n, tool_);
+  model.toolBody = bodyOf_[tool_] - 1;
+  model.toolInBody = inBody(bodyOf_[tool_], tool_);
 
   // Mass properties: each link added to the body it rides on, in that body's frame.
-  model.armBodies.assign(n, RigidBodyInertia{});
+  model.armBodies.assign(static_cast<std::size_t>(tree), RigidBodyInertia{});
   for (int l = 0; l < linkCount(); ++l) {
     if (!link(l).hasInertial) continue;
     const int body = bodyOf_[l];
@@ -70,8 +72,14 @@ void RobotBuilder::fillModel() {
     total = total.combinedWith(inertia);
   }
 
-  // Arm joints at q = 0 in the frame of the body before them.
+  // Tree joints at q = 0 in the frame of the body they hang from.
   for (int i = 0; i < n; ++i) model.joints.push_back(armJoint(i));
+  for (int k = n; k < tree; ++k) {
+    const MimicSource source = resolveMimic(treeJoint(k));
+    model.mimics.push_back(
+        {armJoint(k), armIndexOf(source.leader), source.multiplier, source.offset});
+  }
+  model.parents = treeParent_;
   applyProfileLimits(model);
 
   // Contacts in frame M.
@@ -111,13 +119,13 @@ ModelError RobotBuilder::refused(const DescriptionError& error) const {
 }
 
 ArmJoint RobotBuilder::armJoint(int i) const {
-  const UrdfJoint& source = joint(arm_[i]);
+  const UrdfJoint& source = joint(treeJoint(i));
   const std::string element = "joint " + inQuotes(source.name);
   ArmJoint result;
   result.name = source.name;
   result.type =
       source.kind == UrdfJointKind::Prismatic ? JointType::Prismatic : JointType::Revolute;
-  result.parentToJoint = inBody(i == 0 ? kArmRootBody : i, source.child);
+  result.parentToJoint = inBody(treeParent_[static_cast<std::size_t>(i)] + 1, source.child);
   if (source.axis.norm() < 1e-9)
     throw ModelError(ErrorKind::OutOfRange, urdfFile(), element, "<axis> has zero length");
   result.axis = source.axis.normalized();

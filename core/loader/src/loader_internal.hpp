@@ -14,6 +14,13 @@ namespace tipover::detail {
 
 enum class UrdfJointKind { Revolute, Continuous, Prismatic, Fixed, Floating, Planar };
 
+// <mimic joint multiplier offset>: q = multiplier · q_joint + offset.
+struct UrdfMimic {
+  std::string joint;
+  double multiplier = 1.0;
+  double offset = 0.0;
+};
+
 struct UrdfJoint {
   std::string name;
   UrdfJointKind kind = UrdfJointKind::Fixed;
@@ -26,6 +33,7 @@ struct UrdfJoint {
   double upper = 0.0;
   double velocity = 0.0;
   double effort = 0.0;
+  std::optional<UrdfMimic> mimic;
 };
 
 struct UrdfLink {

@@ -73,16 +73,27 @@ class RobotBuilder {
     return linkInRoot_[platform_].inverse().compose(linkInRoot_[linkIndex]);
   }
   int armIndexOf(int jointIndex) const;
+  int treeIndexOf(int jointIndex) const;  // state joints 0..n−1, then mimics; −1 for neither
+  int treeJoint(int k) const;             // the URDF joint of tree joint k
+  bool rollsOnPlatform(int jointIndex) const;
+  bool movesFreely(int jointIndex) const;  // actuated, not a wheel or on a ground path
+  struct MimicSource {
+    int leader = -1;  // the URDF joint a mimic finally follows
+    double multiplier = 1.0;
+    double offset = 0.0;
+  };
+  MimicSource resolveMimic(int jointIndex) const;
 
   // robot_builder.cpp
   void computeLinkPoses();
   void choosePlatform();
   void chooseArm();
-  void checkArmIsOneChain();
   void detectArm();
+  void findParents();
   void assignBodies();
   void checkContactsRideOnPlatform();
   void chooseTool();
+  int longestChainEnd() const;
   std::string profileForHints() const;
 
   // contacts.cpp
@@ -117,7 +128,9 @@ class RobotBuilder {
   int platform_ = -1;
   int armRoot_ = -1;
   int tool_ = -1;
-  std::vector<int> arm_;           // joint indices, root to tip
+  std::vector<int> arm_;           // the state joints' URDF indices, in state order
+  std::vector<int> mimics_;        // the mimic joints that follow a state joint
+  std::vector<int> treeParent_;    // per tree joint, the tree joint it hangs from, −1 the root
   std::vector<int> bodyOf_;        // per link
   std::vector<Contact> contacts_;  // polygon order
   std::vector<int> wheelLinks_;    // parallel to contacts_, empty for an explicit polygon

@@ -251,6 +251,10 @@ UrdfJoint toJoint(const urdf::Joint& source, const UrdfRobot& robot, const std::
     requireFinite(file, element, "<limit>",
                   {joint.lower, joint.upper, joint.velocity, joint.effort});
   }
+  if (const auto& mimic = source.mimic) {
+    joint.mimic = UrdfMimic{mimic->joint_name, mimic->multiplier, mimic->offset};
+    requireFinite(file, element, "<mimic>", {mimic->multiplier, mimic->offset});
+  }
   return joint;
 }
 

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- A small mobile manipulator whose mass properties are easy to sum by hand (see
-     tests/test_loader.cpp): a box platform, four wheels on continuous joints, a tilting lidar
-     (a joint outside the arm), a battery fixed to the platform, and a 3-joint arm mounted
+     tests/test_loader.cpp): a box platform, four wheels on continuous joints, a lidar on a
+     fixed mount, a battery fixed to the platform, and a 3-joint arm mounted
      yawed by 90 degrees with a camera fixed to its second link and a fixed tool link. -->
 <robot name="small_wmm">
   <material name="blue">
@@ -105,12 +105,10 @@
       <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0002"/>
     </inertial>
   </link>
-  <joint name="lidar_tilt_joint" type="revolute">
+  <joint name="lidar_mount_joint" type="fixed">
     <parent link="base_link"/>
     <child link="lidar"/>
     <origin xyz="0.25 0 0.12"/>
-    <axis xyz="0 1 0"/>
-    <limit lower="-0.5" upper="0.5" effort="1" velocity="1"/>
   </joint>
 
   <link name="imu_link"/>

@@ -86,7 +86,8 @@ struct Report {
 
   // The drive torque (revolute, N·m) or force (prismatic, N) of each arm joint, in state
   // order: the component along the joint axis of the moment (force) the parent body exerts on
-  // body i (Eq. 28's n_i · z_i, or f_i · z_i), gravity and inertia included.
+  // body i (Eq. 28's n_i · z_i, or f_i · z_i), gravity and inertia included; a state joint
+  // that mimic joints follow carries their loads too (τ += multiplier · τ_mimic).
   std::vector<double> jointTorque;
 
   // Wheel–terrain interaction (Eqs. 15–23, Algorithm 1 step 3).
@@ -98,8 +99,9 @@ struct Report {
   double icrOffsetY = 0.0;  // b_0: ICR y offset from O_R (Eq. 17), m
 };
 
-// Buffers of one evaluation, sized once for a model. Body 0 is the arm root link, body i
-// (1..n) moves with arm joint i. The recursions work in each body's axis-aligned frame B_i
+// Buffers of one evaluation, sized once for a model. Body 0 is the arm root link, body k + 1
+// moves with tree joint k (state joints, then mimics, model.hpp). The recursions work in each
+// body's axis-aligned frame B_i
 // (Model::axisAlignedJoints; B_0 is the arm root's link frame).
 struct Workspace {
   // What makeWorkspace sized the buffers for.
@@ -107,21 +109,21 @@ struct Workspace {
   int axes = -1;
 
   // Filled by computeArmKinematics (Eqs. 7–10), in frame B_i.
-  std::vector<Mat3> jointRotation;  // B_i's axes in B_{i-1}
-  std::vector<Vec3> jointOffset;    // B_i's origin in B_{i-1}, m
+  std::vector<Mat3> jointRotation;  // B_i's axes in its parent's B
+  std::vector<Vec3> jointOffset;    // B_i's origin in its parent's B, m
   std::vector<Vec3> omega;          // angular velocity, rad/s
   std::vector<Vec3> omegaDot;       // angular acceleration, rad/s²
   std::vector<Vec3> accelMinusG;    // origin's inertial acceleration minus gravity, m/s²
   Vec3 gravity = Vec3::Zero();      // g in frame M (Eq. 14), m/s²
 
   // Filled by computeArmBaseWrench (Eqs. 24–28), in frame B_i.
-  std::vector<Vec3> jointForce;         // force body i-1 exerts on body i (gravity folded in), N
+  std::vector<Vec3> jointForce;         // force the parent exerts on body i (gravity folded in), N
   std::vector<Vec3> jointMoment;        // its moment about B_i's origin, N·m
-  std::vector<double> subtreeMass;      // mass of bodies i..n and the payload, kg
+  std::vector<double> subtreeMass;      // mass of body i's subtree (with the payload), kg
   std::vector<Vec3> subtreeMassMoment;  // Σ m c of those bodies about B_i's origin, kg·m
 
   // Filled by computeBodyPoses only (drawing, tests): link frames in frame M.
-  std::vector<Pose> linkPose;  // body i's link frame (the URDF child link of joint i)
+  std::vector<Pose> linkPose;  // body i's link frame (the URDF child link of tree joint i − 1)
   Pose toolPose;               // the tool link frame
 
   Report report;

@@ -65,6 +65,15 @@ struct ArmJoint {
   double effortLimit = std::numeric_limits<double>::infinity();    // N·m or N
 };
 
+// A joint that follows a state joint (URDF <mimic>): q = multiplier · q_leader + offset, and
+// q̇, q̈ the leader's times the multiplier. It moves a body of the tree but is no state joint.
+struct MimicJoint {
+  ArmJoint joint;  // its geometry and type (its limits are the leader's business)
+  int leader = 0;  // index of the state joint it follows
+  double multiplier = 1.0;
+  double offset = 0.0;  // rad or m
+};
+
 // A wheel and the point where it touches the ground, in frame M.
 struct Wheel {
   std::string link;
@@ -90,10 +99,12 @@ struct CommandableVelocities {
 };
 [[nodiscard]] CommandableVelocities commandableVelocities(DriveType drive);
 
-// What a robot is, as the loader (or a test) writes it down: a platform body and a serial
-// arm on it. Links that are not moved by an arm joint are merged into the rigid body they
-// ride on. A Model is made from it once (Model's constructor checks it); the description is
-// plain data, the Model immutable.
+// What a robot is, as the loader (or a test) writes it down: a platform body and a kinematic
+// tree on it (a serial arm is the tree whose joint i hangs from joint i − 1). Tree joints are
+// numbered state joints first (0..n−1, the state's order), then mimic joints (n..n+m−1); body
+// k moves with tree joint k. Links that are not moved by a tree joint are merged into the
+// rigid body they ride on. A Model is made from it once (Model's constructor checks it); the
+// description is plain data, the Model immutable.
 struct ModelDescription {
   std::string name;
   std::string platformLink;
@@ -104,11 +115,16 @@ struct ModelDescription {
   Vec3 originR = Vec3::Zero();              // O_R in frame M (frame R is parallel to M, Eq. 1)
   Mat3 armRootRotation = Mat3::Identity();  // arm root link's axes in frame M
 
-  RigidBodyInertia platform;     // everything outside the arm subtree, in frame M
-  RigidBodyInertia armRoot;      // the arm root link with what rides on it, in its own frame
-  std::vector<ArmJoint> joints;  // root to tip; axes need not be unit length
-  std::vector<RigidBodyInertia> armBodies;  // body i moves with joint i, in joint i's frame
-  Pose toolInLastBody;                      // tool link frame in the last arm body's frame
+  RigidBodyInertia platform;       // everything outside the arm subtree, in frame M
+  RigidBodyInertia armRoot;        // the arm root link with what rides on it, in its own frame
+  std::vector<ArmJoint> joints;    // the state joints in state order; axes need not be unit length
+  std::vector<MimicJoint> mimics;  // tree joints n..n+m−1
+  std::vector<RigidBodyInertia> armBodies;  // body k moves with tree joint k, in its frame
+  // The tree joint each tree joint hangs from, −1 for the arm root (n + m entries, a parent
+  // in any order); empty: a serial arm without mimics (parent of joint i is i − 1).
+  std::vector<int> parents;
+  int toolBody = -1;  // the tree joint whose body carries the tool; −1: the last state joint
+  Pose toolInBody;    // tool link frame in that body's frame
 
   std::vector<Wheel> wheels;
   std::vector<Vec2> polygon;  // support polygon vertices [x, y] in frame M, counterclockwise
@@ -123,19 +139,25 @@ struct ModelDescription {
 // constructor derives from them.
 class Model {
  public:
-  // Each arm body re-expressed in a frame whose z is its joint axis, so a joint moves its
-  // body by a rotation about, or a translation along, z.
+  // Each tree body re-expressed in a frame whose z is its joint axis, so a joint moves its
+  // body by a rotation about, or a translation along, z; with where its q comes from.
   struct AxisAlignedJoint {
     Mat3 fixedRotation;     // body frame at q = 0 in the parent's axis-aligned frame
     Vec3 offset;            // body origin at q = 0 in the parent's axis-aligned frame
     Mat3 axisFrameInLink;   // the axis-aligned frame's axes in the link frame (z = joint axis)
-    RigidBodyInertia body;  // armBodies[i] in the axis-aligned frame
+    RigidBodyInertia body;  // armBodies[k] in the axis-aligned frame
+    JointType type = JointType::Revolute;
+    int parentBody = 0;       // workspace body index of the parent: 0 the arm root, k + 1 joint k
+    int stateJoint = 0;       // q = multiplier · q[stateJoint] + qOffset
+    double multiplier = 1.0;  // 1 for a state joint
+    double qOffset = 0.0;     // 0 for a state joint
   };
 
-  // Checks what the evaluation relies on (at least one joint, sizes agree, polygon strictly
-  // convex and counterclockwise, masses finite and non-negative, limits ordered, positive
-  // rate limits) and derives the rest. Throws DescriptionError (errors.hpp) with its kind and
-  // the offending element ("support polygon", "joint 'elbow'", "platform", ...).
+  // Checks what the evaluation relies on (at least one joint, sizes agree, the parents form a
+  // tree, mimic leaders are state joints, polygon strictly convex and counterclockwise, masses
+  // finite and non-negative, limits ordered, positive rate limits) and derives the rest. Throws
+  // DescriptionError (errors.hpp) with its kind and the offending element ("support polygon",
+  // "joint 'elbow'", "platform", ...).
   explicit Model(ModelDescription description);
 
   [[nodiscard]] const ModelDescription& description() const { return d_; }
@@ -150,7 +172,8 @@ class Model {
   [[nodiscard]] const RigidBodyInertia& armRoot() const { return d_.armRoot; }
   [[nodiscard]] const std::vector<ArmJoint>& joints() const { return d_.joints; }
   [[nodiscard]] const std::vector<RigidBodyInertia>& armBodies() const { return d_.armBodies; }
-  [[nodiscard]] const Pose& toolInLastBody() const { return d_.toolInLastBody; }
+  [[nodiscard]] const std::vector<MimicJoint>& mimics() const { return d_.mimics; }
+  [[nodiscard]] const Pose& toolInBody() const { return d_.toolInBody; }
   [[nodiscard]] const std::vector<Wheel>& wheels() const { return d_.wheels; }
   [[nodiscard]] const std::vector<Vec2>& polygon() const { return d_.polygon; }
   [[nodiscard]] const std::vector<std::string>& contactNames() const { return d_.contactNames; }
@@ -170,13 +193,21 @@ class Model {
   [[nodiscard]] const Eigen::Matrix<double, Eigen::Dynamic, 3>& supportForceMap() const {
     return supportForceMap_;
   }
-  // Derived from the arm: joint i's body in its axis-aligned frame, and the tool in the last.
+  // Derived from the tree: tree joint k's body in its axis-aligned frame, and the tool in its.
   [[nodiscard]] const std::vector<AxisAlignedJoint>& axisAlignedJoints() const {
     return axisAlignedJoints_;
   }
   [[nodiscard]] const Pose& toolInAxisFrame() const { return toolInAxisFrame_; }
+  // Tree joint k hangs from parent(k) (−1: the arm root).
+  [[nodiscard]] int parent(int k) const { return parents_[static_cast<std::size_t>(k)]; }
+  // The tree joints, every parent before its children (the order the recursions run in).
+  [[nodiscard]] const std::vector<int>& treeOrder() const { return treeOrder_; }
+  [[nodiscard]] int toolBody() const { return toolBody_; }  // tree joint carrying the tool
+  // The tree joints between the arm root and the tool, root first.
+  [[nodiscard]] const std::vector<int>& toolPath() const { return toolPath_; }
 
   [[nodiscard]] int jointCount() const { return static_cast<int>(d_.joints.size()); }
+  [[nodiscard]] int treeJointCount() const { return static_cast<int>(parents_.size()); }
   [[nodiscard]] int axisCount() const { return static_cast<int>(d_.polygon.size()); }
   [[nodiscard]] std::string contactName(int i) const {
     return d_.contactNames.empty() ? std::to_string(i + 1) : d_.contactNames[i];
@@ -188,6 +219,7 @@ class Model {
 
  private:
   void derivePolygonData();
+  void deriveTree();
   void alignJointAxes();
 
   ModelDescription d_;
@@ -197,6 +229,10 @@ class Model {
   Eigen::Matrix<double, Eigen::Dynamic, 3> supportForceMap_;
   std::vector<AxisAlignedJoint> axisAlignedJoints_;
   Pose toolInAxisFrame_;
+  std::vector<int> parents_;
+  std::vector<int> treeOrder_;
+  std::vector<int> toolPath_;
+  int toolBody_ = 0;
 };
 
 }  // namespace tipover

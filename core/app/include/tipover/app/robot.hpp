@@ -65,4 +65,13 @@ struct RobotOption {
 // joint at 0, at rest). Throws InputError naming the file when it exists but does not fit.
 [[nodiscard]] State initialState(const LoadedRobot& robot);
 
+// The state joints grouped by chain, as `tipover model` and the joint panel show them: a chain
+// is a run of state joints each hanging (through mimics only) from the one before, which no
+// other state joint hangs from; it is named after its first joint. State order within each.
+struct JointChain {
+  std::string name;
+  std::vector<int> joints;  // state joint indices
+};
+[[nodiscard]] std::vector<JointChain> jointChains(const Model& model);
+
 }  // namespace tipover

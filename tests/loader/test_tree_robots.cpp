@@ -1,0 +1,124 @@
+// Robots whose body is a kinematic tree (tests/models/trees): the state joints in their
+// documented order, mimic joints following their leaders, the tool at the end of the longest
+// arm, and the evaluation against truths that share no code with it: TOM against the
+// independent d'Alembert sum of tests/support/reference (which moves every body, mimics
+// included, from the description's plain data), and joint torques at rest against virtual
+// work on the reference's potential energy. Mass and COM are checked against urdfdom's sums
+// in test_shared_models.
+#include "loader_test_support.hpp"
+#include "support/random_model.hpp"
+#include "support/reference.hpp"
+#include "tipover/core/evaluate.hpp"
+
+namespace tipover::loader_test {
+namespace {
+
+using test::allNear;
+
+LoadedRobot dualArm() { return load(testModel("trees/dual_arm.urdf")); }
+
+std::vector<std::string> stateJointNames(const Model& model) {
+  std::vector<std::string> names;
+  for (const ArmJoint& joint : model.joints()) names.push_back(joint.name);
+  return names;
+}
+
+TEST(DualArm, EveryMovingJointButWheelsCastersAndMimicsIsAStateJointDepthFirst) {
+  const LoadedRobot robot = dualArm();
+  std::vector<std::string> expected{"torso_lift_joint", "head_pan_joint", "head_tilt_joint"};
+  for (const std::string side : {"left", "right"}) {
+    for (const char* joint : {"shoulder_pan", "shoulder_lift", "upperarm_roll", "elbow_flex",
+                              "forearm_roll", "wrist_flex", "wrist_roll", "gripper_l_finger"}) {
+      expected.push_back(side + "_" + joint + "_joint");
+    }
+  }
+  EXPECT_EQ(stateJointNames(robot.model), expected);
+  ASSERT_EQ(robot.model.mimics().size(), 6u);
+  EXPECT_EQ(robot.model.treeJointCount(), 25);
+  EXPECT_EQ(robot.model.drive(), DriveType::Differential);
+  EXPECT_EQ(robot.model.toolLink(), "left_gripper_tool_frame");
+}
+
+TEST(DualArm, MimicsFollowTheirLeaderThroughMimicsOfMimics) {
+  const Model model = dualArm().model;
+  const auto mimic = [&](const std::string& name) -> const MimicJoint& {
+    for (const MimicJoint& m : model.mimics())
+      if (m.joint.name == name) return m;
+    throw std::runtime_error("no mimic " + name);
+  };
+  const std::vector<std::string> names = stateJointNames(model);
+  const auto leader = static_cast<int>(
+      std::find(names.begin(), names.end(), "left_gripper_l_finger_joint") - names.begin());
+  const MimicJoint& mirror = mimic("left_gripper_r_finger_joint");
+  EXPECT_EQ(mirror.leader, leader);
+  EXPECT_EQ(mirror.multiplier, -1.0);
+  // The right tip follows the right finger (−1·q) by −0.5 and 0.02: 0.5 q + 0.02.
+  const MimicJoint& tip = mimic("left_gripper_r_finger_tip_joint");
+  EXPECT_EQ(tip.leader, leader);
+  EXPECT_NEAR(tip.multiplier, 0.5, kTight);
+  EXPECT_NEAR(tip.offset, 0.02, kTight);
+}
+
+TEST(DualArm, LinkPosesEqualTheReferenceTreeKinematics) {
+  const Model model = dualArm().model;
+  test::Rng rng(3);
+  Workspace ws = makeWorkspace(model);
+  for (int trial = 0; trial < 50; ++trial) {
+    const State state = test::randomMovingState(model, rng);
+    computeBodyPoses(model, state, ws);
+    const test::ArmPoses poses = test::armPoses(model, state.q);
+    for (int k = 0; k <= model.treeJointCount(); ++k) {
+      const Pose& expected = poses.body[static_cast<std::size_t>(k)];
+      EXPECT_TRUE(allNear(expected.translation, ws.linkPose[k].translation, 1e-12)) << k;
+      EXPECT_TRUE(allNear(expected.rotation, ws.linkPose[k].rotation, 1e-12)) << k;
+    }
+    EXPECT_TRUE(allNear(poses.tool.translation, ws.toolPose.translation, 1e-12));
+  }
+}
+
+// At rest τ_i = ∂V/∂q_i, V the reference's potential (a mimic's share reaches its leader by
+// the chain rule, as the model's τ_leader += multiplier · τ_mimic).
+TEST(DualArm, JointTorquesAtRestEqualVirtualWork) {
+  const Model model = dualArm().model;
+  test::Rng rng(5);
+  Workspace ws = makeWorkspace(model);
+  for (int trial = 0; trial < 50; ++trial) {
+    State state = test::randomStateAtRestOnASlope(model, rng);
+    state.toolWrench.setZero();
+    const Vec3 gravity = test::gravityInM(state.slope, state.heading);
+    std::vector<double> expected;
+    for (int i = 0; i < model.jointCount(); ++i) {
+      const auto at = [&](double offset) {
+        Eigen::VectorXd q = state.q;
+        q[i] += offset;
+        return test::potentialEnergy(model, q, state.payload, gravity);
+      };
+      const double h = 1e-3;
+      expected.push_back((at(-2 * h) - 8 * at(-h) + 8 * at(h) - at(2 * h)) / (12 * h));
+    }
+    const Report& report = evaluate(model, defaultParameters(model), state, ws);
+    const std::vector<test::BodyMotion> still(model.treeJointCount() + 3);
+    EXPECT_TRUE(allNear(expected, report.jointTorque, 1e-8 * test::loadScale(model, state, still)))
+        << trial;
+  }
+}
+
+TEST(DualArm, TomEqualsTheIndependentReferenceOnRandomMovingStates) {
+  const Model model = dualArm().model;
+  test::Rng rng(11);
+  Workspace ws = makeWorkspace(model);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const State state = test::randomMovingState(model, rng);
+    const Report& report = evaluate(model, defaultParameters(model), state, ws);
+    const std::vector<test::BodyMotion> motions =
+        test::motionsByFiniteDifferences(model, state, 5e-4);
+    const test::Wrench loads =
+        test::appliedLoadsAbout(model, state, motions, test::BodySelection::All, Vec3::Zero());
+    const double tolerance = 1e-8 * test::loadScale(model, state, motions);  // as test_dynamics
+    EXPECT_TRUE(allNear(test::tipOverMoments(model.polygon(), loads), report.tom, tolerance))
+        << trial;
+  }
+}
+
+}  // namespace
+}  // namespace tipover::loader_test
