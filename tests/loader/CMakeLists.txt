@@ -9,3 +9,4 @@ tipover_add_test(test_tree_robots SOURCES test_tree_robots.cpp LIBS tipover_load
 if(TARGET tipover_kdl_arm)
   tipover_add_test(test_tree_kdl SOURCES test_tree_kdl.cpp LIBS tipover_loader tipover_kdl_arm)
 endif()
+tipover_add_test(test_hostile_urdf SOURCES test_hostile_urdf.cpp LIBS tipover_loader)
