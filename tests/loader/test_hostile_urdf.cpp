@@ -105,7 +105,7 @@ INSTANTIATE_TEST_SUITE_P(
                     {"link 'front_left_wheel'", "radius"}},
         HostileUrdf{"HugeEffort",
                     ErrorKind::OutOfRange,
-                    withReplaced("effort=\"", "effort=\"1e30"),
+                    withReplaced("effort=\"50\"", "effort=\"1e30\""),
                     {"joint '", "effort", "1e+30"}},
         HostileUrdf{"ZeroTotalMass", ErrorKind::OutOfRange, allMassesZero(), {"total mass"}},
         HostileUrdf{

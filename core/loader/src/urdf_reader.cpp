@@ -271,10 +271,7 @@ UrdfJoint toJoint(const urdf::Joint& source, const UrdfRobot& robot, const std::
   if (const auto& mimic = source.mimic) {
     checkWithin(file, element, "<mimic> multiplier/offset", {mimic->multiplier, mimic->offset},
                 -limits::kJointValue, limits::kJointValue);
-  }
-  if (const auto& mimic = source.mimic) {
     joint.mimic = UrdfMimic{mimic->joint_name, mimic->multiplier, mimic->offset};
-    requireFinite(file, element, "<mimic>", {mimic->multiplier, mimic->offset});
   }
   return joint;
 }
