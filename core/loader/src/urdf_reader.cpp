@@ -271,6 +271,7 @@ UrdfJoint toJoint(const urdf::Joint& source, const UrdfRobot& robot, const std::
   if (const auto& mimic = source.mimic) {
     checkWithin(file, element, "<mimic> multiplier/offset", {mimic->multiplier, mimic->offset},
                 -limits::kJointValue, limits::kJointValue);
+    joint.mimic = UrdfMimic{mimic->joint_name, mimic->multiplier, mimic->offset};
   }
   return joint;
 }
