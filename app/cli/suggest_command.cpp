@@ -57,6 +57,14 @@ double number(const std::string& text, const std::string& key) {
   return value;
 }
 
+// 1, 2 or 3, written as an integer.
+int scheme(const std::string& text) {
+  const double value = number(text, "--scheme");
+  if (value != 1.0 && value != 2.0 && value != 3.0)
+    bad("--scheme", "'" + text + "': 1 (arm held), 2 (arm adjustment) or 3 (arm and platform)");
+  return static_cast<int>(value);
+}
+
 SuggestOptions parse(const std::vector<std::string>& args) {
   SuggestOptions o;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -80,7 +88,7 @@ SuggestOptions parse(const std::vector<std::string>& args) {
     else if (arg == "--state")
       o.state = value();
     else if (arg == "--scheme")
-      o.scheme = static_cast<int>(number(value(), "--scheme"));
+      o.scheme = scheme(value());
     else if (arg == "--horizon")
       o.horizon = number(value(), "--horizon");
     else
@@ -89,11 +97,25 @@ SuggestOptions parse(const std::vector<std::string>& args) {
   if (o.help) return o;
   if (o.model.empty()) bad("--model", "is required");
   if (o.state.empty()) bad("--state", "is required");
-  if (o.scheme && (*o.scheme < 1 || *o.scheme > 3))
-    bad("--scheme", "1 (arm held), 2 (arm adjustment) or 3 (arm and platform)");
   if (!(std::isfinite(o.horizon) && o.horizon > 0.0))
     bad("--horizon", "must be a finite number > 0");
   return o;
+}
+
+// The plan keeps ξ within [ξ_min, ξ_max] (the profile's platform velocity limits): a state
+// already outside them is bad input, not a state to plan from.
+void requirePlatformWithinLimits(const std::string& file, const State& state,
+                                 const Parameters& parameters) {
+  for (int k = 0; k < 3; ++k) {
+    const double v = state.platform.velocity[k];
+    if (v < parameters.platformVelocityMin[k] || v > parameters.platformVelocityMax[k]) {
+      throw InputError(ErrorKind::OutOfRange, file == "-" ? "<stdin>" : file,
+                       "platform.velocity[" + std::to_string(k) + "]",
+                       std::to_string(v) + " is outside the platform velocity limits [" +
+                           std::to_string(parameters.platformVelocityMin[k]) + ", " +
+                           std::to_string(parameters.platformVelocityMax[k]) + "]");
+    }
+  }
 }
 
 std::string fixed(double value, int decimals) {
@@ -145,6 +167,7 @@ int runSuggest(const std::vector<std::string>& args) {
   const LoadedRobot robot = openRobot(request);
   const State state = readStateFile(robot.model, o.state);
   Parameters parameters = robot.parameters;
+  requirePlatformWithinLimits(o.state, state, parameters);
   if (o.scheme) parameters.scheme = static_cast<AvoidanceScheme>(*o.scheme);
   parameters.sequential = o.sequential;
   parameters.horizon = o.horizon;

@@ -48,17 +48,27 @@ TEST_F(SuggestCli, NextStateEvaluatesToThePrediction) {
 
 TEST_F(SuggestCli, BadInputIsOneLineNamingTheKey) {
   const std::string state = "--state '" + example() + "'";
+  // States on standard input: q[1] outside its limits, a rate above the profile's 2 rad/s
+  // rate limit, a platform velocity above its ξ_max of 0.4 m/s.
+  const std::string farQ = R"({"q": [0, 99, 0, 0, 0, 0]})";
+  const std::string fastJoint = R"({"q": [0, 1.5, -2, 0, 0.5, 0], "qd": [9, 0, 0, 0, 0, 0]})";
+  const std::string fastPlatform =
+      R"({"q": [0, 1.5, -2, 0, 0.5, 0], "platform": {"velocity": [9, 0, 0]}})";
   const struct {
-    std::string arguments, key;
+    std::string arguments, input, key;
   } cases[] = {
-      {"--model paper-wmm " + state + " --horizon 0", "--horizon"},
-      {"--model paper-wmm " + state + " --horizon nan", "--horizon"},
-      {"--model paper-wmm " + state + " --horizon -1", "--horizon"},
-      {"--model paper-wmm " + state + " --scheme 4", "--scheme"},
-      {"--model paper-wmm --state -", "q[1]"},
+      {"--model paper-wmm " + state + " --horizon 0", "", "--horizon"},
+      {"--model paper-wmm " + state + " --horizon nan", "", "--horizon"},
+      {"--model paper-wmm " + state + " --horizon -1", "", "--horizon"},
+      {"--model paper-wmm " + state + " --scheme 4", "", "--scheme"},
+      {"--model paper-wmm " + state + " --scheme 2.5", "", "--scheme"},
+      {"--model paper-wmm " + state + " --scheme two", "", "--scheme"},
+      {"--model paper-wmm --state -", farQ, "q[1]"},
+      {"--model paper-wmm --state -", fastJoint, "qd[0]"},
+      {"--model paper-wmm --state -", fastPlatform, "platform.velocity[0]"},
   };
   for (const auto& c : cases) {
-    const CliRun result = run("suggest " + c.arguments, R"({"q": [0, 99, 0, 0, 0, 0]})");
+    const CliRun result = run("suggest " + c.arguments, c.input);
     EXPECT_EQ(result.exitCode, 2) << c.arguments;
     EXPECT_NE(result.err.find(c.key), std::string::npos) << result.err;
     EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
