@@ -2,6 +2,7 @@
 add_executable(tipover
   main.cpp
   model_text.cpp
+  table3_text.cpp
   margins_command.cpp
   sweep_commands.cpp
   batch_command.cpp

@@ -28,6 +28,7 @@
 #include "model_text.hpp"
 #include "suggest_command.hpp"
 #include "sweep_commands.hpp"
+#include "table3_text.hpp"
 #include "tipover/app/robot.hpp"
 #include "tipover/app/verdicts.hpp"
 #include "tipover/core/evaluate.hpp"
@@ -428,23 +429,13 @@ int runSimulate(const Options& options) {
 
 int runTable3(const tipover::LoadedRobot& robot, bool json) {
   std::vector<tipover::Table3Comparison> rows;
-  std::string text =
-      "Table 3 (Section V.A), ours beside the paper's (N·m)\n"
-      "case scheme   |dTOM|max          TOM_max            sqrt(sum sigma/N_t)  stable?\n"
-      "              ours     paper     ours      paper    ours     paper       ours paper\n";
   for (const tipover::PaperTable3Row& paper : tipover::paperTable3()) {
     const tipover::Scenario scenario = paperScenario(robot, paper.caseNumber, paper.scheme, 0.0);
-    const tipover::SimulationSummary ours = tipover::simulate(robot.model, scenario).summary;
-    rows.push_back({paper, ours});
-    char line[160];
-    std::snprintf(line, sizeof line,
-                  "%-4d %-6d %8.2f %8.2f  %9.2f %9.2f  %8.2f %8.2f     %-4s %s\n", paper.caseNumber,
-                  static_cast<int>(paper.scheme), ours.maxAbsDeltaTom, paper.maxAbsDeltaTom,
-                  ours.tomMax, paper.tomMax, ours.rmsSqrtSigma, paper.rmsSqrtSigma,
-                  yesNo(ours.stable).c_str(), yesNo(paper.stable).c_str());
-    text += line;
+    rows.push_back({paper, tipover::simulate(robot.model, scenario).summary});
   }
-  std::cout << (json ? tipover::table3Json(rows) : text);
+  const double fittedArmX = robot.model.originR().x();
+  std::cout << (json ? tipover::table3Json(rows, fittedArmX)
+                     : tipover::table3Text(rows, fittedArmX));
   return 0;
 }
 

@@ -344,6 +344,10 @@ SimulationSummary summarize(const Scenario& scenario, const SimulationHistory& h
   }
   summary.rmsSqrtSigma = std::sqrt(sigmaSum / samples);
   summary.meanSqrtSigma = sqrtSigmaSum / samples;
+  const auto last = static_cast<std::size_t>(samples - 1);
+  summary.finalMaxAbsDeltaTom = history.deltaTom.col(samples - 1).cwiseAbs().maxCoeff();
+  summary.finalTomMax = history.tomMax[last];
+  summary.finalSqrtSigma = history.sqrtSigma[last];
   if (scenario.arm.kind == ArmTaskKind::ToolPath) {
     summary.maxToolError = (history.toolPosition - history.toolTarget).colwise().norm().maxCoeff();
   }

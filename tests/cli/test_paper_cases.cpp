@@ -252,8 +252,27 @@ TEST_F(PaperCli, Table3HasThePapersThreeRowsBesideOurs) {
     EXPECT_EQ(rows[r]["paper"]["rms_sqrt_sigma"], paper[r][2]);
     EXPECT_EQ(rows[r]["paper"]["stable"], true);
   }
-  // Scheme 1 holds q0 at constant speed: the static hand value of docs/theory.md.
+  // Scheme 1 holds q0 at constant speed: the static hand value of docs/theory.md; a constant
+  // state, so its end of run is its run maximum.
   EXPECT_NEAR(rows[0]["ours"]["tom_max"].get<double>(), -412.99, 0.01);
+  EXPECT_NEAR(rows[0]["ours"]["end_of_run"]["tom_max"].get<double>(),
+              rows[0]["ours"]["tom_max"].get<double>(), 1e-9);
+  for (std::size_t r = 0; r < 3; ++r) {
+    const Json& end = rows[r]["ours"]["end_of_run"];
+    EXPECT_LE(end["tom_max"].get<double>(), rows[r]["ours"]["tom_max"].get<double>());
+    EXPECT_LE(end["max_abs_delta_tom"].get<double>(),
+              rows[r]["ours"]["max_abs_delta_tom"].get<double>());
+    EXPECT_GT(end["sqrt_sigma"].get<double>(), 0.0);
+  }
+  // The arm's x position is reported as fitted: the static hand fit of docs/theory.md.
+  const Json armX = Json::parse(result.out)["x_R"];
+  EXPECT_EQ(armX["fitted"], true);
+  EXPECT_NEAR(armX["value"].get<double>(), 0.1154, 1e-9);
+
+  const CliRun text = run("paper table3");
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_NE(text.out.find("run max"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("x_R = 0.1154 m: fitted"), std::string::npos) << text.out;
 }
 
 TEST_F(PaperCli, FiguresAreWrittenAsCsv) {

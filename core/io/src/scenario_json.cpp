@@ -342,7 +342,7 @@ std::string simulationSummaryJson(const Scenario& scenario, const SimulationSumm
   return json.dump(2) + "\n";
 }
 
-std::string table3Json(const std::vector<Table3Comparison>& rows) {
+std::string table3Json(const std::vector<Table3Comparison>& rows, double fittedArmX) {
   const auto columns = [](double maxAbsDeltaTom, double tomMax, double rmsSqrtSigma, bool stable) {
     nlohmann::ordered_json side;
     side["max_abs_delta_tom"] = maxAbsDeltaTom;
@@ -358,12 +358,20 @@ std::string table3Json(const std::vector<Table3Comparison>& rows) {
     entry["scheme"] = static_cast<int>(row.paper.scheme);
     entry["ours"] =
         columns(row.ours.maxAbsDeltaTom, row.ours.tomMax, row.ours.rmsSqrtSigma, row.ours.stable);
+    entry["ours"]["end_of_run"] = {{"max_abs_delta_tom", row.ours.finalMaxAbsDeltaTom},
+                                   {"tom_max", row.ours.finalTomMax},
+                                   {"sqrt_sigma", row.ours.finalSqrtSigma}};
     entry["paper"] = columns(row.paper.maxAbsDeltaTom, row.paper.tomMax, row.paper.rmsSqrtSigma,
                              row.paper.stable);
     list.push_back(entry);
   }
   nlohmann::ordered_json result;
   result["rows"] = list;
+  result["x_R"] = {{"value", fittedArmX},
+                   {"fitted", true},
+                   {"note",
+                    "O_R's x in frame M, m: not in the paper; fitted so that scheme 1's static "
+                    "TOM_max is Table 3's -412.98 N·m (docs/theory.md)"}};
   return result.dump(2) + "\n";
 }
 

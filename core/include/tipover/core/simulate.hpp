@@ -141,9 +141,13 @@ struct SimulationSummary {
   double tomMax = 0.0;          // max over time of TOM_max, N·m
   double rmsSqrtSigma = 0.0;    // sqrt(Σ σ(t_i) / N_t): Table 3's column, N·m
   double meanSqrtSigma = 0.0;   // Σ √σ(t_i) / N_t, N·m
-  bool stable = true;           // TOM_max < 0 at every sample: no wheel lifts
-  bool stopRequested = false;   // Algorithm 1 asked to stop at some sample
-  double maxToolError = 0.0;    // ToolPath: max |tool − target|, m; 0 otherwise
+  // At the end of the run (the last sample): max over axes of |ΔTOM_i|, TOM_max and √σ, N·m.
+  double finalMaxAbsDeltaTom = 0.0;
+  double finalTomMax = 0.0;
+  double finalSqrtSigma = 0.0;
+  bool stable = true;          // TOM_max < 0 at every sample: no wheel lifts
+  bool stopRequested = false;  // Algorithm 1 asked to stop at some sample
+  double maxToolError = 0.0;   // ToolPath: max |tool − target|, m; 0 otherwise
 };
 
 struct Simulation {

@@ -59,8 +59,10 @@ struct Table3Comparison {
   SimulationSummary ours;
 };
 
-// {"rows": [{"case", "scheme", "ours": {...}, "paper": {...}}]}, each side with
-// max_abs_delta_tom, tom_max, rms_sqrt_sigma (N·m) and stable. Indented, ending in a newline.
-[[nodiscard]] std::string table3Json(const std::vector<Table3Comparison>& rows);
+// {"rows": [{"case", "scheme", "ours": {...}, "paper": {...}}], "x_R": {...}}, each side with
+// max_abs_delta_tom, tom_max (ours: run maxima), rms_sqrt_sigma (N·m) and stable; ours also
+// "end_of_run" (max_abs_delta_tom, tom_max, sqrt_sigma at the last sample); x_R the arm's
+// fitted x position (m), marked as fitted. Indented, ending in a newline.
+[[nodiscard]] std::string table3Json(const std::vector<Table3Comparison>& rows, double fittedArmX);
 
 }  // namespace tipover
