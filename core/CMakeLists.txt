@@ -8,6 +8,7 @@ add_library(tipover_core STATIC
   src/evaluate.cpp
   src/avoidance.cpp
   src/avoidance_plan.cpp
+  src/recovery.cpp
   src/margins.cpp
   src/simulate.cpp
   src/rate_solver.cpp

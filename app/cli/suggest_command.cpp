@@ -8,6 +8,7 @@
 
 #include "tipover/app/robot.hpp"
 #include "tipover/core/avoidance.hpp"
+#include "tipover/core/recovery.hpp"
 #include "tipover/io/json_io.hpp"
 #include "tipover/io/suggestion_json.hpp"
 
@@ -152,6 +153,24 @@ std::string suggestionText(const Parameters& parameters, const AvoidanceWorkspac
   return text;
 }
 
+// At stop: the recovery, or plainly that nothing within the limits prevents tipping.
+std::string recoveryText(const RecoveryPlan& plan) {
+  if (!plan.needed) return "";
+  std::string text = "recovery        ";
+  text += plan.reachesSafe
+              ? "TOM_max below TOM_1 after " + fixed(plan.time, 2) + " s, at " +
+                    fixed(plan.tomMax, 3) + " N·m\n"
+              : "nothing within the limits brings TOM_max below TOM_1; the best: TOM_max " +
+                    fixed(plan.tomMax, 3) + " N·m after " + fixed(plan.time, 2) + " s, highest " +
+                    fixed(plan.peakTomMax, 3) + "\n";
+  text += "  platform      to " + vectorText(plan.targetAcceleration, 3) + " (" +
+          fixed(100 * plan.decelerationFraction, 0) +
+          " % of the deceleration limit, jerk-limited, stops at standstill)\n";
+  text += "  arm           " + vectorText(plan.jointRates, 4) + " rad/s towards least sigma (" +
+          fixed(100 * plan.armFraction, 0) + " % of the rate limits)\n";
+  return text;
+}
+
 }  // namespace
 
 int runSuggest(const std::vector<std::string>& args) {
@@ -173,7 +192,12 @@ int runSuggest(const std::vector<std::string>& args) {
   parameters.horizon = o.horizon;
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(robot.model);
   suggestAvoidance(robot.model, parameters, state, ws);
-  std::cout << (o.json ? suggestionJson(parameters, ws) : suggestionText(parameters, ws));
+  RecoveryWorkspace recovery = makeRecoveryWorkspace(robot.model);
+  const RecoveryPlan& plan = planRecovery(robot.model, parameters, state, recovery);
+  State reached = makeState(robot.model);
+  if (plan.needed) recoveryStateAt(robot.model, parameters, state, plan, plan.time, reached);
+  std::cout << (o.json ? suggestionJson(parameters, ws, plan, reached)
+                       : suggestionText(parameters, ws) + recoveryText(plan));
   return 0;
 }
 

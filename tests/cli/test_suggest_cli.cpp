@@ -46,6 +46,33 @@ TEST_F(SuggestCli, NextStateEvaluatesToThePrediction) {
   }
 }
 
+// The issue's "stop" state: a 20 kg payload, 15° slope facing downhill, braking at 1 m/s².
+TEST_F(SuggestCli, AtStopTheRecoveryStateEvaluatesToItsPredictionBelowTom1) {
+  const std::string stop =
+      R"({"q": [0, 1.5707963267948966, -0.2, 0, 0.3, 0], "slope_deg": 15, "heading_deg": 180,)"
+      R"( "platform": {"velocity": [0.3, 0, 0], "acceleration": [-1, 0, 0]},)"
+      R"( "payload": {"mass": 20, "com": [0, 0, 0.05]}})";
+  const CliRun result = run("suggest --model paper-wmm --state - --json", stop);
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const Json s = Json::parse(result.out);
+  EXPECT_EQ(s["status"], "stop");
+  const Json& recovery = s["recovery"];
+  ASSERT_TRUE(recovery.is_object()) << result.out;
+  EXPECT_EQ(recovery["reaches_safe"], true);
+  const double tomMax = recovery["tom_max"];
+  EXPECT_LT(tomMax, -10.0);  // the profile's TOM_1
+  EXPECT_LT(tomMax, s["tom_max"].get<double>());
+  const CliRun eval = run("eval --model paper-wmm --state -", recovery["state"].dump());
+  ASSERT_EQ(eval.exitCode, 0) << eval.err;
+  EXPECT_NEAR(Json::parse(eval.out)["tom_max"].get<double>(), tomMax, 1e-9 * std::abs(tomMax));
+  // Never reversing through zero speed.
+  EXPECT_GE(recovery["state"]["platform"]["velocity"][0].get<double>(), 0.0);
+
+  const CliRun text = run("suggest --model paper-wmm --state -", stop);
+  EXPECT_NE(text.out.find("recovery        TOM_max below TOM_1 after"), std::string::npos)
+      << text.out;
+}
+
 TEST_F(SuggestCli, BadInputIsOneLineNamingTheKey) {
   const std::string state = "--state '" + example() + "'";
   // States on standard input: q[1] outside its limits, a rate above the profile's 2 rad/s

@@ -13,6 +13,7 @@ tipover_add_test(test_avoidance_plan SOURCES test_avoidance_plan.cpp LIBS tipove
 tipover_add_test(test_simulate SOURCES test_simulate.cpp LIBS tipover_core tipover_allocation_counter)
 tipover_add_test(test_margins SOURCES test_margins.cpp LIBS tipover_core tipover_allocation_counter)
 tipover_add_test(test_table3_pinned SOURCES test_table3_pinned.cpp LIBS tipover_core)
+tipover_add_test(test_recovery SOURCES test_recovery.cpp LIBS tipover_core)
 tipover_add_test(test_table3_ordering SOURCES test_table3_ordering.cpp LIBS tipover_core)
 tipover_add_test(test_sweep SOURCES test_sweep.cpp LIBS tipover_core tipover_allocation_counter)
 

@@ -21,7 +21,8 @@ Json prediction(double sigma, double tomMax) { return {{"sigma", sigma}, {"tom_m
 
 }  // namespace
 
-std::string suggestionJson(const Parameters& parameters, const AvoidanceWorkspace& ws) {
+std::string suggestionJson(const Parameters& parameters, const AvoidanceWorkspace& ws,
+                           const RecoveryPlan& recovery, const State& reached) {
   const Suggestion& s = ws.suggestion;
   Json out;
   out["status"] = toString(s.status);
@@ -46,6 +47,17 @@ std::string suggestionJson(const Parameters& parameters, const AvoidanceWorkspac
                     {"sigma", s.horizonSigma},
                     {"tom_max_without", s.horizonTomMaxWithout},
                     {"sigma_without", s.horizonSigmaWithout}};
+  if (recovery.needed) {
+    out["recovery"] = {{"reaches_safe", recovery.reachesSafe},
+                       {"time", recovery.time},
+                       {"tom_max", recovery.tomMax},
+                       {"peak_tom_max", recovery.peakTomMax},
+                       {"deceleration_fraction", recovery.decelerationFraction},
+                       {"target_acceleration", array(recovery.targetAcceleration)},
+                       {"arm_fraction", recovery.armFraction},
+                       {"joint_rates", array(recovery.jointRates)},
+                       {"state", stateValue(reached)}};
+  }
   return readableJson(out);
 }
 
