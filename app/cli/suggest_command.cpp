@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "tipover/app/robot.hpp"
+#include "tipover/app/verdicts.hpp"
 #include "tipover/core/avoidance.hpp"
 #include "tipover/core/recovery.hpp"
 #include "tipover/io/json_io.hpp"
@@ -192,6 +193,7 @@ int runSuggest(const std::vector<std::string>& args) {
   parameters.horizon = o.horizon;
   AvoidanceWorkspace ws = makeAvoidanceWorkspace(robot.model);
   suggestAvoidance(robot.model, parameters, state, ws);
+  requireFiniteSuggestion(ws.suggestion, o.state == "-" ? "<stdin>" : o.state);
   RecoveryWorkspace recovery = makeRecoveryWorkspace(robot.model);
   const RecoveryPlan& plan = planRecovery(robot.model, parameters, state, recovery);
   State reached = makeState(robot.model);
