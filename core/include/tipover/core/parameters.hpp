@@ -54,10 +54,6 @@ struct Parameters {
   // rad/s²): 1 m/s² is a tenth of g and a sixth of what a traction coefficient of 0.6 allows;
   // not from the paper, which gives none (docs/theory.md, "The verified plan").
   Vec3 platformAccelerationLimit = Vec3(1.0, 1.0, 2.0);
-  // How fast that acceleration may change, |ξ⃛| per component (m/s³, m/s³, rad/s³), used by
-  // the recovery at "stop" (recovery.hpp): 5 m/s³ takes the 1 m/s² limit to zero in 0.2 s, a
-  // gentle value for a wheeled base; not from the paper, which gives none.
-  Vec3 platformJerkLimit = Vec3(5.0, 5.0, 10.0);
   PlatformStepAxes platformStepAxes = PlatformStepAxes::ForwardAndYaw;
   // Scheme 3: false (default) steps the arm and the platform together every period, as the
   // paper's case 4 ran; true applies Algorithm 1 literally: the platform only once the arm is
