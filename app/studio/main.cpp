@@ -1,11 +1,17 @@
 // tipover-studio [--model M] [--profile P] [--package-path DIR]... [--base-plate[=WxD]]
-//                [--session S] [--screenshot FILE]
+//                [--session S] [--screenshot FILE] [--show-dock NAME]... [--hide-dock NAME]...
+//                [--map]
+//                [--workspace-map Z,KG]
 // Opens the main window on a model (the model options as `tipover` takes them,
 // tipover/app/robot.hpp; paper-wmm by default) or a session. With --screenshot it renders
 // the window once, writes it as PNG and exits; a URDF without wheels or profile then stands
-// on the suggested base plate without asking (one line on stderr says so).
+// on the suggested base plate without asking (one line on stderr says so). --show-dock raises
+// a dock (its object name: margins, map, polygon, ...) and --hide-dock hides one, --map computes
+// the Map panel's map and --workspace-map the workspace map on the ground (tool height z in m,
+// payload in kg), each before the screenshot is taken.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <cstdio>
@@ -14,6 +20,7 @@
 #include <stdexcept>
 
 #include "tipover/widgets/main_window.hpp"
+#include "tipover/widgets/map_panel.hpp"
 #include "tipover/widgets/studio_document.hpp"
 
 namespace {
@@ -65,6 +72,47 @@ void useOpenGl21() {
   QSurfaceFormat::setDefaultFormat(format);
 }
 
+// The options that arrange the window before a screenshot.
+struct ViewOptions {
+  QCommandLineOption showDock{"show-dock", "Raise the dock NAME (margins, map, ...).", "NAME"};
+  QCommandLineOption hideDock{"hide-dock", "Hide the dock NAME.", "NAME"};
+  QCommandLineOption map{"map", "Compute the Map panel's map (payload × slope)."};
+  QCommandLineOption workspaceMap{
+      "workspace-map", "Compute the workspace map at tool height Z (m) with KG of payload.",
+      "Z,KG"};
+};
+
+// Raises and hides the docks and starts the maps the options ask for: 0, or 2 after one line
+// on stderr for a bad value.
+int arrangeView(const QCommandLineParser& parser, const ViewOptions& o,
+                tipover::studio::MainWindow& window, bool opened) {
+  for (const QCommandLineOption* option : {&o.showDock, &o.hideDock}) {
+    for (const QString& name : parser.values(*option)) {
+      auto* dock = window.findChild<QDockWidget*>(name);
+      if (dock == nullptr) {
+        std::fprintf(stderr, "tipover-studio: --%s: no dock '%s'\n",
+                     qPrintable(option->names().front()), qPrintable(name));
+        return 2;
+      }
+      option == &o.showDock ? dock->raise() : dock->hide();
+    }
+  }
+  auto* mapPanel = window.findChild<tipover::studio::MapPanel*>();
+  if (opened && parser.isSet(o.map)) mapPanel->compute();
+  if (opened && parser.isSet(o.workspaceMap)) {
+    const QStringList numbers = parser.value(o.workspaceMap).split(',');
+    bool zOk = false, kgOk = false;
+    const double z = numbers.value(0).toDouble(&zOk), kg = numbers.value(1).toDouble(&kgOk);
+    if (numbers.size() != 2 || !zOk || !kgOk) {
+      std::fprintf(stderr, "tipover-studio: --workspace-map: expected Z,KG, got '%s'\n",
+                   qPrintable(parser.value(o.workspaceMap)));
+      return 2;
+    }
+    mapPanel->computeWorkspaceMap(z, kg, 80);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -88,7 +136,9 @@ int main(int argc, char** argv) {
   const QCommandLineOption session("session", "Session file to open (model, state, view).", "S");
   const QCommandLineOption screenshot("screenshot",
                                       "Render the window once, write it as PNG and exit.", "FILE");
-  parser.addOptions({session, screenshot});
+  const ViewOptions view;
+  parser.addOptions(
+      {session, screenshot, view.showDock, view.hideDock, view.map, view.workspaceMap});
   const std::optional<QString> plateSize = takeBasePlateSize(arguments);
   parser.process(arguments);
 
@@ -106,14 +156,15 @@ int main(int argc, char** argv) {
                      std::fprintf(stderr, "tipover-studio: %s\n", qPrintable(sentence));
                    });
   const bool quiet = parser.isSet(screenshot);
-  bool ok = true;
-  if (parser.isSet(session)) {
-    ok = window.openSession(parser.value(session), quiet);
-  } else {
-    ok = window.openRobot(request, quiet);
-  }
+  const bool ok = parser.isSet(session) ? window.openSession(parser.value(session), quiet)
+                                        : window.openRobot(request, quiet);
   window.show();
+  if (const int bad = arrangeView(parser, view, window, ok); bad != 0) return bad;
+  auto* mapPanel = window.findChild<tipover::studio::MapPanel*>();
 
+  // Alive until exec() returns: the timer's copy of `shoot` calls it again while work goes on.
+  int status = 0;
+  std::function<void()> shoot;
   if (parser.isSet(screenshot)) {
     if (!ok) {
       std::fprintf(stderr, "tipover-studio: %s\n", qPrintable(window.lastError()));
@@ -121,9 +172,9 @@ int main(int argc, char** argv) {
     }
     // Let the window lay out, a session's scenario finish simulating, the 3D view draw and the
     // charts redraw once, then write it.
-    int status = 0;
-    std::function<void()> shoot = [&] {
-      if (window.document()->isSimulating()) {
+    shoot = [&] {
+      if (window.document()->isSimulating() || mapPanel->isComputing() ||
+          mapPanel->isComputingWorkspace()) {
         QTimer::singleShot(100, &window, shoot);
         return;
       }
