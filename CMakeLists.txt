@@ -11,6 +11,7 @@ endif()
 
 include(GNUInstallDirs)
 include(cmake/TipoverWarnings.cmake)
+include(cmake/TipoverSanitizers.cmake)
 include(cmake/TipoverManPage.cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
@@ -53,6 +54,9 @@ if(TIPOVER_BUILD_TESTS)
 endif()
 if(TIPOVER_BENCH)
   add_subdirectory(bench)
+endif()
+if(TIPOVER_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tipover-studio/models)

@@ -9,6 +9,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "support/injected_write_failure.hpp"
 #include "tipover/io/csv.hpp"
 #include "tipover/io/file_io.hpp"
 #include "tipover/io/json_io.hpp"
@@ -56,19 +57,7 @@ class AtomicWriteTest : public ::testing::Test {
   fs::path target_;
 };
 
-ssize_t diskFull(int, const void*, std::size_t) {
-  errno = ENOSPC;
-  return -1;
-}
-ssize_t halfThenDiskFull(int fd, const void* data, std::size_t size) {
-  static bool first = true;
-  if (first && size > 1) {
-    first = false;
-    return realFileSystemCalls().write(fd, data, size / 2);
-  }
-  return diskFull(fd, data, size);
-}
-int fsyncFails(int) {
+int failsFsyncWithEio(int) {
   errno = EIO;
   return -1;
 }
@@ -81,17 +70,26 @@ TEST_F(AtomicWriteTest, ReplacesTheFileWhole) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
 
-TEST_F(AtomicWriteTest, AFullDiskLeavesTheOldFileAndNamesTheFile) {
-  FileSystemCalls calls = realFileSystemCalls();
-  calls.write = diskFull;
-  EXPECT_EQ(failure(target_, calls), target_.string() + ": cannot write: No space left on device");
-  calls.write = halfThenDiskFull;
-  EXPECT_EQ(failure(target_, calls), target_.string() + ": cannot write: No space left on device");
+TEST_F(AtomicWriteTest, AFullDiskAtEveryStepLeavesTheOldFileAndNamesTheFile) {
+  using test_support::writeInjection;
+  // "new contents\n" is 13 bytes: 4 write calls.
+  for (const test_support::FailingStep& step : test_support::everyFailingStep(4)) {
+    SCOPED_TRACE(step.message + ", call " + std::to_string(step.call));
+    writeInjection = {step.step, step.call, 0};
+    EXPECT_EQ(failure(target_, test_support::injectedWriteCalls),
+              target_.string() + ": " + step.message);
+    EXPECT_EQ(writeInjection.seen, step.call) << "the failing call was not made";
+  }
+  // The same calls with no failure among them write the file whole, 4 bytes at a time.
+  writeInjection = {test_support::WriteStep::Write, 100, 0};
+  writeFileAtomically(target_.string(), "new contents\n", test_support::injectedWriteCalls);
+  EXPECT_EQ(readText(target_), "new contents\n");
+  EXPECT_EQ(writeInjection.seen, 4);
 }
 
 TEST_F(AtomicWriteTest, AFailedFlushLeavesTheOldFile) {
   FileSystemCalls calls = realFileSystemCalls();
-  calls.fsync = fsyncFails;
+  calls.fsync = failsFsyncWithEio;
   EXPECT_EQ(failure(target_, calls),
             target_.string() + ": cannot write (flush to disk): Input/output error");
 }

@@ -1,11 +1,19 @@
-# Tipover Studio's window (Qt Test) on the offscreen platform: no display needed.
+# Tipover Studio's window (Qt Test) on the offscreen platform: no display needed. With
+# TIPOVER_GUI_TESTS_XVFB (scripts/test --sanitize) each runs a second time on a virtual X
+# display (xvfb-run, the xcb platform, Mesa's software GL): a real GL context, created and
+# destroyed with the window.
 find_package(Qt6 REQUIRED COMPONENTS Test)
+option(TIPOVER_GUI_TESTS_XVFB "Also run the GUI tests on Xvfb (xcb, Mesa software GL)" OFF)
+if(TIPOVER_GUI_TESTS_XVFB)
+  find_program(TIPOVER_XVFB_RUN xvfb-run REQUIRED)
+endif()
 
 # tipover_add_qt_test(NAME): a Qt Test executable run on the offscreen platform.
 function(tipover_add_qt_test name)
   add_executable(${name} ${name}.cpp)
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE tipover_widgets tipover_warnings Qt6::Test)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/, header-only
   target_compile_definitions(${name} PRIVATE
     TIPOVER_SOURCE_MODELS_DIR="${TIPOVER_MODELS_SOURCE_DIR}"
     TIPOVER_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/tests/models"
@@ -13,6 +21,12 @@ function(tipover_add_qt_test name)
     TIPOVER_SESSIONS_DIR="${PROJECT_SOURCE_DIR}/resources/sessions")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
+  if(TIPOVER_GUI_TESTS_XVFB)
+    add_test(NAME ${name}_xcb
+             COMMAND ${TIPOVER_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${name}>)
+    set_tests_properties(${name}_xcb PROPERTIES
+      ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT 300 RUN_SERIAL ON)
+  endif()
 endfunction()
 
 tipover_add_qt_test(test_gui_studio)

@@ -25,11 +25,12 @@ QString plateProfilePath(const QString& urdfPath) {
          QFileInfo(urdfPath).completeBaseName() + ".profile.json";
 }
 
-std::optional<QString> writePlateProfile(const BasePlate& plate, const QString& path) {
+std::optional<QString> writePlateProfile(const BasePlate& plate, const QString& path,
+                                         const FileSystemCalls& calls) {
   if (!QDir().mkpath(QFileInfo(path).path()))
     return QObject::tr("%1: cannot create the folder").arg(QFileInfo(path).path());
   try {
-    writeFileAtomically(path.toStdString(), plateProfileJson(plate));
+    writeFileAtomically(path.toStdString(), plateProfileJson(plate), calls);
   } catch (const InputError& error) {
     return QString::fromStdString(error.what());
   }

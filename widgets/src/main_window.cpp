@@ -290,7 +290,7 @@ std::optional<QString> MainWindow::chooseBasePlate(const LoadOptions& options,
     }
     plate = dialog.plate();
   }
-  if (const auto problem = writePlateProfile(plate, path)) {
+  if (const auto problem = writePlateProfile(plate, path, *fileSystemCalls_)) {
     fail(tr("Cannot save the base plate"), *problem, quiet);
     return std::nullopt;
   }
@@ -349,7 +349,7 @@ bool MainWindow::openSession(const QString& path, bool quiet) {
 bool MainWindow::saveFile(const QString& path, const QByteArray& data) {
   // Atomic: the old file stays whole until the new one is complete.
   try {
-    writeFileAtomically(path.toStdString(), data.toStdString());
+    writeFileAtomically(path.toStdString(), data.toStdString(), *fileSystemCalls_);
   } catch (const InputError& error) {
     fail(tr("Cannot save"), QString::fromStdString(error.what()), false);
     return false;

@@ -166,7 +166,7 @@ void PolygonView::paintEvent(QPaintEvent*) {
 
 TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
     : QWidget(parent),
-      view_(new QChartView),
+      view_(new QChartView(new QChart)),  // a view made without a chart leaks its own
       document_(document),
       bars_(new QStackedBarSeries),
       tom1Line_(new QLineSeries),
@@ -197,7 +197,7 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
   view_->setToolTip(
       tr("Tip-over moment about each axis of the support polygon, N·m. Negative is the margin; "
          "Algorithm 1 avoids between TOM_2 and TOM_1 (amber) and stops past TOM_1 (red)."));
-  auto* chart = new QChart;
+  QChart* chart = view_->chart();
   chart->setTitle(tr("Tip-over moment per axis (N·m)"));
   chart->setMargins(QMargins(4, 4, 4, 4));
   // One bar set per axis state, each a column of the axes model; the mapper makes the sets.
@@ -231,7 +231,6 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
     line->attachAxis(valueAxis_);
   }
   chart->legend()->setAlignment(Qt::AlignBottom);
-  view_->setChart(chart);
   view_->setMinimumSize(300, 220);
 
   redraw_.setSingleShot(true);

@@ -50,7 +50,10 @@ RobotView::RobotView(StudioDocument* document, QWidget* parent)
   connect(document_, &StudioDocument::robotChanged, this, &RobotView::onRobotChanged);
 }
 
-RobotView::~RobotView() { releaseRenderer(); }
+RobotView::~RobotView() {
+  disconnect(contextDestroyed_);
+  releaseRenderer();
+}
 
 void RobotView::releaseRenderer() {
   if (!renderer_) return;
@@ -73,7 +76,10 @@ void RobotView::onRobotChanged() {
 }
 
 void RobotView::initializeGL() {
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &RobotView::releaseRenderer);
+  // A new context (the widget moved to another window) replaces the old one's connection.
+  disconnect(contextDestroyed_);
+  contextDestroyed_ =
+      connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &RobotView::releaseRenderer);
   try {
     renderer_ = std::make_unique<SceneRenderer>([ctx = context()](const char* name) {
       return reinterpret_cast<void*>(ctx->getProcAddress(name));

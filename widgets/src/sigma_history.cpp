@@ -120,7 +120,7 @@ QVariant HistoryModel::headerData(int section, Qt::Orientation orientation, int 
 SigmaHistory::SigmaHistory(StudioDocument* document, QWidget* parent)
     : QWidget(parent),
       document_(document),
-      view_(new QChartView),
+      view_(new QChartView(new QChart)),  // a view made without a chart leaks its own
       sqrtSigma_(new QLineSeries),
       tomMax_(new QLineSeries),
       timeAxis_(new QValueAxis),
@@ -131,7 +131,7 @@ SigmaHistory::SigmaHistory(StudioDocument* document, QWidget* parent)
       model_(new HistoryModel(this)) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  auto* chart = new QChart;
+  QChart* chart = view_->chart();
   chart->setTitle(tr("TOM transfer √σ and TOM_max over time"));
   chart->setMargins(QMargins(4, 4, 18, 4));  // room for the right axis's title
   sqrtSigma_->setName(tr("√σ (N·m)"));
@@ -154,7 +154,6 @@ SigmaHistory::SigmaHistory(StudioDocument* document, QWidget* parent)
   tomMax_->attachAxis(timeAxis_);
   tomMax_->attachAxis(tomAxis_);
   chart->legend()->setAlignment(Qt::AlignBottom);
-  view_->setChart(chart);
   view_->setRenderHint(QPainter::Antialiasing);
   view_->setMinimumSize(300, 200);
   view_->setToolTip(

@@ -16,9 +16,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+int realOpen(char* pathTemplate) { return ::mkstemp(pathTemplate); }
 ssize_t realWrite(int fd, const void* data, std::size_t size) { return ::write(fd, data, size); }
 int realFsync(int fd) { return ::fsync(fd); }
 int realClose(int fd) { return ::close(fd); }
+int realRename(const char* from, const char* to) { return ::rename(from, to); }
 
 // A temporary file in the folder of the target, removed on every path that does not rename it.
 class TemporaryFile {
@@ -31,7 +33,7 @@ class TemporaryFile {
     name += "/.";
     name += path.filename().string();
     name += ".XXXXXX";
-    fd_ = ::mkstemp(name.data());
+    fd_ = calls_.open(name.data());
     if (fd_ < 0) fail("cannot write");
     temporary_ = name;
   }
@@ -61,7 +63,7 @@ class TemporaryFile {
     const int fd = fd_;
     fd_ = -1;
     if (calls_.close(fd) != 0) fail("cannot write (close)");
-    if (::rename(temporary_.c_str(), target_.c_str()) != 0) fail("cannot replace the file");
+    if (calls_.rename(temporary_.c_str(), target_.c_str()) != 0) fail("cannot replace the file");
     temporary_.clear();
   }
 
@@ -81,7 +83,7 @@ class TemporaryFile {
 }  // namespace
 
 const FileSystemCalls& realFileSystemCalls() {
-  static const FileSystemCalls calls{realWrite, realFsync, realClose};
+  static const FileSystemCalls calls{realOpen, realWrite, realFsync, realClose, realRename};
   return calls;
 }
 

@@ -8,6 +8,7 @@
 #include <QString>
 #include <optional>
 
+#include "tipover/io/file_io.hpp"
 #include "tipover/loader/base_plate.hpp"
 #include "tipover/loader/loader.hpp"
 
@@ -19,9 +20,11 @@ namespace tipover::studio {
 // profiles/<urdf stem>.profile.json.
 [[nodiscard]] QString plateProfilePath(const QString& urdfPath);
 
-// Writes the plate profile atomically (creating the folder); the problem as one line naming
-// the file, or nothing on success.
-[[nodiscard]] std::optional<QString> writePlateProfile(const BasePlate& plate, const QString& path);
+// Writes the plate profile atomically (creating the folder) through `calls`; the problem as
+// one line naming the file, or nothing on success.
+[[nodiscard]] std::optional<QString> writePlateProfile(
+    const BasePlate& plate, const QString& path,
+    const FileSystemCalls& calls = realFileSystemCalls());
 
 // A failed load a plate would fix: the URDF has no support polygon (ModelError kind
 // NoSupportPolygon: no wheels reach the ground) and no profile was given or lies beside it.

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "tipover/app/robot.hpp"
+#include "tipover/io/file_io.hpp"
 #include "tipover/loader/loader.hpp"
 
 class QLabel;
@@ -63,6 +64,9 @@ class MainWindow : public QMainWindow {
   bool exportView(const QString& path);      // the 3D view as PNG
   bool saveScreenshot(const QString& path);  // the whole window as PNG
   [[nodiscard]] QString lastError() const { return lastError_; }
+  // The system calls every file the window writes goes through (sessions, plate profiles,
+  // CSV, JSON, PNG, SVG): a test injects a failure here.
+  void setFileSystemCalls(const FileSystemCalls& calls) { fileSystemCalls_ = &calls; }
 
   [[nodiscard]] StudioDocument* document() const { return document_; }
   [[nodiscard]] JointPanel* jointPanel() const { return jointPanel_; }
@@ -123,6 +127,7 @@ class MainWindow : public QMainWindow {
   QByteArray defaultLayout_;
   QString sessionPath_;
   QString lastError_;
+  const FileSystemCalls* fileSystemCalls_ = &realFileSystemCalls();
   bool quietRun_ = false;  // the run going on reports its failure without a dialog
 };
 

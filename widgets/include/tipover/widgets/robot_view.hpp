@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QImage>
+#include <QMetaObject>
 #include <QOpenGLWidget>
 #include <QPoint>
 #include <memory>
@@ -52,6 +53,9 @@ class RobotView : public QOpenGLWidget {
 
   StudioDocument* document_;
   std::unique_ptr<SceneRenderer> renderer_;
+  // The context's aboutToBeDestroyed → releaseRenderer, cut in the destructor: the context dies
+  // in ~QOpenGLWidget, after this object's own part is gone.
+  QMetaObject::Connection contextDestroyed_;
   QWidget* overlay_;
   QString rendererProblem_;
   Camera camera_;

@@ -9,11 +9,14 @@
 
 namespace tipover {
 
-// The system calls the atomic writer makes, replaceable by a test to inject a failure.
+// The system calls the atomic writer makes, one per step, replaceable by a test to inject a
+// failure at any of them: open (mkstemp), write, fsync, close, rename.
 struct FileSystemCalls {
+  int (*open)(char* pathTemplate);  // mkstemp
   ssize_t (*write)(int fd, const void* data, std::size_t size);
   int (*fsync)(int fd);
   int (*close)(int fd);
+  int (*rename)(const char* from, const char* to);
 };
 [[nodiscard]] const FileSystemCalls& realFileSystemCalls();
 
