@@ -44,6 +44,7 @@ bool autoAvoidOnce(tipover::studio::MainWindow& window) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each run's line as it ends, through a pipe too
   qInstallMessageHandler(countWarnings);
   QApplication app(argc, argv);
   QStandardPaths::setTestModeEnabled(true);
