@@ -38,9 +38,10 @@ extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(con
 
 namespace {
 void mallocHook(const volatile void*, std::size_t) { countAllocation(); }
+void freeHook(const volatile void*) {}  // the sanitizer installs a pair or nothing
 
 // Installed before main, so every allocation of the test is seen.
-const bool hooksInstalled = __sanitizer_install_malloc_and_free_hooks(mallocHook, nullptr) != 0;
+const bool hooksInstalled = __sanitizer_install_malloc_and_free_hooks(mallocHook, freeHook) != 0;
 }  // namespace
 #elif TIPOVER_INTERPOSE_MALLOC
 extern "C" {
