@@ -297,16 +297,8 @@ void resolveMeshes(UrdfRobot& robot, const LoadOptions& options,
   }
 }
 
-}  // namespace
-
-UrdfRobot readUrdf(const LoadOptions& options, std::vector<LoadWarning>& warnings) {
-  const std::string& file = options.urdfPath;
-  if (file.empty()) throw ModelError(ErrorKind::Unreadable, "(no file)", "", "no URDF file given");
-  const std::string text = readText(file);
-  checkUrdfText(text, file);
-
-  // Well-formed XML with a <robot> root.
-  TiXmlDocument document;
+// The text as well-formed XML with a <robot> root.
+void parseXml(const std::string& text, const std::string& file, TiXmlDocument& document) {
   document.Parse(text.c_str());
   if (document.Error()) {
     throw ModelError(ErrorKind::Syntax, file,
@@ -320,40 +312,44 @@ UrdfRobot readUrdf(const LoadOptions& options, std::vector<LoadWarning>& warning
                      robotElement ? "<" + robotElement->ValueStr() + ">" : "",
                      "the root element is not <robot>");
   }
-  checkUrdfTree(*robotElement, file);
+}
 
-  // The robot through urdfdom, its console output captured.
+// The robot through urdfdom, its console output captured: what urdfdom logs as an error is ours.
+urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string& text, const std::string& file,
+                                               std::vector<LoadWarning>& warnings) {
   urdf::ModelInterfaceSharedPtr model;
-  {
-    const std::lock_guard<std::mutex> lock(consoleMutex());
-    CapturedConsole console;
-    try {
-      model = urdf::parseURDF(text);
-    } catch (const std::exception& e) {
-      console.errors.emplace_back(e.what());
-    }
-    if (!model || !console.errors.empty()) {
-      throw ModelError(
-          ErrorKind::Syntax, file, "<robot>",
-          console.errors.empty() ? "urdfdom cannot read the robot" : joined(console.errors));
-    }
-    for (const std::string& warning : console.warnings)
-      warnings.push_back({file, "<robot>", warning});
+  const std::lock_guard<std::mutex> lock(consoleMutex());
+  CapturedConsole console;
+  try {
+    model = urdf::parseURDF(text);
+  } catch (const std::exception& e) {
+    console.errors.emplace_back(e.what());
   }
+  if (!model || !console.errors.empty()) {
+    throw ModelError(
+        ErrorKind::Syntax, file, "<robot>",
+        console.errors.empty() ? "urdfdom cannot read the robot" : joined(console.errors));
+  }
+  for (const std::string& warning : console.warnings)
+    warnings.push_back({file, "<robot>", warning});
+  return model;
+}
 
-  // Links and joints in document order.
+// Links and joints in document order.
+UrdfRobot collectLinksAndJoints(const urdf::ModelInterface& model, const TiXmlElement& robotElement,
+                                const std::string& file, std::vector<LoadWarning>& warnings) {
   UrdfRobot robot;
   robot.file = file;
-  robot.name = model->getName();
-  for (const std::string& name : namesInOrder(*robotElement, "link")) {
-    const auto link = model->getLink(name);
+  robot.name = model.getName();
+  for (const std::string& name : namesInOrder(robotElement, "link")) {
+    const auto link = model.getLink(name);
     if (!link || robot.linkIndex.count(name) != 0) continue;
     robot.linkIndex[name] = static_cast<int>(robot.links.size());
-    robot.links.push_back(toLink(*link, *model, file));
+    robot.links.push_back(toLink(*link, model, file));
     checkInertia(robot.links.back(), file, warnings);
   }
-  for (const std::string& name : namesInOrder(*robotElement, "joint")) {
-    const auto joint = model->getJoint(name);
+  for (const std::string& name : namesInOrder(robotElement, "joint")) {
+    const auto joint = model.getJoint(name);
     if (!joint || robot.jointIndex.count(name) != 0) continue;
     const int index = static_cast<int>(robot.joints.size());
     robot.jointIndex[name] = index;
@@ -361,9 +357,23 @@ UrdfRobot readUrdf(const LoadOptions& options, std::vector<LoadWarning>& warning
     robot.links[robot.joints.back().child].parentJoint = index;
     robot.links[robot.joints.back().parent].childJoints.push_back(index);
   }
-  robot.root = robot.linkIndex.at(model->getRoot()->name);
-  requirePositiveMass(robot);
+  robot.root = robot.linkIndex.at(model.getRoot()->name);
+  return robot;
+}
 
+}  // namespace
+
+UrdfRobot readUrdf(const LoadOptions& options, std::vector<LoadWarning>& warnings) {
+  const std::string& file = options.urdfPath;
+  if (file.empty()) throw ModelError(ErrorKind::Unreadable, "(no file)", "", "no URDF file given");
+  const std::string text = readText(file);
+  checkUrdfText(text, file);
+  TiXmlDocument document;
+  parseXml(text, file, document);
+  checkUrdfTree(*document.RootElement(), file);
+  const urdf::ModelInterfaceSharedPtr model = parseWithUrdfdom(text, file, warnings);
+  UrdfRobot robot = collectLinksAndJoints(*model, *document.RootElement(), file, warnings);
+  requirePositiveMass(robot);
   resolveMeshes(robot, options, warnings);
   return robot;
 }
