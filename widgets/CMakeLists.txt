@@ -11,6 +11,7 @@ find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Charts OpenGL OpenGLWidgets Svg
 
 add_library(tipover_widgets STATIC
   include/tipover/widgets/base_plate.hpp
+  include/tipover/widgets/joint_torque_table.hpp
   include/tipover/widgets/main_window.hpp
   include/tipover/widgets/map_panel.hpp
   include/tipover/widgets/map_runner.hpp
@@ -28,6 +29,7 @@ add_library(tipover_widgets STATIC
   src/main_window.cpp
   src/main_window_exports.cpp
   src/heat_map_view.cpp
+  src/joint_torque_table.cpp
   src/map_panel.cpp
   src/map_panel_ground.cpp
   src/map_runner.cpp

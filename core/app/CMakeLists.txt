@@ -4,6 +4,7 @@
 add_library(tipover_app STATIC
   src/robot.cpp
   src/map_request.cpp
+  src/joint_torques.cpp
   src/margin_words.cpp
   src/verdicts.cpp
 )

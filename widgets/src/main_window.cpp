@@ -27,6 +27,7 @@
 #include "tipover/io/scenario_json.hpp"
 #include "tipover/render/mesh_library.hpp"
 #include "tipover/widgets/base_plate.hpp"
+#include "tipover/widgets/joint_torque_table.hpp"
 #include "tipover/widgets/map_panel.hpp"
 #include "tipover/widgets/margins_panel.hpp"
 #include "tipover/widgets/panels.hpp"
@@ -42,7 +43,7 @@ namespace tipover::studio {
 namespace {
 
 constexpr int kMaxRecentFiles = 8;
-constexpr int kLayoutVersion = 2;  // 2: the scenario timeline
+constexpr int kLayoutVersion = 3;  // 2: the scenario timeline, 3: the joint torques
 
 QString packagePathsKey() { return QStringLiteral("packagePaths"); }
 
@@ -106,6 +107,7 @@ void MainWindow::buildDocks() {
   motionPanel_ = new MotionPanel(document_);
   polygonView_ = new PolygonView(document_);
   tomBars_ = new TomBarsChart(document_);
+  jointTorques_ = new JointTorqueTable(document_);
   sigmaHistory_ = new SigmaHistory(document_);
   criteriaPanel_ = new CriteriaPanel(document_);
   avoidancePanel_ = new AvoidancePanel(document_);
@@ -123,6 +125,8 @@ void MainWindow::buildDocks() {
   QDockWidget* polygon = dock(this, tr("Support polygon (from above)"), "polygon", polygonView_,
                               Qt::RightDockWidgetArea);
   QDockWidget* bars = dock(this, tr("TOM bars"), "tomBars", tomBars_, Qt::RightDockWidgetArea);
+  QDockWidget* torques =
+      dock(this, tr("Joint torques"), "jointTorques", jointTorques_, Qt::RightDockWidgetArea);
   QDockWidget* avoidance =
       dock(this, tr("Avoidance suggestion"), "avoidance", avoidancePanel_, Qt::RightDockWidgetArea);
   QDockWidget* margins = dock(this, tr("Margins"), "margins", new MarginsPanel(document_),
@@ -138,7 +142,8 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(joints, motion);
   joints->raise();
   splitDockWidget(polygon, bars, Qt::Vertical);
-  tabifyDockWidget(bars, avoidance);
+  tabifyDockWidget(bars, torques);
+  tabifyDockWidget(torques, avoidance);
   tabifyDockWidget(avoidance, margins);
   tabifyDockWidget(margins, map);
   bars->raise();

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <functional>
 
+#include "tipover/app/robot.hpp"
 #include "tipover/core/geometry.hpp"
 #include "tipover/widgets/studio_document.hpp"
 
@@ -25,6 +26,7 @@ namespace {
 
 constexpr int kSliderStepsPerUnit = 10;        // slider resolution: 0.1° or 0.1 mm
 constexpr double kSliderStepTolerance = 1e-6;  // in slider steps
+constexpr int kNameWidth = 110;                // pixels a joint's name may take
 
 QDoubleSpinBox* makeBox(double minimum, double maximum, double step, int decimals,
                         const QString& suffix, const QString& tip) {
@@ -37,6 +39,15 @@ QDoubleSpinBox* makeBox(double minimum, double maximum, double step, int decimal
   box->setKeyboardTracking(false);
   box->setMinimumWidth(92);
   return box;
+}
+
+// A joint's name within kNameWidth pixels, elided in the middle; the whole name in its tip.
+QLabel* nameLabel(const QString& name, const QString& tip) {
+  auto* label = new QLabel;
+  label->setText(label->fontMetrics().elidedText(name, Qt::ElideMiddle, kNameWidth));
+  label->setToolTip(tip);
+  label->setMaximumWidth(kNameWidth);
+  return label;
 }
 
 // A finite limit for a widget range: the joint's own, or ±360° / ±2 m when unbounded.
@@ -63,46 +74,70 @@ JointPanel::JointPanel(StudioDocument* document, QWidget* parent)
   rebuild();
 }
 
+QWidget* JointPanel::addSection(QVBoxLayout* layout, const QString& title, const QString& tip,
+                                bool open) {
+  auto* toggle = new QToolButton;
+  toggle->setText(title);
+  toggle->setCheckable(true);
+  toggle->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  toggle->setToolTip(tip);
+  toggle->setStyleSheet(QStringLiteral("QToolButton { border: none; font-weight: bold; }"));
+  layout->addWidget(toggle);
+  auto* body = new QWidget;
+  layout->addWidget(body);
+  const auto show = [toggle, body](bool shown) {
+    body->setVisible(shown);
+    toggle->setArrowType(shown ? Qt::DownArrow : Qt::RightArrow);
+  };
+  connect(toggle, &QToolButton::toggled, body, show);
+  toggle->setChecked(open);
+  show(open);
+  sections_.push_back({toggle, body});
+  return body;
+}
+
 void JointPanel::rebuild() {
   delete rowsHolder_->layout();
   qDeleteAll(rowsHolder_->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly));
   rows_.clear();
+  sections_.clear();
   if (!document_->hasRobot()) return;
 
   auto* layout = new QVBoxLayout(rowsHolder_);
   layout->setContentsMargins(0, 0, 0, 0);
-  auto* positions = new QGridLayout;
-  layout->addLayout(positions);
-  auto* toggle = new QToolButton;
-  toggle->setText(tr("Rates and accelerations"));
-  toggle->setCheckable(true);
-  toggle->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-  toggle->setArrowType(Qt::RightArrow);
-  toggle->setToolTip(
+  const Model& model = document_->model();
+  rows_.resize(static_cast<std::size_t>(model.jointCount()));
+  std::vector<QGridLayout*> positions;
+  for (const JointChain& chain : jointChains(model)) {
+    QWidget* body =
+        addSection(layout, QString::fromStdString(chain.name),
+                   tr("The chain of %n joint(s) starting at this joint: click to show or hide it.",
+                      "", static_cast<int>(chain.joints.size())),
+                   true);
+    auto* grid = new QGridLayout(body);
+    grid->setContentsMargins(12, 0, 0, 0);
+    for (std::size_t k = 0; k < chain.joints.size(); ++k)
+      addPositionRow(chain.joints[k], static_cast<int>(k), grid);
+  }
+  groupCount_ = static_cast<int>(sections_.size());
+  QWidget* ratesBox = addSection(
+      layout, tr("Rates and accelerations"),
       tr("Each joint's velocity q̇ and acceleration q̈: they add the arm's inertial loads to the "
-         "tip-over moments."));
-  layout->addWidget(toggle);
-  auto* ratesBox = new QWidget;
+         "tip-over moments."),
+      false);
   auto* rates = new QGridLayout(ratesBox);
   rates->setContentsMargins(0, 0, 0, 0);
-  ratesBox->setVisible(false);
-  layout->addWidget(ratesBox);
-  connect(toggle, &QToolButton::toggled, ratesBox, [toggle, ratesBox](bool open) {
-    ratesBox->setVisible(open);
-    toggle->setArrowType(open ? Qt::DownArrow : Qt::RightArrow);
-  });
   rates->addWidget(new QLabel(tr("joint")), 0, 0);
   rates->addWidget(new QLabel(tr("q̇")), 0, 1);
   rates->addWidget(new QLabel(tr("q̈")), 0, 2);
-
-  for (int i = 0; i < document_->model().jointCount(); ++i) addJointRow(i, positions, rates);
+  for (int i = 0; i < model.jointCount(); ++i) addRateRow(i, rates);
   showState();
 }
 
-void JointPanel::addJointRow(int i, QGridLayout* positions, QGridLayout* rates) {
+void JointPanel::addPositionRow(int i, int line, QGridLayout* positions) {
   const ArmJoint& joint = document_->model().joints()[i];
   const bool revolute = joint.type == JointType::Revolute;
-  Row row;
+  Row& row = rows_[static_cast<std::size_t>(i)];
   row.displayPerSi = revolute ? degrees(1.0) : 1000.0;
   const QString unit = revolute ? QStringLiteral(" °") : QStringLiteral(" mm");
   const double lower =
@@ -116,28 +151,17 @@ void JointPanel::addJointRow(int i, QGridLayout* positions, QGridLayout* rates) 
                           .arg(upper, 0, 'f', 1)
                           .arg(unit);
 
-  auto* label = new QLabel(name);
-  label->setToolTip(tip);
   row.slider = new QSlider(Qt::Horizontal);
   // A limit a rounding error short of a slider step (−2π/3 rad is −119.99…°) still reaches it.
   row.slider->setRange(
       static_cast<int>(std::ceil(lower * kSliderStepsPerUnit - kSliderStepTolerance)),
       static_cast<int>(std::floor(upper * kSliderStepsPerUnit + kSliderStepTolerance)));
   row.slider->setToolTip(tip);
-  row.slider->setMinimumWidth(140);
+  row.slider->setMinimumWidth(100);
   row.position = makeBox(lower, upper, 1.0, 2, unit, tip);
-  positions->addWidget(label, i, 0);
-  positions->addWidget(row.slider, i, 1);
-  positions->addWidget(row.position, i, 2);
-
-  const QString rateUnit = revolute ? QStringLiteral(" °/s") : QStringLiteral(" mm/s");
-  const QString accelerationUnit = revolute ? QStringLiteral(" °/s²") : QStringLiteral(" mm/s²");
-  row.rate = makeBox(-1e5, 1e5, 5.0, 1, rateUnit, tr("%1: joint velocity q̇.").arg(name));
-  row.acceleration =
-      makeBox(-1e6, 1e6, 10.0, 1, accelerationUnit, tr("%1: joint acceleration q̈.").arg(name));
-  rates->addWidget(new QLabel(name), i + 1, 0);
-  rates->addWidget(row.rate, i + 1, 1);
-  rates->addWidget(row.acceleration, i + 1, 2);
+  positions->addWidget(nameLabel(name, tip), line, 0);
+  positions->addWidget(row.slider, line, 1);
+  positions->addWidget(row.position, line, 2);
 
   const double scale = row.displayPerSi;
   connect(row.slider, &QSlider::valueChanged, this, [this, i, scale](int value) {
@@ -145,11 +169,26 @@ void JointPanel::addJointRow(int i, QGridLayout* positions, QGridLayout* rates) 
   });
   connect(row.position, &QDoubleSpinBox::valueChanged, this,
           [this, i, scale](double value) { document_->setJointPosition(i, value / scale); });
+}
+
+void JointPanel::addRateRow(int i, QGridLayout* rates) {
+  const bool revolute = document_->model().joints()[i].type == JointType::Revolute;
+  Row& row = rows_[static_cast<std::size_t>(i)];
+  const QString name = QString::fromStdString(document_->model().joints()[i].name);
+  const QString rateUnit = revolute ? QStringLiteral(" °/s") : QStringLiteral(" mm/s");
+  const QString accelerationUnit = revolute ? QStringLiteral(" °/s²") : QStringLiteral(" mm/s²");
+  row.rate = makeBox(-1e5, 1e5, 5.0, 1, rateUnit, tr("%1: joint velocity q̇.").arg(name));
+  row.acceleration =
+      makeBox(-1e6, 1e6, 10.0, 1, accelerationUnit, tr("%1: joint acceleration q̈.").arg(name));
+  rates->addWidget(nameLabel(name, name), i + 1, 0);
+  rates->addWidget(row.rate, i + 1, 1);
+  rates->addWidget(row.acceleration, i + 1, 2);
+
+  const double scale = row.displayPerSi;
   connect(row.rate, &QDoubleSpinBox::valueChanged, this,
           [this, i, scale](double value) { document_->setJointRate(i, value / scale); });
   connect(row.acceleration, &QDoubleSpinBox::valueChanged, this,
           [this, i, scale](double value) { document_->setJointAcceleration(i, value / scale); });
-  rows_.push_back(row);
 }
 
 void JointPanel::showState() {

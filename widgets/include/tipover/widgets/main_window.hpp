@@ -22,6 +22,7 @@ namespace tipover::studio {
 class AvoidancePanel;
 class CriteriaPanel;
 class JointPanel;
+class JointTorqueTable;
 class MotionPanel;
 class PolygonView;
 class RobotView;
@@ -72,6 +73,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] JointPanel* jointPanel() const { return jointPanel_; }
   [[nodiscard]] PolygonView* polygonView() const { return polygonView_; }
   [[nodiscard]] TomBarsChart* tomBars() const { return tomBars_; }
+  [[nodiscard]] JointTorqueTable* jointTorques() const { return jointTorques_; }
   [[nodiscard]] SigmaHistory* sigmaHistory() const { return sigmaHistory_; }
   [[nodiscard]] CriteriaPanel* criteriaPanel() const { return criteriaPanel_; }
   [[nodiscard]] AvoidancePanel* avoidancePanel() const { return avoidancePanel_; }
@@ -116,6 +118,7 @@ class MainWindow : public QMainWindow {
   MotionPanel* motionPanel_ = nullptr;
   PolygonView* polygonView_ = nullptr;
   TomBarsChart* tomBars_ = nullptr;
+  JointTorqueTable* jointTorques_ = nullptr;
   SigmaHistory* sigmaHistory_ = nullptr;
   CriteriaPanel* criteriaPanel_ = nullptr;
   AvoidancePanel* avoidancePanel_ = nullptr;

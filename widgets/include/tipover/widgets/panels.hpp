@@ -14,6 +14,7 @@ class QFormLayout;
 class QGridLayout;
 class QGroupBox;
 class QSlider;
+class QToolButton;
 class QVBoxLayout;
 class QWidget;
 
@@ -34,6 +35,11 @@ class JointPanel : public QWidget {
   // Joint i's slider and position box (degrees, or mm for a prismatic joint), for tests.
   [[nodiscard]] QSlider* slider(int joint) const { return rows_[joint].slider; }
   [[nodiscard]] QDoubleSpinBox* positionBox(int joint) const { return rows_[joint].position; }
+  // The joints' groups, one per chain (jointChains), for tests: the header naming the chain and
+  // the widget holding its rows.
+  [[nodiscard]] int groupCount() const { return groupCount_; }
+  [[nodiscard]] QToolButton* groupHeader(int group) const { return sections_[group].toggle; }
+  [[nodiscard]] QWidget* groupBody(int group) const { return sections_[group].body; }
 
  private:
   struct Row {
@@ -43,14 +49,24 @@ class JointPanel : public QWidget {
     QDoubleSpinBox* acceleration = nullptr;
     double displayPerSi = 1.0;  // degrees per radian or mm per metre
   };
+  struct Section {
+    QToolButton* toggle = nullptr;
+    QWidget* body = nullptr;
+  };
   void rebuild();
-  // Joint i's slider and position box in `positions`, its rate and acceleration in `rates`.
-  void addJointRow(int joint, QGridLayout* positions, QGridLayout* rates);
+  // A collapsible section under a header `title` in `layout`: the widget to fill.
+  QWidget* addSection(QVBoxLayout* layout, const QString& title, const QString& tip, bool open);
+  // Joint i's name, slider and position box on line `line` of its chain's grid.
+  void addPositionRow(int joint, int line, QGridLayout* positions);
+  // Joint i's rate and acceleration boxes in `rates`.
+  void addRateRow(int joint, QGridLayout* rates);
   void showState();
 
   StudioDocument* document_;
   QWidget* rowsHolder_ = nullptr;
-  std::vector<Row> rows_;
+  std::vector<Row> rows_;          // by state joint
+  std::vector<Section> sections_;  // the chains' groups, then the rates
+  int groupCount_ = 0;
 };
 
 class MotionPanel : public QWidget {
