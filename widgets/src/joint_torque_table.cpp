@@ -34,6 +34,7 @@ JointTorqueTable::JointTorqueTable(StudioDocument* document, QWidget* parent)
     horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
   verticalHeader()->setVisible(false);
   verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+  verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 6);
   setEditTriggers(QAbstractItemView::NoEditTriggers);
   setSelectionMode(QAbstractItemView::NoSelection);
   setTextElideMode(Qt::ElideMiddle);

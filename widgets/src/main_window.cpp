@@ -142,8 +142,9 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(joints, motion);
   joints->raise();
   splitDockWidget(polygon, bars, Qt::Vertical);
-  tabifyDockWidget(bars, torques);
-  tabifyDockWidget(torques, avoidance);
+  tabifyDockWidget(polygon, torques);
+  polygon->raise();
+  tabifyDockWidget(bars, avoidance);
   tabifyDockWidget(avoidance, margins);
   tabifyDockWidget(margins, map);
   bars->raise();

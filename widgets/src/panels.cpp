@@ -44,7 +44,7 @@ QDoubleSpinBox* makeBox(double minimum, double maximum, double step, int decimal
 // A joint's name within kNameWidth pixels, elided in the middle; the whole name in its tip.
 QLabel* nameLabel(const QString& name, const QString& tip) {
   auto* label = new QLabel;
-  label->setText(label->fontMetrics().elidedText(name, Qt::ElideMiddle, kNameWidth));
+  label->setText(label->fontMetrics().elidedText(name, Qt::ElideMiddle, kNameWidth - 6));
   label->setToolTip(tip);
   label->setMaximumWidth(kNameWidth);
   return label;
