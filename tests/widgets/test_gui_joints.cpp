@@ -4,6 +4,7 @@
 // that state, evaluated here with a workspace of our own.
 #include <QApplication>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSet>
@@ -107,6 +108,15 @@ class JointGroupsTest : public QObject {
     for (int j = 0; j < model.jointCount(); ++j)
       if (j != lift) QCOMPARE(after.q[j], before.q[j]);
     QCOMPARE(window.jointPanel()->positionBox(lift)->value(), 45.0);
+
+    // A drag's cost: each slider step evaluates, shows the panels' values and the torques.
+    QElapsedTimer clock;
+    clock.start();
+    constexpr int kSteps = 200;
+    for (int k = 0; k < kSteps; ++k) window.jointPanel()->slider(lift)->setValue(450 - k % 2);
+    qInfo("one slider step of the dual-arm robot: %.0f µs",
+          static_cast<double>(clock.nsecsElapsed()) / 1e3 / kSteps);
+    window.jointPanel()->slider(lift)->setValue(450);
 
     // The torque view shows what the core computes for that state.
     Workspace ws = makeWorkspace(model);

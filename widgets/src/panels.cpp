@@ -107,7 +107,6 @@ void JointPanel::rebuild() {
   layout->setContentsMargins(0, 0, 0, 0);
   const Model& model = document_->model();
   rows_.resize(static_cast<std::size_t>(model.jointCount()));
-  std::vector<QGridLayout*> positions;
   for (const JointChain& chain : jointChains(model)) {
     QWidget* body =
         addSection(layout, QString::fromStdString(chain.name),
