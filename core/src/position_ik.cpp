@@ -1,6 +1,8 @@
 #include "tipover/core/position_ik.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include "tipover/core/simulate.hpp"
 
@@ -48,6 +50,56 @@ bool solvePositionIk(const Model& model, const Eigen::VectorXd& start, const Vec
       q[i] = std::clamp(q[i], joint.lowerLimit, joint.upperLimit);
     }
   }
+  return false;
+}
+
+namespace {
+
+// The tool moved vertically from where `start` has it to z = height, in steps of at most
+// options.maxStep, each solved from the last.
+bool stepToHeight(const Model& model, const Eigen::VectorXd& start, double height,
+                  const PositionIkOptions& options, PositionIkWorkspace& ws, Eigen::VectorXd& q) {
+  const Vec3 from = toolPositionInR(model, start, ws);
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(std::abs(height - from.z()) / options.maxStep)));
+  Eigen::VectorXd last = start;
+  for (int k = 1; k <= steps; ++k) {
+    const Vec3 target(from.x(), from.y(), from.z() + (height - from.z()) * k / steps);
+    if (!solvePositionIk(model, last, target, options, ws, q)) return false;
+    last = q;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<Eigen::VectorXd> heightSeeds(const Model& model, const Eigen::VectorXd& start) {
+  std::vector<Eigen::VectorXd> seeds;
+  if (model.jointCount() < 2) return seeds;
+  const auto range = [&](int i, double t) {
+    const ArmJoint& joint = model.joints()[static_cast<std::size_t>(i)];
+    const double lower = std::isfinite(joint.lowerLimit) ? joint.lowerLimit : -std::numbers::pi;
+    const double upper = std::isfinite(joint.upperLimit) ? joint.upperLimit : std::numbers::pi;
+    return lower + (upper - lower) * t;
+  };
+  constexpr double fractions[] = {1.0 / 6.0, 0.5, 5.0 / 6.0};
+  for (const double shoulder : fractions) {
+    for (const double elbow : fractions) {
+      Eigen::VectorXd seed = start;
+      seed[1] = range(1, shoulder);
+      if (model.jointCount() > 2) seed[2] = range(2, elbow);
+      seeds.push_back(seed);
+      if (model.jointCount() == 2) break;
+    }
+  }
+  return seeds;
+}
+
+bool reachHeight(const Model& model, const Eigen::VectorXd& start, double height,
+                 const PositionIkOptions& options, PositionIkWorkspace& ws, Eigen::VectorXd& q) {
+  if (stepToHeight(model, start, height, options, ws, q)) return true;
+  for (const Eigen::VectorXd& seed : heightSeeds(model, start))
+    if (stepToHeight(model, seed, height, options, ws, q)) return true;
   return false;
 }
 

@@ -1,3 +1,4 @@
 # The app layer: model names, opening robots (base plates), initial states, verdicts.
 tipover_add_test(test_app SOURCES test_app.cpp LIBS tipover_app)
 tipover_add_test(test_unloaded_ground SOURCES test_unloaded_ground.cpp LIBS tipover_app)
+tipover_add_test(test_workspace_map SOURCES test_workspace_map.cpp LIBS tipover_app)

@@ -1,7 +1,5 @@
 #include "tipover/app/map_request.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 
 #include "tipover/app/margin_words.hpp"
@@ -57,19 +55,14 @@ MapSpec workspaceMapSpec(const Model& model, const Parameters& parameters,
                          double payloadMass, double extent, int count, const std::string& where) {
   State start = base;
   start.payload.mass = payloadMass;
-  // The tool moves to the height in steps of at most 5 cm, each solved from the last (as a
-  // map's line is), so that the arm can fold on its way down.
+  // The tool at the height: from `base`, else from a deterministic seed (reachHeight), to
+  // 1 nm so that the cells, solved to 1 µm around the base state's tool height, lie at it.
   PositionIkWorkspace ik(model);
-  const Vec3 from = toolPositionInR(model, base.q, ik);
-  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(height - from.z()) / 0.05)));
-  Eigen::VectorXd q = base.q;
-  for (int k = 1; k <= steps; ++k) {
-    const Vec3 target(from.x(), from.y(), from.z() + (height - from.z()) * k / steps);
-    if (!solvePositionIk(model, q, target, PositionIkOptions{}, ik, start.q))
-      throw InputError(ErrorKind::Structure, where, "height",
-                       "the tool cannot reach z = " + compactNumber(height) + " m from this state");
-    q = start.q;
-  }
+  PositionIkOptions options;
+  options.tolerance = kHeightTolerance;
+  if (!reachHeight(model, base.q, height, options, ik, start.q))
+    throw InputError(ErrorKind::Structure, where, "height",
+                     "the tool cannot reach z = " + compactNumber(height) + " m");
   const std::vector<MapAxisRequest> axes = {{"tool_x", "", -extent, extent, count},
                                             {"tool_y", "", -extent, extent, count}};
   return mapSpecFor(model, parameters, robotName, axes, start, where);

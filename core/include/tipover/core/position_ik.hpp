@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "tipover/core/evaluate.hpp"
 #include "tipover/core/model.hpp"
@@ -44,5 +45,20 @@ struct PositionIkWorkspace {
 // false (q the last iterate) when the target is out of reach within the limits.
 bool solvePositionIk(const Model& model, const Eigen::VectorXd& start, const Vec3& target,
                      const PositionIkOptions& options, PositionIkWorkspace& ws, Eigen::VectorXd& q);
+
+// Joint positions that put the tool link's origin at height z = `height` (frame R), x and y
+// free: from `start`, then from each seed of heightSeeds in order, the tool is moved straight
+// up or down from where that start has it, in steps of at most options.maxStep, each solved
+// from the last (so the arm can fold on its way). Writes the first success to `q` and returns
+// true; false when no start reaches the height. Deterministic; allocates (not for a hot path).
+bool reachHeight(const Model& model, const Eigen::VectorXd& start, double height,
+                 const PositionIkOptions& options, PositionIkWorkspace& ws, Eigen::VectorXd& q);
+
+// The seeds reachHeight tries after its start: `start` with its second and third joints (a
+// serial arm's shoulder and elbow) each at 1/6, 1/2 and 5/6 of its position range (±π for an
+// unlimited joint), the second joint slowest: elbow-up and elbow-down variants, 9 in all
+// (3 for a two-joint arm, none for fewer).
+[[nodiscard]] std::vector<Eigen::VectorXd> heightSeeds(const Model& model,
+                                                       const Eigen::VectorXd& start);
 
 }  // namespace tipover

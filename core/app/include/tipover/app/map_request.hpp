@@ -27,10 +27,14 @@ struct MapAxisRequest {
                                  const std::vector<MapAxisRequest>& axes, const State& base,
                                  const std::string& where);
 
+// m: how close to the chosen height workspaceMapSpec puts the base state's tool.
+inline constexpr double kHeightTolerance = 1e-9;
+
 // The workspace map: TOM_max over the tool's positions x, y in frame R (count × count cells,
 // ±extent m around O_R) at height z (frame R) with `payloadMass` kg, around `base`, whose
-// joints are first moved by the position IK to put the tool at that height (docs/map-spec.md).
-// Throws InputError naming `where` when the tool cannot reach the height from `base`.
+// joints are first moved by the position IK to put the tool at that height, from `base` or
+// from a deterministic seed (reachHeight, docs/map-spec.md). Throws InputError naming `where`
+// and `height` when no start reaches it.
 [[nodiscard]] MapSpec workspaceMapSpec(const Model& model, const Parameters& parameters,
                                        const std::string& robotName, const State& base,
                                        double height, double payloadMass, double extent, int count,
