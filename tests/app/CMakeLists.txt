@@ -2,3 +2,4 @@
 tipover_add_test(test_app SOURCES test_app.cpp LIBS tipover_app)
 tipover_add_test(test_unloaded_ground SOURCES test_unloaded_ground.cpp LIBS tipover_app)
 tipover_add_test(test_joint_torque_rows SOURCES test_joint_torque_rows.cpp LIBS tipover_app)
+tipover_add_test(test_workspace_map SOURCES test_workspace_map.cpp LIBS tipover_app)
