@@ -16,7 +16,10 @@
 #include <vector>
 
 #include "support/checks.hpp"
+#include "support/random_model.hpp"
+#include "support/reference.hpp"
 #include "support/scratch_folder.hpp"
+#include "tipover/core/evaluate.hpp"
 #include "tipover/loader/loader.hpp"
 
 namespace tipover::loader_test {
@@ -122,4 +125,23 @@ class TemporaryFolder {
  private:
   fs::path path_;
 };
+
+// TOM of `trials` random moving states of `model` against the independent d'Alembert sum of
+// tests/support/reference, with the body motions from finite differences (as test_dynamics).
+inline void expectTomEqualsTheReference(const Model& model, unsigned seed, int trials) {
+  test::Rng rng(seed);
+  Workspace ws = makeWorkspace(model);
+  for (int trial = 0; trial < trials; ++trial) {
+    const State state = test::randomMovingState(model, rng);
+    const Report& report = evaluate(model, defaultParameters(model), state, ws);
+    const std::vector<test::BodyMotion> motions =
+        test::motionsByFiniteDifferences(model, state, 5e-4);
+    const test::Wrench loads =
+        test::appliedLoadsAbout(model, state, motions, test::BodySelection::All, Vec3::Zero());
+    const double tolerance = 1e-8 * test::loadScale(model, state, motions);
+    EXPECT_TRUE(test::allNear(test::tipOverMoments(model.polygon(), loads), report.tom, tolerance))
+        << trial;
+  }
+}
+
 }  // namespace tipover::loader_test

@@ -11,7 +11,6 @@
 namespace tipover::loader_test {
 namespace {
 
-using test::allNear;
 
 struct MobileBase {
   std::string name;
@@ -112,20 +111,7 @@ TEST_P(MobileBases, DriveTypeAndSourcesAreReported) {
 }
 
 TEST_P(MobileBases, TomEqualsTheIndependentReferenceOnRandomMovingStates) {
-  const Model& model = robot_.model;
-  test::Rng rng(7);
-  Workspace ws = makeWorkspace(model);
-  for (int trial = 0; trial < 200; ++trial) {
-    const State state = test::randomMovingState(model, rng);
-    const Report& report = evaluate(model, defaultParameters(model), state, ws);
-    const std::vector<test::BodyMotion> motions =
-        test::motionsByFiniteDifferences(model, state, 5e-4);
-    const test::Wrench loads =
-        test::appliedLoadsAbout(model, state, motions, test::BodySelection::All, Vec3::Zero());
-    const double tolerance = 1e-8 * test::loadScale(model, state, motions);  // as test_dynamics
-    EXPECT_TRUE(allNear(test::tipOverMoments(model.polygon(), loads), report.tom, tolerance))
-        << trial;
-  }
+  expectTomEqualsTheReference(robot_.model, 7, 200);
 }
 
 // The platform is one rigid body: the massless base_footprint root, the chassis on base_link

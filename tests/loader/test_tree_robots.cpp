@@ -104,20 +104,7 @@ TEST(DualArm, JointTorquesAtRestEqualVirtualWork) {
 }
 
 TEST(DualArm, TomEqualsTheIndependentReferenceOnRandomMovingStates) {
-  const Model model = dualArm().model;
-  test::Rng rng(11);
-  Workspace ws = makeWorkspace(model);
-  for (int trial = 0; trial < 1000; ++trial) {
-    const State state = test::randomMovingState(model, rng);
-    const Report& report = evaluate(model, defaultParameters(model), state, ws);
-    const std::vector<test::BodyMotion> motions =
-        test::motionsByFiniteDifferences(model, state, 5e-4);
-    const test::Wrench loads =
-        test::appliedLoadsAbout(model, state, motions, test::BodySelection::All, Vec3::Zero());
-    const double tolerance = 1e-8 * test::loadScale(model, state, motions);  // as test_dynamics
-    EXPECT_TRUE(allNear(test::tipOverMoments(model.polygon(), loads), report.tom, tolerance))
-        << trial;
-  }
+  expectTomEqualsTheReference(dualArm().model, 11, 1000);
 }
 
 }  // namespace
