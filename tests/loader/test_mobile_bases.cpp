@@ -11,7 +11,6 @@
 namespace tipover::loader_test {
 namespace {
 
-
 struct MobileBase {
   std::string name;
   DriveType drive;
