@@ -149,3 +149,23 @@ TEST(SessionJson, ABrokenSessionNamesTheFileAndTheKey) {
       head + R"("model": {"urdf": "x"}, "state": {}, "view": {"target": [0, 0, NaN]}})");
   EXPECT_NE(nan.find("s.json"), std::string::npos) << nan;
 }
+
+TEST(SessionJson, TheMarginsReadBackAndOlderSessionsHaveNone) {
+  Session s = parseSessionJson(kWrittenByQt, "s.json");
+  EXPECT_FALSE(s.margins);  // written before sessions kept them: the profile's stay
+  EXPECT_EQ(sessionJson(s).find("margins"), std::string::npos);
+  s.margins = TipOverMargins{-25.0, -350.5};
+  const Session again = parseSessionJson(sessionJson(s), "s.json");
+  ASSERT_TRUE(again.margins);
+  EXPECT_EQ(again.margins->tom1, -25.0);
+  EXPECT_EQ(again.margins->tom2, -350.5);
+}
+
+TEST(SessionJson, MarginsOutOfOrderOrIncompleteAreRefused) {
+  const std::string head =
+      R"({"format": "tipover-studio-session", "model": {"urdf": "x"}, "state": {}, "margins": )";
+  EXPECT_EQ(problemWith(head + R"({"tom1": -600, "tom2": -10}})").rfind("margins.tom2: ", 0), 0u);
+  EXPECT_EQ(problemWith(head + R"({"tom1": -10}})").rfind("margins.tom2: ", 0), 0u);
+  EXPECT_EQ(problemWith(head + R"({"tom1": -10, "tom2": -600, "x": 1}})").rfind("margins.x", 0),
+            0u);
+}

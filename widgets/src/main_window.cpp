@@ -19,6 +19,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QSvgGenerator>
+#include <QUndoStack>
 
 #include "tipover/app/robot.hpp"
 #include "tipover/app/verdicts.hpp"
@@ -27,6 +28,7 @@
 #include "tipover/io/scenario_json.hpp"
 #include "tipover/render/mesh_library.hpp"
 #include "tipover/widgets/base_plate.hpp"
+#include "tipover/widgets/edit_commands.hpp"
 #include "tipover/widgets/joint_torque_table.hpp"
 #include "tipover/widgets/map_panel.hpp"
 #include "tipover/widgets/margins_panel.hpp"
@@ -177,6 +179,8 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
+  buildEditMenu();
+
   QMenu* scenario = menuBar()->addMenu(tr("&Scenario"));
   scenario->addAction(tr("&Paper case…"), this, [this] {
     QDockWidget* d = findChild<QDockWidget*>("timeline");
@@ -195,12 +199,12 @@ void MainWindow::buildMenus() {
                       [this] { exportWithDialog("scenario"); });
 
   viewMenu_ = menuBar()->addMenu(tr("&View"));
-  viewMenu_->addAction(tr("&Perspective"), this,
-                       [this] { robotView_->showPreset(Camera::Preset::Perspective); });
-  viewMenu_->addAction(tr("&Top"), this, [this] { robotView_->showPreset(Camera::Preset::Top); });
-  viewMenu_->addAction(tr("&Side"), this, [this] { robotView_->showPreset(Camera::Preset::Side); });
-  viewMenu_->addAction(tr("&Front"), this,
-                       [this] { robotView_->showPreset(Camera::Preset::Front); });
+  for (const auto& [name, preset] :
+       {std::pair{tr("&Perspective"), Camera::Preset::Perspective},
+        std::pair{tr("&Top"), Camera::Preset::Top}, std::pair{tr("&Side"), Camera::Preset::Side},
+        std::pair{tr("&Front"), Camera::Preset::Front}}) {
+    viewMenu_->addAction(name, this, [this, preset, name] { showCameraPreset(preset, name); });
+  }
   QAction* wrench = viewMenu_->addAction(tr("Show the arm's &wrench on the platform"));
   wrench->setCheckable(true);
   wrench->setToolTip(
@@ -216,6 +220,36 @@ void MainWindow::buildMenus() {
   viewMenu_->addSeparator();
   viewMenu_->addAction(tr("&Reset layout"), this,
                        [this] { restoreState(defaultLayout_, kLayoutVersion); });
+}
+
+void MainWindow::buildEditMenu() {
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QUndoStack* stack = document_->undoStack();
+  QAction* undo = stack->createUndoAction(this, tr("&Undo"));
+  undo->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_Z)});
+  QAction* redo = stack->createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts(
+      {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  edit->addAction(tr("Reset &arm"), document_, &StudioDocument::resetArm);
+  edit->addAction(tr("Reset &environment"), document_, &StudioDocument::resetEnvironment);
+  connect(document_, &StudioDocument::forkedFromRun, this,
+          [this](const QString& title, double seconds) {
+            statusBar()->showMessage(tr("Editing live from t = %1 s of %2; Undo (Ctrl+Z) shows "
+                                        "the run again.")
+                                         .arg(seconds, 0, 'f', 3)
+                                         .arg(title),
+                                     15000);
+          });
+}
+
+void MainWindow::showCameraPreset(Camera::Preset preset, QString name) {
+  const Camera before = robotView_->camera();
+  robotView_->showPreset(preset);
+  document_->undoStack()->push(new CameraCommand(robotView_, before, robotView_->camera(),
+                                                 tr("%1 view").arg(name.remove('&'))));
 }
 
 void MainWindow::updateStatus() {
@@ -337,6 +371,7 @@ bool MainWindow::openSession(const QString& path, bool quiet) {
     Parameters parameters = document_->editedParameters();
     parameters.scheme = session.avoidance.scheme;
     parameters.period = session.avoidance.period;
+    if (session.margins) parameters.margins = *session.margins;
     document_->setParameters(parameters);
     document_->setState(parseStateJson(document_->model(), session.stateJson.toStdString(),
                                        path.toStdString() + " (state)"));
@@ -352,6 +387,7 @@ bool MainWindow::openSession(const QString& path, bool quiet) {
     fail(tr("Cannot open the session"), QString::fromStdString(error.what()), quiet);
     return false;
   }
+  document_->undoStack()->clear();  // the session is where editing starts
   document_->setModified(false);
   sessionPath_ = path;
   rememberRecent(QFileInfo(path).absoluteFilePath());
@@ -376,6 +412,7 @@ bool MainWindow::saveSession(const QString& path) {
   session.model = document_->loadOptions();
   session.stateJson = stateToJson(document_->editedState());
   session.avoidance = {document_->editedParameters().scheme, document_->editedParameters().period};
+  session.margins = document_->editedParameters().margins;
   session.camera = robotView_->camera();
   if (const Playback* playback = document_->playback();
       playback && !playback->source.isAutoAvoid()) {

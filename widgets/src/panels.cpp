@@ -17,7 +17,9 @@
 #include <functional>
 
 #include "tipover/app/robot.hpp"
+#include "tipover/core/errors.hpp"
 #include "tipover/core/geometry.hpp"
+#include "tipover/core/parameters.hpp"
 #include "tipover/widgets/studio_document.hpp"
 
 namespace tipover::studio {
@@ -27,6 +29,7 @@ namespace {
 constexpr int kSliderStepsPerUnit = 10;        // slider resolution: 0.1° or 0.1 mm
 constexpr double kSliderStepTolerance = 1e-6;  // in slider steps
 constexpr int kNameWidth = 110;                // pixels a joint's name may take
+constexpr double kBrakingDeceleration = 3.0;   // m/s², the motion panel's braking preset
 
 QDoubleSpinBox* makeBox(double minimum, double maximum, double step, int decimals,
                         const QString& suffix, const QString& tip) {
@@ -62,11 +65,12 @@ JointPanel::JointPanel(StudioDocument* document, QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   rowsHolder_ = new QWidget;
   layout->addWidget(rowsHolder_);
-  auto* reset = new QPushButton(tr("Reset to q0"));
+  auto* reset = new QPushButton(tr("Reset arm"));
   reset->setToolTip(
-      tr("Return every joint, rate and setting to the model's initial state (the paper's q0 for "
-         "paper-wmm)."));
-  connect(reset, &QPushButton::clicked, document_, &StudioDocument::resetToInitialState);
+      tr("Return the arm's joints, rates and accelerations to the model's initial state (the "
+         "paper's q0 for paper-wmm); the platform's motion, the ground and the payload stay. "
+         "Undo with Ctrl+Z."));
+  connect(reset, &QPushButton::clicked, document_, &StudioDocument::resetArm);
   layout->addWidget(reset);
   layout->addStretch(1);
   connect(document_, &StudioDocument::robotChanged, this, &JointPanel::rebuild);
@@ -163,6 +167,9 @@ void JointPanel::addPositionRow(int i, int line, QGridLayout* positions) {
   positions->addWidget(row.position, line, 2);
 
   const double scale = row.displayPerSi;
+  // One drag, one undo command.
+  connect(row.slider, &QSlider::sliderPressed, document_, &StudioDocument::beginGesture);
+  connect(row.slider, &QSlider::sliderReleased, document_, &StudioDocument::endGesture);
   connect(row.slider, &QSlider::valueChanged, this, [this, i, scale](int value) {
     document_->setJointPosition(i, value / static_cast<double>(kSliderStepsPerUnit) / scale);
   });
@@ -210,17 +217,25 @@ MotionPanel::MotionPanel(StudioDocument* document, QWidget* parent)
   layout->addWidget(buildMotion());
   layout->addWidget(buildGround());
   layout->addWidget(buildPayload());
+  layout->addWidget(buildMargins());
+  auto* reset = new QPushButton(tr("Reset environment"));
+  reset->setToolTip(
+      tr("Return the platform's motion, the ground, the payload and the tool wrench to the "
+         "model's initial state; the arm stays. Undo with Ctrl+Z."));
+  connect(reset, &QPushButton::clicked, document_, &StudioDocument::resetEnvironment);
+  layout->addWidget(reset);
   layout->addStretch(1);
   connect(document_, &StudioDocument::evaluated, this, &MotionPanel::showState);
   showState();
 }
 
-void MotionPanel::bind(QDoubleSpinBox* box, std::function<void(State&, double)> write) {
-  connect(box, &QDoubleSpinBox::valueChanged, this, [this, write](double value) {
+void MotionPanel::bind(QDoubleSpinBox* box, const QString& what,
+                       std::function<void(State&, double)> write) {
+  connect(box, &QDoubleSpinBox::valueChanged, this, [this, what, write](double value) {
     if (showing_ || !document_->hasRobot()) return;
     State s = document_->state();
     write(s, value);
-    document_->setState(s);
+    document_->setState(s, what);
   });
 }
 
@@ -233,7 +248,8 @@ void MotionPanel::addTriple(QFormLayout* form, std::vector<QDoubleSpinBox*>& box
     auto* label = new QLabel(k == 0 ? triple.title + "  " + triple.names[k] : triple.names[k]);
     label->setToolTip(triple.tips[k]);
     form->addRow(label, box);
-    bind(box, [write = triple.write, k](State& s, double value) { write(s, k, value); });
+    bind(box, triple.title + " " + triple.names[k],
+         [write = triple.write, k](State& s, double value) { write(s, k, value); });
   }
 }
 
@@ -251,7 +267,7 @@ QGroupBox* MotionPanel::buildMotion() {
              0.05,
              [](State& s, int k, double v) { s.platform.velocity[k] = v; }});
   addTriple(form, acceleration_,
-            {tr("rate"),
+            {tr("acceleration"),
              {tr("v̇_x"), tr("v̇_y"), tr("ω̇_z")},
              {" m/s²", " m/s²", " rad/s²"},
              {tr("Rate of change of v_x: braking (negative) pitches the robot forward."),
@@ -259,6 +275,19 @@ QGroupBox* MotionPanel::buildMotion() {
              20.0,
              0.1,
              [](State& s, int k, double v) { s.platform.acceleration[k] = v; }});
+  auto* brake = new QPushButton(tr("Brake at %1 m/s²").arg(kBrakingDeceleration));
+  brake->setToolTip(
+      tr("A braking preset: v̇_x = −%1 m/s² against v_x (from 1 m/s forward when standing); the "
+         "deceleration loads the front axis.")
+          .arg(kBrakingDeceleration));
+  connect(brake, &QPushButton::clicked, this, [this] {
+    if (!document_->hasRobot()) return;
+    State s = document_->state();
+    if (s.platform.velocity.x() == 0.0) s.platform.velocity.x() = 1.0;
+    s.platform.acceleration.x() = std::copysign(kBrakingDeceleration, -s.platform.velocity.x());
+    document_->setState(s, tr("brake"));
+  });
+  form->addRow(brake);
   return motion;
 }
 
@@ -272,8 +301,8 @@ QGroupBox* MotionPanel::buildGround() {
               tr("φ_m: the vehicle's yaw on the slope; 0 with a positive slope faces uphill."));
   form->addRow(tr("slope θ_m"), slope_);
   form->addRow(tr("heading φ_m"), heading_);
-  bind(slope_, [](State& s, double v) { s.slope = radians(v); });
-  bind(heading_, [](State& s, double v) { s.heading = radians(v); });
+  bind(slope_, tr("slope"), [](State& s, double v) { s.slope = radians(v); });
+  bind(heading_, tr("heading"), [](State& s, double v) { s.heading = radians(v); });
   return ground;
 }
 
@@ -283,7 +312,7 @@ QGroupBox* MotionPanel::buildPayload() {
   payloadMass_ = makeBox(0, 1000, 0.5, 2, " kg",
                          tr("Mass of the payload, a point mass carried by the tool link."));
   form->addRow(tr("payload mass"), payloadMass_);
-  bind(payloadMass_, [](State& s, double v) { s.payload.mass = v; });
+  bind(payloadMass_, tr("payload mass"), [](State& s, double v) { s.payload.mass = v; });
   addTriple(form, payloadCom_,
             {tr("COM"),
              {"x", "y", "z"},
@@ -318,10 +347,56 @@ QGroupBox* MotionPanel::buildPayload() {
   return payload;
 }
 
+QGroupBox* MotionPanel::buildMargins() {
+  auto* margins = new QGroupBox(tr("Algorithm 1's margins"));
+  margins->setToolTip(marginsExplanation());
+  auto* form = new QFormLayout(margins);
+  tom1_ = makeBox(-1e5, 1e5, 10, 1, " N·m",
+                  tr("TOM_1: past it (TOM_max > TOM_1) Algorithm 1 stops the robot: red."));
+  tom2_ = makeBox(-1e5, 1e5, 50, 1, " N·m",
+                  tr("TOM_2: from it (TOM_max ≥ TOM_2) up to TOM_1 the avoidance acts: amber. "
+                     "Below it the task goes on untouched: green."));
+  marginsProblem_ = new QLabel;
+  marginsProblem_->setWordWrap(true);
+  marginsProblem_->setStyleSheet(QStringLiteral("color: #b01010"));
+  marginsProblem_->hide();
+  form->addRow(tr("stop TOM_1"), tom1_);
+  form->addRow(tr("avoid TOM_2"), tom2_);
+  form->addRow(marginsProblem_);
+  for (QDoubleSpinBox* box : {tom1_, tom2_})
+    connect(box, &QDoubleSpinBox::valueChanged, this, &MotionPanel::writeMargins);
+  return margins;
+}
+
+void MotionPanel::writeMargins() {
+  if (showing_ || !document_->hasRobot()) return;
+  Parameters parameters = document_->editedParameters();
+  parameters.margins = {tom1_->value(), tom2_->value()};
+  try {
+    document_->setParameters(parameters, tr("margins"));
+    marginsProblem_->hide();
+  } catch (const DescriptionError&) {
+    marginsProblem_->setText(tr("TOM_2 must be below TOM_1: not applied."));
+    marginsProblem_->show();
+  }
+}
+
+QString marginsExplanation() {
+  return QObject::tr(
+      "Algorithm 1 (Ding et al. 2019) reads the largest tip-over moment TOM_max against two "
+      "margins: below TOM_2 the robot is safe and the task goes on (green); from TOM_2 to TOM_1 "
+      "the avoidance adjusts the arm and the platform (amber); past TOM_1 it stops the robot "
+      "(red); past 0 a wheel lifts. The paper robot's margins are Table 1's: TOM_1 = −10 N·m, "
+      "TOM_2 = −600 N·m.");
+}
+
 void MotionPanel::showState() {
   if (!document_->hasRobot()) return;
   const State& s = document_->state();
   showing_ = true;
+  const TipOverMargins& margins = document_->editedParameters().margins;
+  tom1_->setValue(margins.tom1);
+  tom2_->setValue(margins.tom2);
   for (int k = 0; k < 3; ++k) {
     velocity_[k]->setValue(s.platform.velocity[k]);
     acceleration_[k]->setValue(s.platform.acceleration[k]);

@@ -5,6 +5,7 @@
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
+#include <QCursor>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -14,14 +15,17 @@
 #include <QPainter>
 #include <QPainterPath>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QStackedBarSeries>
 #include <QTableView>
+#include <QToolTip>
 #include <QVBarModelMapper>
 #include <QVBoxLayout>
 #include <QValueAxis>
 #include <algorithm>
 #include <cmath>
 
+#include "tipover/widgets/panels.hpp"
 #include "tipover/widgets/report_models.hpp"
 #include "tipover/widgets/studio_document.hpp"
 
@@ -32,6 +36,21 @@ namespace {
 QColor toQColor(const Color& c) { return QColor::fromRgbF(c[0], c[1], c[2], c[3]); }
 
 QString number(double value, int decimals) { return QString::number(value, 'f', decimals); }
+
+// What each bar colour means, in words, with the margins' values.
+QString legendInWords(const TipOverMargins& margins) {
+  const auto swatch = [](AxisState state) {
+    return QStringLiteral("<span style=\"color:%1\">■</span>")
+        .arg(toQColor(axisColor(state)).name());
+  };
+  return QObject::tr(
+             "%1 green: margin beyond TOM_2 (below %4 N·m) — no action &nbsp; %2 amber: "
+             "between TOM_2 and TOM_1 — avoidance acts &nbsp; %3 red: past TOM_1 (%5 N·m) — "
+             "stop")
+      .arg(swatch(AxisState::Safe), swatch(AxisState::TriggerBand), swatch(AxisState::PastTom1))
+      .arg(margins.tom2)
+      .arg(margins.tom1);
+}
 
 QTableView* makeTable(QAbstractItemModel* model) {
   auto* table = new QTableView;
@@ -175,10 +194,14 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
       lineX_(new QValueAxis),
       valueAxis_(new QValueAxis),
       axes_(new AxesModel(document, this)),
-      table_(makeTable(axes_)) {
+      table_(makeTable(axes_)),
+      legend_(new QLabel) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(view_, 1);
+  legend_->setWordWrap(true);
+  legend_->setToolTip(marginsExplanation());
+  layout->addWidget(legend_);
   layout->addWidget(table_);
   for (int column = AxesModel::TomSafe; column <= AxesModel::TomPastTom1; ++column)
     table_->hideColumn(column);
@@ -194,9 +217,9 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
   connect(axes_, &QAbstractItemModel::modelReset, this, fitRows);
   fitRows();
   view_->setRenderHint(QPainter::Antialiasing);
-  view_->setToolTip(
-      tr("Tip-over moment about each axis of the support polygon, N·m. Negative is the margin; "
-         "Algorithm 1 avoids between TOM_2 and TOM_1 (amber) and stops past TOM_1 (red)."));
+  view_->setToolTip(tr("Tip-over moment about each axis of the support polygon, N·m; negative "
+                       "is the margin. The dashed lines are TOM_1 and TOM_2. ") +
+                    marginsExplanation());
   QChart* chart = view_->chart();
   chart->setTitle(tr("Tip-over moment per axis (N·m)"));
   chart->setMargins(QMargins(4, 4, 4, 4));
@@ -229,6 +252,17 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
   for (QLineSeries* line : {tom1Line_, tom2Line_}) {
     line->attachAxis(lineX_);
     line->attachAxis(valueAxis_);
+    connect(line, &QLineSeries::hovered, this, [this, line](const QPointF&, bool over) {
+      if (!over) return;
+      const bool stop = line == tom1Line_;
+      QToolTip::showText(QCursor::pos(),
+                         stop ? tr("TOM_1 = %1 N·m: past it Algorithm 1 stops the robot (red).")
+                                    .arg(document_->parameters().margins.tom1)
+                              : tr("TOM_2 = %1 N·m: from it up to TOM_1 the avoidance acts "
+                                   "(amber); below it the task goes on (green).")
+                                    .arg(document_->parameters().margins.tom2),
+                         view_);
+    });
   }
   chart->legend()->setAlignment(Qt::AlignBottom);
   view_->setMinimumSize(300, 220);
@@ -273,6 +307,9 @@ void TomBarsChart::refreshNow() {
     categories_->append(names);
   }
   lineX_->setRange(-0.5, n - 0.5);
+  tom1Line_->setName(tr("TOM_1 = %1 N·m (stop)").arg(margins.tom1));
+  tom2Line_->setName(tr("TOM_2 = %1 N·m (avoid)").arg(margins.tom2));
+  legend_->setText(legendInWords(margins));
   tom1Line_->replace({QPointF(-0.5, margins.tom1), QPointF(n - 0.5, margins.tom1)});
   tom2Line_->replace({QPointF(-0.5, margins.tom2), QPointF(n - 0.5, margins.tom2)});
   const double pad = 0.08 * (high - low) + 1.0;
@@ -325,13 +362,11 @@ AvoidancePanel::AvoidancePanel(StudioDocument* document, QWidget* parent)
   scheme_->addItem(tr("1: hold the arm"), static_cast<int>(AvoidanceScheme::None));
   scheme_->addItem(tr("2: adjust the arm"), static_cast<int>(AvoidanceScheme::ArmAdjustment));
   scheme_->addItem(tr("3: arm, then platform"), static_cast<int>(AvoidanceScheme::ArmAndPlatform));
-  scheme_->setCurrentIndex(2);
   scheme_->setToolTip(
       tr("The paper's schemes (Section V.A): which of the arm and the platform the avoidance may "
-         "move."));
+         "move. One setting with the scenario panel's; while a run plays, the run's own."));
   period_->setRange(0.1, 100.0);
   period_->setDecimals(1);
-  period_->setValue(1.0);
   period_->setSuffix(" ms");
   period_->setToolTip(tr("Δt: one control period; the suggestion is a change over this time."));
   form->addRow(tr("scheme"), scheme_);
@@ -376,27 +411,50 @@ AvoidancePanel::AvoidancePanel(StudioDocument* document, QWidget* parent)
   connect(scheme_, &QComboBox::currentIndexChanged, this, &AvoidancePanel::writeOptions);
   connect(period_, &QDoubleSpinBox::valueChanged, this, &AvoidancePanel::writeOptions);
   connect(document_, &StudioDocument::evaluated, this, &AvoidancePanel::refresh);
-  writeOptions();
+  refresh();
 }
 
 void AvoidancePanel::writeOptions() {
   Parameters parameters = document_->editedParameters();
-  parameters.scheme = static_cast<AvoidanceScheme>(scheme_->currentData().toInt());
-  parameters.period = period_->value() / 1000.0;
-  document_->setParameters(parameters);
+  const auto scheme = static_cast<AvoidanceScheme>(scheme_->currentData().toInt());
+  const double period = period_->value() / 1000.0;
+  if (scheme == parameters.scheme && period == parameters.period) return;
+  parameters.scheme = scheme;
+  parameters.period = period;
+  document_->setParameters(parameters, tr("avoidance scheme and period"));
 }
 
 void AvoidancePanel::refresh() {
+  // The document's parameters are the one source of the scheme: the run's while one plays.
+  const Parameters& parameters = document_->parameters();
+  const Playback* playback = document_->playback();
+  {
+    const QSignalBlocker a(scheme_), b(period_);
+    scheme_->setCurrentIndex(scheme_->findData(static_cast<int>(parameters.scheme)));
+    period_->setValue(parameters.period * 1000.0);
+  }
+  scheme_->setEnabled(playback == nullptr);
+  period_->setEnabled(playback == nullptr);
   if (!document_->hasRobot()) return;
   const Suggestion& s = document_->suggestion();
-  status_->setText(QString::fromUtf8(toString(s.status)));
+  // While a run plays: what the simulator's Algorithm 1 did at the instant, under its scheme.
+  const TipOverStatus status =
+      playback ? playback->simulation.history.status[static_cast<std::size_t>(playback->sample)]
+               : s.status;
+  const AvoidanceAction action =
+      playback ? playback->simulation.history.action[static_cast<std::size_t>(playback->sample)]
+               : s.action;
+  status_->setText(playback ? tr("%1 (in the run, %2)")
+                                  .arg(QString::fromUtf8(toString(status)),
+                                       QString::fromUtf8(toString(parameters.scheme)))
+                            : QString::fromUtf8(toString(status)));
   QPalette palette = status_->palette();
-  palette.setColor(QPalette::WindowText, toneColor(statusTone(s.status)));
+  palette.setColor(QPalette::WindowText, toneColor(statusTone(status)));
   status_->setPalette(palette);
   QFont bold = status_->font();
   bold.setBold(true);
   status_->setFont(bold);
-  action_->setText(QString::fromUtf8(toString(s.action)));
+  action_->setText(QString::fromUtf8(toString(action)));
   reason_->setText(QString::fromUtf8(toString(s.reason)));
 }
 

@@ -14,6 +14,7 @@ QByteArray sessionToJson(const Session& session) {
   file.basePlate = session.model.basePlate;
   file.stateJson = session.stateJson.toStdString();
   file.avoidance = {session.avoidance.scheme, session.avoidance.period};
+  file.margins = session.margins;
   if (session.camera) {
     const Camera& c = *session.camera;
     file.view = SessionView{c.target.cast<double>(), c.yaw, c.pitch, c.distance};
@@ -36,6 +37,7 @@ Session sessionFromJson(const QByteArray& text, const QString& fileName) {
   session.stateJson = QByteArray::fromStdString(file.stateJson);
   session.avoidance.scheme = file.avoidance.scheme;
   session.avoidance.period = file.avoidance.period;
+  session.margins = file.margins;
   if (file.view) {
     Camera camera;
     camera.target = file.view->target.cast<float>();

@@ -8,6 +8,7 @@
 #include "tipover/core/paper_cases.hpp"
 #include "tipover/core/simulate.hpp"
 #include "tipover/io/json_io.hpp"
+#include "tipover/widgets/edit_commands.hpp"
 
 namespace tipover::studio {
 
@@ -39,7 +40,7 @@ std::string StudioDocument::scenarioWhere(const ScenarioSource& source) const {
 }
 
 StudioDocument::StudioDocument(QObject* parent)
-    : QObject(parent), runner_(new SimulationRunner(this)) {
+    : QObject(parent), runner_(new SimulationRunner(this)), undoStack_(new QUndoStack(this)) {
   connect(runner_, &SimulationRunner::progressed, this, &StudioDocument::simulationProgressed);
   connect(runner_, &SimulationRunner::finished, this, &StudioDocument::showSimulation);
   connect(runner_, &SimulationRunner::failed, this, [this](const QString& problem) {
@@ -82,6 +83,7 @@ std::optional<QString> StudioDocument::open(const LoadOptions& options) {
     return QString::fromStdString(options.urdfPath) + ": " + QString::fromStdString(error.what());
   }
   reevaluate();
+  undoStack_->clear();  // the edits were of another robot
   setModified(false);
   if (wasPlaying) emit scenarioChanged();
   emit robotChanged();
@@ -106,16 +108,41 @@ void StudioDocument::setModified(bool modified) {
   emit modifiedChanged(modified_);
 }
 
-void StudioDocument::changeState(const State& state) {
+void StudioDocument::beginGesture() { gesture_ = ++gestures_; }
+
+void StudioDocument::endGesture() { gesture_ = 0; }
+
+void StudioDocument::editState(const State& state, const QString& what) {
   if (!robot_) return;
+  if (!playback_ && sameState(state, state_)) return;
+  std::unique_ptr<ForkedRun> forked;
+  if (playback_) forked.reset(new ForkedRun{playback_, playback_->sample, editedState_});
+  const QString text = what.isEmpty() ? tr("edit the state") : what;
+  const bool forking = forked != nullptr;
+  const double time = forking ? playback_->time() : 0.0;
+  const QString title = forking ? playback_->source.title() : QString();
+  undoStack_->push(
+      new StateCommand(this, state_, state, text, forking ? 0 : gesture_, std::move(forked)));
+  if (forking) emit forkedFromRun(title, time);
+}
+
+void StudioDocument::applyState(const State& state) {
   // An edit while a scenario plays goes on live from the instant shown.
-  if (playback_)
-    endPlayback();
-  else if (sameState(state, state_))
-    return;
+  if (playback_) endPlayback();
   state_ = state;
   reevaluate();
   setModified(true);
+  emit evaluated();
+}
+
+void StudioDocument::restoreRun(const std::shared_ptr<Playback>& run, int sample,
+                                const State& editedBefore) {
+  playback_ = run;
+  playback_->sample = sample;
+  editedState_ = editedBefore;
+  state_ = recordedState(run->scenario, run->simulation.history, sample);
+  reevaluate();
+  emit scenarioChanged();
   emit evaluated();
 }
 
@@ -123,69 +150,92 @@ void StudioDocument::setJointPosition(int joint, double value) {
   State s = state_;
   const ArmJoint& limits = model().joints()[joint];
   s.q[joint] = std::clamp(value, limits.lowerLimit, limits.upperLimit);
-  changeState(s);
+  editState(s, tr("move %1").arg(QString::fromStdString(limits.name)));
 }
 
 void StudioDocument::setJointRate(int joint, double value) {
   State s = state_;
   s.qd[joint] = value;
-  changeState(s);
+  editState(s, tr("%1's rate").arg(QString::fromStdString(model().joints()[joint].name)));
 }
 
 void StudioDocument::setJointAcceleration(int joint, double value) {
   State s = state_;
   s.qdd[joint] = value;
-  changeState(s);
+  editState(s, tr("%1's acceleration").arg(QString::fromStdString(model().joints()[joint].name)));
 }
 
 void StudioDocument::setPlatformVelocity(const Vec3& velocity) {
   State s = state_;
   s.platform.velocity = velocity;
-  changeState(s);
+  editState(s, tr("platform velocity"));
 }
 
 void StudioDocument::setPlatformAcceleration(const Vec3& acceleration) {
   State s = state_;
   s.platform.acceleration = acceleration;
-  changeState(s);
+  editState(s, tr("platform acceleration"));
 }
 
 void StudioDocument::setSlope(double radians) {
   State s = state_;
   s.slope = radians;
-  changeState(s);
+  editState(s, tr("slope"));
 }
 
 void StudioDocument::setHeading(double radians) {
   State s = state_;
   s.heading = radians;
-  changeState(s);
+  editState(s, tr("heading"));
 }
 
 void StudioDocument::setPayload(const Payload& payload) {
   State s = state_;
   s.payload = payload;
   s.payload.mass = std::max(0.0, payload.mass);
-  changeState(s);
+  editState(s, tr("payload"));
 }
 
 void StudioDocument::setToolWrench(const Vec6& wrench) {
   State s = state_;
   s.toolWrench = wrench;
-  changeState(s);
+  editState(s, tr("tool wrench"));
 }
 
-void StudioDocument::setState(const State& state) {
+void StudioDocument::setState(const State& state, const QString& what) {
   validateState(model(), state);
-  changeState(state);
+  editState(state, what);
 }
 
-void StudioDocument::resetToInitialState() { changeState(initialState_); }
+void StudioDocument::resetArm() {
+  State s = state_;
+  s.q = initialState_.q;
+  s.qd = initialState_.qd;
+  s.qdd = initialState_.qdd;
+  editState(s, tr("reset arm"));
+}
 
-void StudioDocument::setParameters(const Parameters& parameters) {
-  if (robot_) validateParameters(model(), parameters);
+void StudioDocument::resetEnvironment() {
+  State s = initialState_;
+  s.q = state_.q;
+  s.qd = state_.qd;
+  s.qdd = state_.qdd;
+  editState(s, tr("reset environment"));
+}
+
+void StudioDocument::setParameters(const Parameters& parameters, const QString& what) {
+  if (!robot_) {
+    parameters_ = parameters;
+    return;
+  }
+  validateParameters(model(), parameters);
+  undoStack_->push(new ParametersCommand(this, parameters_, parameters,
+                                         what.isEmpty() ? tr("edit the parameters") : what));
+}
+
+void StudioDocument::applyParameters(const Parameters& parameters) {
   parameters_ = parameters;
-  if (!robot_) return;
+  setModified(true);
   reevaluate();
   emit evaluated();
 }
@@ -207,7 +257,7 @@ void StudioDocument::applySuggestion() {
   next_.qd = state_.qd;
   next_.qdd = state_.qdd;
   next_.platform.acceleration = state_.platform.acceleration;
-  changeState(next_);
+  editState(next_, tr("apply one avoidance step"));
 }
 
 std::optional<QString> StudioDocument::openRobotNamedBy(const ScenarioRobot& named,

@@ -100,8 +100,16 @@ TimelinePanel::TimelinePanel(StudioDocument* document, QWidget* parent)
   connect(live_, &QPushButton::clicked, document_, &StudioDocument::leaveScenario);
   connect(document_, &StudioDocument::scenarioChanged, this, &TimelinePanel::onScenarioChanged);
   connect(document_, &StudioDocument::evaluated, this, &TimelinePanel::showInstant);
+  connect(document_, &StudioDocument::evaluated, this, &TimelinePanel::showScheme);
+  connect(scheme_, &QComboBox::currentIndexChanged, this, [this] {
+    Parameters parameters = document_->editedParameters();
+    parameters.scheme = static_cast<AvoidanceScheme>(scheme_->currentData().toInt());
+    if (document_->hasRobot() && parameters.scheme != document_->editedParameters().scheme)
+      document_->setParameters(parameters, tr("avoidance scheme"));
+  });
 
   selectPaperCase({3, AvoidanceScheme::ArmAdjustment, kPaperCase1DefaultLambda, {}});
+  showScheme();
   onScenarioChanged();
 }
 
@@ -115,7 +123,9 @@ void TimelinePanel::fillCaseChoices() {
   scheme_->addItem(tr("scheme 1: no avoidance"), 1);
   scheme_->addItem(tr("scheme 2: arm adjustment (Eq. 36)"), 2);
   scheme_->addItem(tr("scheme 3: arm, then platform (Algorithm 1)"), 3);
-  scheme_->setToolTip(tr("The avoidance layered on the task."));
+  scheme_->setToolTip(
+      tr("The avoidance layered on the task: one setting with the avoidance panel's; while a run "
+         "plays, the run's own."));
   lambda_->setRange(0.0, 1.0);
   lambda_->setSingleStep(0.05);
   lambda_->setDecimals(2);
@@ -134,7 +144,6 @@ ScenarioSource TimelinePanel::selectedPaperCase() const {
 void TimelinePanel::selectPaperCase(const ScenarioSource& source) {
   if (!source.isPaperCase()) return;
   case_->setCurrentIndex(case_->findData(source.paperCase));
-  scheme_->setCurrentIndex(scheme_->findData(static_cast<int>(source.scheme)));
   lambda_->setValue(source.lambda);
   lambda_->setEnabled(source.paperCase == 1);
 }
@@ -208,6 +217,12 @@ void TimelinePanel::onScenarioChanged() {
     title_->setText(tr("Live editing. Run a paper case or open a scenario file to play it."));
   }
   showInstant();
+}
+
+void TimelinePanel::showScheme() {
+  const QSignalBlocker blocker(scheme_);
+  scheme_->setCurrentIndex(scheme_->findData(static_cast<int>(document_->parameters().scheme)));
+  scheme_->setEnabled(document_->playback() == nullptr);
 }
 
 void TimelinePanel::showInstant() {

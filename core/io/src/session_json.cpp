@@ -28,8 +28,9 @@ class SessionReader : strict_json::Reader {
 
   Session read(const Json& root) const {
     requireObject(root, "");
-    rejectUnknownKeys(root, "",
-                      {"format", "version", "model", "state", "avoidance", "view", "scenario"});
+    rejectUnknownKeys(
+        root, "",
+        {"format", "version", "model", "state", "avoidance", "margins", "view", "scenario"});
     const Json* format = find(root, "format");
     if (format == nullptr || !format->is_string() || format->get<std::string>() != kFormat)
       fail(ErrorKind::WrongType, "format", std::string("expected \"") + kFormat + "\"");
@@ -43,6 +44,7 @@ class SessionReader : strict_json::Reader {
     session.stateJson = state.dump();
     if (const Json* avoidance = find(root, "avoidance"))
       readAvoidance(*avoidance, session.avoidance);
+    if (const Json* margins = find(root, "margins")) session.margins = readMargins(*margins);
     if (const Json* view = find(root, "view")) session.view = readView(*view);
     if (const Json* scenario = find(root, "scenario")) session.scenario = readScenario(*scenario);
     return session;
@@ -105,6 +107,22 @@ class SessionReader : strict_json::Reader {
       if (!(options.period > 0.0))
         fail(ErrorKind::WrongType, "avoidance.period_s", "expected a positive number of seconds");
     }
+  }
+
+  // Both keys required: a session saves the margins it was edited with.
+  TipOverMargins readMargins(const Json& margins) const {
+    requireObject(margins, "margins");
+    rejectUnknownKeys(margins, "margins.", {"tom1", "tom2"});
+    TipOverMargins result;
+    for (const auto& [key, value] : {std::pair{"tom1", &result.tom1}, {"tom2", &result.tom2}}) {
+      const std::string name = std::string("margins.") + key;
+      const Json* given = find(margins, key);
+      if (given == nullptr) fail(ErrorKind::MissingKey, name, "is missing");
+      *value = number(*given, name);
+    }
+    if (!(result.tom2 < result.tom1))
+      fail(ErrorKind::OutOfRange, "margins.tom2", "expected below margins.tom1");
+    return result;
   }
 
   SessionView readView(const Json& view) const {
@@ -170,6 +188,8 @@ std::string sessionJson(const Session& session) {
   root["state"] = nlohmann::ordered_json::parse(session.stateJson);
   root["avoidance"] = {{"scheme", static_cast<int>(session.avoidance.scheme)},
                        {"period_s", session.avoidance.period}};
+  if (session.margins)
+    root["margins"] = {{"tom1", session.margins->tom1}, {"tom2", session.margins->tom2}};
   if (session.view) {
     const SessionView& v = *session.view;
     root["view"] = {{"target", array(v.target)}};

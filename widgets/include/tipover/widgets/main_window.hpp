@@ -13,6 +13,7 @@
 #include "tipover/app/robot.hpp"
 #include "tipover/io/file_io.hpp"
 #include "tipover/loader/loader.hpp"
+#include "tipover/scene/camera.hpp"
 
 class QLabel;
 class QMenu;
@@ -71,6 +72,7 @@ class MainWindow : public QMainWindow {
 
   [[nodiscard]] StudioDocument* document() const { return document_; }
   [[nodiscard]] JointPanel* jointPanel() const { return jointPanel_; }
+  [[nodiscard]] MotionPanel* motionPanel() const { return motionPanel_; }
   [[nodiscard]] PolygonView* polygonView() const { return polygonView_; }
   [[nodiscard]] TomBarsChart* tomBars() const { return tomBars_; }
   [[nodiscard]] JointTorqueTable* jointTorques() const { return jointTorques_; }
@@ -89,6 +91,9 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildMenus();
+  void buildEditMenu();  // undo, redo, the resets
+  // A camera preset, undoable.
+  void showCameraPreset(Camera::Preset preset, QString name);
   void buildDocks();
   void updateStatus();
   void onSimulationFinished();

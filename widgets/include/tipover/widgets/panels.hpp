@@ -13,6 +13,7 @@ class QDoubleSpinBox;
 class QFormLayout;
 class QGridLayout;
 class QGroupBox;
+class QLabel;
 class QSlider;
 class QToolButton;
 class QVBoxLayout;
@@ -69,11 +70,19 @@ class JointPanel : public QWidget {
   int groupCount_ = 0;
 };
 
+// What TOM_1 and TOM_2 mean in Algorithm 1, for tooltips.
+[[nodiscard]] QString marginsExplanation();
+
 class MotionPanel : public QWidget {
   Q_OBJECT
 
  public:
   explicit MotionPanel(StudioDocument* document, QWidget* parent = nullptr);
+  // TOM_1 and TOM_2 (N·m), for tests.
+  [[nodiscard]] QDoubleSpinBox* tom1Box() const { return tom1_; }
+  [[nodiscard]] QDoubleSpinBox* tom2Box() const { return tom2_; }
+  [[nodiscard]] QDoubleSpinBox* payloadMassBox() const { return payloadMass_; }
+  [[nodiscard]] QDoubleSpinBox* slopeBox() const { return slope_; }
 
  private:
   // Three boxes, one per component, under `title`; `write` sets component k of the state.
@@ -86,11 +95,13 @@ class MotionPanel : public QWidget {
   };
   // A box writes only its own component, so values the others show rounded are never
   // written back.
-  void bind(QDoubleSpinBox* box, std::function<void(State&, double)> write);
+  void bind(QDoubleSpinBox* box, const QString& what, std::function<void(State&, double)> write);
   void addTriple(QFormLayout* form, std::vector<QDoubleSpinBox*>& boxes, const Triple& triple);
   QGroupBox* buildMotion();
   QGroupBox* buildGround();
   QGroupBox* buildPayload();
+  QGroupBox* buildMargins();  // TOM_1 and TOM_2, the edited parameters'
+  void writeMargins();
   void showState();
 
   StudioDocument* document_;
@@ -98,6 +109,9 @@ class MotionPanel : public QWidget {
   QDoubleSpinBox* slope_ = nullptr;
   QDoubleSpinBox* heading_ = nullptr;
   QDoubleSpinBox* payloadMass_ = nullptr;
+  QDoubleSpinBox* tom1_ = nullptr;
+  QDoubleSpinBox* tom2_ = nullptr;
+  QLabel* marginsProblem_ = nullptr;
   bool showing_ = false;
 };
 

@@ -70,6 +70,8 @@ class TomBarsChart : public QWidget {
   [[nodiscard]] QChart* chart() const;
   [[nodiscard]] QChartView* chartView() const { return view_; }
   [[nodiscard]] QTableView* table() const { return table_; }
+  // The colours in words: green, amber, red and what Algorithm 1 does in each.
+  [[nodiscard]] QLabel* marginLegend() const { return legend_; }
 
  private:
   void styleBarSets();  // the mapper's sets, coloured by AxisState
@@ -84,6 +86,7 @@ class TomBarsChart : public QWidget {
   QValueAxis* valueAxis_;
   AxesModel* axes_;
   QTableView* table_;
+  QLabel* legend_;
   QTimer redraw_;
 };
 
@@ -110,6 +113,8 @@ class AvoidancePanel : public QWidget {
   explicit AvoidancePanel(StudioDocument* document, QWidget* parent = nullptr);
   [[nodiscard]] QTableView* table() const { return table_; }  // on a SuggestionModel
   [[nodiscard]] QLabel* actionLabel() const { return action_; }
+  [[nodiscard]] QLabel* statusLabel() const { return status_; }
+  [[nodiscard]] QComboBox* schemeBox() const { return scheme_; }
   [[nodiscard]] QPushButton* autoAvoidButton() const { return autoAvoid_; }
   [[nodiscard]] QDoubleSpinBox* autoAvoidDuration() const { return duration_; }
 

@@ -23,6 +23,8 @@ struct Session {
     AvoidanceScheme scheme = AvoidanceScheme::ArmAndPlatform;
     double period = 1e-3;  // s
   } avoidance;
+  // Algorithm 1's margins as edited; absent in older sessions (the profile's are kept).
+  std::optional<TipOverMargins> margins;
   std::optional<Camera> camera;
   std::optional<ScenarioSource> scenario;
   double scenarioTime = 0.0;  // s, the instant shown

@@ -3,15 +3,21 @@
 // them. Every view reads from here; no view computes physics. Each setter changes the state,
 // re-evaluates once and emits evaluated(); a setter that changes nothing emits nothing.
 //
+// Every edit of the state and of the parameters is a command on the document's undo stack
+// (edit_commands.hpp): the setters push one, its redo() changes the state. The edits of one
+// gesture (beginGesture() … endGesture(), a slider drag) merge into one command.
+//
 // It also plays scenarios: runScenario() has the core simulate one on a worker thread
 // (SimulationRunner), then the document shows the state recorded at the chosen instant
 // (evaluated by the core, with the parameters the scenario runs under) until leaveScenario()
-// or any setter, which return to live editing.
+// or any setter. A setter forks a live state from the instant shown (forkedFromRun()); undoing
+// that edit shows the run again at that instant.
 #pragma once
 
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <QUndoStack>
 #include <memory>
 #include <optional>
 #include <string>
@@ -49,8 +55,9 @@ class StudioDocument : public QObject {
   // The state live editing returns to: state() in live editing, the state edited before the
   // scenario while one plays.
   [[nodiscard]] const State& editedState() const { return playback_ ? editedState_ : state_; }
-  // The state "Reset to q0" returns to: the app layer's initialState() (states/q0-rest.json
-  // beside the URDF when present, the paper robot's q0), else makeState(model).
+  // The state "Reset arm" and "Reset environment" return to: the app layer's initialState()
+  // (states/q0-rest.json beside the URDF when present, the paper robot's q0), else
+  // makeState(model).
   [[nodiscard]] const State& initialState() const { return initialState_; }
   [[nodiscard]] const Report& report() const { return workspace_.report; }
   [[nodiscard]] const Suggestion& suggestion() const { return avoidance_.suggestion; }
@@ -86,12 +93,24 @@ class StudioDocument : public QObject {
   void setPayload(const Payload& payload);
   void setToolWrench(const Vec6& wrench);  // tool link frame: N, N·m
   // Replaces the whole state; throws std::invalid_argument (validateState) if it does not fit.
-  void setState(const State& state);
-  void resetToInitialState();
+  // `what` names the edit in the Edit menu ("Undo payload mass").
+  void setState(const State& state, const QString& what = {});
+  // The arm's q, q̇, q̈ back to initialState()'s; the platform's motion, the ground, the
+  // payload and the tool wrench stay.
+  void resetArm();
+  // The platform's velocity and acceleration, the slope, the heading, the payload and the tool
+  // wrench back to initialState()'s; the arm stays.
+  void resetEnvironment();
 
   // Replaces editedParameters(); throws DescriptionError (validateParameters) if they do not
-  // fit the model. The robot's model is not touched.
-  void setParameters(const Parameters& parameters);
+  // fit the model. The robot's model is not touched. Undoable once a robot is open.
+  void setParameters(const Parameters& parameters, const QString& what = {});
+
+  // The edits: cleared when a robot is opened.
+  [[nodiscard]] QUndoStack* undoStack() const { return undoStack_; }
+  // The state edits between these two merge into one undo command (a slider drag).
+  void beginGesture();
+  void endGesture();
   void setSceneOptions(const SceneOptions& options);
 
   // Starts simulating the scenario (core simulate(), on the open robot, on the runner's
@@ -129,10 +148,20 @@ class StudioDocument : public QObject {
   void simulationFinished();                   // the run is shown: playback() is new
   void simulationFailed(const QString& problem);
   void simulationCancelled();
+  // An edit forked a live state from the instant `seconds` of the run `title`.
+  void forkedFromRun(const QString& title, double seconds);
 
  private:
+  friend class StateCommand;
+  friend class ParametersCommand;
   void reevaluate();
-  void changeState(const State& state);
+  // Pushes the edit to `state` (nothing when it changes nothing and no run is shown).
+  void editState(const State& state, const QString& what);
+  // The commands' work: show `state` live (ending the run shown), show `run` again at
+  // `sample`, set the parameters.
+  void applyState(const State& state);
+  void restoreRun(const std::shared_ptr<Playback>& run, int sample, const State& editedBefore);
+  void applyParameters(const Parameters& parameters);
   void endPlayback();  // drops the scenario; the caller re-evaluates
   std::optional<QString> openRobotNamedBy(const ScenarioRobot& named, const std::string& file);
   // The file a scenario's problem is in: the scenario file, or the robot's URDF.
@@ -140,10 +169,13 @@ class StudioDocument : public QObject {
   void showSimulation(std::shared_ptr<Simulation> simulation, double milliseconds);
 
   std::unique_ptr<LoadedRobot> robot_;
-  std::unique_ptr<Playback> playback_;
-  std::unique_ptr<Playback> pending_;  // the run going on: source and scenario
+  std::shared_ptr<Playback> playback_;  // shared with the edits that forked from it
+  std::unique_ptr<Playback> pending_;   // the run going on: source and scenario
   double pendingShowTime_ = 0.0;
   SimulationRunner* runner_;
+  QUndoStack* undoStack_;
+  int gesture_ = 0;  // the gesture going on, 0: none
+  int gestures_ = 0;
   State editedState_;
   LoadOptions loadOptions_;
   std::optional<ErrorKind> lastFailure_;

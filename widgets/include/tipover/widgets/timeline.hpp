@@ -1,4 +1,5 @@
-// The scenario panel: choose one of the paper's cases (1–4, scheme 1–3, λ for case 1) or a
+// The scenario panel: choose one of the paper's cases (1–4, scheme 1–3 — the document's
+// parameters' scheme, λ for case 1) or a
 // scenario file, then play it on a timeline: play and pause (real time times a speed
 // factor, driven by a QTimer), one sample back or forward, a scrub slider and the time in
 // seconds; "Back to live" returns to live editing. It only moves the StudioDocument's
@@ -52,6 +53,7 @@ class TimelinePanel : public QWidget {
   void selectPaperCase(const ScenarioSource& source);
   void onScenarioChanged();
   void showInstant();
+  void showScheme();  // the document's (one source with the avoidance panel's)
   void advance();
   void seek(int sample);
 

@@ -6,6 +6,7 @@
 //              "base_plate": true or {"width": m, "depth": m}},
 //    "state": {…state file keys, json_io.hpp…},
 //    "avoidance": {"scheme": 1|2|3, "period_s": Δt},
+//    "margins": {"tom1": N·m, "tom2": N·m}   (Algorithm 1's, tom2 < tom1; absent: the profile's),
 //    "view": {"target": [x, y, z], "yaw": rad, "pitch": rad, "distance": m},
 //    "scenario": {"paper_case": 1…4, "scheme": 1|2|3, "lambda": λ, "time_s": t}
 //             or {"file": path, "time_s": t}}
@@ -21,6 +22,7 @@
 #include "tipover/core/avoidance.hpp"
 #include "tipover/core/model.hpp"
 #include "tipover/core/paper_cases.hpp"
+#include "tipover/core/parameters.hpp"
 #include "tipover/core/state.hpp"
 #include "tipover/loader/loader.hpp"
 
@@ -56,6 +58,7 @@ struct Session {
   std::optional<BasePlateRequest> basePlate;  // as LoadOptions::basePlate
   std::string stateJson = "{}";               // the "state" object as JSON text, for parseStateJson
   SessionAvoidance avoidance;
+  std::optional<TipOverMargins> margins;
   std::optional<SessionView> view;
   std::optional<SessionScenario> scenario;
 };
