@@ -217,10 +217,19 @@ class StudioUndoTest : public QObject {
     document->undoStack()->redo();
     QVERIFY(document->playback() == nullptr);
     expectShows(*document, forked);
-    // Back to the run, then back to live: the state edited before the run.
+    // Back to the run; a slider drag there forks once, and one undo shows the run again.
     document->undoStack()->undo();
-    document->leaveScenario();
+    const int commands = document->undoStack()->count();
+    QSlider* wrist = window.jointPanel()->slider(4);
+    wrist->setSliderDown(true);
+    for (int value : {400, 450, 500}) wrist->setValue(value);
+    wrist->setSliderDown(false);
     QVERIFY(document->playback() == nullptr);
+    QCOMPARE(document->undoStack()->count(), commands);  // replaced the undone fork
+    QVERIFY(std::abs(document->state().q[4] - 50.0 * kRadiansPerDegree) < 1e-12);
+    document->undoStack()->undo();
+    QVERIFY(document->playback() != nullptr);
+    expectShows(*document, shown);
   }
 
   void theSchemeHasOneSource() {

@@ -121,8 +121,7 @@ void StudioDocument::editState(const State& state, const QString& what) {
   const bool forking = forked != nullptr;
   const double time = forking ? playback_->time() : 0.0;
   const QString title = forking ? playback_->source.title() : QString();
-  undoStack_->push(
-      new StateCommand(this, state_, state, text, forking ? 0 : gesture_, std::move(forked)));
+  undoStack_->push(new StateCommand(this, state_, state, text, gesture_, std::move(forked)));
   if (forking) emit forkedFromRun(title, time);
 }
 
