@@ -253,15 +253,7 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
     line->attachAxis(lineX_);
     line->attachAxis(valueAxis_);
     connect(line, &QLineSeries::hovered, this, [this, line](const QPointF&, bool over) {
-      if (!over) return;
-      const bool stop = line == tom1Line_;
-      QToolTip::showText(QCursor::pos(),
-                         stop ? tr("TOM_1 = %1 N·m: past it Algorithm 1 stops the robot (red).")
-                                    .arg(document_->parameters().margins.tom1)
-                              : tr("TOM_2 = %1 N·m: from it up to TOM_1 the avoidance acts "
-                                   "(amber); below it the task goes on (green).")
-                                    .arg(document_->parameters().margins.tom2),
-                         view_);
+      if (over) explainMargin(line);
     });
   }
   chart->legend()->setAlignment(Qt::AlignBottom);
@@ -277,6 +269,18 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
 }
 
 QChart* TomBarsChart::chart() const { return view_->chart(); }
+
+void TomBarsChart::explainMargin(const QLineSeries* line) {
+  const TipOverMargins& margins = document_->parameters().margins;
+  QToolTip::showText(
+      QCursor::pos(),
+      line == tom1Line_
+          ? tr("TOM_1 = %1 N·m: past it Algorithm 1 stops the robot (red).").arg(margins.tom1)
+          : tr("TOM_2 = %1 N·m: from it up to TOM_1 the avoidance acts (amber); "
+               "below it the task goes on (green).")
+                .arg(margins.tom2),
+      view_);
+}
 
 void TomBarsChart::styleBarSets() {
   const QList<QBarSet*> sets = bars_->barSets();

@@ -74,7 +74,8 @@ class TomBarsChart : public QWidget {
   [[nodiscard]] QLabel* marginLegend() const { return legend_; }
 
  private:
-  void styleBarSets();  // the mapper's sets, coloured by AxisState
+  void styleBarSets();                          // the mapper's sets, coloured by AxisState
+  void explainMargin(const QLineSeries* line);  // a tooltip: what TOM_1 or TOM_2 means
 
   QChartView* view_;
   StudioDocument* document_;
