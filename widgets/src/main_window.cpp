@@ -330,16 +330,12 @@ bool MainWindow::openSession(const QString& path, bool quiet) {
     Session session = sessionFromJson(file.readAll(), path);
     // A built-in model may be named instead of a path ("urdf": "paper-wmm").
     session.model.urdfPath = resolveModel(session.model.urdfPath, path.toStdString(), "model.urdf");
-    if (const auto problem = document_->open(session.model)) {
-      fail(tr("Cannot open the session's robot"), *problem, quiet);
+    const OpeningState opening{session.stateJson.toStdString(), path.toStdString() + " (state)",
+                               session.avoidance.scheme, session.avoidance.period};
+    if (const auto problem = document_->open(session.model, opening)) {
+      fail(tr("Cannot open the session"), *problem, quiet);
       return false;
     }
-    Parameters parameters = document_->editedParameters();
-    parameters.scheme = session.avoidance.scheme;
-    parameters.period = session.avoidance.period;
-    document_->setParameters(parameters);
-    document_->setState(parseStateJson(document_->model(), session.stateJson.toStdString(),
-                                       path.toStdString() + " (state)"));
     if (session.camera) robotView_->setCamera(*session.camera);
     if (session.scenario) {
       quietRun_ = quiet;

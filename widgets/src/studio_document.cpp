@@ -51,26 +51,31 @@ StudioDocument::StudioDocument(QObject* parent)
 
 StudioDocument::~StudioDocument() = default;
 
-std::optional<QString> StudioDocument::open(const LoadOptions& options) {
+std::optional<QString> StudioDocument::open(const LoadOptions& options,
+                                            const std::optional<OpeningState>& opening) {
   const bool wasPlaying = playback_ != nullptr;
   lastFailure_.reset();
   try {
     auto loaded = std::make_unique<LoadedRobot>(loadRobot(options));
     QStringList problems;
     State initial = initialStateFor(*loaded, problems);
-    initialStateProblems_ = problems;
-    // The new robot's parameters, with the scheme and period the user chose.
+    // The new robot's parameters, with the scheme and period the user (or the session) chose.
     Parameters parameters = loaded->parameters;
-    parameters.scheme = parameters_.scheme;
-    parameters.period = parameters_.period;
+    parameters.scheme = opening ? opening->scheme : parameters_.scheme;
+    parameters.period = opening ? opening->period : parameters_.period;
     parameters.armOptimalRate = parameters_.armOptimalRate;
+    // Everything that can fail is read before the open robot is replaced.
+    validateParameters(loaded->model, parameters);
+    const State start =
+        opening ? parseStateJson(loaded->model, opening->stateJson, opening->stateFile) : initial;
+    initialStateProblems_ = problems;
     cancelSimulation();
     playback_.reset();
     robot_ = std::move(loaded);
     parameters_ = std::move(parameters);
     loadOptions_ = options;
     initialState_ = initial;
-    state_ = initial;
+    state_ = start;
     next_ = makeState(robot_->model);
     workspace_ = makeWorkspace(robot_->model);
     avoidance_ = makeAvoidanceWorkspace(robot_->model);
@@ -78,6 +83,8 @@ std::optional<QString> StudioDocument::open(const LoadOptions& options) {
   } catch (const ModelError& error) {
     lastFailure_ = error.kind();
     return QString::fromStdString(error.what());
+  } catch (const InputError& error) {
+    return QString::fromStdString(error.what());  // the state's file and key
   } catch (const std::exception& error) {
     return QString::fromStdString(options.urdfPath) + ": " + QString::fromStdString(error.what());
   }

@@ -14,6 +14,10 @@ using strict_json::Json;
 constexpr const char* kFormat = "tipover-studio-session";
 constexpr int kVersion = 1;
 constexpr double kDegree = std::numbers::pi / 180.0;
+// The documented ranges: a control period (the paper's is 1 ms) and a camera distance the
+// viewer's single-precision matrices hold.
+constexpr double kMinPeriod = 1e-6, kMaxPeriod = 1.0;              // s
+constexpr double kMinViewDistance = 1e-3, kMaxViewDistance = 1e4;  // m
 
 template <typename Vector>
 Json array(const Vector& v) {
@@ -102,8 +106,9 @@ class SessionReader : strict_json::Reader {
     if (const Json* k = find(avoidance, "scheme")) options.scheme = scheme(*k, "avoidance.scheme");
     if (const Json* period = find(avoidance, "period_s")) {
       options.period = number(*period, "avoidance.period_s");
-      if (!(options.period > 0.0))
-        fail(ErrorKind::WrongType, "avoidance.period_s", "expected a positive number of seconds");
+      if (!(options.period >= kMinPeriod && options.period <= kMaxPeriod))
+        fail(ErrorKind::OutOfRange, "avoidance.period_s",
+             "expected a control period from 1e-6 to 1 s");
     }
   }
 
@@ -116,8 +121,8 @@ class SessionReader : strict_json::Reader {
     if (const Json* pitch = find(view, "pitch")) result.pitch = number(*pitch, "view.pitch");
     if (const Json* distance = find(view, "distance")) {
       result.distance = number(*distance, "view.distance");
-      if (!(*result.distance > 0.0))
-        fail(ErrorKind::WrongType, "view.distance", "expected a positive distance");
+      if (!(*result.distance >= kMinViewDistance && *result.distance <= kMaxViewDistance))
+        fail(ErrorKind::OutOfRange, "view.distance", "expected a distance from 1 mm to 10 km");
     }
     return result;
   }

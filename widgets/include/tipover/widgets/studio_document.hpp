@@ -27,6 +27,15 @@
 
 namespace tipover::studio {
 
+// What a session opens its robot with: the state (state-file JSON) and the avoidance's scheme
+// and period, checked against the new robot before anything of the open one is replaced.
+struct OpeningState {
+  std::string stateJson;
+  std::string stateFile;  // how messages name the state ("s.json (state)")
+  AvoidanceScheme scheme = AvoidanceScheme::ArmAndPlatform;
+  double period = 1e-3;  // s
+};
+
 class StudioDocument : public QObject {
   Q_OBJECT
 
@@ -34,9 +43,11 @@ class StudioDocument : public QObject {
   explicit StudioDocument(QObject* parent = nullptr);
   ~StudioDocument() override;
 
-  // Loads a URDF (with its profile or the detected one). On failure the open robot stays
-  // and the problem is returned as one line naming the file and the element.
-  [[nodiscard]] std::optional<QString> open(const LoadOptions& options);
+  // Loads a URDF (with its profile or the detected one), at its initial state or at
+  // `opening`'s. On failure the open robot and its state stay and the problem is returned as
+  // one line naming the file and the element or key.
+  [[nodiscard]] std::optional<QString> open(const LoadOptions& options,
+                                            const std::optional<OpeningState>& opening = {});
   // The kind of ModelError (ModelError::kind()) the last open() failed with; empty after a
   // success or another failure.
   [[nodiscard]] std::optional<ErrorKind> lastFailure() const { return lastFailure_; }

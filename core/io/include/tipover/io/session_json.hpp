@@ -5,8 +5,8 @@
 //    "model": {"urdf": path or built-in name, "profile": path or "", "package_paths": [...],
 //              "base_plate": true or {"width": m, "depth": m}},
 //    "state": {…state file keys, json_io.hpp…},
-//    "avoidance": {"scheme": 1|2|3, "period_s": Δt},
-//    "view": {"target": [x, y, z], "yaw": rad, "pitch": rad, "distance": m},
+//    "avoidance": {"scheme": 1|2|3, "period_s": Δt from 1e-6 to 1 s},
+//    "view": {"target": [x, y, z], "yaw": rad, "pitch": rad, "distance": m from 1e-3 to 1e4},
 //    "scenario": {"paper_case": 1…4, "scheme": 1|2|3, "lambda": λ, "time_s": t}
 //             or {"file": path, "time_s": t}}
 // "model.urdf" and "state" are required, every other key is optional; an unknown or repeated
