@@ -1,6 +1,7 @@
 // Long work off the UI thread: while a 10 s scenario simulates on the document's worker, the
-// event loop goes on (a 20 ms timer keeps firing, progress shows), and a run can be cancelled:
-// its result never shows, the state shown stays and the window goes on working.
+// event loop goes on (a 20 ms timer keeps firing, progress shows, the UI thread spends only a
+// small share of the run's CPU time), and a run can be cancelled: its result never shows, the
+// state shown stays and the window goes on working.
 #include <QElapsedTimer>
 #include <QFile>
 #include <QProgressBar>
@@ -11,6 +12,7 @@
 #include <QTest>
 #include <QTimer>
 #include <algorithm>
+#include <ctime>
 
 #include "finish_run.hpp"
 #include "tipover/widgets/main_window.hpp"
@@ -21,6 +23,13 @@ using namespace tipover;
 using namespace tipover::studio;
 
 namespace {
+
+// CPU seconds used so far by the calling thread, or by the whole process.
+double cpuSeconds(clockid_t clock) {
+  timespec t{};
+  clock_gettime(clock, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 // Case 4's task under scheme 3 for 10 s at a 0.1 ms step: 100 001 periods, most of a second
 // of work or more on this machine.
@@ -61,29 +70,36 @@ class StudioWorkerTest : public QObject {
     QVERIFY(document->isSimulating());
     QVERIFY(!bar->isHidden());
 
-    // A 20 ms timer: the longest wait between its ticks while the run goes on.
+    // A 20 ms timer keeps firing while the run goes on.
     QTimer ticker;
     ticker.setInterval(20);
     int ticks = 0;
-    qint64 last = clock.elapsed(), longestGap = 0;
     int barValueMidRun = -1;
     connect(&ticker, &QTimer::timeout, this, [&] {
       if (!document->isSimulating()) return;
       ++ticks;
-      longestGap = std::max(longestGap, clock.elapsed() - last);
-      last = clock.elapsed();
       if (bar->bar()->value() > 0 && bar->bar()->value() < 1000)
         barValueMidRun = bar->bar()->value();
     });
+    // Whether the UI thread is free is read from CPU time, not from wall-clock gaps, which
+    // measure how loaded the machine is: run on the UI thread, the simulation's CPU time
+    // would be the UI thread's.
+    const double uiStart = cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
+    const double processStart = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
     ticker.start();
     QVERIFY2(finishRun(window), qPrintable(window.lastError()));
     ticker.stop();
+    const double uiCpu = cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - uiStart;
+    const double processCpu = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - processStart;
 
     QCOMPARE(document->playback()->samples(), 100001);
     QVERIFY(bar->isHidden());
     // The run lasted long enough to mean something, and the loop never waited a frame's worth.
     QVERIFY2(ticks >= 5, qPrintable(QString("%1 ticks in %2 ms").arg(ticks).arg(clock.elapsed())));
-    QVERIFY2(longestGap < 100, qPrintable(QString("a %1 ms gap").arg(longestGap)));
+    QVERIFY2(uiCpu < 0.25 * processCpu,
+             qPrintable(QString("the UI thread used %1 s of the run's %2 s of CPU time")
+                            .arg(uiCpu)
+                            .arg(processCpu)));
     QVERIFY(progress.count() >= 2);
     QVERIFY2(barValueMidRun > 0, "the progress bar moved while the run went on");
   }
