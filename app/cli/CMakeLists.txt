@@ -8,7 +8,7 @@ add_executable(tipover
   batch_command.cpp
   progress.cpp
   fig5_command.cpp
-  internal_error.cpp
+  exit_status.cpp
   figure_csv.cpp
   suggest_command.cpp
 )

@@ -23,9 +23,9 @@
 #include <string_view>
 #include <vector>
 
+#include "exit_status.hpp"
 #include "fig5_command.hpp"
 #include "figure_csv.hpp"
-#include "internal_error.hpp"
 #include "margins_command.hpp"
 #include "model_text.hpp"
 #include "suggest_command.hpp"
@@ -42,9 +42,6 @@
 #include "tipover/loader/loader.hpp"
 
 namespace {
-
-constexpr int kExitUsage = 2;
-constexpr int kExitInput = 2;
 
 constexpr std::string_view kMainUsage =
     "Usage: tipover <command> [options]\n"
@@ -561,17 +558,8 @@ int main(int argc, char** argv) {
   } catch (const UsageError& error) {
     std::cerr << "tipover: " << error.what() << "\n" << error.usage();
     if (error.usage() != kMainUsage) std::cerr << "Run with --help for details.\n";
-    return kExitUsage;
-  } catch (const tipover::ModelError& error) {
-    std::cerr << "tipover: " << error.what() << "\n";
-    return kExitInput;
-  } catch (const tipover::InputError& error) {
-    std::cerr << "tipover: " << error.what() << "\n";
-    return kExitInput;
-  } catch (const tipover::DescriptionError& error) {
-    std::cerr << "tipover: " << error.what() << "\n";
-    return kExitInput;
+    return tipover::kExitBadInput;
   } catch (...) {
-    return tipover::reportInternalError(argc, argv);
+    return tipover::reportFailure(argc, argv);
   }
 }
