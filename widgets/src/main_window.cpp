@@ -364,17 +364,13 @@ bool MainWindow::openSession(const QString& path, bool quiet) {
     Session session = sessionFromJson(file.readAll(), path);
     // A built-in model may be named instead of a path ("urdf": "paper-wmm").
     session.model.urdfPath = resolveModel(session.model.urdfPath, path.toStdString(), "model.urdf");
-    if (const auto problem = document_->open(session.model)) {
-      fail(tr("Cannot open the session's robot"), *problem, quiet);
+    const OpeningState opening{session.stateJson.toStdString(), path.toStdString() + " (state)",
+                               session.avoidance.scheme, session.avoidance.period,
+                               session.margins};
+    if (const auto problem = document_->open(session.model, opening)) {
+      fail(tr("Cannot open the session"), *problem, quiet);
       return false;
     }
-    Parameters parameters = document_->editedParameters();
-    parameters.scheme = session.avoidance.scheme;
-    parameters.period = session.avoidance.period;
-    if (session.margins) parameters.margins = *session.margins;
-    document_->setParameters(parameters);
-    document_->setState(parseStateJson(document_->model(), session.stateJson.toStdString(),
-                                       path.toStdString() + " (state)"));
     if (session.camera) robotView_->setCamera(*session.camera);
     if (session.scenario) {
       quietRun_ = quiet;
@@ -387,7 +383,6 @@ bool MainWindow::openSession(const QString& path, bool quiet) {
     fail(tr("Cannot open the session"), QString::fromStdString(error.what()), quiet);
     return false;
   }
-  document_->undoStack()->clear();  // the session is where editing starts
   document_->setModified(false);
   sessionPath_ = path;
   rememberRecent(QFileInfo(path).absoluteFilePath());
