@@ -365,8 +365,7 @@ bool MainWindow::openSession(const QString& path, bool quiet) {
     // A built-in model may be named instead of a path ("urdf": "paper-wmm").
     session.model.urdfPath = resolveModel(session.model.urdfPath, path.toStdString(), "model.urdf");
     const OpeningState opening{session.stateJson.toStdString(), path.toStdString() + " (state)",
-                               session.avoidance.scheme, session.avoidance.period,
-                               session.margins};
+                               session.avoidance.scheme, session.avoidance.period, session.margins};
     if (const auto problem = document_->open(session.model, opening)) {
       fail(tr("Cannot open the session"), *problem, quiet);
       return false;
