@@ -12,7 +12,7 @@ TIPOVER_PACKAGES=(
   libeigen3-dev liburdfdom-dev libassimp-dev zlib1g-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
   qt6-base-dev qt6-charts-dev libqt6opengl6-dev qt6-svg-dev qt6-qpa-plugins
-  libgl-dev libosmesa6-dev xvfb xauth
+  libgl-dev libosmesa6-dev xvfb xauth poppler-utils
   clang-14 libclang-rt-14-dev
 )
 

@@ -11,7 +11,9 @@ add_executable(tipover
   internal_error.cpp
   figure_csv.cpp
   suggest_command.cpp
+  report_command.cpp
 )
+target_compile_definitions(tipover PRIVATE TIPOVER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tipover PRIVATE tipover_app tipover_picture)
 target_link_libraries(tipover PRIVATE tipover_warnings)
 install(TARGETS tipover RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

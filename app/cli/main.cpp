@@ -9,6 +9,7 @@
 //   tipover paper    table3 [--json] | fig5a | fig5 | fig6 [--csv PATH]  [--model ...]
 //   tipover map      --spec FILE [--csv PATH] [--png PATH] [--svg PATH] [--shard I/N --out PART]
 //   tipover batch    --scenarios LIST [--shard I/N] [--out PATH]   (and 'map merge', 'batch merge')
+//   tipover report   --model ... (--state FILE|-|initial | --scenario FILE) -o PDF [--page P]
 // Exit codes: 0 success, 2 bad usage or an unusable input file, 3 an internal error (a bug:
 // any other exception that reaches main, reported with the command line that caused it).
 #include <charconv>
@@ -28,6 +29,7 @@
 #include "internal_error.hpp"
 #include "margins_command.hpp"
 #include "model_text.hpp"
+#include "report_command.hpp"
 #include "suggest_command.hpp"
 #include "sweep_commands.hpp"
 #include "table3_text.hpp"
@@ -63,6 +65,8 @@ constexpr std::string_view kMainUsage =
     "  map       stability maps: sweep a state over one or two parameters (CSV, PNG, SVG),\n"
     "            in shards, merged\n"
     "  batch     simulate a list of scenarios, one JSON line each, in shards, merged\n"
+    "  report    a PDF report of one state or a scenario's run: the robot, its polygon, the\n"
+    "            TOM bars and history, the criteria, the margins, the parameters\n"
     "\n"
     "Run 'tipover <command> --help' for its options.\n";
 
@@ -547,6 +551,8 @@ int main(int argc, char** argv) {
     const std::vector<std::string> args(argv + 1, argv + argc);
     if (!args.empty() && args[0] == "suggest")
       return tipover::runSuggest({args.begin() + 1, args.end()});
+    if (!args.empty() && args[0] == "report")
+      return tipover::runReport({args.begin() + 1, args.end()});
     if (!args.empty() && (args[0] == "map" || args[0] == "batch")) return runSweepCommand(args);
     const Options options = parseOptions(args);
     if (options.help) {

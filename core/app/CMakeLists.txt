@@ -7,6 +7,7 @@ add_library(tipover_app STATIC
   src/joint_torques.cpp
   src/margin_words.cpp
   src/verdicts.cpp
+  src/report_content.cpp
 )
 target_include_directories(tipover_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tipover_app

@@ -6,3 +6,4 @@ tipover_add_cli_test(test_margins_cli SOURCES test_margins_cli.cpp LIBS nlohmann
 tipover_add_cli_test(test_suggest_cli SOURCES test_suggest_cli.cpp LIBS nlohmann_json::nlohmann_json)
 tipover_add_cli_test(test_map_cli SOURCES test_map_cli.cpp LIBS nlohmann_json::nlohmann_json)
 tipover_add_cli_test(test_hostile_inputs SOURCES test_hostile_inputs.cpp LIBS nlohmann_json::nlohmann_json)
+tipover_add_cli_test(test_report_cli SOURCES test_report_cli.cpp LIBS nlohmann_json::nlohmann_json)

@@ -22,18 +22,6 @@ constexpr int kWidth = kHeatMapWidth, kHeight = kHeatMapHeight;
 
 void quiet(QtMsgType, const QMessageLogContext&, const QString&) {}
 
-// Fonts need a QGuiApplication; the CLI has none, so one is made offscreen, without the
-// start-up notes Qt prints (a missing XDG_RUNTIME_DIR).
-void ensureGuiApplication() {
-  if (QCoreApplication::instance() != nullptr) return;
-  static int argc = 3;
-  static char name[] = "tipover", option[] = "-platform", platform[] = "offscreen";
-  static char* argv[] = {name, option, platform, nullptr};
-  const QtMessageHandler previous = qInstallMessageHandler(quiet);
-  static QGuiApplication application(argc, argv);
-  qInstallMessageHandler(previous);
-}
-
 QString text(const std::string& s) { return QString::fromStdString(s); }
 
 QString tickText(double value) { return QString::number(value, 'g', 6); }
@@ -268,7 +256,7 @@ HeatMapPoint heatMapPointAt(const HeatMap& map, double x, double y) {
 
 std::string heatMapPng(const HeatMap& map) {
   check(map);
-  ensureGuiApplication();
+  picture::ensureGuiApplication();
   QImage image(kWidth, kHeight, QImage::Format_RGB32);
   {
     QPainter painter(&image);
@@ -283,7 +271,7 @@ std::string heatMapPng(const HeatMap& map) {
 
 std::string heatMapSvg(const HeatMap& map) {
   check(map);
-  ensureGuiApplication();
+  picture::ensureGuiApplication();
   QByteArray bytes;
   QBuffer buffer(&bytes);
   buffer.open(QIODevice::WriteOnly);
@@ -299,5 +287,19 @@ std::string heatMapSvg(const HeatMap& map) {
   }
   return bytes.toStdString();
 }
+
+namespace picture {
+
+void ensureGuiApplication() {
+  if (QCoreApplication::instance() != nullptr) return;
+  static int argc = 3;
+  static char name[] = "tipover", option[] = "-platform", platform[] = "offscreen";
+  static char* argv[] = {name, option, platform, nullptr};
+  const QtMessageHandler previous = qInstallMessageHandler(quiet);
+  static QGuiApplication application(argc, argv);
+  qInstallMessageHandler(previous);
+}
+
+}  // namespace picture
 
 }  // namespace tipover

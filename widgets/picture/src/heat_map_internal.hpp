@@ -11,6 +11,10 @@
 
 namespace tipover::picture {
 
+// Fonts need a QGuiApplication; the CLI has none, so one is made offscreen, without the
+// start-up notes Qt prints (a missing XDG_RUNTIME_DIR).
+void ensureGuiApplication();
+
 // About `wanted` round tick values within [low, high].
 [[nodiscard]] std::vector<double> niceTicks(double low, double high, int wanted);
 
