@@ -172,6 +172,7 @@ void MainWindow::buildMenus() {
   exports->addAction(tr("σ history as CSV…"), this, [this] { exportWithDialog("csv"); });
   exports->addAction(tr("Played scenario as CSV…"), this, [this] { exportWithDialog("scenario"); });
   exports->addAction(tr("Report as JSON…"), this, [this] { exportWithDialog("report"); });
+  file->addAction(tr("&Report…"), this, [this] { exportWithDialog("pdf"); });
   file->addSeparator();
   file->addAction(tr("Package search paths…"), this, &MainWindow::editPackagePaths);
   file->addSeparator();

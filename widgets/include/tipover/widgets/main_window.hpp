@@ -6,6 +6,7 @@
 
 #include <QImage>
 #include <QMainWindow>
+#include <QSize>
 #include <QString>
 #include <QStringList>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "tipover/app/robot.hpp"
 #include "tipover/io/file_io.hpp"
 #include "tipover/loader/loader.hpp"
+#include "tipover/picture/report_pdf.hpp"
 
 class QLabel;
 class QMenu;
@@ -31,6 +33,13 @@ class StudioDocument;
 class TimelinePanel;
 class TomBarsChart;
 struct ScenarioSource;
+
+// A PNG export's size in pixels and the resolution written in its metadata; an empty size is
+// the widget's own at the screen's resolution.
+struct ImageSize {
+  QSize pixels;
+  int dpi = 96;
+};
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -60,9 +69,15 @@ class MainWindow : public QMainWindow {
   bool exportScenarioCsv(const QString& path);
   bool exportHistoryCsv(const QString& path);
   bool exportReportJson(const QString& path);
-  bool exportChart(const QString& which,
-                   const QString& path);     // which: "tom" or "sigma"; .png or .svg
-  bool exportView(const QString& path);      // the 3D view as PNG
+  // which: "tom" or "sigma"; .png (laid out at size / (dpi / 96) and drawn at `size`) or .svg
+  bool exportChart(const QString& which, const QString& path, const ImageSize& size = {});
+  bool exportView(const QString& path, const ImageSize& size = {});  // the 3D view as PNG
+  // The PDF report of the state shown (tipover report's; a played scenario's history with
+  // the instant shown marked).
+  bool exportReportPdf(const QString& path, ReportPage page = ReportPage::A4);
+  // Where an export of `what` is offered: "<robot>_<what>_<yyyy-MM-dd_HHmm>.<extension>" in
+  // the folder of the last export (QSettings "exports/folder"), else the user's documents.
+  [[nodiscard]] QString defaultExportPath(const QString& what, const QString& extension) const;
   bool saveScreenshot(const QString& path);  // the whole window as PNG
   [[nodiscard]] QString lastError() const { return lastError_; }
   // The system calls every file the window writes goes through (sessions, plate profiles,
@@ -111,6 +126,7 @@ class MainWindow : public QMainWindow {
   bool saveCurrentSession();
   void editPackagePaths();
   void exportWithDialog(const QString& what);
+  bool exportTo(const QString& what, const QString& path, const QString& filter);
 
   StudioDocument* document_;
   RobotView* robotView_;
