@@ -8,6 +8,7 @@ add_library(tipover_app STATIC
   src/margin_words.cpp
   src/verdicts.cpp
   src/report_content.cpp
+  src/drag.cpp
 )
 target_include_directories(tipover_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tipover_app
