@@ -35,6 +35,16 @@ tipover_add_qt_test(test_gui_base_plate)
 tipover_add_qt_test(test_gui_worker)
 tipover_add_qt_test(test_gui_files)
 tipover_add_qt_test(test_gui_exports)
+tipover_add_qt_test(test_gui_drag)
+# The drag on a real display as well: the window shown, the GL view drawn (Mesa's software GL).
+find_program(TIPOVER_XVFB_RUN_FOR_DRAG xvfb-run)
+if(TIPOVER_XVFB_RUN_FOR_DRAG AND NOT TIPOVER_GUI_TESTS_XVFB)
+  add_test(NAME test_gui_drag_xcb
+           COMMAND ${TIPOVER_XVFB_RUN_FOR_DRAG} -a -s "-screen 0 1600x1000x24"
+                   $<TARGET_FILE:test_gui_drag>)
+  set_tests_properties(test_gui_drag_xcb PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT 300 RUN_SERIAL ON)
+endif()
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(test_gui_files PRIVATE nlohmann_json::nlohmann_json)
 tipover_add_qt_test(test_gui_maps)

@@ -104,6 +104,7 @@ MainWindow::~MainWindow() = default;
 
 void MainWindow::buildDocks() {
   jointPanel_ = new JointPanel(document_);
+  connect(robotView_, &RobotView::jointsDragged, jointPanel_, &JointPanel::highlightJoints);
   motionPanel_ = new MotionPanel(document_);
   polygonView_ = new PolygonView(document_);
   tomBars_ = new TomBarsChart(document_);

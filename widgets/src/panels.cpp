@@ -190,6 +190,11 @@ void JointPanel::addRateRow(int i, QGridLayout* rates) {
           [this, i, scale](double value) { document_->setJointAcceleration(i, value / scale); });
 }
 
+void JointPanel::highlightJoints(const QList<int>& joints) {
+  for (int i = 0; i < static_cast<int>(rows_.size()); ++i)
+    rows_[i].position->setStyleSheet(joints.contains(i) ? "background: #ffd27f;" : "");
+}
+
 void JointPanel::showState() {
   if (!document_->hasRobot()) return;
   const State& state = document_->state();

@@ -1,20 +1,27 @@
 #include "tipover/widgets/robot_view.hpp"
 
+#include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QPainter>
 #include <QWheelEvent>
+#include <cmath>
 #include <limits>
 
+#include "tipover/core/geometry.hpp"
 #include "tipover/render/scene_renderer.hpp"
 #include "tipover/widgets/studio_document.hpp"
 
 namespace tipover::studio {
 
 namespace {
-constexpr double kJointDragRadiansPerPixel = 0.01;
 constexpr float kPickRadiusPixels = 45.0f;
+// The drag's damped least squares: λ (m per rad) and the steps taken towards each mouse
+// position (each a damped step from the last).
+constexpr double kDragDamping = 0.05;
+constexpr int kDragStepsPerMove = 4;
 
 QColor toQColor(const Color& c) { return QColor::fromRgbF(c[0], c[1], c[2], c[3]); }
 
@@ -44,7 +51,8 @@ RobotView::RobotView(StudioDocument* document, QWidget* parent)
   setFocusPolicy(Qt::StrongFocus);
   setToolTip(
       tr("The robot on its ground. Drag to orbit, right-drag to pan, wheel to zoom; "
-         "drag an arm link to turn its joint. Support-polygon axes are coloured by their "
+         "drag an arm link to move it (the joints from the platform to it follow). "
+         "Support-polygon axes are coloured by their "
          "tip-over moment: green below TOM_2, amber between TOM_2 and TOM_1, red past TOM_1."));
   connect(document_, &StudioDocument::evaluated, this, qOverload<>(&QWidget::update));
   connect(document_, &StudioDocument::robotChanged, this, &RobotView::onRobotChanged);
@@ -142,6 +150,15 @@ void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
     painter.setPen(toQColor(label.color).darker(135));
     painter.drawText(box, Qt::AlignCenter, text);
   }
+  if (grab_) {
+    // The grabbed link: a ring at the grabbed point and its name.
+    if (const auto at = camera_.project(grab_->world, size.width(), size.height())) {
+      painter.setPen(QPen(QColor(255, 140, 0), 3));
+      painter.setBrush(Qt::NoBrush);
+      painter.drawEllipse(QPointF(at->x(), at->y()), 12, 12);
+      painter.drawText(QPointF(at->x() + 16, at->y() - 10), QString::fromStdString(grab_->link));
+    }
+  }
   font.setBold(false);
   painter.setFont(font);
   painter.setPen(QColor(40, 40, 48));
@@ -172,41 +189,82 @@ QImage RobotView::renderImage() {
   return image;
 }
 
-int RobotView::armJointUnder(const QPoint& position) const {
-  if (!document_->hasRobot()) return -1;
+std::optional<RobotView::Grab> RobotView::grabUnder(const QPoint& position) const {
+  if (!document_->hasRobot()) return std::nullopt;
   const LoadedRobot& robot = document_->robot();
-  const Scene& scene = document_->scene();
   const Eigen::Vector2f mouse(position.x(), position.y());
   float best = kPickRadiusPixels;
-  int joint = -1;
-  for (const SceneShape& shape : scene.shapes) {
+  std::optional<Grab> grab;
+  for (const SceneShape& shape : document_->scene().shapes) {
     for (const LinkDescription& link : robot.description.links) {
       if (link.name != shape.link || link.body < 1) continue;
-      const auto at = camera_.project(shape.transform.topRightCorner<3, 1>(), width(), height());
-      if (at && (*at - mouse).norm() < best) {
-        best = (*at - mouse).norm();
-        joint = link.body - 1;
-      }
+      const Eigen::Vector3f centre = shape.transform.topRightCorner<3, 1>();
+      const auto at = camera_.project(centre, width(), height());
+      if (!at || (*at - mouse).norm() >= best) continue;
+      best = (*at - mouse).norm();
+      grab = Grab{link.body, link.name, Vec3::Zero(), centre};
     }
   }
-  return joint;
+  if (!grab) return std::nullopt;
+  const State& state = document_->state();
+  const Pose mInWorld = vehicleInWorld(state.slope, state.heading);
+  const Pose& body = document_->workspace().linkPose[static_cast<std::size_t>(grab->body)];
+  grab->pointInBody = body.inverse().apply(mInWorld.inverse().apply(grab->world.cast<double>()));
+  return grab;
+}
+
+Eigen::Vector3f RobotView::worldUnder(const QPoint& position, const Eigen::Vector3f& world) const {
+  const Eigen::Matrix4f view = camera_.view();
+  const float depth = -(view * world.homogeneous()).z();
+  const float halfHeight = depth * std::tan(0.5f * camera_.fieldOfViewY);
+  const float aspect = static_cast<float>(width()) / static_cast<float>(std::max(1, height()));
+  const float x = (2.0f * static_cast<float>(position.x()) / static_cast<float>(width()) - 1.0f);
+  const float y = (1.0f - 2.0f * static_cast<float>(position.y()) / static_cast<float>(height()));
+  const Eigen::Vector4f inCamera(x * halfHeight * aspect, y * halfHeight, -depth, 1.0f);
+  return (view.inverse() * inCamera).head<3>();
+}
+
+void RobotView::dragTo(const QPoint& position) {
+  const Model& model = document_->model();
+  State state = document_->state();
+  const Pose mInWorld = vehicleInWorld(state.slope, state.heading);
+  const Vec3 target = mInWorld.inverse().apply(worldUnder(position, grab_->world).cast<double>());
+  if (!dragWorkspace_) dragWorkspace_ = std::make_unique<DragWorkspace>(model);
+  const Eigen::VectorXd start = state.q;
+  for (int k = 0; k < kDragStepsPerMove; ++k)
+    state.q += dragStep(model, state, grab_->body, grab_->pointInBody, target, kDragDamping,
+                        *dragWorkspace_);
+  QList<int> moved;
+  for (int i = 0; i < model.jointCount(); ++i) {
+    if (state.q[i] == start[i]) continue;
+    moved << i;
+    document_->setJointPosition(i, state.q[i]);
+  }
+  grab_->world = mInWorld
+                     .apply(dragPoint(model, document_->state(), grab_->body, grab_->pointInBody,
+                                      *dragWorkspace_))
+                     .cast<float>();
+  emit jointsDragged(moved);
+  overlay_->update();
 }
 
 void RobotView::mousePressEvent(QMouseEvent* event) {
   lastMouse_ = event->position().toPoint();
-  draggedJoint_ = event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier) == 0
-                      ? armJointUnder(lastMouse_)
-                      : -1;
-  if (draggedJoint_ >= 0) setCursor(Qt::SizeHorCursor);
+  const bool onLink =
+      event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier) == 0;
+  grab_ = onLink ? grabUnder(lastMouse_) : std::nullopt;
+  if (grab_) {
+    setCursor(Qt::ClosedHandCursor);
+    overlay_->update();
+  }
 }
 
 void RobotView::mouseMoveEvent(QMouseEvent* event) {
   const QPoint position = event->position().toPoint();
   const QPoint delta = position - lastMouse_;
   lastMouse_ = position;
-  if (draggedJoint_ >= 0 && (event->buttons() & Qt::LeftButton)) {
-    document_->setJointPosition(
-        draggedJoint_, document_->state().q[draggedJoint_] + kJointDragRadiansPerPixel * delta.x());
+  if (grab_ && (event->buttons() & Qt::LeftButton)) {
+    dragTo(position);
   } else if (event->buttons() & Qt::LeftButton) {
     camera_.orbit(static_cast<float>(delta.x()), static_cast<float>(delta.y()));
     update();
@@ -217,8 +275,10 @@ void RobotView::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void RobotView::mouseReleaseEvent(QMouseEvent*) {
-  draggedJoint_ = -1;
+  if (grab_) emit jointsDragged({});
+  grab_.reset();
   unsetCursor();
+  overlay_->update();
 }
 
 void RobotView::wheelEvent(QWheelEvent* event) {

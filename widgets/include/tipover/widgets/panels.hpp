@@ -3,6 +3,7 @@
 // value changed elsewhere (a reset, a session, the avoidance) shows here at once.
 #pragma once
 
+#include <QList>
 #include <QString>
 #include <QWidget>
 #include <array>
@@ -40,6 +41,8 @@ class JointPanel : public QWidget {
   [[nodiscard]] int groupCount() const { return groupCount_; }
   [[nodiscard]] QToolButton* groupHeader(int group) const { return sections_[group].toggle; }
   [[nodiscard]] QWidget* groupBody(int group) const { return sections_[group].body; }
+  // Marks the position boxes of `joints` (the ones a 3D drag moves); an empty list clears.
+  void highlightJoints(const QList<int>& joints);
 
  private:
   struct Row {

@@ -1,14 +1,20 @@
 // The central 3D view: a QOpenGLWidget over SceneRenderer. Left drag orbits (or, started on an
-// arm link, turns that link's joint), right or middle drag pans, the wheel zooms; presets look
-// from the top, side and front. Axis margins are written over the picture with QPainter.
+// arm link, moves the grabbed point towards the mouse by damped least squares on the joints
+// from the platform to that link, tipover/app/drag.hpp, the link ringed), right or middle drag
+// pans, the wheel zooms; presets look from the top, side and front. Axis margins are written
+// over the picture with QPainter.
 #pragma once
 
 #include <QImage>
+#include <QList>
 #include <QMetaObject>
 #include <QOpenGLWidget>
 #include <QPoint>
 #include <memory>
+#include <optional>
+#include <string>
 
+#include "tipover/app/drag.hpp"
 #include "tipover/scene/camera.hpp"
 
 class QPainter;
@@ -36,6 +42,8 @@ class RobotView : public QOpenGLWidget {
 
  signals:
   void frameRendered(double milliseconds);
+  // The state joints a link drag moves, for the joint panel to highlight; empty when it ends.
+  void jointsDragged(const QList<int>& joints);
 
  protected:
   void initializeGL() override;
@@ -49,7 +57,19 @@ class RobotView : public QOpenGLWidget {
  private:
   void releaseRenderer();
   void onRobotChanged();
-  int armJointUnder(const QPoint& position) const;  // −1: none
+  // A grabbed arm link: its workspace body, the grabbed point (the shape's centre) in the
+  // body's link frame and in W.
+  struct Grab {
+    int body = -1;
+    std::string link;
+    Vec3 pointInBody = Vec3::Zero();
+    Eigen::Vector3f world = Eigen::Vector3f::Zero();
+  };
+  [[nodiscard]] std::optional<Grab> grabUnder(const QPoint& position) const;
+  // The point of W under the mouse at the depth of `world` (the plane through it facing the eye).
+  [[nodiscard]] Eigen::Vector3f worldUnder(const QPoint& position,
+                                           const Eigen::Vector3f& world) const;
+  void dragTo(const QPoint& position);
 
   StudioDocument* document_;
   std::unique_ptr<SceneRenderer> renderer_;
@@ -60,7 +80,8 @@ class RobotView : public QOpenGLWidget {
   QString rendererProblem_;
   Camera camera_;
   QPoint lastMouse_;
-  int draggedJoint_ = -1;
+  std::optional<Grab> grab_;
+  std::unique_ptr<DragWorkspace> dragWorkspace_;
   double lastFrameMilliseconds_ = 0.0;
 };
 
