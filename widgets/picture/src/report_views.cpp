@@ -216,7 +216,7 @@ void drawPolygonView(QPainter& painter, const QRectF& box, const ReportInput& in
   double extent = 0.05;
   for (const Vec2& p : polygon) extent = std::max({extent, std::abs(p.x()), std::abs(p.y())});
   extent = std::max({extent, std::abs(report.zmp.x()), std::abs(report.zmp.y())}) * 1.25;
-  const QRectF plot = box.adjusted(8, 14, -8, -8);
+  const QRectF plot = box.adjusted(40, 24, -40, -16);  // room for the axes' labels
   const double scale = std::min(plot.width(), plot.height()) / (2.0 * extent);
   // Frame M from above: x forward drawn up, y left drawn to the left.
   const auto at = [&](const Vec2& p) {
