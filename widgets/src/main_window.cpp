@@ -106,6 +106,7 @@ MainWindow::~MainWindow() = default;
 
 void MainWindow::buildDocks() {
   jointPanel_ = new JointPanel(document_);
+  connect(robotView_, &RobotView::jointsDragged, jointPanel_, &JointPanel::highlightJoints);
   motionPanel_ = new MotionPanel(document_);
   polygonView_ = new PolygonView(document_);
   tomBars_ = new TomBarsChart(document_);
@@ -174,6 +175,7 @@ void MainWindow::buildMenus() {
   exports->addAction(tr("σ history as CSV…"), this, [this] { exportWithDialog("csv"); });
   exports->addAction(tr("Played scenario as CSV…"), this, [this] { exportWithDialog("scenario"); });
   exports->addAction(tr("Report as JSON…"), this, [this] { exportWithDialog("report"); });
+  file->addAction(tr("&Report…"), this, [this] { exportWithDialog("pdf"); });
   file->addSeparator();
   file->addAction(tr("Package search paths…"), this, &MainWindow::editPackagePaths);
   file->addSeparator();
