@@ -67,7 +67,10 @@ class StateReader : strict_json::Reader {
       return numbers(*value, key, joints, "one per arm joint");
     }
     Eigen::VectorXd result = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints));
-    for (const auto& [name, entry] : value->items()) {
+    for (const auto& item : value->items()) {
+      // Named, not a structured binding: clang 14 (scripts/fuzz) cannot capture one.
+      const std::string& name = item.key();
+      const Json& entry = item.value();
       const std::string entryKey = std::string(key) + "." + name;
       const auto& all = model_.joints();
       const auto found = std::find_if(all.begin(), all.end(),
