@@ -15,6 +15,7 @@
 #include "tipover/io/file_io.hpp"
 #include "tipover/loader/loader.hpp"
 #include "tipover/picture/report_pdf.hpp"
+#include "tipover/scene/camera.hpp"
 
 class QLabel;
 class QMenu;
@@ -86,6 +87,7 @@ class MainWindow : public QMainWindow {
 
   [[nodiscard]] StudioDocument* document() const { return document_; }
   [[nodiscard]] JointPanel* jointPanel() const { return jointPanel_; }
+  [[nodiscard]] MotionPanel* motionPanel() const { return motionPanel_; }
   [[nodiscard]] PolygonView* polygonView() const { return polygonView_; }
   [[nodiscard]] TomBarsChart* tomBars() const { return tomBars_; }
   [[nodiscard]] JointTorqueTable* jointTorques() const { return jointTorques_; }
@@ -104,6 +106,9 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildMenus();
+  void buildEditMenu();  // undo, redo, the resets
+  // A camera preset, undoable.
+  void showCameraPreset(Camera::Preset preset, QString name);
   void buildDocks();
   void updateStatus();
   void onSimulationFinished();
