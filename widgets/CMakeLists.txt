@@ -11,6 +11,7 @@ find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Charts OpenGL OpenGLWidgets Svg
 
 add_library(tipover_widgets STATIC
   include/tipover/widgets/base_plate.hpp
+  include/tipover/widgets/chart_axes.hpp
   include/tipover/widgets/joint_torque_table.hpp
   include/tipover/widgets/main_window.hpp
   include/tipover/widgets/map_panel.hpp
@@ -26,8 +27,10 @@ add_library(tipover_widgets STATIC
   include/tipover/widgets/studio_document.hpp
   include/tipover/widgets/timeline.hpp
   src/base_plate.cpp
+  src/chart_axes.cpp
   src/main_window.cpp
   src/main_window_exports.cpp
+  src/main_window_layout.cpp
   src/heat_map_view.cpp
   src/joint_torque_table.cpp
   src/map_panel.cpp

@@ -1,26 +1,36 @@
 // tipover-studio [--model M] [--profile P] [--package-path DIR]... [--base-plate[=WxD]]
 //                [--session S] [--screenshot FILE] [--show-dock NAME]... [--hide-dock NAME]...
-//                [--map]
-//                [--workspace-map Z,KG]
+//                [--map] [--workspace-map Z,KG] [--layout analysis|teaching] [--size WxH]
+//                [--print-startup-time]
 // Opens the main window on a model (the model options as `tipover` takes them,
 // tipover/app/robot.hpp; paper-wmm by default) or a session. With --screenshot it renders
 // the window once, writes it as PNG and exits; a URDF without wheels or profile then stands
 // on the suggested base plate without asking (one line on stderr says so). --show-dock raises
 // a dock (its object name: margins, map, polygon, ...) and --hide-dock hides one, --map computes
 // the Map panel's map and --workspace-map the workspace map on the ground (tool height z in m,
-// payload in kg), each before the screenshot is taken.
+// payload in kg), each before the screenshot is taken. --layout arranges the docks as the View
+// menu's layout of that name, --size gives the window's size (1280x720), and
+// --print-startup-time prints the time from the process's start to the 3D view's first frame
+// and exits.
+#include <unistd.h>
+
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDockWidget>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <cstdio>
+#include <ctime>
+#include <fstream>
 #include <functional>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "tipover/widgets/main_window.hpp"
 #include "tipover/widgets/map_panel.hpp"
+#include "tipover/widgets/robot_view.hpp"
 #include "tipover/widgets/studio_document.hpp"
 
 namespace {
@@ -77,6 +87,9 @@ struct ViewOptions {
   QCommandLineOption showDock{"show-dock", "Raise the dock NAME (margins, map, ...).", "NAME"};
   QCommandLineOption hideDock{"hide-dock", "Hide the dock NAME.", "NAME"};
   QCommandLineOption map{"map", "Compute the Map panel's map (payload × slope)."};
+  QCommandLineOption layout{"layout", "Arrange the docks as the layout NAME (analysis, teaching).",
+                            "NAME"};
+  QCommandLineOption size{"size", "The window's size in pixels, WxH (1280x720).", "WxH"};
   QCommandLineOption workspaceMap{
       "workspace-map", "Compute the workspace map at tool height Z (m) with KG of payload.",
       "Z,KG"};
@@ -86,6 +99,21 @@ struct ViewOptions {
 // on stderr for a bad value.
 int arrangeView(const QCommandLineParser& parser, const ViewOptions& o,
                 tipover::studio::MainWindow& window, bool opened) {
+  if (parser.isSet(o.layout) && !window.applyLayout(parser.value(o.layout))) {
+    std::fprintf(stderr, "tipover-studio: --layout: no layout '%s' (analysis, teaching)\n",
+                 qPrintable(parser.value(o.layout)));
+    return 2;
+  }
+  if (parser.isSet(o.size)) {
+    const QStringList sides = parser.value(o.size).split('x');
+    const int width = sides.value(0).toInt(), height = sides.value(1).toInt();
+    if (sides.size() != 2 || width <= 0 || height <= 0) {
+      std::fprintf(stderr, "tipover-studio: --size: expected WxH, got '%s'\n",
+                   qPrintable(parser.value(o.size)));
+      return 2;
+    }
+    window.resize(width, height);
+  }
   for (const QCommandLineOption* option : {&o.showDock, &o.hideDock}) {
     for (const QString& name : parser.values(*option)) {
       auto* dock = window.findChild<QDockWidget*>(name);
@@ -113,6 +141,24 @@ int arrangeView(const QCommandLineParser& parser, const ViewOptions& o,
   return 0;
 }
 
+// Milliseconds since this process started (its start time in /proc/self/stat, in clock ticks
+// since boot, against CLOCK_BOOTTIME), or a negative number where that cannot be read.
+double millisecondsSinceProcessStart() {
+  std::ifstream stat("/proc/self/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  const std::size_t afterName = text.rfind(')');
+  if (afterName == std::string::npos) return -1.0;
+  std::istringstream fields(text.substr(afterName + 2));
+  std::string field;
+  for (int k = 3; k < 22 && fields >> field; ++k) {
+  }
+  unsigned long long startTicks = 0;
+  timespec now{};
+  if (!(fields >> startTicks) || clock_gettime(CLOCK_BOOTTIME, &now) != 0) return -1.0;
+  const double start = static_cast<double>(startTicks) / static_cast<double>(sysconf(_SC_CLK_TCK));
+  return 1e3 * (static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec) - start);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -137,8 +183,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption screenshot("screenshot",
                                       "Render the window once, write it as PNG and exit.", "FILE");
   const ViewOptions view;
-  parser.addOptions(
-      {session, screenshot, view.showDock, view.hideDock, view.map, view.workspaceMap});
+  const QCommandLineOption startupTime(
+      "print-startup-time", "Print the time from process start to the first 3D frame and exit.");
+  parser.addOptions({session, screenshot, startupTime, view.showDock, view.hideDock, view.map,
+                     view.workspaceMap, view.layout, view.size});
   const std::optional<QString> plateSize = takeBasePlateSize(arguments);
   parser.process(arguments);
 
@@ -155,7 +203,14 @@ int main(int argc, char** argv) {
                    [](const QString& sentence) {
                      std::fprintf(stderr, "tipover-studio: %s\n", qPrintable(sentence));
                    });
-  const bool quiet = parser.isSet(screenshot);
+  if (parser.isSet(startupTime)) {
+    QObject::connect(window.robotView(), &tipover::studio::RobotView::frameRendered, &window, [] {
+      std::printf("tipover-studio: first frame %.0f ms after the process started\n",
+                  millisecondsSinceProcessStart());
+      QApplication::exit(0);
+    });
+  }
+  const bool quiet = parser.isSet(screenshot) || parser.isSet(startupTime);
   const bool ok = parser.isSet(session) ? window.openSession(parser.value(session), quiet)
                                         : window.openRobot(request, quiet);
   window.show();

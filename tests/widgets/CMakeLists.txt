@@ -38,3 +38,17 @@ find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(test_gui_files PRIVATE nlohmann_json::nlohmann_json)
 tipover_add_qt_test(test_gui_maps)
 tipover_add_qt_test(test_gui_joints)
+# The window shown on screen needs a real GL context: this one runs on Xvfb only (the offscreen
+# platform of Qt 6.4 crashes showing a QOpenGLWidget), skipped without xvfb-run.
+find_program(TIPOVER_XVFB_RUN_FOR_LAYOUT xvfb-run)
+add_executable(test_gui_layout test_gui_layout.cpp)
+set_target_properties(test_gui_layout PROPERTIES AUTOMOC ON)
+target_link_libraries(test_gui_layout PRIVATE tipover_widgets tipover_warnings Qt6::Test)
+if(TIPOVER_XVFB_RUN_FOR_LAYOUT)
+  add_test(NAME test_gui_layout COMMAND ${TIPOVER_XVFB_RUN_FOR_LAYOUT} -a -s "-screen 0 1600x1000x24"
+                                        $<TARGET_FILE:test_gui_layout>)
+  set_tests_properties(test_gui_layout PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT 300 RUN_SERIAL ON)
+else()
+  message(STATUS "xvfb-run not found: test_gui_layout is built but not run")
+endif()

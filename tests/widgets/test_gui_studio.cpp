@@ -251,8 +251,10 @@ class StudioWindowTest : public QObject {
     QVERIFY(file.open(QIODevice::ReadOnly));
     const QStringList lines = QString::fromUtf8(file.readAll()).split('\n', Qt::SkipEmptyParts);
     QCOMPARE(lines.size(), 7);
-    QCOMPARE(lines[0], QString("time_s,sqrt_sigma_Nm,tom_max_Nm,tom_axis_1_Nm,tom_axis_2_Nm,tom_"
+    // Live samples are numbered by edit, not timed.
+    QCOMPARE(lines[0], QString("edit,sqrt_sigma_Nm,tom_max_Nm,tom_axis_1_Nm,tom_axis_2_Nm,tom_"
                                "axis_3_Nm,tom_axis_4_Nm"));
+    for (int k = 1; k < lines.size(); ++k) QCOMPARE(lines[k].split(',')[0].toDouble(), k);
     // The last row is the core's answer for the last state.
     const CoreTruth truth = truthFor(document->state());
     const QStringList last = lines.last().split(',');

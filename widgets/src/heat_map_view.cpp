@@ -7,7 +7,7 @@
 namespace tipover::studio {
 
 HeatMapView::HeatMapView(QWidget* parent) : QWidget(parent) {
-  setMinimumSize(300, 210);
+  setMinimumSize(240, 200);
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
 }
 

@@ -1,6 +1,7 @@
 #include "tipover/widgets/main_window.hpp"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QBuffer>
 #include <QChart>
@@ -15,10 +16,11 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPainter>
-#include <QScrollArea>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <QSvgGenerator>
+#include <algorithm>
 
 #include "tipover/app/robot.hpp"
 #include "tipover/app/verdicts.hpp"
@@ -43,26 +45,8 @@ namespace tipover::studio {
 namespace {
 
 constexpr int kMaxRecentFiles = 8;
-constexpr int kLayoutVersion = 3;  // 2: the scenario timeline, 3: the joint torques
 
 QString packagePathsKey() { return QStringLiteral("packagePaths"); }
-
-QDockWidget* dock(QMainWindow* window, const QString& title, const QString& name, QWidget* content,
-                  Qt::DockWidgetArea area, bool scroll = false) {
-  auto* d = new QDockWidget(title, window);
-  d->setObjectName(name);
-  if (scroll) {
-    auto* area = new QScrollArea;
-    area->setWidget(content);
-    area->setWidgetResizable(true);
-    area->setFrameShape(QFrame::NoFrame);
-    d->setWidget(area);
-  } else {
-    d->setWidget(content);
-  }
-  window->addDockWidget(area, d);
-  return d;
-}
 
 }  // namespace
 
@@ -92,66 +76,18 @@ MainWindow::MainWindow(QWidget* parent)
     fail(tr("Cannot run the scenario"), problem, quietRun_);
   });
 
-  resize(1500, 950);
+  // Roomy on a big screen, never bigger than the screen.
+  const QSize room = screen()->availableGeometry().size();
+  resize(std::min(1500, room.width()), std::min(950, room.height()));
   defaultLayout_ = saveState(kLayoutVersion);
   QSettings settings;
+  applyLayout(settings.value("window/layout", "analysis").toString());
   restoreGeometry(settings.value("window/geometry").toByteArray());
   restoreState(settings.value("window/state").toByteArray(), kLayoutVersion);
   updateTitle();
 }
 
 MainWindow::~MainWindow() = default;
-
-void MainWindow::buildDocks() {
-  jointPanel_ = new JointPanel(document_);
-  motionPanel_ = new MotionPanel(document_);
-  polygonView_ = new PolygonView(document_);
-  tomBars_ = new TomBarsChart(document_);
-  jointTorques_ = new JointTorqueTable(document_);
-  sigmaHistory_ = new SigmaHistory(document_);
-  criteriaPanel_ = new CriteriaPanel(document_);
-  avoidancePanel_ = new AvoidancePanel(document_);
-  timeline_ = new TimelinePanel(document_);
-  connect(timeline_, &TimelinePanel::runRequested, this,
-          [this](const ScenarioSource& source) { runScenario(source); });
-  connect(timeline_, &TimelinePanel::openFileRequested, this, &MainWindow::chooseScenario);
-  connect(avoidancePanel_, &AvoidancePanel::runRequested, this,
-          [this](const ScenarioSource& source) { runScenario(source); });
-
-  QDockWidget* joints =
-      dock(this, tr("Arm joints"), "joints", jointPanel_, Qt::LeftDockWidgetArea, true);
-  QDockWidget* motion = dock(this, tr("Motion and environment"), "motion", motionPanel_,
-                             Qt::LeftDockWidgetArea, true);
-  QDockWidget* polygon = dock(this, tr("Support polygon (from above)"), "polygon", polygonView_,
-                              Qt::RightDockWidgetArea);
-  QDockWidget* bars = dock(this, tr("TOM bars"), "tomBars", tomBars_, Qt::RightDockWidgetArea);
-  QDockWidget* torques =
-      dock(this, tr("Joint torques"), "jointTorques", jointTorques_, Qt::RightDockWidgetArea);
-  QDockWidget* avoidance =
-      dock(this, tr("Avoidance suggestion"), "avoidance", avoidancePanel_, Qt::RightDockWidgetArea);
-  QDockWidget* margins = dock(this, tr("Margins"), "margins", new MarginsPanel(document_),
-                              Qt::RightDockWidgetArea, true);
-  QDockWidget* map = dock(this, tr("Map"), "map", new MapPanel(document_), Qt::RightDockWidgetArea);
-  QDockWidget* timeline =
-      dock(this, tr("Scenario and timeline"), "timeline", timeline_, Qt::BottomDockWidgetArea);
-  QDockWidget* history =
-      dock(this, tr("σ history"), "sigmaHistory", sigmaHistory_, Qt::BottomDockWidgetArea);
-  QDockWidget* criteria =
-      dock(this, tr("Criteria side by side"), "criteria", criteriaPanel_, Qt::BottomDockWidgetArea);
-  splitDockWidget(timeline, history, Qt::Vertical);
-  tabifyDockWidget(joints, motion);
-  joints->raise();
-  splitDockWidget(polygon, bars, Qt::Vertical);
-  tabifyDockWidget(polygon, torques);
-  polygon->raise();
-  tabifyDockWidget(bars, avoidance);
-  tabifyDockWidget(avoidance, margins);
-  tabifyDockWidget(margins, map);
-  bars->raise();
-  splitDockWidget(history, criteria, Qt::Horizontal);
-  resizeDocks({joints, polygon}, {380, 420}, Qt::Horizontal);
-  resizeDocks({history}, {260}, Qt::Vertical);
-}
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
@@ -214,8 +150,19 @@ void MainWindow::buildMenus() {
   viewMenu_->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) viewMenu_->addAction(d->toggleViewAction());
   viewMenu_->addSeparator();
-  viewMenu_->addAction(tr("&Reset layout"), this,
-                       [this] { restoreState(defaultLayout_, kLayoutVersion); });
+  QMenu* layouts = viewMenu_->addMenu(tr("&Layout"));
+  auto* group = new QActionGroup(layouts);
+  for (const QString& name : layoutNames()) {
+    QAction* action =
+        layouts->addAction(name == "analysis" ? tr("&Analysis: every panel")
+                                              : tr("&Teaching: bigger view, larger type"));
+    action->setCheckable(true);
+    action->setChecked(name == layoutName_);
+    action->setObjectName("layout-" + name);
+    group->addAction(action);
+    connect(action, &QAction::triggered, this, [this, name] { applyLayout(name); });
+  }
+  viewMenu_->addAction(tr("&Reset layout"), this, [this] { applyLayout(layoutName_); });
 }
 
 void MainWindow::updateStatus() {

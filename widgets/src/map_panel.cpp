@@ -113,9 +113,14 @@ MapPanel::MapPanel(StudioDocument* document, QWidget* parent)
 MapPanel::~MapPanel() = default;
 
 QWidget* MapPanel::buildAxis(int a) {
+  // Two lines, what is swept and over which values, so that the panel fits a narrow column.
   auto* row = new QWidget;
-  auto* layout = new QHBoxLayout(row);
-  layout->setContentsMargins(0, 0, 0, 0);
+  auto* lines = new QVBoxLayout(row);
+  lines->setContentsMargins(0, 0, 0, 0);
+  auto* layout = new QHBoxLayout;
+  auto* range = new QHBoxLayout;
+  lines->addLayout(layout);
+  lines->addLayout(range);
   MapAxisEditor& e = axes_[a];
   e.parameter = new QComboBox;
   if (a == 1) e.parameter->addItem(tr("(none)"), QString());
@@ -127,24 +132,29 @@ QWidget* MapPanel::buildAxis(int a) {
   e.joint = new QComboBox;
   e.from = valueBox();
   e.to = valueBox();
+  for (QDoubleSpinBox* box : {e.from, e.to}) box->setMinimumWidth(64);  // narrower than ±10000.000
   e.count = new QSpinBox;
   e.count->setRange(2, 1000);
   layout->addWidget(new QLabel(a == 0 ? tr("x:") : tr("y:")));
   layout->addWidget(e.parameter, 1);
   layout->addWidget(e.joint);
-  layout->addWidget(new QLabel(tr("from")));
-  layout->addWidget(e.from);
-  layout->addWidget(new QLabel(tr("to")));
-  layout->addWidget(e.to);
-  layout->addWidget(new QLabel(tr("cells")));
-  layout->addWidget(e.count);
+  range->addSpacing(16);
+  range->addWidget(new QLabel(tr("from")));
+  range->addWidget(e.from, 1);
+  range->addWidget(new QLabel(tr("to")));
+  range->addWidget(e.to, 1);
+  range->addWidget(new QLabel(tr("cells")));
+  range->addWidget(e.count);
   connect(e.parameter, &QComboBox::currentIndexChanged, this, [this, a] { parameterChanged(a); });
   connect(e.joint, &QComboBox::currentIndexChanged, this, [this, a] { parameterChanged(a); });
   return row;
 }
 
 QWidget* MapPanel::buildWorkspace() {
-  auto* group = new QGroupBox(tr("Workspace map on the ground: where can it hold the payload?"));
+  auto* group = new QGroupBox(tr("Workspace map on the ground"));
+  group->setToolTip(
+      tr("Where can it hold the payload? TOM_max over the tool's positions at one "
+         "height, drawn on the ground of the 3D view."));
   auto* form = new QFormLayout(group);
   groundHeight_ = valueBox();
   groundHeight_->setSuffix(" m");

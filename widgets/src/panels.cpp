@@ -121,14 +121,14 @@ void JointPanel::rebuild() {
   groupCount_ = static_cast<int>(sections_.size());
   QWidget* ratesBox = addSection(
       layout, tr("Rates and accelerations"),
-      tr("Each joint's velocity q̇ and acceleration q̈: they add the arm's inertial loads to the "
-         "tip-over moments."),
+      tr("Each joint's velocity dq/dt and acceleration d²q/dt²: they add the arm's inertial loads "
+         "to the tip-over moments."),
       false);
   auto* rates = new QGridLayout(ratesBox);
   rates->setContentsMargins(0, 0, 0, 0);
   rates->addWidget(new QLabel(tr("joint")), 0, 0);
-  rates->addWidget(new QLabel(tr("q̇")), 0, 1);
-  rates->addWidget(new QLabel(tr("q̈")), 0, 2);
+  rates->addWidget(new QLabel(tr("dq/dt")), 0, 1);
+  rates->addWidget(new QLabel(tr("d²q/dt²")), 0, 2);
   for (int i = 0; i < model.jointCount(); ++i) addRateRow(i, rates);
   showState();
 }
@@ -176,9 +176,9 @@ void JointPanel::addRateRow(int i, QGridLayout* rates) {
   const QString name = QString::fromStdString(document_->model().joints()[i].name);
   const QString rateUnit = revolute ? QStringLiteral(" °/s") : QStringLiteral(" mm/s");
   const QString accelerationUnit = revolute ? QStringLiteral(" °/s²") : QStringLiteral(" mm/s²");
-  row.rate = makeBox(-1e5, 1e5, 5.0, 1, rateUnit, tr("%1: joint velocity q̇.").arg(name));
-  row.acceleration =
-      makeBox(-1e6, 1e6, 10.0, 1, accelerationUnit, tr("%1: joint acceleration q̈.").arg(name));
+  row.rate = makeBox(-1e5, 1e5, 5.0, 1, rateUnit, tr("%1: joint velocity dq/dt.").arg(name));
+  row.acceleration = makeBox(-1e6, 1e6, 10.0, 1, accelerationUnit,
+                             tr("%1: joint acceleration d²q/dt².").arg(name));
   rates->addWidget(nameLabel(name, name), i + 1, 0);
   rates->addWidget(row.rate, i + 1, 1);
   rates->addWidget(row.acceleration, i + 1, 2);
@@ -250,15 +250,16 @@ QGroupBox* MotionPanel::buildMotion() {
              5.0,
              0.05,
              [](State& s, int k, double v) { s.platform.velocity[k] = v; }});
-  addTriple(form, acceleration_,
-            {tr("rate"),
-             {tr("v̇_x"), tr("v̇_y"), tr("ω̇_z")},
-             {" m/s²", " m/s²", " rad/s²"},
-             {tr("Rate of change of v_x: braking (negative) pitches the robot forward."),
-              tr("Rate of change of v_y."), tr("Rate of change of the yaw rate ω_z.")},
-             20.0,
-             0.1,
-             [](State& s, int k, double v) { s.platform.acceleration[k] = v; }});
+  addTriple(
+      form, acceleration_,
+      {tr("acceleration"),
+       {tr("a_x"), tr("a_y"), tr("α_z")},
+       {" m/s²", " m/s²", " rad/s²"},
+       {tr("Forward acceleration a_x = dv_x/dt: braking (negative) pitches the robot forward."),
+        tr("Sideways acceleration a_y = dv_y/dt."), tr("Yaw acceleration α_z = dω_z/dt.")},
+       20.0,
+       0.1,
+       [](State& s, int k, double v) { s.platform.acceleration[k] = v; }});
   return motion;
 }
 

@@ -217,7 +217,7 @@ void SuggestionModel::onEvaluated() {
     const QString unit = revolute ? QStringLiteral("°/s") : QStringLiteral("mm/s");
     const double delta = i < s.jointRates.size() ? s.jointRates[i] : 0.0;
     rows.push_back(
-        {tr("q̇ %1 (%2)")
+        {tr("dq/dt %1 (%2)")
              .arg(QString::fromStdString(model.joints()[static_cast<std::size_t>(i)].name), unit),
          state.qd[i] * scale, delta * scale, 3, true});
   }

@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tipover/widgets/chart_axes.hpp"
 #include "tipover/widgets/report_models.hpp"
 #include "tipover/widgets/studio_document.hpp"
 
@@ -32,6 +33,10 @@ namespace {
 QColor toQColor(const Color& c) { return QColor::fromRgbF(c[0], c[1], c[2], c[3]); }
 
 QString number(double value, int decimals) { return QString::number(value, 'f', decimals); }
+
+const QColor kComColor(30, 30, 38);
+const QColor kZmpColor(217, 38, 191);
+const QColor kCentroidColor(64, 115, 217);
 
 QTableView* makeTable(QAbstractItemModel* model) {
   auto* table = new QTableView;
@@ -83,6 +88,59 @@ QPointF PolygonView::toWidget(const Vec2& p) const {
   return {0.5 * width() - scale * p.y(), 0.5 * (height() - 24) - scale * p.x()};
 }
 
+QRectF PolygonView::placedBox(const QString& text, const QFont& font, const QPointF& anchor,
+                              const QPointF& away, double gap) const {
+  // Just clear of the anchor along `away` (unit, widget pixels), then kept inside the view.
+  const QRectF size =
+      QFontMetricsF(font).boundingRect(QRectF(0, 0, 400, 400), Qt::AlignCenter, text);
+  const double w = size.width() + 6, h = size.height() + 2;
+  const double reach = std::abs(away.x()) * 0.5 * w + std::abs(away.y()) * 0.5 * h + gap;
+  QRectF box(0, 0, w, h);
+  box.moveCenter(anchor + reach * away);
+  box.moveLeft(std::clamp(box.left(), 1.0, std::max(1.0, width() - w - 1)));
+  box.moveTop(std::clamp(box.top(), 1.0, std::max(1.0, height() - h - 1)));
+  return box;
+}
+
+std::vector<PolygonView::Label> PolygonView::labels() const {
+  std::vector<Label> placed;
+  if (!document_->hasRobot()) return placed;
+  const Model& model = document_->model();
+  const Report& report = document_->report();
+  const Scene& scene = document_->scene();
+  const int n = model.axisCount();
+  QFont bold = font();
+  bold.setBold(true);
+  // Each axis's name and TOM first: they matter most.
+  for (int i = 0; i < n && i < static_cast<int>(scene.axisColors.size()); ++i) {
+    const QPointF middle =
+        0.5 * (toWidget(model.polygon()[i]) + toWidget(model.polygon()[(i + 1) % n]));
+    const Vec2 outward(model.axisDirections()[i].y(), -model.axisDirections()[i].x());
+    const QString text = QString::fromStdString(model.axisName(i)) + "\n" + axisLabels_.value(i);
+    placed.push_back({placedBox(text, bold, middle, QPointF(-outward.y(), -outward.x()), 8), text,
+                      toQColor(scene.axisColors[i]).darker(140), true});
+  }
+  // Then the contacts' forces, each left out where it would cover an axis label.
+  const std::size_t axisLabels = placed.size();
+  for (int i = 0; i < n && i < static_cast<int>(report.supportForces.size()); ++i) {
+    const QPointF at = toWidget(model.polygon()[i]);
+    const QPointF away = at - toWidget({0, 0});
+    const double length = std::hypot(away.x(), away.y());
+    const QString text = tr("%1 N").arg(number(report.supportForces[i], 0));
+    const QRectF box = placedBox(text, font(), at, length > 1 ? away / length : QPointF(), 4);
+    const bool free = std::none_of(placed.begin(), placed.begin() + axisLabels,
+                                   [&box](const Label& l) { return l.box.intersects(box); });
+    if (free) placed.push_back({box, text, QColor(40, 40, 50), false});
+  }
+  return placed;
+}
+
+QList<QRectF> PolygonView::labelBoxes() const {
+  QList<QRectF> boxes;
+  for (const Label& label : labels()) boxes << label.box;
+  return boxes;
+}
+
 void PolygonView::paintEvent(QPaintEvent*) {
   QPainter painter(this);
   painter.setRenderHint(QPainter::Antialiasing);
@@ -101,65 +159,68 @@ void PolygonView::paintEvent(QPaintEvent*) {
   painter.drawText(toWidget({0.0, 0.0}) + QPointF(4, -4), tr("O_M"));
   painter.drawText(QRectF(6, 2, width() - 12, 16), Qt::AlignLeft, tr("↑ front"));
 
-  // The polygon, then each axis in its state's colour with its TOM.
+  // The polygon, each axis in its state's colour, the contacts (red: lifting).
   QPolygonF outline;
   for (const Vec2& v : model.polygon()) outline << toWidget(v);
   painter.setPen(Qt::NoPen);
   painter.setBrush(QColor(64, 115, 217, 40));
   painter.drawPolygon(outline);
-  QFont bold = painter.font();
-  bold.setBold(true);
   for (int i = 0; i < n && i < static_cast<int>(scene.axisColors.size()); ++i) {
-    const QPointF a = outline[i];
-    const QPointF b = outline[(i + 1) % n];
-    const QColor color = toQColor(scene.axisColors[i]);
-    painter.setPen(QPen(color, 5, Qt::SolidLine, Qt::RoundCap));
-    painter.drawLine(a, b);
-    const Vec2 outward(model.axisDirections()[i].y(), -model.axisDirections()[i].x());
-    const QPointF labelAt = 0.5 * (a + b) + 26.0 * QPointF(-outward.y(), -outward.x());
-    const QString text = QString::fromStdString(model.axisName(i)) + "\n" + axisLabels_.value(i);
-    QRectF box(labelAt - QPointF(48, 17), QSizeF(96, 34));
-    painter.setFont(bold);
-    painter.setPen(color.darker(140));
-    painter.drawText(box, Qt::AlignCenter, text);
+    painter.setPen(QPen(toQColor(scene.axisColors[i]), 5, Qt::SolidLine, Qt::RoundCap));
+    painter.drawLine(outline[i], outline[(i + 1) % n]);
   }
-  painter.setFont(font());
-
-  // Contacts with their normal forces.
   for (int i = 0; i < n; ++i) {
-    const QPointF at = outline[i];
-    const double force =
-        i < static_cast<int>(report.supportForces.size()) ? report.supportForces[i] : 0.0;
+    const bool lifting =
+        i < static_cast<int>(report.supportForces.size()) && report.supportForces[i] < 0;
     painter.setPen(QPen(QColor(30, 30, 35), 1.5));
-    painter.setBrush(force < 0 ? toneColor(Tone::Bad) : QColor(60, 60, 70));
-    painter.drawEllipse(at, 5, 5);
-    const QPointF away = at - toWidget({0, 0});
-    const double length = std::hypot(away.x(), away.y());
-    const QPointF textAt = at + (length > 1 ? 16.0 / length * away : QPointF());
-    painter.setPen(QColor(40, 40, 50));
-    painter.drawText(QRectF(textAt - QPointF(40, 9), QSizeF(80, 18)), Qt::AlignCenter,
-                     tr("%1 N").arg(number(force, 0)));
+    painter.setBrush(lifting ? toneColor(Tone::Bad) : QColor(60, 60, 70));
+    painter.drawEllipse(outline[i], 5, 5);
   }
 
   // Centroid, COM plumb-line foot and ZMP.
   const QPointF centroid = toWidget(model.polygonCentroid());
-  painter.setPen(QPen(QColor(64, 115, 217), 1.5));
+  painter.setPen(QPen(kCentroidColor, 1.5));
   painter.drawLine(centroid + QPointF(-6, 0), centroid + QPointF(6, 0));
   painter.drawLine(centroid + QPointF(0, -6), centroid + QPointF(0, 6));
   const Pose mInWorld = vehicleInWorld(document_->state().slope, document_->state().heading);
   const Vec3 comFoot = mInWorld.inverse().apply(scene.comOnGround.cast<double>());
-  const QPointF com = toWidget(comFoot.head<2>());
   painter.setPen(Qt::NoPen);
-  painter.setBrush(QColor(30, 30, 38));
-  painter.drawEllipse(com, 6, 6);
-  const QPointF zmp = toWidget(report.zmp);
-  painter.setBrush(QColor(217, 38, 191));
-  painter.drawEllipse(zmp, 6, 6);
+  painter.setBrush(kComColor);
+  painter.drawEllipse(toWidget(comFoot.head<2>()), 6, 6);
+  painter.setBrush(kZmpColor);
+  painter.drawEllipse(toWidget(report.zmp), 6, 6);
 
-  painter.setPen(QColor(40, 40, 50));
-  painter.drawText(rect().adjusted(6, 4, -6, -4), Qt::AlignBottom | Qt::AlignLeft,
-                   tr("● COM foot   ● ZMP (%1, %2) m   + centroid")
-                       .arg(number(report.zmp.x(), 3), number(report.zmp.y(), 3)));
+  // The labels last, on light plates: a disc under one never hides its number.
+  QFont bold = font();
+  bold.setBold(true);
+  for (const Label& label : labels()) {
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(250, 250, 252, 200));
+    painter.drawRoundedRect(label.box, 3, 3);
+    painter.setFont(label.bold ? bold : font());
+    painter.setPen(label.color);
+    painter.drawText(label.box, Qt::AlignCenter, label.text);
+  }
+  painter.setFont(font());
+  paintLegend(painter, report);
+}
+
+void PolygonView::paintLegend(QPainter& painter, const Report& report) const {
+  // Each bullet in the colour of what it names.
+  const QFontMetricsF metrics(font());
+  QPointF at(6, height() - 4 - metrics.descent());
+  const auto entry = [&](const QString& bullet, const QColor& color, const QString& words) {
+    painter.setPen(color);
+    painter.drawText(at, bullet);
+    at.rx() += metrics.horizontalAdvance(bullet + " ");
+    painter.setPen(QColor(40, 40, 50));
+    painter.drawText(at, words);
+    at.rx() += metrics.horizontalAdvance(words + "   ");
+  };
+  entry(tr("●"), kComColor, tr("COM foot"));
+  entry(tr("●"), kZmpColor,
+        tr("ZMP (%1, %2) m").arg(number(report.zmp.x(), 3), number(report.zmp.y(), 3)));
+  entry(tr("+"), kCentroidColor, tr("centroid"));
 }
 
 // ---- TomBarsChart ----
@@ -223,7 +284,6 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
   chart->addAxis(lineX_, Qt::AlignTop);
   lineX_->setVisible(false);
   valueAxis_->setTitleText(tr("TOM (N·m)"));
-  valueAxis_->setLabelFormat("%.0f");
   bars_->attachAxis(categories_);
   bars_->attachAxis(valueAxis_);
   for (QLineSeries* line : {tom1Line_, tom2Line_}) {
@@ -233,12 +293,8 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
   chart->legend()->setAlignment(Qt::AlignBottom);
   view_->setMinimumSize(300, 220);
 
-  redraw_.setSingleShot(true);
-  redraw_.setInterval(kChartRedrawIntervalMs);
-  connect(&redraw_, &QTimer::timeout, this, &TomBarsChart::refreshNow);
-  connect(document_, &StudioDocument::evaluated, this, [this] {
-    if (!redraw_.isActive()) redraw_.start();
-  });
+  // At once, not on a timer: the bars move in the frame the polygon and the 3D view move in.
+  connect(document_, &StudioDocument::evaluated, this, &TomBarsChart::refreshNow);
   connect(document_, &StudioDocument::robotChanged, this, &TomBarsChart::refreshNow);
 }
 
@@ -255,7 +311,6 @@ void TomBarsChart::styleBarSets() {
 }
 
 void TomBarsChart::refreshNow() {
-  redraw_.stop();
   if (!document_->hasRobot()) return;
   const TipOverMargins& margins = document_->parameters().margins;
   const int n = axes_->rowCount();
@@ -275,9 +330,7 @@ void TomBarsChart::refreshNow() {
   lineX_->setRange(-0.5, n - 0.5);
   tom1Line_->replace({QPointF(-0.5, margins.tom1), QPointF(n - 0.5, margins.tom1)});
   tom2Line_->replace({QPointF(-0.5, margins.tom2), QPointF(n - 0.5, margins.tom2)});
-  const double pad = 0.08 * (high - low) + 1.0;
-  valueAxis_->setRange(low - pad, high + pad);
-  valueAxis_->applyNiceNumbers();
+  setNiceRange(valueAxis_, low, high);
 }
 
 double TomBarsChart::barValue(int axis) const {
@@ -346,9 +399,9 @@ AvoidancePanel::AvoidancePanel(StudioDocument* document, QWidget* parent)
   action_->setToolTip(tr("What the avoidance asks for this period."));
   layout->addLayout(form);
   layout->addWidget(table_);
-  table_->setToolTip(
-      tr("Suggested joint-rate changes Δq̇ (Eq. 36), platform velocity change Δξ, and σ, √σ and "
-         "TOM_max now and one period later with the suggestion followed."));
+  table_->setToolTip(tr(
+      "Suggested joint-rate changes Δ(dq/dt) (Eq. 36), platform velocity change Δξ, and σ, √σ and "
+      "TOM_max now and one period later with the suggestion followed."));
   auto* buttons = new QHBoxLayout;
   auto* step = new QPushButton(tr("Apply one step"));
   step->setToolTip(

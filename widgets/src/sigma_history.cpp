@@ -15,6 +15,7 @@
 
 #include "tipover/core/simulate.hpp"
 #include "tipover/io/csv.hpp"
+#include "tipover/widgets/chart_axes.hpp"
 #include "tipover/widgets/playback.hpp"
 #include "tipover/widgets/report_models.hpp"
 #include "tipover/widgets/studio_document.hpp"
@@ -111,7 +112,7 @@ QVariant HistoryModel::data(const QModelIndex& index, int role) const {
 
 QVariant HistoryModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
-  if (section == Time) return tr("time (s)");
+  if (section == Time) return showsSimulation() ? tr("time (s)") : tr("edit");
   if (section == SqrtSigma) return tr("√σ (N·m)");
   if (section == TomMax) return tr("TOM_max (N·m)");
   return tr("TOM axis %1 (N·m)").arg(section - FirstTom + 1);
@@ -132,7 +133,7 @@ SigmaHistory::SigmaHistory(StudioDocument* document, QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   QChart* chart = view_->chart();
-  chart->setTitle(tr("TOM transfer √σ and TOM_max over time"));
+  chart->setTitle(tr("TOM transfer √σ and TOM_max"));
   chart->setMargins(QMargins(4, 4, 18, 4));  // room for the right axis's title
   sqrtSigma_->setName(tr("√σ (N·m)"));
   tomMax_->setName(tr("TOM_max (N·m)"));
@@ -140,12 +141,8 @@ SigmaHistory::SigmaHistory(StudioDocument* document, QWidget* parent)
   tomMax_->setPen(QPen(QColor(210, 90, 20), 2));
   chart->addSeries(sqrtSigma_);
   chart->addSeries(tomMax_);
-  timeAxis_->setTitleText(tr("time (s)"));
   sigmaAxis_->setTitleText(tr("√σ (N·m)"));
   tomAxis_->setTitleText(tr("TOM_max"));  // the legend gives the unit; a longer title is cut
-  sigmaAxis_->setLabelFormat("%.0f");
-  tomAxis_->setLabelFormat("%.0f");
-  timeAxis_->setLabelFormat("%.1f");
   chart->addAxis(timeAxis_, Qt::AlignBottom);
   chart->addAxis(sigmaAxis_, Qt::AlignLeft);
   chart->addAxis(tomAxis_, Qt::AlignRight);
@@ -158,7 +155,8 @@ SigmaHistory::SigmaHistory(StudioDocument* document, QWidget* parent)
   view_->setMinimumSize(300, 200);
   view_->setToolTip(
       tr("√σ, the TOM transfer away from the balanced configuration (Eq. 35), and the largest "
-         "tip-over moment TOM_max, sampled at every change while you drag or a scenario plays."));
+         "tip-over moment TOM_max: one sample per edit while you edit (the axis counts edits), the "
+         "simulated history against simulated time while a scenario or auto-avoid plays."));
   layout->addWidget(view_);
 
   auto* controls = new QHBoxLayout;
@@ -166,10 +164,13 @@ SigmaHistory::SigmaHistory(StudioDocument* document, QWidget* parent)
   pause_->setToolTip(tr("Stop recording new samples; the chart keeps what it has."));
   auto* clear = new QPushButton(tr("Clear"));
   clear->setToolTip(tr("Forget every sample."));
-  window_->setRange(1.0, 3600.0);
-  window_->setValue(30.0);
-  window_->setSuffix(" s");
-  window_->setToolTip(tr("Length of the time window the chart shows."));
+  window_->setRange(10.0, 200000.0);
+  window_->setDecimals(0);
+  window_->setValue(300.0);
+  window_->setSuffix(tr(" edits"));
+  window_->setToolTip(
+      tr("How many of the last edits the chart shows while editing; a played run is shown "
+         "whole."));
   controls->addWidget(pause_);
   controls->addWidget(clear);
   controls->addStretch(1);
@@ -186,7 +187,7 @@ SigmaHistory::SigmaHistory(StudioDocument* document, QWidget* parent)
   connect(document_, &StudioDocument::evaluated, this, &SigmaHistory::onEvaluated);
   connect(document_, &StudioDocument::robotChanged, this, &SigmaHistory::clear);
   connect(document_, &StudioDocument::scenarioChanged, this, &SigmaHistory::clear);
-  clock_.start();
+  refreshNow();
 }
 
 QChart* SigmaHistory::chart() const { return view_->chart(); }
@@ -194,7 +195,7 @@ QChart* SigmaHistory::chart() const { return view_->chart(); }
 void SigmaHistory::clear() {
   model_->clear();
   timeAxisEnd_ = 0.0;
-  clock_.restart();
+  edits_ = 0;
   refreshNow();
 }
 
@@ -209,8 +210,8 @@ void SigmaHistory::onEvaluated() {
     timeAxisEnd_ = playback->duration();
   } else if (!paused_ && document_->hasRobot()) {
     const Report& report = document_->report();
-    model_->append({static_cast<double>(clock_.nsecsElapsed()) / 1e9, std::sqrt(report.sigma),
-                    report.tomMax, report.tom});
+    model_->append(
+        {static_cast<double>(++edits_), std::sqrt(report.sigma), report.tomMax, report.tom});
   } else {
     return;
   }
@@ -221,7 +222,8 @@ void SigmaHistory::refreshNow() {
   redraw_.stop();
   const int rows = model_->rowCount();
   const double end = rows == 0 ? 0.0 : model_->value(rows - 1, HistoryModel::Time);
-  const double start = std::max(0.0, end - window_->value());
+  const bool simulated = model_->showsSimulation();
+  const double start = simulated ? 0.0 : std::max(0.0, end - window_->value());
   QList<QPointF> sigmaPoints, tomPoints;
   double sigmaHigh = 1.0, tomLow = 0.0, tomHigh = 0.0;
   bool first = true;
@@ -238,23 +240,24 @@ void SigmaHistory::refreshNow() {
     first = false;
   }
   // Markers for a few live samples; a simulated history is a dense curve.
-  const bool markers = sigmaPoints.size() < 200 && !model_->showsSimulation();
+  const bool markers = sigmaPoints.size() < 200 && !simulated;
   sqrtSigma_->setPointsVisible(markers);
   tomMax_->setPointsVisible(markers);
   sqrtSigma_->replace(sigmaPoints);
   tomMax_->replace(tomPoints);
-  timeAxis_->setRange(start, std::max({start + 1.0, end, timeAxisEnd_}));
-  sigmaAxis_->setRange(0.0, 1.1 * sigmaHigh);
-  const double pad = 0.1 * (tomHigh - tomLow) + 5.0;
-  tomAxis_->setRange(tomLow - pad, tomHigh + pad);
+  timeAxis_->setTitleText(simulated ? tr("simulated time (s)") : tr("edit"));
+  setNiceRange(timeAxis_, start, std::max({start + (simulated ? 0.1 : 10.0), end, timeAxisEnd_}));
+  setNiceRange(sigmaAxis_, 0.0, sigmaHigh);
+  setNiceRange(tomAxis_, tomLow, tomHigh);
 }
 
 QString SigmaHistory::csv() const {
   // Time, √σ, TOM_max and the axes' TOM, as the history model holds them (NaN: an axis the
   // robot of that instant did not have, written as an empty field).
   const int axes = model_->columnCount() - HistoryModel::FirstTom;
-  std::vector<CsvColumn> columns{
-      {"time_s", {}, {}}, {"sqrt_sigma_Nm", {}, {}}, {"tom_max_Nm", {}, {}}};
+  std::vector<CsvColumn> columns{{model_->showsSimulation() ? "time_s" : "edit", {}, {}},
+                                 {"sqrt_sigma_Nm", {}, {}},
+                                 {"tom_max_Nm", {}, {}}};
   for (int i = 0; i < axes; ++i)
     columns.push_back({"tom_axis_" + std::to_string(i + 1) + "_Nm", {}, {}});
   for (int row = 0; row < model_->rowCount(); ++row) {

@@ -52,18 +52,23 @@ TimelinePanel::TimelinePanel(StudioDocument* document, QWidget* parent)
 
   auto* source = new QHBoxLayout;
   fillCaseChoices();
-  auto* run = new QPushButton(tr("Run paper case"));
+  auto* run = new QPushButton(tr("Run"));
   run->setToolTip(tr("Simulate the case with the core's closed-loop simulator and play it here."));
-  auto* open = new QPushButton(tr("Open scenario file…"));
+  auto* open = new QPushButton(tr("Open file…"));
   open->setToolTip(tr("Simulate a scenario file (docs/scenario-format.md) and play it here."));
-  source->addWidget(case_);
-  source->addWidget(scheme_);
+  // The choices shrink (their text elided) rather than widen the window; the title wraps.
+  for (QComboBox* box : {case_, scheme_}) {
+    box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    box->setMinimumContentsLength(8);
+  }
+  source->addWidget(case_, 1);
+  source->addWidget(scheme_, 1);
   source->addWidget(lambda_);
   source->addWidget(run);
   source->addWidget(open);
-  source->addSpacing(12);
-  source->addWidget(title_, 1);
   layout->addLayout(source);
+  title_->setWordWrap(true);
+  layout->addWidget(title_);
 
   auto* transport = new QHBoxLayout;
   slider_->setToolTip(tr("Scrub through the recorded instants."));

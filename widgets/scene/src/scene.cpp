@@ -26,10 +26,11 @@ Eigen::Matrix4f scaling(const Eigen::Vector3f& s) {
   return m;
 }
 
-std::string formatTom(double tom) {
+// "TOA12 −413.0 N·m": the axis's name and its TOM.
+std::string formatTom(const std::string& axis, double tom) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.1f N·m", tom);
-  return text;
+  std::snprintf(text, sizeof text, " %.1f N·m", tom);
+  return axis + text;
 }
 
 // The shape one URDF visual becomes, placed by `linkInWorld`.
@@ -169,8 +170,8 @@ Scene buildScene(const LoadedRobot& robot, const Parameters& parameters, const S
     const Vec2 middle = 0.5 * (model.polygon()[i] + model.polygon()[(i + 1) % n]);
     const Vec2 outward = Vec2(model.axisDirections()[i].y(), -model.axisDirections()[i].x());
     const Vec2 labelAt = middle + 0.08 * outward;
-    scene.labels.push_back({toWorld(Vec3(labelAt.x(), labelAt.y(), 0.0)), formatTom(report.tom[i]),
-                            axisColor(stateOfAxis)});
+    scene.labels.push_back({toWorld(Vec3(labelAt.x(), labelAt.y(), 0.0)),
+                            formatTom(model.axisName(i), report.tom[i]), axisColor(stateOfAxis)});
   }
 
   // COM, its plumb line along gravity to the ground, and the ZMP.

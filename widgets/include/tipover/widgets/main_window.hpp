@@ -64,6 +64,12 @@ class MainWindow : public QMainWindow {
                    const QString& path);     // which: "tom" or "sigma"; .png or .svg
   bool exportView(const QString& path);      // the 3D view as PNG
   bool saveScreenshot(const QString& path);  // the whole window as PNG
+  // The docks arranged as one of layoutNames(): "analysis" (every panel, fits 1280 × 720) or
+  // "teaching" (a bigger 3D view, the polygon, the TOM bars and the timeline, larger type);
+  // remembered for the next start. False for another name.
+  bool applyLayout(const QString& name);
+  [[nodiscard]] static QStringList layoutNames();
+  [[nodiscard]] QString layoutName() const { return layoutName_; }
   [[nodiscard]] QString lastError() const { return lastError_; }
   // The system calls every file the window writes goes through (sessions, plate profiles,
   // CSV, JSON, PNG, SVG): a test injects a failure here.
@@ -127,7 +133,9 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   QLabel* timing_ = nullptr;
   QLabel* warningsLabel_ = nullptr;
+  static constexpr int kLayoutVersion = 4;  // 4: the side columns full height, the Model dock
   QByteArray defaultLayout_;
+  QString layoutName_ = "analysis";
   QString sessionPath_;
   QString lastError_;
   const FileSystemCalls* fileSystemCalls_ = &realFileSystemCalls();

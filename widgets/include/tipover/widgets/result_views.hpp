@@ -1,14 +1,17 @@
 // Views of the core's results for the current instant: the support polygon from above, the
 // TOM bars, the criteria side by side and the avoidance suggestion. Each reads the
-// StudioDocument after evaluated(); none computes physics. Charts redraw at a bounded rate
-// (a single-shot QTimer gathers the evaluations of one frame).
+// StudioDocument after evaluated(); none computes physics. The TOM bars redraw at every
+// evaluation, so that they move in the frame the polygon moves in.
 #pragma once
 
+#include <QColor>
+#include <QList>
 #include <QPointF>
+#include <QRectF>
 #include <QStringList>
-#include <QTimer>
 #include <QWidget>
 #include <array>
+#include <vector>
 
 #include "tipover/core/model.hpp"
 #include "tipover/scene/scene.hpp"
@@ -21,6 +24,7 @@ class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QLineSeries;
+class QPainter;
 class QPushButton;
 class QStackedBarSeries;
 class QTableView;
@@ -44,13 +48,26 @@ class PolygonView : public QWidget {
   explicit PolygonView(StudioDocument* document, QWidget* parent = nullptr);
   [[nodiscard]] QPointF toWidget(const Vec2& pointInM) const;  // pixels
   [[nodiscard]] const QStringList& axisLabels() const { return axisLabels_; }
+  // Where the axis labels (name and TOM) and the contacts' force labels are drawn: inside
+  // the view, none on another (a force label that would cover an axis label is left out).
+  [[nodiscard]] QList<QRectF> labelBoxes() const;
   [[nodiscard]] QSize sizeHint() const override { return {340, 300}; }
 
  protected:
   void paintEvent(QPaintEvent* event) override;
 
  private:
+  struct Label {
+    QRectF box;
+    QString text;
+    QColor color;
+    bool bold = false;
+  };
   void refresh();
+  [[nodiscard]] std::vector<Label> labels() const;
+  [[nodiscard]] QRectF placedBox(const QString& text, const QFont& font, const QPointF& anchor,
+                                 const QPointF& away, double gap) const;
+  void paintLegend(QPainter& painter, const Report& report) const;
 
   StudioDocument* document_;
   QStringList axisLabels_;
@@ -84,7 +101,6 @@ class TomBarsChart : public QWidget {
   QValueAxis* valueAxis_;
   AxesModel* axes_;
   QTableView* table_;
-  QTimer redraw_;
 };
 
 // TOM, ZMP, force-angle, moment-height, support forces and traction, each with its verdict:

@@ -1,12 +1,12 @@
-// √σ and TOM_max over time, while the user drags or a scenario plays: in live editing one
-// sample per evaluation (wall-clock time); while the document plays a scenario, the simulated
-// history up to the instant shown (simulated time, the axis spanning the whole run). The
-// samples are a HistoryModel; the chart reads it at a bounded rate and replaces whole point
-// lists (replace()), the CSV export writes it. Pause, clear, and a window length.
+// √σ and TOM_max while the user edits or a scenario plays: in live editing one sample per
+// evaluation against the edit's number (idle time takes no room and forgets nothing); while
+// the document plays a scenario or an auto-avoid run, the simulated history up to the instant
+// shown, against simulated time (the axis spanning the whole run). The samples are a
+// HistoryModel; the chart reads it at a bounded rate and replaces whole point lists
+// (replace()), the CSV export writes it. Pause, clear, and how many edits the chart shows.
 #pragma once
 
 #include <QAbstractTableModel>
-#include <QElapsedTimer>
 #include <QTimer>
 #include <QWidget>
 #include <vector>
@@ -28,14 +28,14 @@ namespace tipover::studio {
 class StudioDocument;
 
 struct HistorySample {
-  double time = 0.0;        // s
+  double time = 0.0;        // s in a simulation; the edit's number (1, 2, …) while editing
   double sqrtSigma = 0.0;   // √σ, N·m
   double tomMax = 0.0;      // N·m
   std::vector<double> tom;  // per axis, N·m
 };
 
-// The samples as a table, one row each: time (s), √σ, TOM_max and the TOM of every axis
-// (N·m). Live samples are kept here; a simulation's are read from its history, up to the
+// The samples as a table, one row each: time (s) or edit number, √σ, TOM_max and the TOM of every
+// axis (N·m). Live samples are kept here; a simulation's are read from its history, up to the
 // instant shown, without a copy (the history must outlive showSimulation's use: clear() or
 // another showSimulation() before it goes).
 class HistoryModel : public QAbstractTableModel {
@@ -73,7 +73,7 @@ class SigmaHistory : public QWidget {
   [[nodiscard]] const HistoryModel* model() const { return model_; }
   void clear();
   void setPaused(bool paused);
-  // time_s, sqrt_sigma_Nm, tom_max_Nm, tom_axis_<i>_Nm…, one row per sample.
+  // time_s (edit, live), sqrt_sigma_Nm, tom_max_Nm, tom_axis_<i>_Nm…, one row per sample.
   [[nodiscard]] QString csv() const;
   void refreshNow();
   [[nodiscard]] QChart* chart() const;
@@ -92,8 +92,8 @@ class SigmaHistory : public QWidget {
   QDoubleSpinBox* window_;
   QPushButton* pause_;
   QTimer redraw_;
-  QElapsedTimer clock_;
   HistoryModel* model_;
+  int edits_ = 0;             // live samples since the last clear
   double timeAxisEnd_ = 0.0;  // s: the simulation's end while one is shown
   bool paused_ = false;
 };
