@@ -1,3 +1,6 @@
+# The label placement of the 3D view (no GL).
+tipover_add_test(test_label_layout SOURCES test_label_layout.cpp LIBS tipover_scene)
+
 # The renderer drawn through OSMesa (no display, no Qt).
 find_library(OSMESA_LIBRARY OSMesa)
 if(OSMESA_LIBRARY)

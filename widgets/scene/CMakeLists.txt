@@ -2,6 +2,7 @@
 # and the core's report, and the orbit camera. No Qt, no OpenGL, no mesh files.
 add_library(tipover_scene STATIC
   src/camera.cpp
+  src/label_layout.cpp
   src/scene.cpp
 )
 target_include_directories(tipover_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -5,9 +5,12 @@
 #include <QOpenGLContext>
 #include <QPainter>
 #include <QWheelEvent>
+#include <algorithm>
 #include <limits>
+#include <vector>
 
 #include "tipover/render/scene_renderer.hpp"
+#include "tipover/scene/label_layout.hpp"
 #include "tipover/widgets/studio_document.hpp"
 
 namespace tipover::studio {
@@ -91,13 +94,17 @@ void RobotView::initializeGL() {
 
 void RobotView::setCamera(const Camera& camera) {
   camera_ = camera;
+  framedPreset_.reset();
   update();
 }
 
 void RobotView::showPreset(Camera::Preset preset) {
   if (!document_->hasRobot()) return;
   const Scene& scene = document_->scene();
-  setCamera(Camera::framing(scene.boundsCenter, scene.boundsRadius, preset));
+  const float aspect =
+      height() > 0 ? static_cast<float>(width()) / static_cast<float>(height()) : 1.0f;
+  setCamera(Camera::framing(scene.boundsCenter, scene.boundsRadius, preset, aspect));
+  framedPreset_ = preset;  // after setCamera, which forgets it
 }
 
 void RobotView::paintGL() {
@@ -120,34 +127,52 @@ void RobotView::paintGL() {
   emit frameRendered(lastFrameMilliseconds_);
 }
 
-void RobotView::resizeGL(int, int) { overlay_->resize(size()); }
+void RobotView::resizeGL(int, int) {
+  overlay_->resize(size());
+  // A preset the user has not moved away from stays fitted to the view's new shape.
+  if (framedPreset_) showPreset(*framedPreset_);
+}
 
 void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
   if (!document_->hasRobot()) return;
-  // Each axis's TOM written beside it, in its state's colour on a light plate.
   painter.setRenderHint(QPainter::Antialiasing);
   QFont font = painter.font();
+  const QRectF legend = paintLegend(painter, size);
+  // Each axis's name and TOM beside it, in its state's colour on a light plate; placed most
+  // critical first, never on another label or the legend, left out when there is no room.
   font.setBold(true);
   painter.setFont(font);
-  for (const SceneLabel& label : document_->scene().labels) {
-    const auto at = camera_.project(label.position, size.width(), size.height());
-    if (!at) continue;
-    const QString text = QString::fromStdString(label.text);
-    QRectF box = painter.fontMetrics().boundingRect(text);
+  const std::vector<SceneLabel>& labels = document_->scene().labels;
+  std::vector<ScreenBox> wanted;
+  std::vector<int> priority;
+  for (int i = 0; i < static_cast<int>(labels.size()); ++i) {
+    const auto at = camera_.project(labels[i].position, size.width(), size.height());
+    QRectF box = painter.fontMetrics().boundingRect(QString::fromStdString(labels[i].text));
     box.adjust(-5, -2, 5, 2);
-    box.moveCenter(QPointF(at->x(), at->y()));
+    box.moveCenter(at ? QPointF(at->x(), at->y()) : QPointF(-1e4, -1e4));
+    wanted.push_back({static_cast<float>(box.x()), static_cast<float>(box.y()),
+                      static_cast<float>(box.width()), static_cast<float>(box.height())});
+    if (at) priority.push_back(i);
+  }
+  const std::vector<double>& tom = document_->report().tom;
+  std::stable_sort(priority.begin(), priority.end(), [&tom](int a, int b) {
+    return a < static_cast<int>(tom.size()) && b < static_cast<int>(tom.size()) && tom[a] > tom[b];
+  });
+  const ScreenBox keepOut{static_cast<float>(legend.x()), static_cast<float>(legend.y()),
+                          static_cast<float>(legend.width()), static_cast<float>(legend.height())};
+  const auto placed = placeLabels(wanted, priority, {keepOut}, static_cast<float>(size.width()),
+                                  static_cast<float>(size.height()));
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (!placed[i]) continue;
+    const QRectF box(placed[i]->x, placed[i]->y, placed[i]->width, placed[i]->height);
     painter.setPen(Qt::NoPen);
     painter.setBrush(QColor(255, 255, 255, 215));
     painter.drawRoundedRect(box, 4, 4);
-    painter.setPen(toQColor(label.color).darker(135));
-    painter.drawText(box, Qt::AlignCenter, text);
+    painter.setPen(toQColor(labels[i].color).darker(135));
+    painter.drawText(box, Qt::AlignCenter, QString::fromStdString(labels[i].text));
   }
   font.setBold(false);
   painter.setFont(font);
-  painter.setPen(QColor(40, 40, 48));
-  painter.drawText(
-      QRect(QPoint(0, 0), size).adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignBottom,
-      tr("● COM + plumb line   ● ZMP (magenta)   axes: green < TOM_2 ≤ amber ≤ TOM_1 < red"));
   if (const Playback* playback = document_->playback()) {
     // Which scenario and which instant the picture is.
     const QString text =
@@ -163,6 +188,29 @@ void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
     painter.setPen(QColor(30, 30, 40));
     painter.drawText(box, Qt::AlignCenter, text);
   }
+}
+
+QRectF RobotView::paintLegend(QPainter& painter, const QSize& size) const {
+  // Each bullet in the colour of what it names; the box it takes, for the labels to avoid.
+  const QFontMetricsF metrics(painter.font());
+  const QPointF start(8, size.height() - 6 - metrics.descent());
+  QPointF at = start;
+  const auto entry = [&](const QString& bullet, const QColor& color, const QString& words) {
+    painter.setPen(color);
+    painter.drawText(at, bullet);
+    at.rx() += metrics.horizontalAdvance(bullet + " ");
+    painter.setPen(QColor(40, 40, 48));
+    painter.drawText(at, words);
+    at.rx() += metrics.horizontalAdvance(words + "   ");
+  };
+  entry(tr("●"), QColor(30, 30, 38), tr("COM + plumb line"));
+  entry(tr("●"), QColor(217, 38, 191), tr("ZMP"));
+  entry(tr("axes:"), QColor(40, 40, 48), QString());
+  entry(tr("■"), toQColor(axisColor(AxisState::Safe)), tr("safe < TOM_2 ≤"));
+  entry(tr("■"), toQColor(axisColor(AxisState::TriggerBand)), tr("avoid ≤ TOM_1 <"));
+  entry(tr("■"), toQColor(axisColor(AxisState::PastTom1)), tr("stop"));
+  return {start.x() - 2, start.y() - metrics.ascent() - 2, at.x() - start.x() + 4,
+          metrics.height() + 4};
 }
 
 QImage RobotView::renderImage() {
@@ -208,9 +256,11 @@ void RobotView::mouseMoveEvent(QMouseEvent* event) {
     document_->setJointPosition(
         draggedJoint_, document_->state().q[draggedJoint_] + kJointDragRadiansPerPixel * delta.x());
   } else if (event->buttons() & Qt::LeftButton) {
+    framedPreset_.reset();
     camera_.orbit(static_cast<float>(delta.x()), static_cast<float>(delta.y()));
     update();
   } else if (event->buttons() & (Qt::RightButton | Qt::MiddleButton)) {
+    framedPreset_.reset();
     camera_.pan(static_cast<float>(delta.x()), static_cast<float>(delta.y()), height());
     update();
   }
@@ -222,6 +272,7 @@ void RobotView::mouseReleaseEvent(QMouseEvent*) {
 }
 
 void RobotView::wheelEvent(QWheelEvent* event) {
+  framedPreset_.reset();
   camera_.zoom(event->angleDelta().y() > 0 ? 0.9f : 1.0f / 0.9f);
   update();
 }

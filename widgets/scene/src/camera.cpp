@@ -11,10 +11,13 @@ constexpr float kPi = 3.14159265358979f;
 constexpr float kMaxPitch = 0.5f * kPi - 1e-3f;  // straight down, without a degenerate up vector
 }  // namespace
 
-Camera Camera::framing(const Eigen::Vector3f& center, float radius, Preset preset) {
+Camera Camera::framing(const Eigen::Vector3f& center, float radius, Preset preset, float aspect) {
   Camera camera;
   camera.target = center;
-  camera.distance = 1.15f * radius / std::sin(0.5f * camera.fieldOfViewY);
+  // The narrower of the two fields of view decides: tan(fovX / 2) = aspect · tan(fovY / 2).
+  const float halfY = 0.5f * camera.fieldOfViewY;
+  const float half = std::min(halfY, std::atan(std::max(0.1f, aspect) * std::tan(halfY)));
+  camera.distance = 1.15f * radius / std::sin(half);
   switch (preset) {
     case Preset::Perspective:
       camera.yaw = -0.75f;

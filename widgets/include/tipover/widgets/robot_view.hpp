@@ -7,7 +7,9 @@
 #include <QMetaObject>
 #include <QOpenGLWidget>
 #include <QPoint>
+#include <QRectF>
 #include <memory>
+#include <optional>
 
 #include "tipover/scene/camera.hpp"
 
@@ -33,6 +35,8 @@ class RobotView : public QOpenGLWidget {
   // The picture with its labels, as the user sees it.
   [[nodiscard]] QImage renderImage();
   void paintLabels(QPainter& painter, const QSize& size) const;
+  // The legend along the bottom, each bullet in its colour; the box it takes.
+  QRectF paintLegend(QPainter& painter, const QSize& size) const;
 
  signals:
   void frameRendered(double milliseconds);
@@ -59,6 +63,7 @@ class RobotView : public QOpenGLWidget {
   QWidget* overlay_;
   QString rendererProblem_;
   Camera camera_;
+  std::optional<Camera::Preset> framedPreset_;  // the preset shown, until the camera is moved
   QPoint lastMouse_;
   int draggedJoint_ = -1;
   double lastFrameMilliseconds_ = 0.0;

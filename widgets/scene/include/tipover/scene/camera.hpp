@@ -16,8 +16,10 @@ struct Camera {
   float distance = 2.5f;      // m
   float fieldOfViewY = 0.7f;  // rad
 
-  // A camera looking at a sphere (centre, radius m) from one of the standard directions.
-  [[nodiscard]] static Camera framing(const Eigen::Vector3f& center, float radius, Preset preset);
+  // A camera looking at a sphere (centre, radius m) from one of the standard directions, the
+  // whole sphere inside a view of that aspect (width / height: a tall view is fitted across).
+  [[nodiscard]] static Camera framing(const Eigen::Vector3f& center, float radius, Preset preset,
+                                      float aspect = 1.0f);
 
   [[nodiscard]] Eigen::Vector3f eye() const;
   [[nodiscard]] Eigen::Matrix4f view() const;
