@@ -17,6 +17,7 @@ add_library(tipover_widgets STATIC
   include/tipover/widgets/map_panel.hpp
   include/tipover/widgets/map_runner.hpp
   include/tipover/widgets/margins_panel.hpp
+  include/tipover/widgets/model_panel.hpp
   include/tipover/widgets/panels.hpp
   include/tipover/widgets/playback.hpp
   include/tipover/widgets/report_models.hpp
@@ -37,6 +38,7 @@ add_library(tipover_widgets STATIC
   src/map_panel_ground.cpp
   src/map_runner.cpp
   src/margins_panel.cpp
+  src/model_panel.cpp
   src/panels.cpp
   src/playback.cpp
   src/criteria_rows.cpp

@@ -486,7 +486,7 @@ int runModel(const Options& options) {
   if (options.json) {
     std::cout << tipover::modelJson(robot, initial);
   } else {
-    std::cout << tipover::modelText(robot, tipover::massWithoutPayload(robot.model));
+    std::cout << tipover::modelText(robot);
     if (!initial.empty()) std::cout << "initial state: " << initial << " (eval --state initial)\n";
   }
   return 0;

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "tipover/app/model_summary.hpp"
 #include "tipover/app/robot.hpp"
 #include "tipover/core/geometry.hpp"
 
@@ -16,32 +17,13 @@ namespace tipover {
 
 namespace {
 
-std::string fixed(double value, int decimals) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(decimals) << (value == 0.0 ? 0.0 : value);  // no "-0.000"
-  return out.str();
-}
-
-// [x, y, z] with the components padded to one width, so that columns of vectors line up.
-template <typename Derived>
-std::string vector(const Eigen::MatrixBase<Derived>& v, int decimals) {
-  std::string text = "[";
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    const std::string component = fixed(v[i], decimals);
-    const std::size_t width = static_cast<std::size_t>(decimals) + 3;  // "-0." and the decimals
-    text += (i > 0 ? ", " : "") +
-            std::string(width > component.size() ? width - component.size() : 0, ' ') + component;
-  }
-  return text + "]";
-}
-
 // A joint quantity in the units a person reads: degrees for a revolute joint, metres for a
 // prismatic one; "none" when unbounded. The unit is appended as given ("°", " m").
 std::string jointQuantity(double value, JointType type, const char* revoluteUnit,
                           const char* prismaticUnit) {
   if (!std::isfinite(value)) return "none";
-  if (type == JointType::Revolute) return fixed(degrees(value), 2) + revoluteUnit;
-  return fixed(value, 4) + prismaticUnit;
+  if (type == JointType::Revolute) return fixedText(degrees(value), 2) + revoluteUnit;
+  return fixedText(value, 4) + prismaticUnit;
 }
 
 // Columns padded to their widest cell; `rightAligned[c]` for columns of numbers.
@@ -99,7 +81,7 @@ std::string jointTables(const Model& model) {
                      jointQuantity(joint.upperLimit, joint.type, "°", " m"),
                      jointQuantity(joint.velocityLimit, joint.type, "°/s", " m/s"),
                      std::isfinite(joint.effortLimit)
-                         ? fixed(joint.effortLimit, 2) + (revolute ? " N·m" : " N")
+                         ? fixedText(joint.effortLimit, 2) + (revolute ? " N·m" : " N")
                          : "none"});
     }
   }
@@ -111,7 +93,7 @@ std::string jointTables(const Model& model) {
     mimics.addRow({"name", "follows", "multiplier", "offset"});
     for (const MimicJoint& mimic : model.mimics()) {
       const ArmJoint& leader = model.joints()[static_cast<std::size_t>(mimic.leader)];
-      mimics.addRow({mimic.joint.name, leader.name, fixed(mimic.multiplier, 4),
+      mimics.addRow({mimic.joint.name, leader.name, fixedText(mimic.multiplier, 4),
                      jointQuantity(mimic.offset, mimic.joint.type, "°", " m")});
     }
     text += mimics.render("  ");
@@ -121,28 +103,13 @@ std::string jointTables(const Model& model) {
 
 }  // namespace
 
-std::string modelText(const LoadedRobot& robot, const MassProperties& unloaded) {
+std::string modelText(const LoadedRobot& robot) {
   const Model& model = robot.model;
   std::string text;
 
   Table summary({false, false});
-  summary.addRow({"Robot", model.name()});
-  summary.addRow({"URDF", robot.urdfPath});
-  summary.addRow({"Profile", robot.profilePath.empty() ? "none" : robot.profilePath});
-  summary.addRow({"Mass", fixed(unloaded.mass, 3) + " kg  (without payload)"});
-  summary.addRow({"COM", vector(unloaded.com, 4) + " m  (frame M, q = 0, without payload)"});
-  summary.addRow({"Platform link", model.platformLink()});
-  summary.addRow({"Arm root link", model.armRootLink()});
-  summary.addRow({"Tool link", model.toolLink()});
-  summary.addRow({"Drive", tipover::toString(model.drive())});
-  summary.addRow({"Frame M", "xyz " + vector(model.platformToM().translation, 4) + " m, rpy " +
-                                 vector(rollPitchYaw(model.platformToM().rotation), 4) +
-                                 " rad  (in " + model.platformLink() + ")"});
-  summary.addRow({"Frame R", "xyz " + vector(model.originR(), 4) + " m, rpy " +
-                                 vector(Vec3::Zero().eval(), 4) + " rad  (in frame M)"});
-  summary.addRow({"Default payload", fixed(model.defaultPayload().mass, 3) + " kg at " +
-                                         vector(model.defaultPayload().com, 4) + " m  (in " +
-                                         model.toolLink() + ")"});
+  for (const SummaryLine& line : modelSummary(robot).lines)
+    summary.addRow({line.label, line.value});
   text += summary.render("");
 
   text += jointTables(model);
@@ -151,7 +118,8 @@ std::string modelText(const LoadedRobot& robot, const MassProperties& unloaded) 
   Table wheels({false, true, false});
   wheels.addRow({"link", "radius", "contact (frame M)"});
   for (const Wheel& wheel : model.wheels()) {
-    wheels.addRow({wheel.link, fixed(wheel.radius, 4) + " m", vector(wheel.contact, 4) + " m"});
+    wheels.addRow(
+        {wheel.link, fixedText(wheel.radius, 4) + " m", vectorText(wheel.contact, 4) + " m"});
   }
   text += wheels.render("  ");
 
@@ -160,8 +128,9 @@ std::string modelText(const LoadedRobot& robot, const MassProperties& unloaded) 
   polygon.addRow({"#", "contact", "x", "y", "axis i"});
   for (std::size_t i = 0; i < model.polygon().size(); ++i) {
     polygon.addRow({std::to_string(i), model.contactName(static_cast<int>(i)),
-                    fixed(model.polygon()[i].x(), 4) + " m",
-                    fixed(model.polygon()[i].y(), 4) + " m", model.axisName(static_cast<int>(i))});
+                    fixedText(model.polygon()[i].x(), 4) + " m",
+                    fixedText(model.polygon()[i].y(), 4) + " m",
+                    model.axisName(static_cast<int>(i))});
   }
   text += polygon.render("  ");
 

@@ -10,6 +10,6 @@ namespace tipover {
 
 // Aligned text with units: files, mass and COM without payload, links, frames M and R, the
 // arm joints with their limits, wheels, support polygon, what was detected, warnings.
-[[nodiscard]] std::string modelText(const LoadedRobot& robot, const MassProperties& unloaded);
+[[nodiscard]] std::string modelText(const LoadedRobot& robot);
 
 }  // namespace tipover

@@ -6,6 +6,7 @@ add_library(tipover_app STATIC
   src/map_request.cpp
   src/joint_torques.cpp
   src/margin_words.cpp
+  src/model_summary.cpp
   src/verdicts.cpp
 )
 target_include_directories(tipover_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

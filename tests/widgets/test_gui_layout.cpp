@@ -72,7 +72,8 @@ class LayoutTest : public QObject {
     QCOMPARE(window.size(), kLaptop);
 
     const QList<QDockWidget*> docks = window.findChildren<QDockWidget*>();
-    QVERIFY(docks.size() >= 11);
+    QVERIFY(docks.size() >= 12);
+    QVERIFY(window.findChild<QDockWidget*>("model") != nullptr);
     for (QDockWidget* dock : docks) {
       QVERIFY2(!dock->isHidden(), qPrintable(dock->objectName()));
       dock->raise();

@@ -11,6 +11,7 @@
 #include "tipover/widgets/main_window.hpp"
 #include "tipover/widgets/map_panel.hpp"
 #include "tipover/widgets/margins_panel.hpp"
+#include "tipover/widgets/model_panel.hpp"
 #include "tipover/widgets/panels.hpp"
 #include "tipover/widgets/result_views.hpp"
 #include "tipover/widgets/robot_view.hpp"
@@ -69,6 +70,7 @@ void MainWindow::buildDocks() {
   QDockWidget* joints = dock(this, tr("Arm joints"), "joints", jointPanel_, left, true);
   QDockWidget* motion =
       dock(this, tr("Motion and environment"), "motion", motionPanel_, left, true);
+  QDockWidget* model = dock(this, tr("Model"), "model", new ModelPanel(document_), left, true);
   QDockWidget* polygon =
       dock(this, tr("Support polygon (from above)"), "polygon", polygonView_, right);
   QDockWidget* torques = dock(this, tr("Joint torques"), "jointTorques", jointTorques_, right);
@@ -83,6 +85,7 @@ void MainWindow::buildDocks() {
   QDockWidget* criteria =
       dock(this, tr("Criteria side by side"), "criteria", criteriaPanel_, bottom);
   tabifyDockWidget(joints, motion);
+  tabifyDockWidget(motion, model);
   joints->raise();
   splitDockWidget(polygon, bars, Qt::Vertical);
   tabifyDockWidget(polygon, torques);
@@ -111,7 +114,10 @@ bool MainWindow::applyLayout(const QString& name) {
       const QString id = d->objectName();
       if (id != "polygon" && id != "tomBars" && id != "timeline") d->hide();
     }
-    resizeDocks({findChild<QDockWidget*>("polygon")}, {420}, Qt::Horizontal);
+    // The timeline as low as it goes, the rest to the picture.
+    QDockWidget* timeline = findChild<QDockWidget*>("timeline");
+    resizeDocks({findChild<QDockWidget*>("polygon")}, {470}, Qt::Horizontal);
+    resizeDocks({timeline}, {timeline->minimumSizeHint().height()}, Qt::Vertical);
   }
   layoutName_ = name;
   QSettings().setValue("window/layout", name);

@@ -1,0 +1,75 @@
+#include "tipover/app/model_summary.hpp"
+
+#include <iomanip>
+#include <sstream>
+
+#include "tipover/app/robot.hpp"
+#include "tipover/core/geometry.hpp"
+#include "tipover/io/json_io.hpp"
+
+namespace tipover {
+
+std::string fixedText(double value, int decimals) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(decimals) << (value == 0.0 ? 0.0 : value);
+  return out.str();
+}
+
+namespace {
+
+std::vector<SummaryLine> summaryLines(const LoadedRobot& robot) {
+  const Model& model = robot.model;
+  const MassProperties unloaded = massWithoutPayload(model);
+  return {
+      {"Robot", model.name()},
+      {"URDF", robot.urdfPath},
+      {"Profile", robot.profilePath.empty() ? "none" : robot.profilePath},
+      {"Mass", fixedText(unloaded.mass, 3) + " kg  (without payload)"},
+      {"COM", vectorText(unloaded.com, 4) + " m  (frame M, q = 0, without payload)"},
+      {"Platform link", model.platformLink()},
+      {"Arm root link", model.armRootLink()},
+      {"Tool link", model.toolLink()},
+      {"Drive", toString(model.drive())},
+      {"Frame M", "xyz " + vectorText(model.platformToM().translation, 4) + " m, rpy " +
+                      vectorText(rollPitchYaw(model.platformToM().rotation), 4) + " rad  (in " +
+                      model.platformLink() + ")"},
+      {"Frame R", "xyz " + vectorText(model.originR(), 4) + " m, rpy " +
+                      vectorText(Vec3::Zero().eval(), 4) + " rad  (in frame M)"},
+      {"Default payload", fixedText(model.defaultPayload().mass, 3) + " kg at " +
+                              vectorText(model.defaultPayload().com, 4) + " m  (in " +
+                              model.toolLink() + ")"},
+  };
+}
+
+}  // namespace
+
+ModelSummary modelSummary(const LoadedRobot& robot) {
+  const Model& model = robot.model;
+  ModelSummary summary;
+  summary.lines = summaryLines(robot);
+  for (const JointChain& chain : jointChains(model)) {
+    std::string joints;
+    for (const int i : chain.joints)
+      joints += (joints.empty() ? "" : ", ") + model.joints()[static_cast<std::size_t>(i)].name;
+    summary.chains.push_back({chain.name, std::to_string(chain.joints.size()) + " joint" +
+                                              (chain.joints.size() == 1 ? "" : "s") + ": " +
+                                              joints});
+  }
+  for (const Wheel& wheel : model.wheels()) {
+    summary.contacts.push_back({"wheel " + wheel.link, "r = " + fixedText(wheel.radius, 3) +
+                                                           " m, touches at " +
+                                                           vectorText(wheel.contact, 3) + " m"});
+  }
+  for (std::size_t i = 0; i < model.polygon().size(); ++i) {
+    const int c = static_cast<int>(i);
+    summary.contacts.push_back(
+        {"contact " + model.contactName(c), "at " + vectorText(model.polygon()[i], 3) +
+                                                " m; axis " + model.axisName(c) + " to the next"});
+  }
+  summary.detected = robot.detected;
+  for (const LoadWarning& warning : robot.warnings)
+    summary.warnings.push_back(warning.file + ": " + warning.element + ": " + warning.message);
+  return summary;
+}
+
+}  // namespace tipover
