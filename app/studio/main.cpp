@@ -204,11 +204,16 @@ int main(int argc, char** argv) {
                      std::fprintf(stderr, "tipover-studio: %s\n", qPrintable(sentence));
                    });
   if (parser.isSet(startupTime)) {
-    QObject::connect(window.robotView(), &tipover::studio::RobotView::frameRendered, &window, [] {
-      std::printf("tipover-studio: first frame %.0f ms after the process started\n",
-                  millisecondsSinceProcessStart());
-      QApplication::exit(0);
-    });
+    QObject::connect(
+        window.robotView(), &tipover::studio::RobotView::frameRendered, &window,
+        [] {
+          std::printf("tipover-studio: first frame %.0f ms after the process started\n",
+                      millisecondsSinceProcessStart());
+          std::fflush(stdout);
+          // The first frame may come before exec() runs: quit from the event loop.
+          QTimer::singleShot(0, [] { QApplication::exit(0); });
+        },
+        Qt::SingleShotConnection);
   }
   const bool quiet = parser.isSet(screenshot) || parser.isSet(startupTime);
   const bool ok = parser.isSet(session) ? window.openSession(parser.value(session), quiet)
