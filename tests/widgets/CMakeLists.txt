@@ -38,6 +38,8 @@ find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(test_gui_files PRIVATE nlohmann_json::nlohmann_json)
 tipover_add_qt_test(test_gui_maps)
 tipover_add_qt_test(test_gui_joints)
+tipover_add_qt_test(test_gui_hostile_sessions)
+target_link_libraries(test_gui_hostile_sessions PRIVATE nlohmann_json::nlohmann_json)
 # The window shown on screen needs a real GL context: this one runs on Xvfb only (the offscreen
 # platform of Qt 6.4 crashes showing a QOpenGLWidget), skipped without xvfb-run.
 find_program(TIPOVER_XVFB_RUN_FOR_LAYOUT xvfb-run)
