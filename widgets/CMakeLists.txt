@@ -12,11 +12,13 @@ find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Charts OpenGL OpenGLWidgets Svg
 add_library(tipover_widgets STATIC
   include/tipover/widgets/base_plate.hpp
   include/tipover/widgets/edit_commands.hpp
+  include/tipover/widgets/chart_axes.hpp
   include/tipover/widgets/joint_torque_table.hpp
   include/tipover/widgets/main_window.hpp
   include/tipover/widgets/map_panel.hpp
   include/tipover/widgets/map_runner.hpp
   include/tipover/widgets/margins_panel.hpp
+  include/tipover/widgets/model_panel.hpp
   include/tipover/widgets/panels.hpp
   include/tipover/widgets/playback.hpp
   include/tipover/widgets/report_models.hpp
@@ -28,14 +30,17 @@ add_library(tipover_widgets STATIC
   include/tipover/widgets/timeline.hpp
   src/base_plate.cpp
   src/edit_commands.cpp
+  src/chart_axes.cpp
   src/main_window.cpp
   src/main_window_exports.cpp
+  src/main_window_layout.cpp
   src/heat_map_view.cpp
   src/joint_torque_table.cpp
   src/map_panel.cpp
   src/map_panel_ground.cpp
   src/map_runner.cpp
   src/margins_panel.cpp
+  src/model_panel.cpp
   src/panels.cpp
   src/playback.cpp
   src/criteria_rows.cpp

@@ -6,6 +6,7 @@ add_library(tipover_app STATIC
   src/map_request.cpp
   src/joint_torques.cpp
   src/margin_words.cpp
+  src/model_summary.cpp
   src/verdicts.cpp
   src/report_content.cpp
   src/drag.cpp
