@@ -85,6 +85,12 @@ std::string quantityTable(const Model& model, const State& state, const MarginOp
   std::string text = header("");
   text += line(model, {"payload mass, kg more", false, 1.0, beyond(options.payloadRange)},
                m.payloadMass);
+  for (std::size_t t = 1; t < model.tools().size(); ++t) {
+    text += line(model,
+                 {"payload mass at " + model.tools()[t].link + ", kg more", false, 1.0,
+                  beyond(options.payloadRange)},
+                 m.otherPayloadMass[t - 1]);
+  }
   text += line(
       model,
       {"tool force along " + direction + ", N more", false, 1.0, beyond(options.toolForceRange)},

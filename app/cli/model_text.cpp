@@ -133,7 +133,9 @@ std::string modelText(const LoadedRobot& robot, const MassProperties& unloaded) 
   summary.addRow({"COM", vector(unloaded.com, 4) + " m  (frame M, q = 0, without payload)"});
   summary.addRow({"Platform link", model.platformLink()});
   summary.addRow({"Arm root link", model.armRootLink()});
-  summary.addRow({"Tool link", model.toolLink()});
+  std::string tools;
+  for (const Model::Tool& tool : model.tools()) tools += (tools.empty() ? "" : ", ") + tool.link;
+  summary.addRow({model.toolCount() > 1 ? "Tool links" : "Tool link", tools});
   summary.addRow({"Drive", tipover::toString(model.drive())});
   summary.addRow({"Frame M", "xyz " + vector(model.platformToM().translation, 4) + " m, rpy " +
                                  vector(rollPitchYaw(model.platformToM().rotation), 4) +

@@ -54,23 +54,26 @@ void jointTransform(const Model::AxisAlignedJoint& aligned, JointType type, doub
   }
 }
 
-// What acts on the tool's body beyond its own inertia: the payload point mass and the
-// environment's wrench on the tool (Eq. 26), both in that body's frame.
+// What acts on a tool's body beyond its own inertia: the payload point mass and the
+// environment's wrench on the tool (Eq. 26), both in that body's frame; at every tool.
 void addToolLoads(const Model& model, const State& state, Workspace& ws) {
-  const auto i = static_cast<std::size_t>(model.toolBody() + 1);
-  const Pose& tool = model.toolInAxisFrame();
-  const Vec3 envForce = tool.rotation * state.toolWrench.head<3>();
-  const Vec3 envMoment =
-      tool.rotation * state.toolWrench.tail<3>() + tool.translation.cross(envForce);
-  const Vec3 payloadCom = tool.apply(state.payload.com);
-  const Vec3& w = ws.omega[i];
-  const Vec3 payloadForce =
-      state.payload.mass *
-      (ws.accelMinusG[i] + ws.omegaDot[i].cross(payloadCom) + w.cross(w.cross(payloadCom)));
-  ws.jointForce[i] += payloadForce - envForce;
-  ws.jointMoment[i] += payloadCom.cross(payloadForce) - envMoment;
-  ws.subtreeMass[i] += state.payload.mass;
-  ws.subtreeMassMoment[i] += state.payload.mass * payloadCom;
+  for (int t = 0; t < model.toolCount(); ++t) {
+    const Model::Tool& mount = model.tools()[static_cast<std::size_t>(t)];
+    const auto i = static_cast<std::size_t>(mount.body + 1);
+    const Pose& tool = mount.inAxisFrame;
+    const Vec6& wrench = toolWrenchAt(state, t);
+    const Payload& payload = payloadAt(state, t);
+    const Vec3 envForce = tool.rotation * wrench.head<3>();
+    const Vec3 envMoment = tool.rotation * wrench.tail<3>() + tool.translation.cross(envForce);
+    const Vec3 payloadCom = tool.apply(payload.com);
+    const Vec3& w = ws.omega[i];
+    const Vec3 payloadForce = payload.mass * (ws.accelMinusG[i] + ws.omegaDot[i].cross(payloadCom) +
+                                              w.cross(w.cross(payloadCom)));
+    ws.jointForce[i] += payloadForce - envForce;
+    ws.jointMoment[i] += payloadCom.cross(payloadForce) - envMoment;
+    ws.subtreeMass[i] += payload.mass;
+    ws.subtreeMassMoment[i] += payload.mass * payloadCom;
+  }
 }
 
 // Body i's own gravity and inertia (Eqs. 11, 24–25) added to what its children pass it.
@@ -160,6 +163,13 @@ void requireFits(const Model& model, const State& state, const Workspace& ws, co
                                   std::to_string(vector->size()) + " values, the model has " +
                                   std::to_string(n) + " joints");
     }
+  }
+  const auto others = static_cast<std::size_t>(model.toolCount() - 1);
+  if (state.otherPayloads.size() != others || state.otherToolWrenches.size() != others) {
+    throw std::invalid_argument(std::string(caller) + ": the state has " +
+                                std::to_string(state.otherPayloads.size() + 1) +
+                                " payloads, the model has " + std::to_string(model.toolCount()) +
+                                " tools; make it with makeState");
   }
   if (ws.joints != n || ws.axes != model.axisCount()) {
     throw std::invalid_argument(

@@ -109,8 +109,11 @@ void payloadAndToolForce(const Model& model, const State& state, const MarginOpt
                          MarginWorkspace& ws) {
   Margins& m = ws.margins;
   const double massRange = options.payloadRange;
-  fitAffine(model, state, ws, massRange, [&](State& s) { s.payload.mass += massRange; });
-  m.payloadMass = along(ws, 1.0, massRange, state.payload.mass);
+  for (int t = 0; t < model.toolCount(); ++t) {
+    fitAffine(model, state, ws, massRange, [&](State& s) { payloadAt(s, t).mass += massRange; });
+    MarginSet& set = t == 0 ? m.payloadMass : m.otherPayloadMass[static_cast<std::size_t>(t - 1)];
+    set = along(ws, 1.0, massRange, payloadAt(state, t).mass);
+  }
 
   // The direction is given in frame M; the state's tool wrench is in the tool link's frame.
   computeBodyPoses(model, state, ws.evaluation);
@@ -311,16 +314,20 @@ MarginWorkspace makeMarginWorkspace(const Model& model, const MarginOptions& opt
     ws.headingDirection[k] = Vec2(std::cos(heading), std::sin(heading));
   }
   ws.margins.slopeByHeading.assign(headings, MarginSet{});
+  ws.margins.otherPayloadMass.assign(static_cast<std::size_t>(model.toolCount() - 1), MarginSet{});
   return ws;
 }
 
 const Margins& computeMargins(const Model& model, const Parameters& parameters, const State& state,
                               const MarginOptions& options, MarginWorkspace& ws) {
   if (ws.tom.size() != static_cast<std::size_t>(model.axisCount()) ||
-      ws.probe.q.size() != model.jointCount())
+      ws.probe.q.size() != model.jointCount() ||
+      ws.margins.otherPayloadMass.size() != static_cast<std::size_t>(model.toolCount() - 1))
     throw std::invalid_argument("margin workspace: made for another model");
   const Eigen::Index joints = model.jointCount();
-  if (state.q.size() != joints || state.qd.size() != joints || state.qdd.size() != joints)
+  if (state.q.size() != joints || state.qd.size() != joints || state.qdd.size() != joints ||
+      state.otherPayloads.size() != ws.margins.otherPayloadMass.size() ||
+      state.otherToolWrenches.size() != ws.margins.otherPayloadMass.size())
     throw std::invalid_argument("state: sized for another model (see validateState)");
   if (ws.margins.slopeHeadings.size() != static_cast<std::size_t>(options.headingCount))
     throw std::invalid_argument("margin workspace: made for another heading count");

@@ -10,6 +10,15 @@
 
 namespace tipover {
 
+bool hasEffortLimit(const ArmJoint& joint) {
+  return std::isfinite(joint.effortLimit) && joint.effortLimit > 0.0;
+}
+
+double effortRatio(const ArmJoint& joint, double torque) {
+  return hasEffortLimit(joint) ? std::abs(torque) / joint.effortLimit
+                               : std::numeric_limits<double>::quiet_NaN();
+}
+
 const char* toString(DriveType drive) {
   switch (drive) {
     case DriveType::Differential:
@@ -139,6 +148,14 @@ void checkDescription(const ModelDescription& d) {
   if (d.toolBody < -1 || d.toolBody >= tree) {
     fail(ErrorKind::Structure, "tool", "the tool rides on no joint of the tree");
   }
+  for (const ToolMount& tool : d.otherTools) {
+    if (tool.body < 0 || tool.body >= tree)
+      fail(ErrorKind::Structure, "tool '" + tool.link + "'",
+           "the tool rides on no joint of the tree");
+    requireFinite(tool.inBody.translation, "tool '" + tool.link + "'", "tool pose");
+    if (tool.link == d.toolLink)
+      fail(ErrorKind::Structure, "tool '" + tool.link + "'", "the tool is named twice");
+  }
   checkInertia(d.platform, "platform");
   checkInertia(d.armRoot, "arm root");
   for (int i = 0; i < n; ++i) checkJoint(d.joints[i], d.armBodies[i]);
@@ -246,8 +263,8 @@ void Model::deriveTree() {
   if (static_cast<int>(treeOrder_.size()) != tree) {
     fail(ErrorKind::Structure, "arm", "the tree's parents form a cycle");
   }
-  toolBody_ = d_.toolBody < 0 ? jointCount() - 1 : d_.toolBody;
-  for (int k = toolBody_; k >= 0; k = parents_[static_cast<std::size_t>(k)]) {
+  const int toolBody = d_.toolBody < 0 ? jointCount() - 1 : d_.toolBody;
+  for (int k = toolBody; k >= 0; k = parents_[static_cast<std::size_t>(k)]) {
     toolPath_.insert(toolPath_.begin(), k);
   }
 }
@@ -276,8 +293,20 @@ void Model::alignJointAxes() {
     aligned.multiplier = mimic ? d_.mimics[k - n].multiplier : 1.0;
     aligned.qOffset = mimic ? d_.mimics[k - n].offset : 0.0;
   }
-  const Mat3 toolAxisFrame = axisAlignedJoints_[toolBody_].axisFrameInLink;
-  toolInAxisFrame_ = Pose{toolAxisFrame.transpose(), Vec3::Zero()}.compose(d_.toolInBody);
+  const auto inAxisFrame = [&](int body, const Pose& inBody) {
+    const Mat3& axisFrame = axisAlignedJoints_[static_cast<std::size_t>(body)].axisFrameInLink;
+    return Pose{axisFrame.transpose(), Vec3::Zero()}.compose(inBody);
+  };
+  const int toolBody = d_.toolBody < 0 ? n - 1 : d_.toolBody;
+  tools_.push_back({d_.toolLink, toolBody, inAxisFrame(toolBody, d_.toolInBody)});
+  for (const ToolMount& tool : d_.otherTools)
+    tools_.push_back({tool.link, tool.body, inAxisFrame(tool.body, tool.inBody)});
+}
+
+int Model::toolIndex(const std::string& link) const {
+  for (std::size_t t = 0; t < tools_.size(); ++t)
+    if (tools_[t].link == link) return static_cast<int>(t);
+  return -1;
 }
 
 }  // namespace tipover

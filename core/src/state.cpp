@@ -32,6 +32,31 @@ void requireFinite(double value, const std::string& what) {
   if (!std::isfinite(value)) throw std::invalid_argument(what + ": not a finite number");
 }
 
+// One payload and tool wrench per tool, finite, masses not negative; named as in the state
+// file (payload, tool_wrench for a one-tool robot; payloads.<link>, tool_wrenches.<link>).
+void validateToolLoads(const Model& model, const State& state) {
+  const auto others = static_cast<std::size_t>(model.toolCount() - 1);
+  if (state.otherPayloads.size() != others || state.otherToolWrenches.size() != others) {
+    throw std::invalid_argument(
+        "payloads: " + std::to_string(state.otherPayloads.size() + 1) + " payloads and " +
+        std::to_string(state.otherToolWrenches.size() + 1) + " tool wrenches for " +
+        std::to_string(model.toolCount()) + " tools");
+  }
+  const bool keyed = model.toolCount() > 1;
+  for (int t = 0; t < model.toolCount(); ++t) {
+    const std::string& link = model.tools()[static_cast<std::size_t>(t)].link;
+    const std::string payload = keyed ? "payloads." + link : std::string("payload");
+    const std::string wrench = keyed ? "tool_wrenches." + link : std::string("tool_wrench");
+    const Payload& p = payloadAt(state, t);
+    requireFinite(p.mass, payload + ".mass");
+    if (p.mass < 0.0) throw std::invalid_argument(payload + ".mass: is negative");
+    for (int k = 0; k < 3; ++k)
+      requireFinite(p.com[k], payload + ".com[" + std::to_string(k) + "]");
+    for (int k = 0; k < 6; ++k)
+      requireFinite(toolWrenchAt(state, t)[k], wrench + "[" + std::to_string(k) + "]");
+  }
+}
+
 }  // namespace
 
 State makeState(const Model& model) {
@@ -44,6 +69,9 @@ State makeState(const Model& model) {
     state.q[i] = std::clamp(0.0, model.joints()[i].lowerLimit, model.joints()[i].upperLimit);
   }
   state.payload = model.defaultPayload();
+  const auto others = static_cast<std::size_t>(model.toolCount() - 1);
+  state.otherPayloads.assign(others, Payload{});
+  state.otherToolWrenches.assign(others, Vec6::Zero());
   return state;
 }
 
@@ -87,14 +115,7 @@ void validateState(const Model& model, const State& state) {
   if (std::abs(state.slope) >= M_PI / 2) {
     throw std::invalid_argument("slope_deg: must lie strictly between -90° and 90°");
   }
-  requireFinite(state.payload.mass, "payload.mass");
-  if (state.payload.mass < 0.0) throw std::invalid_argument("payload.mass: is negative");
-  for (int k = 0; k < 3; ++k) {
-    requireFinite(state.payload.com[k], "payload.com[" + std::to_string(k) + "]");
-  }
-  for (int k = 0; k < 6; ++k) {
-    requireFinite(state.toolWrench[k], "tool_wrench[" + std::to_string(k) + "]");
-  }
+  validateToolLoads(model, state);
 }
 
 }  // namespace tipover

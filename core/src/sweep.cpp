@@ -73,9 +73,7 @@ void storeTorques(const Model& model, const Report& report, SweepResult& result,
     const ArmJoint& joint = model.joints()[static_cast<std::size_t>(i)];
     const double torque = report.jointTorque[static_cast<std::size_t>(i)];
     result.torque(i, c) = torque;
-    if (!std::isfinite(joint.effortLimit) || joint.effortLimit <= 0.0) continue;
-    const double ratio = std::abs(torque) / joint.effortLimit;
-    if (ratio > result.torqueRatio[s]) {
+    if (const double ratio = effortRatio(joint, torque); ratio > result.torqueRatio[s]) {
       result.torqueRatio[s] = ratio;
       result.torqueJoint[s] = i;
     }

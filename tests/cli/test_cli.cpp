@@ -237,6 +237,30 @@ TEST_F(Cli, ListsAndTakesEveryJointOfATree) {
       << unknown.err;
 }
 
+// Both grippers are tools: `tipover model` lists them, `eval` takes a payload per tool (more
+// mass in the report) and names a key that is no tool on one line, exit 2.
+TEST_F(Cli, TakesAPayloadPerToolOfATree) {
+  const std::string model =
+      "--model '" + std::string(TIPOVER_TEST_MODELS_DIR) + "/trees/dual_arm.urdf'";
+  const Json json = Json::parse(run("model " + model + " --json").out);
+  ASSERT_EQ(json["tools"].size(), 2u);
+  EXPECT_EQ(json["tools"][1], "right_gripper_tool_frame");
+  EXPECT_NE(run("model " + model).out.find("left_gripper_tool_frame, right_gripper_tool_frame"),
+            std::string::npos);
+  const Json bare = Json::parse(run("eval " + model + " --state -", "{}").out);
+  const CliRun loaded = run("eval " + model + " --state -",
+                            R"({"payloads": {"right_gripper_tool_frame": {"mass": 2.5}}})");
+  ASSERT_EQ(loaded.exitCode, 0) << loaded.err;
+  EXPECT_NEAR(Json::parse(loaded.out)["mass"].get<double>(), bare["mass"].get<double>() + 2.5,
+              1e-9);
+  const CliRun notATool =
+      run("eval " + model + " --state -", R"({"payloads": {"head_camera_link": {"mass": 1}}})");
+  EXPECT_EQ(notATool.exitCode, 2);
+  EXPECT_EQ(lineCount(notATool.err), 1) << notATool.err;
+  EXPECT_NE(notATool.err.find("payloads.head_camera_link: no tool of that name"), std::string::npos)
+      << notATool.err;
+}
+
 // ---- Fixed-base arms on a base plate, the initial state, verdicts ----
 
 std::string sharedUrdf(const std::string& relative) {

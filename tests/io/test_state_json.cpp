@@ -15,6 +15,7 @@
 
 #include "support/scratch_folder.hpp"
 #include "tipover/io/json_io.hpp"
+#include "tipover/io/session_json.hpp"
 
 namespace tipover {
 namespace {
@@ -25,7 +26,7 @@ constexpr const char* kFile = "s.json";
 
 // A two-joint arm (revolute within ±90°, prismatic within [-0.1, 0.5] m) on a square
 // platform; every rotation is the identity, so positions add up by hand.
-Model twoJointModel() {
+Model twoJointModel(bool secondTool = false) {
   ModelDescription model;
   model.name = "two-joint";
   model.platformLink = "base";
@@ -60,6 +61,8 @@ Model twoJointModel() {
   for (const Vec2& vertex : model.polygon)
     model.wheels.push_back({"wheel", 0.1, Vec3(vertex.x(), vertex.y(), 0.0)});
   model.defaultPayload = {2.0, Vec3(0.0, 0.0, 0.1)};
+  if (secondTool)
+    model.otherTools.push_back({"gripper", 0, Pose{Mat3::Identity(), Vec3(0, 0.2, 0)}});
   return Model(std::move(model));
 }
 
@@ -135,6 +138,72 @@ TEST(StateJson, APayloadKeyLeftOutTakesTheDefault) {
   EXPECT_EQ(moved.payload.com, Vec3(1, 2, 3));
 }
 
+// Two tools ("tool" on the slide, "gripper" on the shoulder's body): payloads and tool
+// wrenches keyed by tool link or listed in tool order; the first tool's single-tool form
+// reads the same as its keyed form.
+TEST(StateJson, ReadsAPayloadAndAWrenchPerTool) {
+  const Model model = twoJointModel(true);
+  ASSERT_EQ(model.toolCount(), 2);
+  const State keyed = parseStateJson(model, R"({
+    "payloads": {"gripper": {"mass": 1.5, "com": [0, 0, 0.02]}, "tool": {"mass": 3}},
+    "tool_wrenches": {"gripper": [0, 0, -20, 0, 0, 1]}})",
+                                     kFile);
+  EXPECT_EQ(keyed.payload.mass, 3.0);
+  EXPECT_EQ(keyed.payload.com, model.defaultPayload().com);
+  ASSERT_EQ(keyed.otherPayloads.size(), 1u);
+  EXPECT_EQ(keyed.otherPayloads[0].mass, 1.5);
+  EXPECT_EQ(keyed.otherPayloads[0].com, Vec3(0, 0, 0.02));
+  EXPECT_EQ(keyed.toolWrench, Vec6::Zero());
+  EXPECT_EQ(keyed.otherToolWrenches[0], (Vec6() << 0, 0, -20, 0, 0, 1).finished());
+
+  const State listed = parseStateJson(model, R"({
+    "payloads": [{"mass": 3}, {"mass": 1.5, "com": [0, 0, 0.02]}],
+    "tool_wrenches": [[0, 0, 0, 0, 0, 0], [0, 0, -20, 0, 0, 1]]})",
+                                      kFile);
+  EXPECT_EQ(listed.payload.mass, keyed.payload.mass);
+  EXPECT_EQ(listed.otherPayloads[0].com, keyed.otherPayloads[0].com);
+  EXPECT_EQ(listed.otherToolWrenches[0], keyed.otherToolWrenches[0]);
+
+  const State single = parseStateJson(model, R"({"payload": {"mass": 3, "com": [0.1, 0, 0]},
+    "tool_wrench": [1, 2, 3, 4, 5, 6]})",
+                                      kFile);
+  const State firstKeyed = parseStateJson(model, R"({
+    "payloads": {"tool": {"mass": 3, "com": [0.1, 0, 0]}},
+    "tool_wrenches": {"tool": [1, 2, 3, 4, 5, 6]}})",
+                                          kFile);
+  EXPECT_EQ(single.payload.mass, firstKeyed.payload.mass);
+  EXPECT_EQ(single.payload.com, firstKeyed.payload.com);
+  EXPECT_EQ(single.toolWrench, firstKeyed.toolWrench);
+  EXPECT_EQ(single.otherPayloads[0].mass, firstKeyed.otherPayloads[0].mass);
+
+  // Written back as lists in tool order, read back the same.
+  const State back = parseStateJson(model, stateJson(keyed), kFile);
+  EXPECT_EQ(back.otherPayloads[0].com, keyed.otherPayloads[0].com);
+  EXPECT_EQ(back.otherToolWrenches[0], keyed.otherToolWrenches[0]);
+}
+
+TEST(StateJson, NamesAToolKeyThatIsNoTool) {
+  const Model model = twoJointModel(true);
+  const auto errorWith = [&](const std::string& text) {
+    try {
+      (void)parseStateJson(model, text, kFile);
+    } catch (const InputError& error) {
+      return std::string(error.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(errorWith(R"({"payloads": {"slide": {"mass": 1}}})"),
+            "s.json: payloads.slide: no tool of that name (tools: tool, gripper)");
+  EXPECT_EQ(errorWith(R"({"tool_wrenches": {"hand": [0, 0, 0, 0, 0, 0]}})"),
+            "s.json: tool_wrenches.hand: no tool of that name (tools: tool, gripper)");
+  EXPECT_EQ(errorWith(R"({"payloads": [{"mass": 1}]})"),
+            "s.json: payloads: has 1 entries, one per tool (tool, gripper) expected");
+  EXPECT_EQ(errorWith(R"({"payload": {"mass": 1}, "payloads": {"tool": {"mass": 1}}})"),
+            "s.json: payloads: give either payload or payloads");
+  EXPECT_EQ(errorWith(R"({"payloads": {"gripper": {"mass": -1}}})"),
+            "s.json: payloads.gripper.mass: is negative");
+}
+
 TEST(StateJson, NamesTheElementThatIsNotANumber) {
   EXPECT_EQ(errorOf(R"({"q": [0, "abc"]})"), R"(s.json: q[1]: expected a number, got "abc")");
   EXPECT_EQ(errorOf(R"({"platform": {"velocity": [0, 0, null]}})"),
@@ -164,7 +233,7 @@ TEST(StateJson, RejectsAnythingButObjectsWhereObjectsBelong) {
 TEST(StateJson, RejectsUnknownKeysAtEveryLevel) {
   EXPECT_EQ(errorOf(R"({"slope": 5})"),
             "s.json: slope: unknown key (expected one of: q, qd, qdd, platform, slope_deg, "
-            "heading_deg, payload, tool_wrench)");
+            "heading_deg, payload, tool_wrench, payloads, tool_wrenches)");
   EXPECT_EQ(errorOf(R"({"platform": {"speed": [0, 0, 0]}})"),
             "s.json: platform.speed: unknown key (expected one of: velocity, acceleration)");
   EXPECT_EQ(errorOf(R"({"payload": {"mass": 1, "cog": [0, 0, 0]}})"),
@@ -279,10 +348,11 @@ TEST(ModelJson, DescribesTheRobotWithoutPayload) {
   robot.warnings = {{"robot.urdf", "link 'tool'", "no <inertial>"}};
   const Json json = Json::parse(modelJson(robot));
 
-  EXPECT_EQ(keysOf(json), (std::set<std::string>{
-                              "mass", "com", "platform_link", "arm_root_link", "joints", "mimics",
-                              "tool_link", "frame_M", "frame_R", "drive", "wheels", "polygon",
-                              "contact_names", "detected", "warnings", "initial_state"}));
+  EXPECT_EQ(
+      keysOf(json),
+      (std::set<std::string>{"mass", "com", "platform_link", "arm_root_link", "joints", "mimics",
+                             "tool_link", "tools", "frame_M", "frame_R", "drive", "wheels",
+                             "polygon", "contact_names", "detected", "warnings", "initial_state"}));
   EXPECT_EQ(json["drive"], toString(robot.model.drive()));
   EXPECT_TRUE(json["initial_state"].is_null());
   EXPECT_EQ(Json::parse(modelJson(robot, "states/q0-rest.json"))["initial_state"],
@@ -303,6 +373,7 @@ TEST(ModelJson, DescribesTheRobotWithoutPayload) {
   EXPECT_EQ(json["platform_link"], "base");
   EXPECT_EQ(json["arm_root_link"], "arm_base");
   EXPECT_EQ(json["tool_link"], "tool");
+  EXPECT_EQ(json["tools"], Json::array({"tool"}));
   ASSERT_EQ(json["joints"].size(), 2u);
   EXPECT_EQ(json["mimics"], Json::array());
   EXPECT_EQ(json["joints"][0], Json({{"name", "shoulder"},

@@ -145,5 +145,68 @@ TEST(Profile, ArmRootThatIsThePlatformLeavesItsMassOnThePlatform) {
   EXPECT_EQ(model.toolLink(), "link2");
   EXPECT_EQ(model.armBodies()[1].mass, 0.0);
 }
+// A joint off the state held at a profile value is the same robot as one whose state has
+// that joint at that value (at rest or moving, every other joint free): same mass, COM, TOM
+// and joint torques.
+TEST(Profile, HeldJointsAreTheStateAtTheirValue) {
+  TemporaryFolder folder;
+  const std::string common =
+      R"("platform_link": "base_link", "tool_link": "link3", "wheels": {"links": ["front_left_wheel",
+      "front_right_wheel", "rear_left_wheel", "rear_right_wheel"], "radius": 0.12})";
+  const LoadedRobot held =
+      load(smallWmm(), folder.write("held.json", "{" + common +
+                                                     R"(, "arm_joints": ["joint1", "joint2"],
+                                                "held_joints": {"joint3": 0.07}})"));
+  const LoadedRobot free =
+      load(smallWmm(),
+           folder.write("free.json",
+                        "{" + common + R"(, "arm_joints": ["joint1", "joint2", "joint3"]})"));
+  test::Rng rng(23);
+  Workspace heldWs = makeWorkspace(held.model), freeWs = makeWorkspace(free.model);
+  for (int trial = 0; trial < 50; ++trial) {
+    const State heldState = test::randomMovingState(held.model, rng);
+    State freeState = makeState(free.model);
+    freeState.q << heldState.q, 0.07;
+    freeState.qd << heldState.qd, 0.0;
+    freeState.qdd << heldState.qdd, 0.0;
+    freeState.platform = heldState.platform;
+    freeState.slope = heldState.slope;
+    freeState.heading = heldState.heading;
+    freeState.payload = heldState.payload;
+    freeState.toolWrench = heldState.toolWrench;
+    const Report& a = evaluate(held.model, held.parameters, heldState, heldWs);
+    const Report& b = evaluate(free.model, free.parameters, freeState, freeWs);
+    const double scale = 1e-12 * a.mass * 9.81;
+    EXPECT_NEAR(a.mass, b.mass, 1e-12 * a.mass);
+    EXPECT_TRUE(allNear(a.com, b.com, 1e-12)) << trial;
+    EXPECT_TRUE(allNear(a.tom, b.tom, scale)) << trial;
+    EXPECT_NEAR(a.jointTorque[0], b.jointTorque[0], scale) << trial;
+    EXPECT_NEAR(a.jointTorque[1], b.jointTorque[1], scale) << trial;
+  }
+}
+
+TEST(Profile, AHeldJointMustBeOffTheStateAndWithinItsLimits) {
+  TemporaryFolder folder;
+  const auto errorOf = [&](const std::string& profile) {
+    try {
+      (void)load(smallWmm(), folder.write("p.json", profile));
+    } catch (const ModelError& error) {
+      return std::string(error.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(errorOf(R"({"held_joints": {"joint1": 0.1}})")
+                .find("held_joints.joint1: is a state joint: its value is in the state"),
+            std::string::npos);
+  EXPECT_NE(errorOf(R"({"arm_joints": ["joint1"], "held_joints": {"joint3": 0.5}})")
+                .find("held_joints.joint3: 0.5 lies outside the joint's limits [0, 0.1]"),
+            std::string::npos);
+  EXPECT_NE(errorOf(R"({"held_joints": {"elbow": 0.5}})").find("held_joints.elbow: no joint named"),
+            std::string::npos);
+  EXPECT_NE(errorOf(R"({"held_joints": {"arm_mount": 0.5}})")
+                .find("held_joints.arm_mount: a fixed joint has nothing to hold"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace tipover::loader_test

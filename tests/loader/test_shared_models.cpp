@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "support/checks.hpp"
+#include "tipover/core/evaluate.hpp"
 #include "tipover/loader/loader.hpp"
 
 namespace tipover {
@@ -207,6 +208,51 @@ INSTANTIATE_TEST_SUITE_P(
                       SharedModel{"ackermann_base", "mobile_bases/ackermann_base.urdf", "", true},
                       SharedModel{"dual_arm", "trees/dual_arm.urdf", "", true}),
     [](const ::testing::TestParamInfo<SharedModel>& info) { return info.param.name; });
+
+// The dual-arm robot's platform is one rigid body: its massless base_footprint root, the
+// chassis on base_link that the torso hangs from, and everything riding on them (wheels and
+// swivel casters on continuous joints), i.e. every link reached from the root without crossing
+// a revolute or prismatic joint, summed here with urdfdom; the moment-height measure is defined.
+TEST(DualArmPlatform, IsTheBaseLinkAndEverythingRidingOnIt) {
+  const std::string urdf = std::string(TIPOVER_TEST_MODELS_DIR) + "/trees/dual_arm.urdf";
+  const urdf::ModelInterfaceSharedPtr urdfModel = urdf::parseURDFFile(urdf);
+  ASSERT_TRUE(urdfModel);
+  const std::map<std::string, Frame> frames = linkFrames(*urdfModel);
+  double mass = 0.0;
+  Vec3 moment = Vec3::Zero();
+  std::vector<urdf::LinkConstSharedPtr> pending{urdfModel->getRoot()};
+  while (!pending.empty()) {
+    const urdf::LinkConstSharedPtr link = pending.back();
+    pending.pop_back();
+    if (link->inertial) {
+      mass += link->inertial->mass;
+      moment += link->inertial->mass *
+                toVec3(frames.at(link->name).apply(link->inertial->origin.position));
+    }
+    for (const auto& joint : link->child_joints) {
+      if (joint->type != urdf::Joint::REVOLUTE && joint->type != urdf::Joint::PRISMATIC)
+        pending.push_back(urdfModel->getLink(joint->child_link_name));
+    }
+  }
+  ASSERT_GT(mass, 45.0);  // the chassis and more
+
+  LoadOptions options;
+  options.urdfPath = urdf;
+  const LoadedRobot robot = loadRobot(options);
+  const Model& model = robot.model;
+  EXPECT_EQ(model.joints().front().name, "torso_lift_joint");
+  EXPECT_NEAR(model.platform().mass, mass, 1e-12 * mass);
+  EXPECT_EQ(model.armRoot().mass, 0.0);
+  const Vec3 com = model.platformToM().apply(model.platform().com);
+  const Frame& platform = frames.at(model.platformLink());
+  EXPECT_TRUE(allNear(toVec3(platform.apply(urdf::Vector3(com.x(), com.y(), com.z()))),
+                      Vec3(moment / mass), 1e-12));
+
+  Workspace ws = makeWorkspace(model);
+  const Report& report = evaluate(model, robot.parameters, makeState(model), ws);
+  EXPECT_TRUE(std::isfinite(report.momentHeightMeasure));
+  EXPECT_GT(report.momentHeightMeasure, 0.0);
+}
 
 // The Husky without a profile: wheels, arm and polygon found from the URDF alone.
 TEST(HuskyUr5, DetectsWheelsArmAndSupportPolygon) {

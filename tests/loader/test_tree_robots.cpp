@@ -8,7 +8,10 @@
 #include "loader_test_support.hpp"
 #include "support/random_model.hpp"
 #include "support/reference.hpp"
+#include "tipover/core/avoidance.hpp"
 #include "tipover/core/evaluate.hpp"
+#include "tipover/core/margins.hpp"
+#include "tipover/core/position_ik.hpp"
 
 namespace tipover::loader_test {
 namespace {
@@ -37,6 +40,20 @@ TEST(DualArm, EveryMovingJointButWheelsCastersAndMimicsIsAStateJointDepthFirst) 
   EXPECT_EQ(robot.model.treeJointCount(), 25);
   EXPECT_EQ(robot.model.drive(), DriveType::Differential);
   EXPECT_EQ(robot.model.toolLink(), "left_gripper_tool_frame");
+  // Both arms' tips are tools; the pan-tilt head (two joints) is no arm.
+  ASSERT_EQ(robot.model.toolCount(), 2);
+  EXPECT_EQ(robot.model.tools()[1].link, "right_gripper_tool_frame");
+}
+
+TEST(DualArm, TheProfileNamesTheTools) {
+  TemporaryFolder folder;
+  const std::string profile = folder.write(
+      "tools.profile.json", R"({"tools": ["right_gripper_tool_frame", "head_camera_link"]})");
+  const Model model = load(testModel("trees/dual_arm.urdf"), profile).model;
+  ASSERT_EQ(model.toolCount(), 2);
+  EXPECT_EQ(model.toolLink(), "right_gripper_tool_frame");
+  EXPECT_EQ(model.tools()[1].link, "head_camera_link");
+  EXPECT_EQ(model.toolIndex("left_gripper_tool_frame"), -1);
 }
 
 TEST(DualArm, MimicsFollowTheirLeaderThroughMimicsOfMimics) {
@@ -85,21 +102,107 @@ TEST(DualArm, JointTorquesAtRestEqualVirtualWork) {
   for (int trial = 0; trial < 50; ++trial) {
     State state = test::randomStateAtRestOnASlope(model, rng);
     state.toolWrench.setZero();
+    for (Vec6& wrench : state.otherToolWrenches) wrench.setZero();
+    const std::vector<Payload> payloads{state.payload, state.otherPayloads.front()};
     const Vec3 gravity = test::gravityInM(state.slope, state.heading);
     std::vector<double> expected;
     for (int i = 0; i < model.jointCount(); ++i) {
       const auto at = [&](double offset) {
         Eigen::VectorXd q = state.q;
         q[i] += offset;
-        return test::potentialEnergy(model, q, state.payload, gravity);
+        return test::potentialEnergy(model, q, payloads, gravity);
       };
       const double h = 1e-3;
       expected.push_back((at(-2 * h) - 8 * at(-h) + 8 * at(h) - at(2 * h)) / (12 * h));
     }
     const Report& report = evaluate(model, defaultParameters(model), state, ws);
-    const std::vector<test::BodyMotion> still(model.treeJointCount() + 3);
+    const std::vector<test::BodyMotion> still(test::bodiesInM(model, state).size());
     EXPECT_TRUE(allNear(expected, report.jointTorque, 1e-8 * test::loadScale(model, state, still)))
         << trial;
+  }
+}
+
+// The payload margin at each tool: that many kg more at that tool (the other's held) brings
+// TOM_max to the threshold, the evaluation says.
+TEST(DualArm, PayloadMarginsPerToolReachTheThresholds) {
+  const LoadedRobot robot = dualArm();
+  const Model& model = robot.model;
+  test::Rng rng(17);
+  Workspace ws = makeWorkspace(model);
+  const MarginOptions options;
+  MarginWorkspace marginWs = makeMarginWorkspace(model, options);
+  int bounded = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const State state = test::randomMovingState(model, rng);
+    const Margins& margins = computeMargins(model, robot.parameters, state, options, marginWs);
+    ASSERT_EQ(margins.otherPayloadMass.size(), 1u);
+    for (int t = 0; t < model.toolCount(); ++t) {
+      const MarginSet& set = t == 0 ? margins.payloadMass : margins.otherPayloadMass[0];
+      for (int k = 0; k < kMarginThresholdCount; ++k) {
+        const Margin& margin = set[static_cast<std::size_t>(k)];
+        if (margin.status != MarginStatus::Bounded) continue;
+        ++bounded;
+        State moved = state;
+        payloadAt(moved, t).mass = margin.value;
+        const Report& report = evaluate(model, robot.parameters, moved, ws);
+        const double scale = report.mass * 9.81;
+        EXPECT_NEAR(report.tomMax, margins.thresholds[static_cast<std::size_t>(k)], 1e-9 * scale)
+            << "tool " << t << ", threshold " << k << ", trial " << trial;
+        EXPECT_EQ(report.tomMaxAxis, margin.axis);
+      }
+    }
+  }
+  EXPECT_GT(bounded, 40);
+}
+
+// avoidance_joints: Eq. 36 moves the left arm only (every state in the trigger band).
+TEST(DualArm, TheAvoidanceMovesOnlyTheProfilesJoints) {
+  TemporaryFolder folder;
+  std::string joints;
+  for (const char* joint : {"shoulder_pan", "shoulder_lift", "upperarm_roll", "elbow_flex",
+                            "forearm_roll", "wrist_flex", "wrist_roll"})
+    joints += std::string(joints.empty() ? "" : ", ") + "\"left_" + joint + "_joint\"";
+  const LoadedRobot robot =
+      load(testModel("trees/dual_arm.urdf"),
+           folder.write("avoid.json", "{\"avoidance_joints\": [" + joints +
+                                          "], \"margins\": {\"tom1\": 1e5, \"tom2\": -1e5}}"));
+  const Model& model = robot.model;
+  const std::vector<std::string> names = stateJointNames(model);
+  AvoidanceWorkspace ws = makeAvoidanceWorkspace(model);
+  test::Rng rng(29);
+  int moved = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const State state = test::randomStateAtRestOnASlope(model, rng);
+    const Suggestion& s = suggestAvoidance(model, robot.parameters, state, ws);
+    ASSERT_EQ(s.status, TipOverStatus::Avoiding);
+    for (int i = 0; i < model.jointCount(); ++i) {
+      const bool listed =
+          joints.find("\"" + names[static_cast<std::size_t>(i)] + "\"") != std::string::npos;
+      if (!listed) {
+        EXPECT_EQ(s.jointRates[i], 0.0) << names[static_cast<std::size_t>(i)];
+      }
+      if (listed && s.jointRates[i] != 0.0) ++moved;
+    }
+  }
+  EXPECT_GT(moved, 0);
+}
+
+// The IK moves the chain to the first tool only: the torso and the left arm.
+TEST(DualArm, TheIkMovesTheChainToTheFirstTool) {
+  const Model model = dualArm().model;
+  PositionIkWorkspace ws(model);
+  const Eigen::VectorXd start = Eigen::VectorXd::Constant(model.jointCount(), 0.1);
+  const Vec3 target = toolPositionInR(model, start, ws) + Vec3(0.03, -0.02, 0.04);
+  Eigen::VectorXd q;
+  ASSERT_TRUE(solvePositionIk(model, start, target, PositionIkOptions{}, ws, q));
+  EXPECT_TRUE(allNear(toolPositionInR(model, q, ws), target, 1e-6));
+  std::vector<bool> onPath(static_cast<std::size_t>(model.jointCount()), false);
+  for (const int k : model.toolPath())
+    if (k < model.jointCount()) onPath[static_cast<std::size_t>(k)] = true;
+  for (int i = 0; i < model.jointCount(); ++i) {
+    if (!onPath[static_cast<std::size_t>(i)]) {
+      EXPECT_EQ(q[i], start[i]) << i;
+    }
   }
 }
 

@@ -284,6 +284,8 @@ State randomStateAtRest(const Model& model, Rng& rng) {
   State state = makeState(model);
   state.q = randomConfiguration(model, rng);
   state.payload = {uniform(rng, 0.0, 5.0), symmetricVector(rng, 0.1)};
+  for (Payload& payload : state.otherPayloads)
+    payload = {uniform(rng, 0.0, 5.0), symmetricVector(rng, 0.1)};
   return state;
 }
 
@@ -307,6 +309,10 @@ State randomMovingState(const Model& model, Rng& rng) {
   state.heading = uniform(rng, -kPi, kPi);
   state.toolWrench.head<3>() = symmetricVector(rng, 30.0);
   state.toolWrench.tail<3>() = symmetricVector(rng, 5.0);
+  for (Vec6& wrench : state.otherToolWrenches) {
+    wrench.head<3>() = symmetricVector(rng, 30.0);
+    wrench.tail<3>() = symmetricVector(rng, 5.0);
+  }
   return state;
 }
 

@@ -26,13 +26,21 @@ Mat3 yawRotation(double yaw) {
 }
 
 // Every body's frame in M and its COM in that frame, in bodiesInM's order (the platform's
-// frame is M itself, the payload's is the tool frame).
+// frame is M itself, a payload's is its tool frame).
 struct BodyFrames {
   std::vector<Pose> frame;
   std::vector<Vec3> localCom;
 };
 
-BodyFrames bodyFrames(const Model& model, const Eigen::VectorXd& q, const Payload& payload) {
+// The state's payloads, one per tool of the description (the first tool's first).
+std::vector<Payload> payloadsOf(const State& state) {
+  std::vector<Payload> payloads{state.payload};
+  payloads.insert(payloads.end(), state.otherPayloads.begin(), state.otherPayloads.end());
+  return payloads;
+}
+
+BodyFrames bodyFrames(const Model& model, const Eigen::VectorXd& q,
+                      const std::vector<Payload>& payloads) {
   const ArmPoses poses = armPoses(model, q);
   BodyFrames frames;
   frames.frame.push_back(Pose{});
@@ -43,8 +51,10 @@ BodyFrames bodyFrames(const Model& model, const Eigen::VectorXd& q, const Payloa
     frames.frame.push_back(poses.body[i + 1]);
     frames.localCom.push_back(model.armBodies()[i].com);
   }
-  frames.frame.push_back(poses.tool);
-  frames.localCom.push_back(payload.com);
+  for (std::size_t t = 0; t < payloads.size(); ++t) {
+    frames.frame.push_back(poses.tools[t]);
+    frames.localCom.push_back(payloads[t].com);
+  }
   return frames;
 }
 
@@ -72,12 +82,24 @@ Pose platformPoseAt(const PlatformMotion& motion, double t) {
   return {yawRotation(yawAt(t)), position};
 }
 
-// Body inertias about their COMs in their own frames, in bodiesInM's order.
-std::vector<Mat3> inertiasInBodyFrames(const Model& model) {
+// Body inertias about their COMs in their own frames, in bodiesInM's order (payloads: none).
+std::vector<Mat3> inertiasInBodyFrames(const Model& model, std::size_t payloads) {
   std::vector<Mat3> inertia{model.platform().inertiaAboutCom, model.armRoot().inertiaAboutCom};
   for (const RigidBodyInertia& body : model.armBodies()) inertia.push_back(body.inertiaAboutCom);
-  inertia.push_back(Mat3::Zero());
+  inertia.insert(inertia.end(), payloads, Mat3::Zero());
   return inertia;
+}
+
+// Every tool's wrench in frame M about `point`.
+Wrench toolWrenchesAbout(const Model& model, const State& state, const Vec3& point) {
+  const ArmPoses poses = armPoses(model, state.q);
+  Wrench sum = toolWrenchAbout(poses.tools[0], state.toolWrench, point);
+  for (std::size_t t = 0; t < state.otherToolWrenches.size(); ++t) {
+    const Wrench tool = toolWrenchAbout(poses.tools[t + 1], state.otherToolWrenches[t], point);
+    sum.force += tool.force;
+    sum.moment += tool.moment;
+  }
+  return sum;
 }
 
 // Every body's COM and axes in the inertial frame (M at t = 0) at time t along the state's
@@ -90,7 +112,7 @@ struct BodySamples {
 BodySamples samplesAt(const Model& model, const State& state, double t) {
   const Eigen::VectorXd q = state.q + state.qd * t + 0.5 * state.qdd * t * t;
   const Pose platform = platformPoseAt(state.platform, t);
-  const BodyFrames frames = bodyFrames(model, q, state.payload);
+  const BodyFrames frames = bodyFrames(model, q, payloadsOf(state));
   BodySamples samples;
   for (std::size_t k = 0; k < frames.frame.size(); ++k) {
     const Pose world = platform.compose(frames.frame[k]);
@@ -166,13 +188,25 @@ ArmPoses armPoses(const Model& model, const Eigen::VectorXd& q) {
     }
   }
   const int toolBody = d.toolBody < 0 ? static_cast<int>(n) - 1 : d.toolBody;
-  poses.tool = poses.body[static_cast<std::size_t>(toolBody) + 1].compose(model.toolInBody());
+  poses.tool = poses.body[static_cast<std::size_t>(toolBody) + 1].compose(d.toolInBody);
+  poses.tools.push_back(poses.tool);
+  for (const ToolMount& tool : d.otherTools)
+    poses.tools.push_back(poses.body[static_cast<std::size_t>(tool.body) + 1].compose(tool.inBody));
   return poses;
 }
 
 std::vector<BodyInM> bodiesInM(const Model& model, const Eigen::VectorXd& q,
                                const Payload& payload) {
-  const BodyFrames frames = bodyFrames(model, q, payload);
+  return bodiesInM(model, q, std::vector<Payload>{payload});
+}
+
+std::vector<BodyInM> bodiesInM(const Model& model, const State& state) {
+  return bodiesInM(model, state.q, payloadsOf(state));
+}
+
+std::vector<BodyInM> bodiesInM(const Model& model, const Eigen::VectorXd& q,
+                               const std::vector<Payload>& payloads) {
+  const BodyFrames frames = bodyFrames(model, q, payloads);
   std::vector<BodyInM> bodies;
   const auto add = [&](std::size_t index, double mass, const Mat3& inertiaInBody) {
     const Pose& frame = frames.frame[index];
@@ -184,14 +218,20 @@ std::vector<BodyInM> bodiesInM(const Model& model, const Eigen::VectorXd& q,
   for (std::size_t i = 0; i < model.armBodies().size(); ++i) {
     add(i + 2, model.armBodies()[i].mass, model.armBodies()[i].inertiaAboutCom);
   }
-  add(frames.frame.size() - 1, payload.mass, Mat3::Zero());
+  for (std::size_t t = 0; t < payloads.size(); ++t)
+    add(frames.frame.size() - payloads.size() + t, payloads[t].mass, Mat3::Zero());
   return bodies;
 }
 
 double potentialEnergy(const Model& model, const Eigen::VectorXd& q, const Payload& payload,
                        const Vec3& gravity) {
+  return potentialEnergy(model, q, std::vector<Payload>{payload}, gravity);
+}
+
+double potentialEnergy(const Model& model, const Eigen::VectorXd& q,
+                       const std::vector<Payload>& payloads, const Vec3& gravity) {
   double energy = 0.0;
-  for (const BodyInM& body : bodiesInM(model, q, payload))
+  for (const BodyInM& body : bodiesInM(model, q, payloads))
     energy -= body.mass * gravity.dot(body.com);
   return energy;
 }
@@ -272,8 +312,8 @@ Wrench armMomentumRateAbout(const Model& model, const State& state, const Vec3& 
                             double step) {
   std::array<BodySamples, 9> samples;
   for (int j = 0; j < 9; ++j) samples[j] = samplesAt(model, state, (j - 4) * step);
-  const std::vector<BodyInM> bodies = bodiesInM(model, state.q, state.payload);
-  const std::vector<Mat3> inertia = inertiasInBodyFrames(model);
+  const std::vector<BodyInM> bodies = bodiesInM(model, state);
+  const std::vector<Mat3> inertia = inertiasInBodyFrames(model, 1 + state.otherPayloads.size());
 
   // Momentum L and angular momentum H about the fixed `point` at t = −2h … 2h, each body's
   // velocity and angular velocity by 5-point first differences around that instant.
@@ -311,7 +351,7 @@ Wrench appliedLoadsAbout(const Model& model, const State& state,
                          const std::vector<BodyMotion>& motions, BodySelection selection,
                          const Vec3& point) {
   const Vec3 gravity = gravityInM(state.slope, state.heading);
-  const std::vector<BodyInM> bodies = bodiesInM(model, state.q, state.payload);
+  const std::vector<BodyInM> bodies = bodiesInM(model, state);
   Wrench sum;
   for (std::size_t k = 0; k < bodies.size(); ++k) {
     const bool selected = selection == BodySelection::All ||
@@ -322,7 +362,7 @@ Wrench appliedLoadsAbout(const Model& model, const State& state,
     sum.moment += loads.moment;
   }
   if (selection != BodySelection::PlatformOnly) {
-    const Wrench tool = toolWrenchAbout(armPoses(model, state.q).tool, state.toolWrench, point);
+    const Wrench tool = toolWrenchesAbout(model, state, point);
     sum.force += tool.force;
     sum.moment += tool.moment;
   }
@@ -339,16 +379,19 @@ std::vector<double> tipOverMoments(const std::vector<Vec2>& polygon, const Wrenc
 }
 
 double loadScale(const Model& model, const State& state, const std::vector<BodyMotion>& motions) {
-  const std::vector<BodyInM> bodies = bodiesInM(model, state.q, state.payload);
+  const std::vector<BodyInM> bodies = bodiesInM(model, state);
   double scale = 0.0;
   for (std::size_t k = 0; k < bodies.size(); ++k) {
     const BodyMotion& m = motions[k];
     scale += bodies[k].mass * (kGravity + m.comAcceleration.norm()) * (1.0 + bodies[k].com.norm());
     scale += bodies[k].inertia.norm() * (m.omegaDot.norm() + m.omega.squaredNorm());
   }
-  const Pose tool = armPoses(model, state.q).tool;
-  scale += state.toolWrench.head<3>().norm() * (1.0 + tool.translation.norm()) +
-           state.toolWrench.tail<3>().norm();
+  const ArmPoses poses = armPoses(model, state.q);
+  for (std::size_t t = 0; t < poses.tools.size(); ++t) {
+    const Vec6& wrench = t == 0 ? state.toolWrench : state.otherToolWrenches[t - 1];
+    scale += wrench.head<3>().norm() * (1.0 + poses.tools[t].translation.norm()) +
+             wrench.tail<3>().norm();
+  }
   return scale;
 }
 

@@ -24,11 +24,12 @@ inline constexpr double kGravity = 9.81;  // m/s²
 [[nodiscard]] Pose jointMotion(const ArmJoint& joint, double q);
 
 // Frames in frame M at configuration q: body 0 is the arm root link (axes armRootRotation,
-// origin O_R), body k + 1 moves with tree joint k (state joints, then mimics); tool is the tool
-// link frame.
+// origin O_R), body k + 1 moves with tree joint k (state joints, then mimics); tool is the
+// first tool's link frame, tools every tool's (the first, then ModelDescription::otherTools).
 struct ArmPoses {
   std::vector<Pose> body;
   Pose tool;
+  std::vector<Pose> tools;
 };
 [[nodiscard]] ArmPoses armPoses(const Model& model, const Eigen::VectorXd& q);
 
@@ -39,12 +40,19 @@ struct BodyInM {
   Mat3 inertia = Mat3::Zero();  // about the COM, M axes
   bool inArmSubtree = false;
 };
-// Platform, arm root, arm bodies 1..n, then the payload point mass, in that order.
+// Platform, arm root, arm bodies 1..n, then a payload point mass per tool, in that order.
+[[nodiscard]] std::vector<BodyInM> bodiesInM(const Model& model, const Eigen::VectorXd& q,
+                                             const std::vector<Payload>& payloads);
+// With the state's q and payloads; with one payload, at the first tool (the others bare).
+[[nodiscard]] std::vector<BodyInM> bodiesInM(const Model& model, const State& state);
 [[nodiscard]] std::vector<BodyInM> bodiesInM(const Model& model, const Eigen::VectorXd& q,
                                              const Payload& payload);
 // V(q) = −Σ m g·c over every body and the payload (virtual work: τ_i = ∂V/∂q_i at rest).
 [[nodiscard]] double potentialEnergy(const Model& model, const Eigen::VectorXd& q,
                                      const Payload& payload, const Vec3& gravity);
+// The same with a payload per tool (the first tool's first).
+[[nodiscard]] double potentialEnergy(const Model& model, const Eigen::VectorXd& q,
+                                     const std::vector<Payload>& payloads, const Vec3& gravity);
 [[nodiscard]] double totalMass(const std::vector<BodyInM>& bodies);
 [[nodiscard]] Vec3 centerOfMass(const std::vector<BodyInM>& bodies);
 

@@ -280,6 +280,7 @@ QGroupBox* MotionPanel::buildGround() {
 QGroupBox* MotionPanel::buildPayload() {
   auto* payload = new QGroupBox(tr("Payload and tool"));
   auto* form = new QFormLayout(payload);
+  payloadForm_ = form;
   payloadMass_ = makeBox(0, 1000, 0.5, 2, " kg",
                          tr("Mass of the payload, a point mass carried by the tool link."));
   form->addRow(tr("payload mass"), payloadMass_);
@@ -318,8 +319,27 @@ QGroupBox* MotionPanel::buildPayload() {
   return payload;
 }
 
+void MotionPanel::syncToolPayloadRows() {
+  const Model& model = document_->model();
+  std::vector<std::string> tools;
+  for (const Model::Tool& tool : model.tools()) tools.push_back(tool.link);
+  if (tools == payloadRowTools_) return;
+  payloadRowTools_ = tools;
+  for (QDoubleSpinBox* box : otherPayloadMass_) payloadForm_->removeRow(box);
+  otherPayloadMass_.clear();
+  for (int t = 1; t < model.toolCount(); ++t) {
+    const QString link = QString::fromStdString(model.tools()[static_cast<std::size_t>(t)].link);
+    QDoubleSpinBox* box = makeBox(0, 1000, 0.5, 2, " kg",
+                                  tr("Mass of the payload carried by tool link %1.").arg(link));
+    payloadForm_->insertRow(t, tr("payload at %1").arg(link), box);
+    bind(box, [t](State& s, double v) { payloadAt(s, t).mass = v; });
+    otherPayloadMass_.push_back(box);
+  }
+}
+
 void MotionPanel::showState() {
   if (!document_->hasRobot()) return;
+  syncToolPayloadRows();
   const State& s = document_->state();
   showing_ = true;
   for (int k = 0; k < 3; ++k) {
@@ -332,6 +352,8 @@ void MotionPanel::showState() {
   slope_->setValue(degrees(s.slope));
   heading_->setValue(degrees(s.heading));
   payloadMass_->setValue(s.payload.mass);
+  for (std::size_t t = 0; t < otherPayloadMass_.size(); ++t)
+    otherPayloadMass_[t]->setValue(s.otherPayloads[t].mass);
   showing_ = false;
 }
 

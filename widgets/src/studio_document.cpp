@@ -27,11 +27,16 @@ State initialStateFor(const LoadedRobot& robot, QStringList& problems) {
 }  // namespace
 
 bool sameState(const State& a, const State& b) {
+  const auto samePayload = [](const Payload& p, const Payload& r) {
+    return p.mass == r.mass && p.com == r.com;
+  };
   return a.q == b.q && a.qd == b.qd && a.qdd == b.qdd &&
          a.platform.velocity == b.platform.velocity &&
          a.platform.acceleration == b.platform.acceleration && a.slope == b.slope &&
-         a.heading == b.heading && a.payload.mass == b.payload.mass &&
-         a.payload.com == b.payload.com && a.toolWrench == b.toolWrench;
+         a.heading == b.heading && samePayload(a.payload, b.payload) &&
+         a.toolWrench == b.toolWrench && a.otherToolWrenches == b.otherToolWrenches &&
+         std::equal(a.otherPayloads.begin(), a.otherPayloads.end(), b.otherPayloads.begin(),
+                    b.otherPayloads.end(), samePayload);
 }
 
 std::string StudioDocument::scenarioWhere(const ScenarioSource& source) const {

@@ -1,8 +1,5 @@
 #include "tipover/app/joint_torques.hpp"
 
-#include <cmath>
-#include <limits>
-
 #include "tipover/app/margin_words.hpp"
 
 namespace tipover {
@@ -17,9 +14,8 @@ std::vector<JointTorqueRow> jointTorqueRows(const Model& model, const Report& re
     row.joint = joint.name;
     row.torque = report.jointTorque[i];
     row.torqueText = marginNumber(row.torque) + unit;
-    const bool limited = std::isfinite(joint.effortLimit) && joint.effortLimit > 0.0;
-    row.ratio = limited ? std::abs(row.torque) / joint.effortLimit
-                        : std::numeric_limits<double>::quiet_NaN();
+    const bool limited = hasEffortLimit(joint);
+    row.ratio = effortRatio(joint, row.torque);
     row.limitText = limited ? marginNumber(joint.effortLimit) + unit : "none";
     row.ratioText = limited ? marginNumber(100.0 * row.ratio) + " %" : "-";
     row.overLimit = limited && row.ratio > 1.0;

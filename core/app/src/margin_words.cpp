@@ -96,6 +96,12 @@ std::vector<MarginSentence> marginSentences(const Model& model, const State& sta
   s.push_back(sentence(
       model, {"Payload", false, "", " kg", " more", 1.0, none(options.payloadRange, " kg")},
       m.payloadMass));
+  for (std::size_t t = 1; t < model.tools().size(); ++t) {
+    s.push_back(sentence(model,
+                         {"Payload at " + model.tools()[t].link, false, "", " kg", " more", 1.0,
+                          none(options.payloadRange, " kg")},
+                         m.otherPayloadMass[t - 1]));
+  }
   s.push_back(sentence(model,
                        {"Tool force along " + direction, false, "", " N", " more", 1.0,
                         none(options.toolForceRange, " N")},

@@ -108,7 +108,7 @@ std::string marginsJson(const Model& model, const MarginOptions& options, const 
                                : Json(nullptr);
   }
   const Vec3 direction = options.toolForceDirection.normalized();
-  const Json result = {
+  Json result = {
       {"tom_max", margins.tomMax},
       {"tom_max_axis", margins.tomMaxAxis},
       {"axis_names", axisNames},
@@ -131,6 +131,11 @@ std::string marginsJson(const Model& model, const MarginOptions& options, const 
       {"slope_by_heading", slopeCurveJson(model, margins)},
       {"worst_slope", worst},
   };
+  // Several tools: the payload margin at each, keyed by tool link (the first is payload_mass).
+  for (std::size_t t = 1; t < model.tools().size(); ++t) {
+    result["payload_mass_at"][model.tools()[t].link] =
+        setJson(model, payload, margins.otherPayloadMass[t - 1]);
+  }
   return readableJson(result);
 }
 

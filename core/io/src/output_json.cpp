@@ -37,12 +37,13 @@ Json joint(const ArmJoint& joint) {
 Json jointTorques(const Model& model, const Report& report) {
   Json result = Json::array();
   for (std::size_t i = 0; i < std::min(model.joints().size(), report.jointTorque.size()); ++i) {
-    const double torque = report.jointTorque[i], effort = model.joints()[i].effortLimit;
-    const bool limited = std::isfinite(effort) && effort > 0.0;
-    result.push_back({{"name", model.joints()[i].name},
-                      {"torque", torque},
-                      {"limit", limit(effort)},
-                      {"ratio", limited ? Json(std::abs(torque) / effort) : Json(nullptr)}});
+    const ArmJoint& joint = model.joints()[i];
+    const double torque = report.jointTorque[i];
+    result.push_back(
+        {{"name", joint.name},
+         {"torque", torque},
+         {"limit", limit(joint.effortLimit)},
+         {"ratio", hasEffortLimit(joint) ? Json(effortRatio(joint, torque)) : Json(nullptr)}});
   }
   return result;
 }
@@ -173,6 +174,8 @@ std::string modelJson(const LoadedRobot& robot, const std::string& initialState)
   Json contactNames = Json::array();
   for (int i = 0; i < model.axisCount(); ++i) contactNames.push_back(model.contactName(i));
 
+  Json tools = Json::array();
+  for (const Model::Tool& tool : model.tools()) tools.push_back(tool.link);
   const Json result = {
       {"mass", unloaded.mass},
       {"com", array(unloaded.com)},
@@ -181,6 +184,7 @@ std::string modelJson(const LoadedRobot& robot, const std::string& initialState)
       {"joints", joints},
       {"mimics", mimics},
       {"tool_link", model.toolLink()},
+      {"tools", tools},
       {"frame_M",
        pose(model.platformToM().translation, rollPitchYaw(model.platformToM().rotation))},
       {"frame_R", pose(model.originR(), Vec3::Zero())},  // R is parallel to M (Eq. 1)

@@ -202,8 +202,23 @@ std::string stateJson(const State& state) {
                         {"acceleration", array(state.platform.acceleration)}};
   object["slope_deg"] = state.slope / kDegree;
   object["heading_deg"] = state.heading / kDegree;
-  object["payload"] = {{"mass", state.payload.mass}, {"com", array(state.payload.com)}};
-  object["tool_wrench"] = array(state.toolWrench);
+  const auto payload = [](const Payload& p) {
+    return nlohmann::ordered_json{{"mass", p.mass}, {"com", array(p.com)}};
+  };
+  if (state.otherPayloads.empty()) {
+    object["payload"] = payload(state.payload);
+    object["tool_wrench"] = array(state.toolWrench);
+  } else {  // several tools: lists in the model's tool order
+    nlohmann::ordered_json payloads = nlohmann::ordered_json::array();
+    nlohmann::ordered_json wrenches = nlohmann::ordered_json::array();
+    payloads.push_back(payload(state.payload));
+    wrenches.push_back(nlohmann::ordered_json(array(state.toolWrench)));
+    for (const Payload& p : state.otherPayloads) payloads.push_back(payload(p));
+    for (const Vec6& w : state.otherToolWrenches)
+      wrenches.push_back(nlohmann::ordered_json(array(w)));
+    object["payloads"] = payloads;
+    object["tool_wrenches"] = wrenches;
+  }
   return object.dump(2) + "\n";
 }
 

@@ -22,9 +22,9 @@ class StateReader : strict_json::Reader {
   State read(const Json& root) const {
     if (!root.is_object())
       fail(ErrorKind::WrongType, "", "expected a JSON object, got " + describe(root));
-    rejectUnknownKeys(
-        root, "",
-        {"q", "qd", "qdd", "platform", "slope_deg", "heading_deg", "payload", "tool_wrench"});
+    rejectUnknownKeys(root, "",
+                      {"q", "qd", "qdd", "platform", "slope_deg", "heading_deg", "payload",
+                       "tool_wrench", "payloads", "tool_wrenches"});
     // At rest on flat ground with the default payload; q is zero when left out, not clamped.
     State state = makeState(model_);
     const auto joints = static_cast<std::size_t>(model_.jointCount());
@@ -40,20 +40,69 @@ class StateReader : strict_json::Reader {
     }
     state.slope = radians(optionalNumber(root, "slope_deg"));
     state.heading = radians(optionalNumber(root, "heading_deg"));
-    if (const Json* payload = find(root, "payload")) {
-      requireObject(*payload, "payload");
-      rejectUnknownKeys(*payload, "payload.", {"mass", "com"});
-      if (const Json* mass = find(*payload, "mass"))
-        state.payload.mass = number(*mass, "payload.mass");
-      state.payload.com = optionalVec3(*payload, "payload.", "com", state.payload.com);
-    }
-    if (const Json* wrench = find(root, "tool_wrench")) {
-      state.toolWrench = numbers(*wrench, "tool_wrench", 6);
-    }
+    readToolLoads(root, state);
     return state;
   }
 
  private:
+  // payload / tool_wrench (the first tool's), or payloads / tool_wrenches: an object keyed by
+  // tool link or a list in the model's tool order.
+  void readToolLoads(const Json& root, State& state) const {
+    for (const auto& [single, keyed] :
+         {std::pair{"payload", "payloads"}, {"tool_wrench", "tool_wrenches"}}) {
+      if (find(root, single) && find(root, keyed))
+        fail(ErrorKind::WrongType, keyed, std::string("give either ") + single + " or " + keyed);
+    }
+    if (const Json* payload = find(root, "payload"))
+      readPayload(*payload, "payload", state.payload);
+    if (const Json* wrench = find(root, "tool_wrench"))
+      state.toolWrench = numbers(*wrench, "tool_wrench", 6);
+    forEachTool(root, "payloads", [&](const Json& entry, const std::string& key, int t) {
+      readPayload(entry, key, payloadAt(state, t));
+    });
+    forEachTool(root, "tool_wrenches", [&](const Json& entry, const std::string& key, int t) {
+      toolWrenchAt(state, t) = numbers(entry, key, 6);
+    });
+  }
+
+  void readPayload(const Json& value, const std::string& key, Payload& payload) const {
+    requireObject(value, key);
+    rejectUnknownKeys(value, key + ".", {"mass", "com"});
+    if (const Json* mass = find(value, "mass")) payload.mass = number(*mass, key + ".mass");
+    payload.com = optionalVec3(value, key + ".", "com", payload.com);
+  }
+
+  template <typename Read>
+  void forEachTool(const Json& root, const char* key, const Read& read) const {
+    const Json* value = find(root, key);
+    if (value == nullptr) return;
+    const auto tools = static_cast<std::size_t>(model_.toolCount());
+    if (value->is_array()) {
+      if (value->size() != tools) {
+        fail(ErrorKind::WrongType, key,
+             "has " + std::to_string(value->size()) + " entries, one per tool (" + toolNames() +
+                 ") expected");
+      }
+      for (std::size_t t = 0; t < tools; ++t)
+        read((*value)[t], std::string(key) + "[" + std::to_string(t) + "]", static_cast<int>(t));
+      return;
+    }
+    requireObject(*value, key);
+    for (const auto& [link, entry] : value->items()) {
+      const std::string entryKey = std::string(key) + "." + link;
+      const int t = model_.toolIndex(link);
+      if (t < 0)
+        fail(ErrorKind::UnknownName, entryKey, "no tool of that name (tools: " + toolNames() + ")");
+      read(entry, entryKey, t);
+    }
+  }
+
+  std::string toolNames() const {
+    std::string names;
+    for (const Model::Tool& tool : model_.tools()) names += (names.empty() ? "" : ", ") + tool.link;
+    return names;
+  }
+
   double optionalNumber(const Json& object, const char* key) const {
     const Json* value = find(object, key);
     return value == nullptr ? 0.0 : number(*value, key);

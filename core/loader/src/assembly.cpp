@@ -24,7 +24,7 @@ BuiltRobot RobotBuilder::build() {
   chooseArm();
   assignBodies();
   checkContactsRideOnPlatform();
-  chooseTool();
+  chooseTools();
   chooseFrameM();
   fillModel();
   fillParameters();
@@ -50,15 +50,19 @@ void RobotBuilder::fillModel() {
   model.name = robot_.name;
   model.platformLink = link(platform_).name;
   model.armRootLink = link(armRoot_).name;
-  model.toolLink = link(tool_).name;
+  model.toolLink = link(tools_.front()).name;
 
   // Frames.
   model.platformToM = platformToM_;
   const Pose armRootInM = inBody(kPlatformBody, armRoot_);
   model.originR = armRootInM.translation;
   model.armRootRotation = armRootInM.rotation;
-  model.toolBody = bodyOf_[tool_] - 1;
-  model.toolInBody = inBody(bodyOf_[tool_], tool_);
+  model.toolBody = bodyOf_[tools_.front()] - 1;
+  model.toolInBody = inBody(bodyOf_[tools_.front()], tools_.front());
+  for (std::size_t t = 1; t < tools_.size(); ++t) {
+    const int tool = tools_[t];
+    model.otherTools.push_back({link(tool).name, bodyOf_[tool] - 1, inBody(bodyOf_[tool], tool)});
+  }
 
   // Mass properties: each link added to the body it rides on, in that body's frame.
   model.armBodies.assign(static_cast<std::size_t>(tree), RigidBodyInertia{});
@@ -103,12 +107,30 @@ void RobotBuilder::fillParameters() {
   if (!profile_) return;
   if (profile_->margins) parameters.margins = *profile_->margins;
   if (profile_->jointGains) parameters.jointGains = perJoint(*profile_->jointGains, n);
+  if (profile_->avoidanceJoints) keepAvoidanceJoints(parameters.jointGains);
   if (profile_->platformGains) parameters.platformGains = *profile_->platformGains;
   if (profile_->platformVelocityLimits) {
     parameters.platformVelocityMin = profile_->platformVelocityLimits->first;
     parameters.platformVelocityMax = profile_->platformVelocityLimits->second;
   }
   if (profile_->terrain) parameters.terrain = *profile_->terrain;
+}
+
+// avoidance_joints: the state joints Eq. 36 may move; the others get the gain k_i = 0, so the
+// avoidance leaves their rates as the task gives them.
+void RobotBuilder::keepAvoidanceJoints(std::vector<double>& gains) const {
+  std::vector<bool> listed(gains.size(), false);
+  const std::vector<std::string>& names = *profile_->avoidanceJoints;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const int k = armIndexOf(robot_.jointIndex.at(names[i]));
+    if (k < 0) {
+      failInProfile(ErrorKind::Structure, "avoidance_joints[" + std::to_string(i) + "]",
+                    "joint " + inQuotes(names[i]) + " is no state joint");
+    }
+    listed[static_cast<std::size_t>(k)] = true;
+  }
+  for (std::size_t i = 0; i < gains.size(); ++i)
+    if (!listed[i]) gains[i] = 0.0;
 }
 
 ModelError RobotBuilder::refused(const DescriptionError& error) const {

@@ -98,7 +98,9 @@ struct Profile {
   std::string file;
   std::optional<std::string> platformLink;
   std::optional<std::vector<std::string>> armJoints;
+  std::optional<std::map<std::string, double>> heldJoints;  // rad or m, joints off the state
   std::optional<std::string> toolLink;
+  std::optional<std::vector<std::string>> tools;  // "tools": several tool links
   std::optional<WheelsEntry> wheels;
   std::optional<std::vector<Vec3>> supportPolygon;
   std::optional<DriveType> drive;
@@ -107,6 +109,7 @@ struct Profile {
   std::optional<Payload> payload;
   std::optional<TipOverMargins> margins;
   std::optional<PerJointValues> jointGains;
+  std::optional<std::vector<std::string>> avoidanceJoints;  // the joints Eq. 36 may move
   std::optional<Vec3> platformGains;
   std::optional<std::vector<std::pair<double, double>>> jointLimits;
   std::optional<PerJointValues> jointRateLimits;

@@ -1,6 +1,7 @@
 // The robot profile (docs/profile-format.md): JSON read strictly, every problem reported with
 // the key it concerns.
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -201,6 +202,10 @@ class ProfileReader {
     requireType(value, key, Json::value_t::array, "an array");
   }
 
+  void requireObject(const Json& value, const std::string& key) const {
+    requireType(value, key, Json::value_t::object, "an object");
+  }
+
   Pose pose(const Json& value, const std::string& key) const {
     requireKeys(value, key, {"xyz", "rpy"});
     Pose pose;
@@ -298,7 +303,31 @@ void readRoles(const Json& root, const ProfileReader& read, Profile& profile) {
       profile.armJoints->push_back(name);
     }
   }
+  if (root.contains("held_joints")) {
+    const Json& held = root["held_joints"];
+    read.requireObject(held, "held_joints");
+    profile.heldJoints.emplace();
+    for (const auto& [name, value] : held.items()) {
+      const std::string key = "held_joints." + name;
+      (void)read.jointName(Json(name), key);
+      (*profile.heldJoints)[name] = read.number(value, key);
+    }
+  }
   if (root.contains("tool_link")) profile.toolLink = read.linkName(root["tool_link"], "tool_link");
+  if (root.contains("tools")) {
+    if (profile.toolLink)
+      read.fail(ErrorKind::WrongType, "tools", "give either tool_link or tools");
+    const Json& tools = root["tools"];
+    read.requireArray(tools, "tools");
+    if (tools.empty()) read.fail(ErrorKind::WrongType, "tools", "lists no link");
+    profile.tools.emplace();
+    for (std::size_t i = 0; i < tools.size(); ++i) {
+      std::string name = read.linkName(tools[i], indexed("tools", i));
+      if (std::find(profile.tools->begin(), profile.tools->end(), name) != profile.tools->end())
+        read.fail(ErrorKind::UnknownKey, indexed("tools", i), "'" + name + "' is listed twice");
+      profile.tools->push_back(name);
+    }
+  }
   if (root.contains("drive")) {
     const std::string drive = read.text(root["drive"], "drive");
     for (DriveType type : {DriveType::Differential, DriveType::SkidSteer,
@@ -396,6 +425,13 @@ void readPayloadMarginsGains(const Json& root, const ProfileReader& read, Profil
   }
   if (root.contains("joint_gains"))
     profile.jointGains = read.perJoint(root["joint_gains"], "joint_gains");
+  if (root.contains("avoidance_joints")) {
+    const Json& joints = root["avoidance_joints"];
+    read.requireArray(joints, "avoidance_joints");
+    profile.avoidanceJoints.emplace();
+    for (std::size_t i = 0; i < joints.size(); ++i)
+      profile.avoidanceJoints->push_back(read.jointName(joints[i], indexed("avoidance_joints", i)));
+  }
   if (root.contains("platform_gains")) {
     profile.platformGains = read.vec3(root["platform_gains"], "platform_gains");
     if (profile.platformGains->minCoeff() < 0.0)
@@ -455,11 +491,27 @@ void readLimitsTerrain(const Json& root, const ProfileReader& read, Profile& pro
 Profile readProfile(const std::string& path, const UrdfRobot& robot) {
   const Json root = parseJson(path);
   const ProfileReader read(path, robot);
-  read.requireKeys(
-      root, "",
-      {"platform_link", "arm_joints", "tool_link", "drive", "wheels", "support_polygon",
-       "contact_names", "frame_M", "payload", "margins", "joint_gains", "platform_gains",
-       "joint_limits", "joint_rate_limits", "platform_velocity_limits", "terrain", "base_plate"});
+  read.requireKeys(root, "",
+                   {"platform_link",
+                    "arm_joints",
+                    "held_joints",
+                    "tool_link",
+                    "tools",
+                    "drive",
+                    "wheels",
+                    "support_polygon",
+                    "contact_names",
+                    "frame_M",
+                    "payload",
+                    "margins",
+                    "joint_gains",
+                    "avoidance_joints",
+                    "platform_gains",
+                    "joint_limits",
+                    "joint_rate_limits",
+                    "platform_velocity_limits",
+                    "terrain",
+                    "base_plate"});
   Profile profile;
   profile.file = path;
   readRoles(root, read, profile);

@@ -2,6 +2,7 @@
 // profile or detected, docs/profile-format.md).
 #include "robot_builder.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -64,16 +65,59 @@ bool RobotBuilder::movesFreely(int j) const {
          std::find(groundJoints_.begin(), groundJoints_.end(), j) == groundJoints_.end();
 }
 
-// Every link frame at q = 0 in the root link's frame.
+// The value a joint off the state is held at: the profile's held_joints (rad or m), through
+// a mimic's leader too; else zero.
+double RobotBuilder::heldValue(int j) const {
+  if (!profile_ || !profile_->heldJoints) return 0.0;
+  const auto& held = *profile_->heldJoints;
+  if (const auto found = held.find(joint(j).name); found != held.end()) return found->second;
+  if (!joint(j).mimic) return 0.0;
+  const MimicSource source = resolveMimic(j);
+  const auto leader = held.find(joint(source.leader).name);
+  return leader == held.end() ? 0.0 : source.multiplier * leader->second + source.offset;
+}
+
+// Every link frame in the root link's frame, joints at zero or at their held value.
 void RobotBuilder::computeLinkPoses() {
   linkInRoot_.assign(robot_.links.size(), Pose{});
   std::function<void(int)> visit = [&](int linkIndex) {
     for (int j : link(linkIndex).childJoints) {
-      linkInRoot_[joint(j).child] = linkInRoot_[linkIndex].compose(joint(j).origin);
+      Pose motion;
+      if (const double value = heldValue(j); value != 0.0 && isActuated(joint(j).kind)) {
+        const Vec3 axis = joint(j).axis.normalized();
+        if (joint(j).kind == UrdfJointKind::Prismatic)
+          motion.translation = value * axis;
+        else
+          motion.rotation = Eigen::AngleAxisd(value, axis).toRotationMatrix();
+      }
+      linkInRoot_[joint(j).child] = linkInRoot_[linkIndex].compose(joint(j).origin).compose(motion);
       visit(joint(j).child);
     }
   };
   visit(robot_.root);
+}
+
+// A held joint moves (revolute, continuous, prismatic), is no state joint and no mimic, and
+// its value lies within its URDF limits.
+void RobotBuilder::checkHeldJoints() const {
+  if (!profile_ || !profile_->heldJoints) return;
+  for (const auto& [name, value] : *profile_->heldJoints) {
+    const int j = robot_.jointIndex.at(name);
+    const std::string key = "held_joints." + name;
+    if (!isActuated(joint(j).kind))
+      failInProfile(ErrorKind::UnsupportedJoint, key, "a fixed joint has nothing to hold");
+    if (armIndexOf(j) >= 0)
+      failInProfile(ErrorKind::Structure, key, "is a state joint: its value is in the state");
+    if (joint(j).mimic)
+      failInProfile(ErrorKind::Structure, key, "is a mimic joint: it follows its leader");
+    const UrdfJoint& held = joint(j);
+    if (held.kind != UrdfJointKind::Continuous && held.hasLimits &&
+        (value < held.lower || value > held.upper)) {
+      failInProfile(ErrorKind::OutOfRange, key,
+                    formatted(value) + " lies outside the joint's limits [" +
+                        formatted(held.lower) + ", " + formatted(held.upper) + "]");
+    }
+  }
 }
 
 void RobotBuilder::choosePlatform() {
@@ -111,6 +155,7 @@ void RobotBuilder::chooseArm() {
   } else {
     detectArm();
   }
+  checkHeldJoints();
   for (int j = 0; j < static_cast<int>(robot_.joints.size()); ++j) {
     if (joint(j).mimic && movesFreely(j) && armIndexOf(resolveMimic(j).leader) >= 0)
       mimics_.push_back(j);
@@ -199,7 +244,29 @@ void RobotBuilder::findParents() {
   }
 }
 
+// Whether the arm root link is part of the chassis rather than the arm's own base (the
+// paper's m0): it is when a wheel, a caster or a ground contact rides on it (no tree joint
+// between), as on a base whose massless base_footprint carries the chassis link that the torso
+// hangs from. The platform is then one rigid body with it (issue 8 item 5).
+bool RobotBuilder::armRootCarriesTheBase() const {
+  const auto isBasePart = [&](int linkIndex) {
+    const int j = link(linkIndex).parentJoint;
+    return std::find(wheelLinks_.begin(), wheelLinks_.end(), linkIndex) != wheelLinks_.end() ||
+           (j >= 0 && (rollsOnPlatform(j) || std::find(groundJoints_.begin(), groundJoints_.end(),
+                                                       j) != groundJoints_.end()));
+  };
+  std::function<bool(int)> carries = [&](int linkIndex) {
+    if (isBasePart(linkIndex)) return true;
+    for (int j : link(linkIndex).childJoints) {
+      if (treeIndexOf(j) < 0 && carries(joint(j).child)) return true;
+    }
+    return false;
+  };
+  return carries(armRoot_);
+}
+
 // Which rigid body each link rides on: the platform, the arm root or arm body i (1-based).
+// Every link fixed to the platform rides on it, and so does an arm root that carries the base.
 void RobotBuilder::assignBodies() {
   findParents();
   for (int l = platform_; link(l).parentJoint >= 0; l = joint(link(l).parentJoint).parent) {
@@ -210,11 +277,12 @@ void RobotBuilder::assignBodies() {
     }
   }
   bodyOf_.assign(robot_.links.size(), kPlatformBody);
+  const bool armRootIsOwnBody = !armRootCarriesTheBase();
   std::function<void(int, int)> visit = [&](int linkIndex, int inherited) {
     int body = inherited;
     if (linkIndex == platform_) {
       body = kPlatformBody;
-    } else if (linkIndex == armRoot_) {
+    } else if (linkIndex == armRoot_ && armRootIsOwnBody) {
       body = kArmRootBody;
     } else if (const int j = link(linkIndex).parentJoint; j >= 0 && treeIndexOf(j) >= 0) {
       body = treeIndexOf(j) + 1;
@@ -236,59 +304,104 @@ void RobotBuilder::checkContactsRideOnPlatform() {
   }
 }
 
-void RobotBuilder::chooseTool() {
-  if (profile_ && profile_->toolLink) {
-    tool_ = robot_.linkIndex.at(*profile_->toolLink);
-    if (bodyOf_[tool_] <= kArmRootBody) {
-      failInProfile(ErrorKind::Structure, "tool_link",
-                    "link " + inQuotes(*profile_->toolLink) + " moves with no arm joint");
+// The profile's tools (tools, or tool_link), else every ROS-Industrial tool frame ("tool0",
+// often prefixed: "ur5_arm_tool0") on a tree body, else the tip of every arm, else the tip of
+// the longest chain (docs/profile-format.md, "Tools").
+void RobotBuilder::chooseTools() {
+  if (profile_ && (profile_->tools || profile_->toolLink)) {
+    const std::vector<std::string> names =
+        profile_->tools ? *profile_->tools : std::vector<std::string>{*profile_->toolLink};
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const int tool = robot_.linkIndex.at(names[i]);
+      if (bodyOf_[tool] <= kArmRootBody) {
+        failInProfile(ErrorKind::Structure,
+                      profile_->tools ? "tools[" + std::to_string(i) + "]" : "tool_link",
+                      "link " + inQuotes(names[i]) + " moves with no arm joint");
+      }
+      tools_.push_back(tool);
     }
     return;
   }
-  // ROS-Industrial's all-zero tool frame, often prefixed ("ur5_arm_tool0").
   for (int l = 0; l < linkCount(); ++l) {
     const std::string& name = link(l).name;
     if (bodyOf_[l] > kArmRootBody && name.size() >= 5 && name.ends_with("tool0")) {
-      tool_ = l;
+      tools_.push_back(l);
       noteDetected("tool: " + inQuotes(name) + ", riding on arm joint " +
                    inQuotes(joint(treeJoint(bodyOf_[l] - 1)).name));
-      return;
     }
   }
-  // The deepest link reached through fixed joints from where the longest chain ends.
-  const int chainEnd = longestChainEnd();
-  tool_ = chainEnd;
-  int deepest = 0;
-  std::function<void(int, int)> visit = [&](int linkIndex, int depth) {
+  if (!tools_.empty()) return;
+  std::vector<int> ends = armEnds();
+  const bool arms = !ends.empty();
+  if (!arms) ends.push_back(longestChainEnd());
+  for (const int chainEnd : ends) {
+    tools_.push_back(deepestFixedLink(chainEnd));
+    noteDetected("tool: " + inQuotes(link(tools_.back()).name) + ", the deepest link fixed to " +
+                 inQuotes(link(chainEnd).name) +
+                 (arms ? ", where an arm ends" : ", where the longest chain of arm joints ends"));
+  }
+}
+
+// The deepest link reached through fixed joints from `linkIndex` (itself if none).
+int RobotBuilder::deepestFixedLink(int linkIndex) const {
+  int deepest = 0, found = linkIndex;
+  std::function<void(int, int)> visit = [&](int l, int depth) {
     if (depth > deepest) {
       deepest = depth;
-      tool_ = linkIndex;
+      found = l;
     }
-    for (int j : link(linkIndex).childJoints) {
+    for (int j : link(l).childJoints) {
       if (joint(j).kind == UrdfJointKind::Fixed) visit(joint(j).child, depth + 1);
     }
   };
-  visit(chainEnd, 0);
-  noteDetected("tool: " + inQuotes(link(tool_).name) + ", the deepest link fixed to " +
-               inQuotes(link(chainEnd).name) + ", where the longest chain of arm joints ends");
+  visit(linkIndex, 0);
+  return found;
+}
+
+// A finger: a tree joint of a link (a palm) from which two or more tree joints hang that carry
+// no state joint below them (mimic tips may).
+bool RobotBuilder::isFinger(int j) const {
+  const auto& siblings = link(joint(j).parent).childJoints;
+  const auto moving =
+      std::count_if(siblings.begin(), siblings.end(), [&](int s) { return treeIndexOf(s) >= 0; });
+  return moving >= 2 && !carriesStateJoint(joint(j).child);
+}
+
+bool RobotBuilder::carriesStateJoint(int linkIndex) const {
+  for (int j : link(linkIndex).childJoints) {
+    if (armIndexOf(j) >= 0 || carriesStateJoint(joint(j).child)) return true;
+  }
+  return false;
+}
+
+// The links where an arm ends, depth-first: an arm is a chain of at least kArmJointsMin state
+// joints (fingers not counted) from the arm root or from the last link where chains branch
+// (a torso carrying two arms and a pan-tilt head has two arms).
+std::vector<int> RobotBuilder::armEnds() const {
+  const auto counts = [&](int j) { return armIndexOf(j) >= 0 && !isFinger(j); };
+  std::function<bool(int)> carriesCounted = [&](int l) {
+    for (int j : link(l).childJoints)
+      if (counts(j) || carriesCounted(joint(j).child)) return true;
+    return false;
+  };
+  std::vector<int> ends;
+  std::function<void(int, int, int)> visit = [&](int l, int own, int end) {
+    std::vector<int> below;
+    for (int j : link(l).childJoints)
+      if (counts(j) || carriesCounted(joint(j).child)) below.push_back(j);
+    if (below.empty() && own >= kArmJointsMin) ends.push_back(end);
+    for (int j : below) {
+      const int base = below.size() >= 2 ? 0 : own;
+      visit(joint(j).child, base + (counts(j) ? 1 : 0), counts(j) ? joint(j).child : end);
+    }
+  };
+  visit(armRoot_, 0, armRoot_);
+  return ends;
 }
 
 // The link that ends the chain with the most state joints from the arm root (the first met,
-// depth-first, on a tie). Fingers do not count: the joints of a link (a palm) from which two
-// or more tree joints hang that carry no state joint below them (mimic tips may).
+// depth-first, on a tie), fingers not counted.
 int RobotBuilder::longestChainEnd() const {
-  std::function<bool(int)> carriesStateJoint = [&](int linkIndex) {
-    for (int j : link(linkIndex).childJoints) {
-      if (armIndexOf(j) >= 0 || carriesStateJoint(joint(j).child)) return true;
-    }
-    return false;
-  };
-  const auto isFinger = [&](int j) {
-    const auto& siblings = link(joint(j).parent).childJoints;
-    const auto moving =
-        std::count_if(siblings.begin(), siblings.end(), [&](int s) { return treeIndexOf(s) >= 0; });
-    return moving >= 2 && !carriesStateJoint(joint(j).child);
-  };
   int best = -1, bestDepth = 0;
   std::function<void(int, int, int)> visit = [&](int linkIndex, int depth, int end) {
     if (depth > bestDepth) {

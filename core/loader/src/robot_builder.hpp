@@ -15,6 +15,9 @@ namespace tipover::detail {
 
 inline constexpr int kPlatformBody = -1;
 inline constexpr int kArmRootBody = 0;
+// The fewest state joints a chain needs to be an arm whose tip is a tool (a pan-tilt head
+// has two).
+inline constexpr int kArmJointsMin = 4;
 
 std::string inQuotes(const std::string& name);
 std::string formatted(double value);
@@ -85,14 +88,21 @@ class RobotBuilder {
   MimicSource resolveMimic(int jointIndex) const;
 
   // robot_builder.cpp
+  double heldValue(int jointIndex) const;
   void computeLinkPoses();
+  void checkHeldJoints() const;
   void choosePlatform();
   void chooseArm();
   void detectArm();
   void findParents();
+  bool armRootCarriesTheBase() const;
   void assignBodies();
   void checkContactsRideOnPlatform();
-  void chooseTool();
+  void chooseTools();
+  int deepestFixedLink(int linkIndex) const;
+  bool isFinger(int jointIndex) const;
+  bool carriesStateJoint(int linkIndex) const;
+  std::vector<int> armEnds() const;
   int longestChainEnd() const;
   std::string profileForHints() const;
 
@@ -114,6 +124,7 @@ class RobotBuilder {
   Pose inBody(int body, int linkIndex) const;
   void fillModel();
   void fillParameters();
+  void keepAvoidanceJoints(std::vector<double>& gains) const;
   ArmJoint armJoint(int i) const;
   void applyProfileLimits(ModelDescription& model);
   std::vector<double> perJoint(const PerJointValues& values, int n) const;
@@ -127,7 +138,7 @@ class RobotBuilder {
   std::vector<Pose> linkInRoot_;
   int platform_ = -1;
   int armRoot_ = -1;
-  int tool_ = -1;
+  std::vector<int> tools_;         // link indices, the first tool first
   std::vector<int> arm_;           // the state joints' URDF indices, in state order
   std::vector<int> mimics_;        // the mimic joints that follow a state joint
   std::vector<int> treeParent_;    // per tree joint, the tree joint it hangs from, −1 the root

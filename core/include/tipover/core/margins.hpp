@@ -55,7 +55,9 @@ struct Margins {
   double tomMax = 0.0;                                     // of the state itself
   int tomMaxAxis = 0;
 
-  MarginSet payloadMass;           // kg added at the payload's COM; value: the payload mass
+  MarginSet payloadMass;  // kg added at the payload's COM; value: the payload mass
+  // The same at tools 1.. of Model::tools() (the first tool's is payloadMass), one each.
+  std::vector<MarginSet> otherPayloadMass;
   MarginSet toolForce;             // N added along the direction; value: the force along it
   MarginSet accelerationForward;   // increase of dv_x/dt (m/s²); value: dv_x/dt
   MarginSet accelerationBackward;  // decrease of dv_x/dt; value: dv_x/dt

@@ -65,6 +65,11 @@ struct ArmJoint {
   double effortLimit = std::numeric_limits<double>::infinity();    // N·m or N
 };
 
+// Whether a joint has an effort limit to check a torque against (finite and positive).
+[[nodiscard]] bool hasEffortLimit(const ArmJoint& joint);
+// |τ| / effort limit for the joint's torque (N·m) or force (N); NaN without a limit.
+[[nodiscard]] double effortRatio(const ArmJoint& joint, double torque);
+
 // A joint that follows a state joint (URDF <mimic>): q = multiplier · q_leader + offset, and
 // q̇, q̈ the leader's times the multiplier. It moves a body of the tree but is no state joint.
 struct MimicJoint {
@@ -72,6 +77,13 @@ struct MimicJoint {
   int leader = 0;  // index of the state joint it follows
   double multiplier = 1.0;
   double offset = 0.0;  // rad or m
+};
+
+// A tool link besides the first: where its payload and tool wrench act.
+struct ToolMount {
+  std::string link;
+  int body = -1;  // the tree joint whose body carries it
+  Pose inBody;    // tool link frame in that body's frame
 };
 
 // A wheel and the point where it touches the ground, in frame M.
@@ -109,7 +121,7 @@ struct ModelDescription {
   std::string name;
   std::string platformLink;
   std::string armRootLink;  // the link the first arm joint hangs from (the paper's m0)
-  std::string toolLink;     // where the payload and the tool wrench act
+  std::string toolLink;     // the first tool: where the payload and the tool wrench act
 
   Pose platformToM;                         // frame M in the platform link's frame
   Vec3 originR = Vec3::Zero();              // O_R in frame M (frame R is parallel to M, Eq. 1)
@@ -125,6 +137,10 @@ struct ModelDescription {
   std::vector<int> parents;
   int toolBody = -1;  // the tree joint whose body carries the tool; −1: the last state joint
   Pose toolInBody;    // tool link frame in that body's frame
+  // The tools after the first (a second arm's), each with its own payload and wrench in the
+  // state (State::otherPayloads, otherToolWrenches); the first tool is the one the IK and the
+  // tool path move.
+  std::vector<ToolMount> otherTools;
 
   std::vector<Wheel> wheels;
   std::vector<Vec2> polygon;  // support polygon vertices [x, y] in frame M, counterclockwise
@@ -141,6 +157,12 @@ class Model {
  public:
   // Each tree body re-expressed in a frame whose z is its joint axis, so a joint moves its
   // body by a rotation about, or a translation along, z; with where its q comes from.
+  // A tool as the recursion sees it: tool t (0 the first) on the body of tree joint `body`.
+  struct Tool {
+    std::string link;
+    int body = 0;
+    Pose inAxisFrame;  // the tool link frame in that body's axis-aligned frame
+  };
   struct AxisAlignedJoint {
     Mat3 fixedRotation;     // body frame at q = 0 in the parent's axis-aligned frame
     Vec3 offset;            // body origin at q = 0 in the parent's axis-aligned frame
@@ -197,12 +219,17 @@ class Model {
   [[nodiscard]] const std::vector<AxisAlignedJoint>& axisAlignedJoints() const {
     return axisAlignedJoints_;
   }
-  [[nodiscard]] const Pose& toolInAxisFrame() const { return toolInAxisFrame_; }
+  [[nodiscard]] const Pose& toolInAxisFrame() const { return tools_.front().inAxisFrame; }
+  // Every tool, the first (toolLink) first; a payload and a tool wrench act at each.
+  [[nodiscard]] const std::vector<Tool>& tools() const { return tools_; }
+  [[nodiscard]] int toolCount() const { return static_cast<int>(tools_.size()); }
+  // The index of the tool on link `link`, or −1.
+  [[nodiscard]] int toolIndex(const std::string& link) const;
   // Tree joint k hangs from parent(k) (−1: the arm root).
   [[nodiscard]] int parent(int k) const { return parents_[static_cast<std::size_t>(k)]; }
   // The tree joints, every parent before its children (the order the recursions run in).
   [[nodiscard]] const std::vector<int>& treeOrder() const { return treeOrder_; }
-  [[nodiscard]] int toolBody() const { return toolBody_; }  // tree joint carrying the tool
+  [[nodiscard]] int toolBody() const { return tools_.front().body; }  // carrying the first tool
   // The tree joints between the arm root and the tool, root first.
   [[nodiscard]] const std::vector<int>& toolPath() const { return toolPath_; }
 
@@ -228,11 +255,10 @@ class Model {
   std::vector<double> platformInertiaAboutAxes_;
   Eigen::Matrix<double, Eigen::Dynamic, 3> supportForceMap_;
   std::vector<AxisAlignedJoint> axisAlignedJoints_;
-  Pose toolInAxisFrame_;
+  std::vector<Tool> tools_;
   std::vector<int> parents_;
   std::vector<int> treeOrder_;
   std::vector<int> toolPath_;
-  int toolBody_ = 0;
 };
 
 }  // namespace tipover

@@ -7,6 +7,7 @@
 #include <QWidget>
 #include <array>
 #include <functional>
+#include <string>
 #include <vector>
 
 class QDoubleSpinBox;
@@ -91,6 +92,8 @@ class MotionPanel : public QWidget {
   QGroupBox* buildMotion();
   QGroupBox* buildGround();
   QGroupBox* buildPayload();
+  // A payload mass box per tool after the first (a second arm's), remade for the robot shown.
+  void syncToolPayloadRows();
   void showState();
 
   StudioDocument* document_;
@@ -98,6 +101,9 @@ class MotionPanel : public QWidget {
   QDoubleSpinBox* slope_ = nullptr;
   QDoubleSpinBox* heading_ = nullptr;
   QDoubleSpinBox* payloadMass_ = nullptr;
+  QFormLayout* payloadForm_ = nullptr;
+  std::vector<QDoubleSpinBox*> otherPayloadMass_;  // tools 1.. of the model
+  std::vector<std::string> payloadRowTools_;       // the tool links they were made for
   bool showing_ = false;
 };
 
