@@ -138,7 +138,7 @@ inline void expectTomEqualsTheReference(const Model& model, unsigned seed, int t
         test::motionsByFiniteDifferences(model, state, 5e-4);
     const test::Wrench loads =
         test::appliedLoadsAbout(model, state, motions, test::BodySelection::All, Vec3::Zero());
-    const double tolerance = 1e-8 * test::loadScale(model, state, motions);
+    const double tolerance = 1e-9 * test::loadScale(model, state, motions);
     EXPECT_TRUE(test::allNear(test::tipOverMoments(model.polygon(), loads), report.tom, tolerance))
         << trial;
   }

@@ -110,7 +110,7 @@ TEST_P(MobileBases, DriveTypeAndSourcesAreReported) {
 }
 
 TEST_P(MobileBases, TomEqualsTheIndependentReferenceOnRandomMovingStates) {
-  expectTomEqualsTheReference(robot_.model, 7, 200);
+  expectTomEqualsTheReference(robot_.model, 7, 1000);
 }
 
 // The platform is one rigid body: the massless base_footprint root, the chassis on base_link

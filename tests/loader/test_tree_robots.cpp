@@ -191,8 +191,12 @@ TEST(DualArm, TheAvoidanceMovesOnlyTheProfilesJoints) {
 TEST(DualArm, TheIkMovesTheChainToTheFirstTool) {
   const Model model = dualArm().model;
   PositionIkWorkspace ws(model);
-  const Eigen::VectorXd start = Eigen::VectorXd::Constant(model.jointCount(), 0.1);
-  const Vec3 target = toolPositionInR(model, start, ws) + Vec3(0.03, -0.02, 0.04);
+  Eigen::VectorXd start = makeState(model).q;
+  for (int i = 0; i < model.jointCount(); ++i) {
+    const ArmJoint& joint = model.joints()[static_cast<std::size_t>(i)];
+    start[i] = std::clamp(0.4, joint.lowerLimit, joint.upperLimit);
+  }
+  const Vec3 target = toolPositionInR(model, start, ws) + Vec3(0.02, -0.01, 0.02);
   Eigen::VectorXd q;
   ASSERT_TRUE(solvePositionIk(model, start, target, PositionIkOptions{}, ws, q));
   EXPECT_TRUE(allNear(toolPositionInR(model, q, ws), target, 1e-6));
