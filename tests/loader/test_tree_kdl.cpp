@@ -23,6 +23,10 @@ TEST(DualArmKdl, TorquesAndBaseWrenchEqualKdlTreeRne) {
   for (int trial = 0; trial < 200; ++trial) {
     State state = test::randomMovingState(model, rng);
     state.platform = PlatformMotion{};
+    // The KDL tree carries the first tool's payload and wrench; the second arm's tool is bare
+    // here (the d'Alembert reference checks both tools loaded, test_tree_robots).
+    for (Payload& payload : state.otherPayloads) payload = Payload{};
+    for (Vec6& wrench : state.otherToolWrenches) wrench.setZero();
     computeArmKinematics(model, state, ws);
     computeArmBaseWrench(model, state, ws);
 
