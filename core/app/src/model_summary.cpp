@@ -20,6 +20,8 @@ namespace {
 std::vector<SummaryLine> summaryLines(const LoadedRobot& robot) {
   const Model& model = robot.model;
   const MassProperties unloaded = massWithoutPayload(model);
+  std::string tools;
+  for (const Model::Tool& tool : model.tools()) tools += (tools.empty() ? "" : ", ") + tool.link;
   return {
       {"Robot", model.name()},
       {"URDF", robot.urdfPath},
@@ -28,7 +30,7 @@ std::vector<SummaryLine> summaryLines(const LoadedRobot& robot) {
       {"COM", vectorText(unloaded.com, 4) + " m  (frame M, q = 0, without payload)"},
       {"Platform link", model.platformLink()},
       {"Arm root link", model.armRootLink()},
-      {"Tool link", model.toolLink()},
+      {model.toolCount() > 1 ? "Tool links" : "Tool link", tools},
       {"Drive", toString(model.drive())},
       {"Frame M", "xyz " + vectorText(model.platformToM().translation, 4) + " m, rpy " +
                       vectorText(rollPitchYaw(model.platformToM().rotation), 4) + " rad  (in " +

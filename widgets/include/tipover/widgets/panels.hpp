@@ -8,6 +8,7 @@
 #include <QWidget>
 #include <array>
 #include <functional>
+#include <string>
 #include <vector>
 
 class QDoubleSpinBox;
@@ -105,6 +106,8 @@ class MotionPanel : public QWidget {
   QGroupBox* buildPayload();
   QGroupBox* buildMargins();  // TOM_1 and TOM_2, the edited parameters'
   void writeMargins();
+  // A payload mass box per tool after the first (a second arm's), remade for the robot shown.
+  void syncToolPayloadRows();
   void showState();
 
   StudioDocument* document_;
@@ -115,6 +118,9 @@ class MotionPanel : public QWidget {
   QDoubleSpinBox* tom1_ = nullptr;
   QDoubleSpinBox* tom2_ = nullptr;
   QLabel* marginsProblem_ = nullptr;
+  QFormLayout* payloadForm_ = nullptr;
+  std::vector<QDoubleSpinBox*> otherPayloadMass_;  // tools 1.. of the model
+  std::vector<std::string> payloadRowTools_;       // the tool links they were made for
   bool showing_ = false;
 };
 
