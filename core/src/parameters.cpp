@@ -127,6 +127,9 @@ void validateParameters(const Model& model, const Parameters& parameters) {
   if (!(p.platformAccelerationLimit.array() > 0.0).all()) {
     fail(ErrorKind::OutOfRange, "platform_acceleration_limits", "must be positive");
   }
+  requireFinite(p.platformJerkLimit, "platform_jerk_limits");
+  if (!(p.platformJerkLimit.array() > 0.0).all())
+    fail(ErrorKind::OutOfRange, "platform_jerk_limits", "must be positive");
   if (!std::isfinite(p.horizon) || p.horizon < 0.0) {
     fail(ErrorKind::OutOfRange, "horizon", "must be a finite number >= 0");
   }

@@ -113,10 +113,10 @@ void recoveryStateAt(const Model& model, const Parameters& parameters, const Sta
   const Vec3 mask = platformStepMask(parameters.platformStepAxes);
   for (int k = 0; k < 3; ++k) {
     const double v0 = state.platform.velocity[k];
-    const Motion m = mask[k] != 0.0
-                         ? platformAt(v0, state.platform.acceleration[k],
-                                      plan.targetAcceleration[k], kRecoveryJerkLimit[k], time)
-                         : Motion{v0, 0.0, v0 * time};
+    const Motion m =
+        mask[k] != 0.0 ? platformAt(v0, state.platform.acceleration[k], plan.targetAcceleration[k],
+                                    parameters.platformJerkLimit[k], time)
+                       : Motion{v0, 0.0, v0 * time};
     out.platform.velocity[k] = m.velocity;
     out.platform.acceleration[k] = m.acceleration;
     if (k == 2) out.heading = state.heading + m.distance;

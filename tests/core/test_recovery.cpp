@@ -62,7 +62,7 @@ TEST(Recovery, AtStopItBringsTomMaxBelowTom1AndTheStatesAgreeWithEvaluate) {
     const bool standstill = after.platform.velocity.x() == 0.0;
     const double mean = 0.5 * (before.platform.acceleration.x() + after.platform.acceleration.x());
     if (!standstill) {
-      EXPECT_LE(std::abs(jerk), kRecoveryJerkLimit.x() * (1 + 1e-9)) << t;
+      EXPECT_LE(std::abs(jerk), parameters.platformJerkLimit.x() * (1 + 1e-9)) << t;
       EXPECT_NEAR(after.platform.velocity.x() - before.platform.velocity.x(), mean * h, 1e-6) << t;
     }
     for (int i = 0; i < model.jointCount(); ++i)

@@ -61,6 +61,9 @@ TEST(Profile, OverridesEveryKey) {
   EXPECT_TRUE(allNear(Vec3(0.1, 0.2, 0.3), robot.parameters.platformGains, 0.0));
   EXPECT_TRUE(allNear(Vec3(-0.2, -0.1, -0.5), robot.parameters.platformVelocityMin, 0.0));
   EXPECT_TRUE(allNear(Vec3(0.3, 0.1, 0.5), robot.parameters.platformVelocityMax, 0.0));
+  EXPECT_TRUE(allNear(Vec3(0.5, 0.6, 1.5), robot.parameters.platformAccelerationLimit, 0.0));
+  EXPECT_TRUE(allNear(Vec3(3.0, 4.0, 8.0), robot.parameters.platformJerkLimit, 0.0));
+  EXPECT_EQ(robot.parameters.avoidanceAccelerationLimit, 7.5);
   EXPECT_EQ(model.joints()[0].lowerLimit, -1.0);
   EXPECT_EQ(model.joints()[0].upperLimit, 1.0);
   EXPECT_EQ(model.joints()[1].lowerLimit, -0.5);

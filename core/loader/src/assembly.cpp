@@ -108,6 +108,11 @@ void RobotBuilder::fillParameters() {
     parameters.platformVelocityMin = profile_->platformVelocityLimits->first;
     parameters.platformVelocityMax = profile_->platformVelocityLimits->second;
   }
+  if (profile_->platformAccelerationLimits)
+    parameters.platformAccelerationLimit = *profile_->platformAccelerationLimits;
+  if (profile_->platformJerkLimits) parameters.platformJerkLimit = *profile_->platformJerkLimits;
+  if (profile_->jointAccelerationLimit)
+    parameters.avoidanceAccelerationLimit = *profile_->jointAccelerationLimit;
   if (profile_->terrain) parameters.terrain = *profile_->terrain;
 }
 

@@ -111,6 +111,9 @@ struct Profile {
   std::optional<std::vector<std::pair<double, double>>> jointLimits;
   std::optional<PerJointValues> jointRateLimits;
   std::optional<std::pair<Vec3, Vec3>> platformVelocityLimits;  // min, max
+  std::optional<Vec3> platformAccelerationLimits;  // |ξ̇| per component, m/s², m/s², rad/s²
+  std::optional<Vec3> platformJerkLimits;          // |ξ⃛| per component, m/s³, m/s³, rad/s³
+  std::optional<double> jointAccelerationLimit;    // the avoidance's |q̈|, rad/s² (or m/s²)
   std::optional<TerrainParameters> terrain;
   std::optional<BasePlateRequest> basePlate;  // "base_plate"
 };

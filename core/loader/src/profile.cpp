@@ -403,6 +403,31 @@ void readPayloadMarginsGains(const Json& root, const ProfileReader& read, Profil
   }
 }
 
+// A triple of positive limits under `key`.
+Vec3 positiveTriple(const Json& value, const ProfileReader& read, const std::string& key) {
+  (void)read.numbers(value, key, 3);  // an array of three numbers
+  Vec3 result;
+  for (std::size_t i = 0; i < 3; ++i)
+    result[static_cast<int>(i)] = read.positive(value[i], indexed(key, i));
+  return result;
+}
+
+// The platform's acceleration and jerk limits and the avoidance's joint acceleration limit.
+void readAccelerationLimits(const Json& root, const ProfileReader& read, Profile& profile) {
+  if (root.contains("platform_acceleration_limits")) {
+    profile.platformAccelerationLimits =
+        positiveTriple(root["platform_acceleration_limits"], read, "platform_acceleration_limits");
+  }
+  if (root.contains("platform_jerk_limits")) {
+    profile.platformJerkLimits =
+        positiveTriple(root["platform_jerk_limits"], read, "platform_jerk_limits");
+  }
+  if (root.contains("joint_acceleration_limit")) {
+    profile.jointAccelerationLimit =
+        read.positive(root["joint_acceleration_limit"], "joint_acceleration_limit");
+  }
+}
+
 // Joint and platform limits, and the terrain.
 void readLimitsTerrain(const Json& root, const ProfileReader& read, Profile& profile) {
   if (root.contains("joint_limits")) {
@@ -435,6 +460,7 @@ void readLimitsTerrain(const Json& root, const ProfileReader& read, Profile& pro
     }
     profile.platformVelocityLimits = std::make_pair(lower, upper);
   }
+  readAccelerationLimits(root, read, profile);
   if (root.contains("terrain")) {
     const Json& terrain = root["terrain"];
     read.requireKeys(terrain, "terrain", {"rolling_friction", "traction_coefficient"});
@@ -455,11 +481,27 @@ void readLimitsTerrain(const Json& root, const ProfileReader& read, Profile& pro
 Profile readProfile(const std::string& path, const UrdfRobot& robot) {
   const Json root = parseJson(path);
   const ProfileReader read(path, robot);
-  read.requireKeys(
-      root, "",
-      {"platform_link", "arm_joints", "tool_link", "drive", "wheels", "support_polygon",
-       "contact_names", "frame_M", "payload", "margins", "joint_gains", "platform_gains",
-       "joint_limits", "joint_rate_limits", "platform_velocity_limits", "terrain", "base_plate"});
+  read.requireKeys(root, "",
+                   {"platform_link",
+                    "arm_joints",
+                    "tool_link",
+                    "drive",
+                    "wheels",
+                    "support_polygon",
+                    "contact_names",
+                    "frame_M",
+                    "payload",
+                    "margins",
+                    "joint_gains",
+                    "platform_gains",
+                    "joint_limits",
+                    "joint_rate_limits",
+                    "platform_velocity_limits",
+                    "platform_acceleration_limits",
+                    "platform_jerk_limits",
+                    "joint_acceleration_limit",
+                    "terrain",
+                    "base_plate"});
   Profile profile;
   profile.file = path;
   readRoles(root, read, profile);

@@ -54,6 +54,9 @@ struct Parameters {
   // rad/s²): 1 m/s² is a tenth of g and a sixth of what a traction coefficient of 0.6 allows;
   // not from the paper, which gives none (docs/theory.md, "The verified plan").
   Vec3 platformAccelerationLimit = Vec3(1.0, 1.0, 2.0);
+  // How fast that acceleration may change, |ξ⃛| per component (m/s³, m/s³, rad/s³), in the
+  // recovery at stop: 5 m/s³ takes 1 m/s² to zero in 0.2 s; not from the paper either.
+  Vec3 platformJerkLimit = Vec3(5.0, 5.0, 10.0);
   PlatformStepAxes platformStepAxes = PlatformStepAxes::ForwardAndYaw;
   // Scheme 3: false (default) steps the arm and the platform together every period, as the
   // paper's case 4 ran; true applies Algorithm 1 literally: the platform only once the arm is

@@ -26,10 +26,6 @@ struct RecoveryPlan {
   Eigen::VectorXd jointRates;              // the arm's commanded rates, reached in kArmRampTime
 };
 
-// How fast the platform's acceleration may change in the recovery, |ξ⃛| per component (m/s³,
-// m/s³, rad/s³): 5 m/s³ takes the 1 m/s² acceleration limit to zero in 0.2 s, a gentle value
-// for a wheeled base; not from the paper, which gives none (not yet a profile key).
-inline const Vec3 kRecoveryJerkLimit = Vec3(5.0, 5.0, 10.0);
 // How long the arm takes to reach its recovery rates (linearly), s.
 inline constexpr double kArmRampTime = 0.1;
 // How far the recovery looks, s, and how often it evaluates the plan.
