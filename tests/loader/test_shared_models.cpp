@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "support/checks.hpp"
+#include "support/plan_checks.hpp"
 #include "tipover/loader/loader.hpp"
 
 namespace tipover {
@@ -182,6 +183,14 @@ TEST_P(SharedModels, EveryMeshResolves) {
   }
   for (const LoadWarning& w : robot_->warnings)
     EXPECT_FALSE(w.message.find("not found") != std::string::npos) << w.message;
+}
+
+// Issue 9: on 1,000 random moving states (slopes, payloads, tool wrenches) inside the trigger
+// band, every suggestion's state one period on gives its predicted σ and TOM_max when
+// evaluated afresh, and TOM_max is never above holding the command (support/plan_checks.hpp).
+TEST_P(SharedModels, SuggestionsPredictTheirStateAndAreNeverWorseThanNothing) {
+  test::Rng rng(2026);
+  test::checkPlans(robot_->model, robot_->parameters, rng);
 }
 
 INSTANTIATE_TEST_SUITE_P(
