@@ -8,10 +8,12 @@ add_executable(tipover
   batch_command.cpp
   progress.cpp
   fig5_command.cpp
-  internal_error.cpp
+  exit_status.cpp
   figure_csv.cpp
   suggest_command.cpp
+  report_command.cpp
 )
+target_compile_definitions(tipover PRIVATE TIPOVER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tipover PRIVATE tipover_app tipover_picture)
 target_link_libraries(tipover PRIVATE tipover_warnings)
 install(TARGETS tipover RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

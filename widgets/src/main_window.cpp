@@ -104,6 +104,7 @@ MainWindow::~MainWindow() = default;
 
 void MainWindow::buildDocks() {
   jointPanel_ = new JointPanel(document_);
+  connect(robotView_, &RobotView::jointsDragged, jointPanel_, &JointPanel::highlightJoints);
   motionPanel_ = new MotionPanel(document_);
   polygonView_ = new PolygonView(document_);
   tomBars_ = new TomBarsChart(document_);
@@ -172,6 +173,7 @@ void MainWindow::buildMenus() {
   exports->addAction(tr("σ history as CSV…"), this, [this] { exportWithDialog("csv"); });
   exports->addAction(tr("Played scenario as CSV…"), this, [this] { exportWithDialog("scenario"); });
   exports->addAction(tr("Report as JSON…"), this, [this] { exportWithDialog("report"); });
+  file->addAction(tr("&Report…"), this, [this] { exportWithDialog("pdf"); });
   file->addSeparator();
   file->addAction(tr("Package search paths…"), this, &MainWindow::editPackagePaths);
   file->addSeparator();
@@ -330,16 +332,12 @@ bool MainWindow::openSession(const QString& path, bool quiet) {
     Session session = sessionFromJson(file.readAll(), path);
     // A built-in model may be named instead of a path ("urdf": "paper-wmm").
     session.model.urdfPath = resolveModel(session.model.urdfPath, path.toStdString(), "model.urdf");
-    if (const auto problem = document_->open(session.model)) {
-      fail(tr("Cannot open the session's robot"), *problem, quiet);
+    const OpeningState opening{session.stateJson.toStdString(), path.toStdString() + " (state)",
+                               session.avoidance.scheme, session.avoidance.period};
+    if (const auto problem = document_->open(session.model, opening)) {
+      fail(tr("Cannot open the session"), *problem, quiet);
       return false;
     }
-    Parameters parameters = document_->editedParameters();
-    parameters.scheme = session.avoidance.scheme;
-    parameters.period = session.avoidance.period;
-    document_->setParameters(parameters);
-    document_->setState(parseStateJson(document_->model(), session.stateJson.toStdString(),
-                                       path.toStdString() + " (state)"));
     if (session.camera) robotView_->setCamera(*session.camera);
     if (session.scenario) {
       quietRun_ = quiet;
