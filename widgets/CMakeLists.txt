@@ -25,6 +25,7 @@ add_library(tipover_widgets STATIC
   include/tipover/widgets/simulation_runner.hpp
   include/tipover/widgets/studio_document.hpp
   include/tipover/widgets/timeline.hpp
+  include/tipover/widgets/teaching.hpp
   src/base_plate.cpp
   src/main_window.cpp
   src/main_window_exports.cpp
@@ -45,6 +46,7 @@ add_library(tipover_widgets STATIC
   src/simulation_runner.cpp
   src/studio_document.cpp
   src/timeline.cpp
+  src/teaching.cpp
 )
 set_target_properties(tipover_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(tipover_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -9,6 +9,7 @@ add_library(tipover_app STATIC
   src/verdicts.cpp
   src/report_content.cpp
   src/drag.cpp
+  src/definitions.cpp
 )
 target_include_directories(tipover_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tipover_app

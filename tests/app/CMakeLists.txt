@@ -4,3 +4,4 @@ tipover_add_test(test_unloaded_ground SOURCES test_unloaded_ground.cpp LIBS tipo
 tipover_add_test(test_joint_torque_rows SOURCES test_joint_torque_rows.cpp LIBS tipover_app)
 tipover_add_test(test_workspace_map SOURCES test_workspace_map.cpp LIBS tipover_app)
 tipover_add_test(test_drag SOURCES test_drag.cpp LIBS tipover_app)
+tipover_add_test(test_definitions SOURCES test_definitions.cpp LIBS tipover_app)

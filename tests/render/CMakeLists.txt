@@ -5,3 +5,5 @@ if(OSMESA_LIBRARY)
 else()
   message(STATUS "OSMesa not found (libosmesa6-dev): test_renderer is not built")
 endif()
+# The scene's geometry (no GL).
+tipover_add_test(test_tilt SOURCES test_tilt.cpp LIBS tipover_scene tipover_app)

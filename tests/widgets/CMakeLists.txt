@@ -36,6 +36,8 @@ tipover_add_qt_test(test_gui_worker)
 tipover_add_qt_test(test_gui_files)
 tipover_add_qt_test(test_gui_exports)
 tipover_add_qt_test(test_gui_drag)
+tipover_add_qt_test(test_gui_tooltips)
+tipover_add_qt_test(test_gui_teaching)
 # The drag on a real display as well: the window shown, the GL view drawn (Mesa's software GL).
 find_program(TIPOVER_XVFB_RUN_FOR_DRAG xvfb-run)
 if(TIPOVER_XVFB_RUN_FOR_DRAG AND NOT TIPOVER_GUI_TESTS_XVFB)

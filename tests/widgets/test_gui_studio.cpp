@@ -155,7 +155,7 @@ class StudioWindowTest : public QObject {
       const AxisState state = marginBand(report.tom[i], margins);
       QCOMPARE(cell(axes, i, 5).toString(),
                QStringList({"safe", "avoid", "stop"})[static_cast<int>(state)]);
-      QCOMPARE(cell(axes, i, 5, Qt::ToolTipRole).toString(), QString::fromUtf8(toString(state)));
+      QVERIFY(cell(axes, i, 5, Qt::ToolTipRole).toString().endsWith(toString(state)));
     }
   }
 

@@ -3,6 +3,7 @@
 add_library(tipover_scene STATIC
   src/camera.cpp
   src/scene.cpp
+  src/tilt.cpp
 )
 target_include_directories(tipover_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tipover_scene PUBLIC tipover_core tipover_loader PRIVATE tipover_warnings)

@@ -50,40 +50,25 @@ std::vector<CriterionRow> criteriaRows(const Model& model, const Report& r) {
        tr("%1 N·m on %2")
            .arg(number(r.tomMax, 1), QString::fromStdString(model.axisName(r.tomMaxAxis))),
        verdict(0),
-       tr("Largest tip-over moment over the axes (Eqs. 30–31) and Algorithm 1's status: %1.")
-           .arg(QString::fromUtf8(toString(r.reason))),
+       definitionTip(Term::TomMax) +
+           tr("\nAlgorithm 1's status: %1.").arg(QString::fromUtf8(toString(r.reason))),
        tone(0)},
       {tr("√σ (TOM transfer)"), tr("%1 N·m").arg(number(std::sqrt(r.sigma), 1)),
-       tr("0 when balanced"),
-       tr("Square root of σ = ½ Σ ΔTOM_i² (Eq. 35): how far the loads are shifted from the "
-          "balanced configuration."),
-       Tone::Neutral},
+       tr("0 when balanced"), definitionTip(Term::SqrtSigma), Tone::Neutral},
       {tr("ZMP margin"), measure(tr("%1 m"), r.zmpMargin, 3), verdict(1),
-       tr("Smallest distance of the zero moment point from an axis, positive inside the support "
-          "polygon."),
-       tone(1)},
+       definitionTip(Term::ZmpMargin), tone(1)},
       {tr("Force-angle β"), measure(tr("%1 N·rad"), r.forceAngleMeasure, 1), verdict(2),
-       tr("Papadopoulos–Rey force-angle measure: smallest angle between the net force and an "
-          "axis's lever, times |f|."),
-       tone(2)},
+       definitionTip(Term::ForceAngle), tone(2)},
       {tr("Moment-height α"), measure(tr("%1 kg·m²·N·m"), r.momentHeightMeasure, 1), verdict(3),
-       tr("Moosavian–Alipour moment-height measure: restoring moment about each axis weighted by "
-          "the vehicle's inertia about it."),
-       tone(3)},
+       definitionTip(Term::MomentHeight), tone(3)},
       {tr("Support forces (min)"),
        minForce == r.supportForces.end() ? QString("–") : tr("%1 N").arg(number(*minForce, 1)),
-       verdict(4),
-       tr("Smallest normal force at a contact (least-norm distribution: a rigid chassis on equal "
-          "springs)."),
-       tone(4)},
+       verdict(4), definitionTip(Term::MinSupportForce), tone(4)},
       {tr("Traction"),
        tr("%1 N of %2 N normal")
            .arg(number(std::hypot(r.tractionForce.x(), r.tractionForce.y()), 1),
                 number(r.normalForce, 1)),
-       verdict(5),
-       tr("In-plane force the wheels must transmit against what the ground's adhesion supplies "
-          "(Algorithm 1, step 3)."),
-       tone(5)},
+       verdict(5), definitionTip(Term::Traction), tone(5)},
   };
 }
 

@@ -31,11 +31,13 @@
 #include "tipover/widgets/map_panel.hpp"
 #include "tipover/widgets/margins_panel.hpp"
 #include "tipover/widgets/panels.hpp"
+#include "tipover/widgets/report_models.hpp"
 #include "tipover/widgets/result_views.hpp"
 #include "tipover/widgets/robot_view.hpp"
 #include "tipover/widgets/session.hpp"
 #include "tipover/widgets/sigma_history.hpp"
 #include "tipover/widgets/studio_document.hpp"
+#include "tipover/widgets/teaching.hpp"
 #include "tipover/widgets/timeline.hpp"
 
 namespace tipover::studio {
@@ -71,6 +73,10 @@ MainWindow::MainWindow(QWidget* parent)
       document_(new StudioDocument(this)),
       robotView_(new RobotView(document_)) {
   setCentralWidget(robotView_);
+  statusBanner_ = new StatusBanner(document_, robotView_);
+  statusBanner_->hide();
+  tipIllustration_ = new TipIllustration(document_, this);
+  robotView_->setTipIllustration(tipIllustration_);
   setDockNestingEnabled(true);
   buildDocks();
   buildMenus();
@@ -213,6 +219,10 @@ void MainWindow::buildMenus() {
     options.showWrench = on;
     document_->setSceneOptions(options);
   });
+  QAction* banner = viewMenu_->addAction(tr("Status &banner (teaching)"));
+  banner->setCheckable(true);
+  banner->setToolTip(definitionTip(Term::AvoidanceStatus));
+  connect(banner, &QAction::toggled, statusBanner_, &QWidget::setVisible);
   viewMenu_->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) viewMenu_->addAction(d->toggleViewAction());
   viewMenu_->addSeparator();

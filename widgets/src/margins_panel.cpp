@@ -9,6 +9,7 @@
 
 #include "tipover/app/margin_words.hpp"
 #include "tipover/core/geometry.hpp"
+#include "tipover/widgets/report_models.hpp"
 #include "tipover/widgets/result_views.hpp"
 #include "tipover/widgets/studio_document.hpp"
 
@@ -150,6 +151,7 @@ MarginsPanel::MarginsPanel(StudioDocument* document, QWidget* parent)
     : QWidget(parent), document_(document), headline_(new QLabel), plot_(new SlopePolarPlot) {
   auto* layout = new QVBoxLayout(this);
   headline_->setWordWrap(true);
+  headline_->setToolTip(definitionTip(Term::TomMax));
   layout->addWidget(headline_);
   auto* form = new QFormLayout;
   form->setRowWrapPolicy(QFormLayout::WrapLongRows);
@@ -208,6 +210,9 @@ void MarginsPanel::refresh() {
     quantities_[k]->setText(QString::fromStdString(sentences[k].quantity));
     texts_[k]->setText(QString::fromStdString(sentences[k].text));
     texts_[k]->setStyleSheet(sentences[k].passed ? "color: #b00000" : "");
+    const QString tip = definitionTip(sentences[k].term);
+    quantities_[k]->setToolTip(tip);
+    texts_[k]->setToolTip(tip);
   }
   plot_->show(margins, state.heading);
 }

@@ -29,6 +29,8 @@ QColor toneColor(Tone tone) {
   return {60, 60, 70};
 }
 
+QString definitionTip(Term term) { return QString::fromStdString(definitionText(term)); }
+
 Tone statusTone(TipOverStatus status) {
   switch (status) {
     case TipOverStatus::Safe:
@@ -116,8 +118,9 @@ QVariant AxesModel::data(const QModelIndex& index, int role) const {
     case kValueRole:
       if (column == Axis || column == State) return {};
       return value(axis, column);
-    case Qt::ToolTipRole:
-      return column == State ? QString::fromUtf8(toString(state)) : QVariant();
+    case Qt::ToolTipRole:  // the column's definition; the state's reading in words as well
+      return headerData(column, Qt::Horizontal, Qt::ToolTipRole).toString() +
+             (column == State ? "\n" + QString::fromUtf8(toString(state)) : QString());
     case Qt::ForegroundRole:
       if (column != Tom && column != State) return {};
       return toneColor(
@@ -136,20 +139,11 @@ QVariant AxesModel::headerData(int section, Qt::Orientation orientation, int rol
       QT_TR_NOOP("axis"), QT_TR_NOOP("TOM (N·m)"), QT_TR_NOOP("TOM_opt"),
       QT_TR_NOOP("ΔTOM"), QT_TR_NOOP("F_n (N)"),   QT_TR_NOOP("state"),
       QT_TR_NOOP("safe"), QT_TR_NOOP("avoid"),     QT_TR_NOOP("stop")};
-  static const std::array<const char*, ColumnCount> tips{
-      QT_TR_NOOP("The tip-over axis, from polygon vertex i to i + 1."),
-      QT_TR_NOOP("Tip-over moment about the axis (Eqs. 30–31): positive means tipping, negative is "
-                 "the margin."),
-      QT_TR_NOOP("The same normal load acting at the polygon's centroid (Eq. 34)."),
-      QT_TR_NOOP("TOM − TOM_opt: how far the load is shifted towards this axis (Eq. 35)."),
-      QT_TR_NOOP(
-          "Normal force at the axis's first contact (least-norm distribution); negative lifts."),
-      QT_TR_NOOP("Algorithm 1's reading of the TOM: below TOM_2, in the band, past TOM_1."),
-      "",
-      "",
-      ""};
+  static constexpr std::array<Term, State + 1> terms{
+      Term::Axis, Term::Tom, Term::TomOpt, Term::DeltaTom, Term::SupportForce, Term::AxisState};
   if (role == Qt::DisplayRole) return tr(names[static_cast<std::size_t>(section)]);
-  if (role == Qt::ToolTipRole) return tr(tips[static_cast<std::size_t>(section)]);
+  if (role == Qt::ToolTipRole && section <= State)
+    return definitionTip(terms[static_cast<std::size_t>(section)]);
   return {};
 }
 
@@ -207,10 +201,10 @@ void SuggestionModel::onEvaluated() {
   const Model& model = document_->model();
   const State& state = document_->state();
   std::vector<Row> rows;
-  rows.push_back({tr("σ (N²·m²)"), s.sigma, s.expectedSigma, 0, false});
-  rows.push_back(
-      {tr("√σ (N·m)"), std::sqrt(s.sigma), std::sqrt(std::max(0.0, s.expectedSigma)), 2, false});
-  rows.push_back({tr("TOM_max (N·m)"), s.tomMax, s.expectedTomMax, 2, false});
+  rows.push_back({tr("σ (N²·m²)"), s.sigma, s.expectedSigma, 0, false, Term::Sigma});
+  rows.push_back({tr("√σ (N·m)"), std::sqrt(s.sigma), std::sqrt(std::max(0.0, s.expectedSigma)), 2,
+                  false, Term::SqrtSigma});
+  rows.push_back({tr("TOM_max (N·m)"), s.tomMax, s.expectedTomMax, 2, false, Term::TomMax});
   for (int i = 0; i < model.jointCount(); ++i) {
     const bool revolute = model.joints()[static_cast<std::size_t>(i)].type == JointType::Revolute;
     const double scale = revolute ? degrees(1.0) : 1000.0;
@@ -219,12 +213,12 @@ void SuggestionModel::onEvaluated() {
     rows.push_back(
         {tr("q̇ %1 (%2)")
              .arg(QString::fromStdString(model.joints()[static_cast<std::size_t>(i)].name), unit),
-         state.qd[i] * scale, delta * scale, 3, true});
+         state.qd[i] * scale, delta * scale, 3, true, Term::JointRate});
   }
   const std::array<QString, 3> names{tr("v_x (m/s)"), tr("v_y (m/s)"), tr("ω_z (rad/s)")};
   for (int k = 0; k < 3; ++k)
     rows.push_back({names[static_cast<std::size_t>(k)], state.platform.velocity[k],
-                    s.platformVelocityChange[k], 5, true});
+                    s.platformVelocityChange[k], 5, true, Term::PlatformVelocity});
   replaceRows(static_cast<int>(rows.size()), [&] { rows_ = std::move(rows); });
 }
 
@@ -244,6 +238,7 @@ QVariant SuggestionModel::data(const QModelIndex& index, int role) const {
     return column == 0 ? QVariant() : QVariant(column == 1 ? row.now : row.next);
   if (role == Qt::TextAlignmentRole && column > 0)
     return QVariant(Qt::AlignRight | Qt::AlignVCenter);
+  if (role == Qt::ToolTipRole) return definitionTip(row.term);
   if (role != Qt::DisplayRole) return {};
   if (column == 0) return row.name;
   // The "now" column of a change row keeps one decimal fewer than the change.

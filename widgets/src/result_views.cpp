@@ -5,6 +5,7 @@
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
+#include <QCursor>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -16,10 +17,12 @@
 #include <QPushButton>
 #include <QStackedBarSeries>
 #include <QTableView>
+#include <QToolTip>
 #include <QVBarModelMapper>
 #include <QVBoxLayout>
 #include <QValueAxis>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "tipover/widgets/report_models.hpp"
@@ -232,6 +235,7 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
   }
   chart->legend()->setAlignment(Qt::AlignBottom);
   view_->setMinimumSize(300, 220);
+  showTipsOnHover();
 
   redraw_.setSingleShot(true);
   redraw_.setInterval(kChartRedrawIntervalMs);
@@ -243,6 +247,27 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
 }
 
 QChart* TomBarsChart::chart() const { return view_->chart(); }
+
+void TomBarsChart::showTipsOnHover() {
+  const auto show = [](bool over, const QString& text) {
+    if (over)
+      QToolTip::showText(QCursor::pos(), text);
+    else
+      QToolTip::hideText();
+  };
+  connect(bars_, &QAbstractBarSeries::hovered, this, [this, show](bool over, int axis) {
+    const QString name = categories_->categories().value(axis);
+    show(over,
+         tr("%1: TOM = %2 N·m\n").arg(name, number(barValue(axis), 1)) + definitionTip(Term::Tom));
+  });
+  const std::array<std::pair<QLineSeries*, Term>, 2> lines{
+      {{tom1Line_, Term::Tom1}, {tom2Line_, Term::Tom2}}};
+  for (const auto& line : lines) {
+    connect(
+        line.first, &QLineSeries::hovered, this,
+        [show, term = line.second](const QPointF&, bool over) { show(over, definitionTip(term)); });
+  }
+}
 
 void TomBarsChart::styleBarSets() {
   const QList<QBarSet*> sets = bars_->barSets();
@@ -340,10 +365,9 @@ AvoidancePanel::AvoidancePanel(StudioDocument* document, QWidget* parent)
   form->addRow(tr("action"), action_);
   form->addRow(tr("reason"), reason_);
   reason_->setWordWrap(true);
-  status_->setToolTip(
-      tr("Algorithm 1's status: safe below TOM_2, avoiding between TOM_2 and TOM_1, stop past "
-         "TOM_1 or without traction."));
-  action_->setToolTip(tr("What the avoidance asks for this period."));
+  status_->setToolTip(definitionTip(Term::AvoidanceStatus));
+  action_->setToolTip(definitionTip(Term::AvoidanceAction));
+  reason_->setToolTip(definitionTip(Term::AvoidanceReason));
   layout->addLayout(form);
   layout->addWidget(table_);
   table_->setToolTip(

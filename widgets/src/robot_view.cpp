@@ -13,6 +13,7 @@
 #include "tipover/core/geometry.hpp"
 #include "tipover/render/scene_renderer.hpp"
 #include "tipover/widgets/studio_document.hpp"
+#include "tipover/widgets/teaching.hpp"
 
 namespace tipover::studio {
 
@@ -121,14 +122,20 @@ void RobotView::paintGL() {
     return;
   }
   const qreal ratio = devicePixelRatioF();
-  renderer_->render(document_->scene(), document_->meshes(), camera_,
-                    static_cast<int>(width() * ratio), static_cast<int>(height() * ratio));
+  renderer_->render(illustration_ ? illustration_->scene() : document_->scene(),
+                    document_->meshes(), camera_, static_cast<int>(width() * ratio),
+                    static_cast<int>(height() * ratio));
   overlay_->update();
   lastFrameMilliseconds_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
   emit frameRendered(lastFrameMilliseconds_);
 }
 
 void RobotView::resizeGL(int, int) { overlay_->resize(size()); }
+
+void RobotView::setTipIllustration(const TipIllustration* illustration) {
+  illustration_ = illustration;
+  connect(illustration, &TipIllustration::changed, this, qOverload<>(&QWidget::update));
+}
 
 void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
   if (!document_->hasRobot()) return;
@@ -180,6 +187,25 @@ void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
     painter.setPen(QColor(30, 30, 40));
     painter.drawText(box, Qt::AlignCenter, text);
   }
+  paintTipCaption(painter, size);
+}
+
+void RobotView::paintTipCaption(QPainter& painter, const QSize& size) const {
+  if (!illustration_ || !illustration_->active()) return;
+  QFont font = painter.font();
+  font.setBold(true);
+  font.setItalic(true);
+  font.setPointSizeF(font.pointSizeF() * 1.4);
+  painter.setFont(font);
+  const QString text = illustration_->caption();
+  QRectF box = painter.fontMetrics().boundingRect(text);
+  box.adjust(-8, -4, 8, 4);
+  box.moveCenter(QPointF(0.5 * size.width(), size.height() - 3.0 * box.height()));
+  painter.setPen(Qt::NoPen);
+  painter.setBrush(QColor(255, 255, 255, 230));
+  painter.drawRoundedRect(box, 5, 5);
+  painter.setPen(QColor(200, 30, 30));
+  painter.drawText(box, Qt::AlignCenter, text);
 }
 
 QImage RobotView::renderImage() {

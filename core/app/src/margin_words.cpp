@@ -1,8 +1,10 @@
 #include "tipover/app/margin_words.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "tipover/core/geometry.hpp"
 
@@ -60,6 +62,18 @@ MarginSentence sentence(const Model& model, const Wording& w, const MarginSet& s
 
 std::string none(double range, const std::string& unit) {
   return "none up to " + marginNumber(range) + unit;
+}
+
+// Each sentence's definition, in marginSentences' order; reversing swaps the x ones' names.
+void nameTerms(std::vector<MarginSentence>& sentences, bool reversing) {
+  constexpr std::array<Term, kMarginSentenceCount> terms{
+      Term::MarginPayload,       Term::MarginToolForce, Term::MarginAcceleration,
+      Term::MarginBraking,       Term::MarginLateral,   Term::MarginLateral,
+      Term::MarginYawRate,       Term::MarginYawRate,   Term::MarginTurningRadius,
+      Term::MarginTurningRadius, Term::MarginSlope,     Term::MarginWorstHeading};
+  for (std::size_t k = 0; k < sentences.size() && k < terms.size(); ++k)
+    sentences[k].term = terms[k];
+  if (reversing) std::swap(sentences[2].term, sentences[3].term);
 }
 
 }  // namespace
@@ -138,6 +152,7 @@ std::vector<MarginSentence> marginSentences(const Model& model, const State& sta
   s.push_back(sentence(model,
                        {"Worst heading, slope from flat", true, "", "°", "", deg, "none up to 90°"},
                        m.worstSlope, where));
+  nameTerms(s, reversing);
   return s;
 }
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cctype>
 #include <initializer_list>
 #include <string>
 
@@ -106,6 +107,14 @@ void requireFiniteSuggestion(const Suggestion& s, const std::string& input) {
                  {"joint rates", s.jointRates},
                  {"platform velocity change", s.platformVelocityChange}},
                 input);
+}
+
+std::string statusBanner(const Report& report) {
+  if (report.tomMax > 0.0) return "TIPPING";
+  std::string word = toString(report.status);
+  std::transform(word.begin(), word.end(), word.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  return word;
 }
 
 }  // namespace tipover

@@ -28,6 +28,8 @@ class JointTorqueTable;
 class MotionPanel;
 class PolygonView;
 class RobotView;
+class StatusBanner;
+class TipIllustration;
 class SigmaHistory;
 class StudioDocument;
 class TimelinePanel;
@@ -93,6 +95,8 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] CriteriaPanel* criteriaPanel() const { return criteriaPanel_; }
   [[nodiscard]] AvoidancePanel* avoidancePanel() const { return avoidancePanel_; }
   [[nodiscard]] RobotView* robotView() const { return robotView_; }
+  [[nodiscard]] StatusBanner* statusBanner() const { return statusBanner_; }
+  [[nodiscard]] TipIllustration* tipIllustration() const { return tipIllustration_; }
   [[nodiscard]] TimelinePanel* timeline() const { return timeline_; }
 
  signals:
@@ -130,6 +134,8 @@ class MainWindow : public QMainWindow {
 
   StudioDocument* document_;
   RobotView* robotView_;
+  StatusBanner* statusBanner_ = nullptr;
+  TipIllustration* tipIllustration_ = nullptr;
   JointPanel* jointPanel_ = nullptr;
   MotionPanel* motionPanel_ = nullptr;
   PolygonView* polygonView_ = nullptr;

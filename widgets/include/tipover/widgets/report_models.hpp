@@ -11,6 +11,7 @@
 #include <functional>
 #include <vector>
 
+#include "tipover/app/definitions.hpp"
 #include "tipover/core/evaluate.hpp"
 #include "tipover/core/model.hpp"
 
@@ -24,6 +25,9 @@ inline constexpr int kValueRole = Qt::UserRole;  // the cell's number, a double
 enum class Tone { Good, Warn, Bad, Neutral };
 [[nodiscard]] QColor toneColor(Tone tone);
 [[nodiscard]] Tone statusTone(TipOverStatus status);
+
+// A number's tooltip: its definition and the paper's equation (tipover/app/definitions.hpp).
+[[nodiscard]] QString definitionTip(Term term);
 
 // What the three models share: they follow one document.
 class DocumentTableModel : public QAbstractTableModel {
@@ -75,7 +79,7 @@ class AxesModel : public DocumentTableModel {
 
 // One criterion judged on the report: its name, value and verdict as shown, a tip, a tone.
 struct CriterionRow {
-  QString name, value, verdict, tip;
+  QString name, value, verdict, tip;  // tip: the definition (definitionTip) and any detail
   Tone tone = Tone::Neutral;
 };
 // The criteria side by side (TOM, √σ, ZMP, force-angle, moment-height, support forces,
@@ -121,6 +125,7 @@ class SuggestionModel : public DocumentTableModel {
     double now = 0.0, next = 0.0;  // in the row's display unit
     int decimals = 2;
     bool signedChange = false;  // `next` is a change, written with its sign
+    Term term = Term::Sigma;    // its definition, the row's tooltip
   };
   void onEvaluated();
 

@@ -72,7 +72,8 @@ class TomBarsChart : public QWidget {
   [[nodiscard]] QTableView* table() const { return table_; }
 
  private:
-  void styleBarSets();  // the mapper's sets, coloured by AxisState
+  void styleBarSets();     // the mapper's sets, coloured by AxisState
+  void showTipsOnHover();  // a bar's or a margin line's definition (definitionTip) on hover
 
   QChartView* view_;
   StudioDocument* document_;

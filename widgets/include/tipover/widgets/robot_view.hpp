@@ -23,6 +23,7 @@ namespace tipover::studio {
 
 class SceneRenderer;
 class StudioDocument;
+class TipIllustration;
 
 class RobotView : public QOpenGLWidget {
   Q_OBJECT
@@ -39,6 +40,8 @@ class RobotView : public QOpenGLWidget {
   // The picture with its labels, as the user sees it.
   [[nodiscard]] QImage renderImage();
   void paintLabels(QPainter& painter, const QSize& size) const;
+  // Draw the illustration's scene (turned about the critical axis) while it is active.
+  void setTipIllustration(const TipIllustration* illustration);
 
  signals:
   void frameRendered(double milliseconds);
@@ -56,6 +59,7 @@ class RobotView : public QOpenGLWidget {
 
  private:
   void releaseRenderer();
+  void paintTipCaption(QPainter& painter, const QSize& size) const;  // "illustration: …"
   void onRobotChanged();
   // A grabbed arm link: its workspace body, the grabbed point (the shape's centre) in the
   // body's link frame and in W.
@@ -83,6 +87,7 @@ class RobotView : public QOpenGLWidget {
   std::optional<Grab> grab_;
   std::unique_ptr<DragWorkspace> dragWorkspace_;
   double lastFrameMilliseconds_ = 0.0;
+  const TipIllustration* illustration_ = nullptr;
 };
 
 }  // namespace tipover::studio

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "tipover/app/definitions.hpp"
 #include "tipover/core/margins.hpp"
 #include "tipover/core/model.hpp"
 #include "tipover/core/state.hpp"
@@ -26,7 +27,8 @@ struct MarginSentence {
   // "12.3 kg more before avoidance (TOA12); 20.1 kg more before stop (TOA12); unbounded before
   // tipping (none up to 10000 kg)"
   std::string text;
-  bool passed = false;  // a threshold is already passed
+  bool passed = false;              // a threshold is already passed
+  Term term = Term::MarginPayload;  // its definition, for a tooltip
 };
 
 // In this order (kMarginSentenceCount of them): payload, tool force, accelerating, braking, left

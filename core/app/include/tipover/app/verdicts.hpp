@@ -28,6 +28,10 @@ namespace tipover {
 // drawn from is not finite (an input too large or too small for double arithmetic): such a
 // result is never shown as a verdict. The ZMP may be undefined (no normal load); it is not
 // a verdict's number.
+// The teaching view's banner: "TIPPING" once TOM_max passes 0 (Eqs. 30–31: the robot turns
+// about its critical axis), else Algorithm 1's status in capitals: "SAFE", "AVOIDING", "STOP".
+[[nodiscard]] std::string statusBanner(const Report& report);
+
 void requireFiniteReport(const Report& report, const std::string& input);
 void requireFiniteSummary(const SimulationSummary& summary, const std::string& input);
 void requireFiniteSuggestion(const Suggestion& suggestion, const std::string& input);

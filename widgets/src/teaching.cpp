@@ -1,0 +1,113 @@
+#include "tipover/widgets/teaching.hpp"
+
+#include <QEvent>
+#include <algorithm>
+
+#include "tipover/app/verdicts.hpp"
+#include "tipover/scene/tilt.hpp"
+#include "tipover/widgets/report_models.hpp"
+#include "tipover/widgets/studio_document.hpp"
+
+namespace tipover::studio {
+
+namespace {
+
+constexpr int kFrameIntervalMs = 16;
+// The illustration's fall: a constant angular acceleration up to a resting angle (a picture,
+// not the dynamics past the tip, which the paper's model does not cover).
+constexpr double kTipAcceleration = 1.5;  // rad/s²
+constexpr double kTipRestAngle = 0.6;     // rad, about 34°
+
+Tone bannerTone(const Report& report) {
+  return report.tomMax > 0.0 ? Tone::Bad : statusTone(report.status);
+}
+
+}  // namespace
+
+StatusBanner::StatusBanner(StudioDocument* document, QWidget* view)
+    : QLabel(view), document_(document) {
+  QFont font = this->font();
+  font.setPointSize(28);
+  font.setBold(true);
+  setFont(font);
+  setAlignment(Qt::AlignCenter);
+  setAttribute(Qt::WA_TransparentForMouseEvents);
+  setToolTip(definitionTip(Term::AvoidanceStatus));
+  view->installEventFilter(this);
+  connect(document_, &StudioDocument::evaluated, this, &StatusBanner::refresh);
+  refresh();
+}
+
+bool StatusBanner::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == parent() && event->type() == QEvent::Resize) place();
+  return QLabel::eventFilter(watched, event);
+}
+
+void StatusBanner::refresh() {
+  if (!document_->hasRobot()) {
+    clear();
+    return;
+  }
+  const Report& report = document_->report();
+  setText(QString::fromStdString(statusBanner(report)));
+  const QColor color = toneColor(bannerTone(report));
+  setStyleSheet(QString("QLabel { color: white; background: rgba(%1, %2, %3, 215); "
+                        "border-radius: 8px; padding: 4px 24px; }")
+                    .arg(color.red())
+                    .arg(color.green())
+                    .arg(color.blue()));
+  place();
+}
+
+void StatusBanner::place() {
+  const auto* view = parentWidget();
+  adjustSize();
+  move((view->width() - width()) / 2, 10);
+  raise();
+}
+
+TipIllustration::TipIllustration(StudioDocument* document, QObject* parent)
+    : QObject(parent), document_(document) {
+  frames_.setInterval(kFrameIntervalMs);
+  connect(&frames_, &QTimer::timeout, this, &TipIllustration::advance);
+  connect(document_, &StudioDocument::evaluated, this, &TipIllustration::onEvaluated);
+}
+
+const Scene& TipIllustration::scene() const { return active() ? tilted_ : document_->scene(); }
+
+QString TipIllustration::caption() const {
+  if (!active()) return {};
+  return tr("illustration: tipping about %1 (the model ends at TOM_max = 0)")
+      .arg(QString::fromStdString(document_->model().axisName(axis_)));
+}
+
+void TipIllustration::onEvaluated() {
+  const bool tipping =
+      document_->hasRobot() && document_->playback() && document_->report().tomMax > 0.0;
+  if (!tipping) {
+    if (active()) {
+      clock_.invalidate();
+      frames_.stop();
+      angle_ = 0.0;
+      emit changed();
+    }
+    return;
+  }
+  if (!active()) {
+    axis_ = document_->report().tomMaxAxis;
+    clock_.start();
+    frames_.start();
+  }
+  advance();
+}
+
+void TipIllustration::advance() {
+  const double t = static_cast<double>(clock_.nsecsElapsed()) / 1e9;
+  angle_ = std::min(kTipRestAngle, 0.5 * kTipAcceleration * t * t);
+  if (angle_ >= kTipRestAngle) frames_.stop();
+  tilted_ = document_->scene();
+  tiltAboutAxis(tilted_, axis_, static_cast<float>(angle_));
+  emit changed();
+}
+
+}  // namespace tipover::studio
