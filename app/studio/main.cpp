@@ -22,6 +22,7 @@
 #include "tipover/widgets/main_window.hpp"
 #include "tipover/widgets/map_panel.hpp"
 #include "tipover/widgets/studio_document.hpp"
+#include "tipover/widgets/teaching.hpp"
 
 namespace {
 
@@ -80,6 +81,7 @@ struct ViewOptions {
   QCommandLineOption workspaceMap{
       "workspace-map", "Compute the workspace map at tool height Z (m) with KG of payload.",
       "Z,KG"};
+  QCommandLineOption banner{"status-banner", "Show the status banner over the 3D view."};
 };
 
 // Raises and hides the docks and starts the maps the options ask for: 0, or 2 after one line
@@ -97,6 +99,7 @@ int arrangeView(const QCommandLineParser& parser, const ViewOptions& o,
       option == &o.showDock ? dock->raise() : dock->hide();
     }
   }
+  if (parser.isSet(o.banner)) window.statusBanner()->show();
   auto* mapPanel = window.findChild<tipover::studio::MapPanel*>();
   if (opened && parser.isSet(o.map)) mapPanel->compute();
   if (opened && parser.isSet(o.workspaceMap)) {
@@ -137,8 +140,8 @@ int main(int argc, char** argv) {
   const QCommandLineOption screenshot("screenshot",
                                       "Render the window once, write it as PNG and exit.", "FILE");
   const ViewOptions view;
-  parser.addOptions(
-      {session, screenshot, view.showDock, view.hideDock, view.map, view.workspaceMap});
+  parser.addOptions({session, screenshot, view.showDock, view.hideDock, view.map, view.workspaceMap,
+                     view.banner});
   const std::optional<QString> plateSize = takeBasePlateSize(arguments);
   parser.process(arguments);
 
