@@ -32,6 +32,7 @@
 #include "tipover/widgets/map_panel.hpp"
 #include "tipover/widgets/robot_view.hpp"
 #include "tipover/widgets/studio_document.hpp"
+#include "tipover/widgets/teaching.hpp"
 
 namespace {
 
@@ -93,6 +94,7 @@ struct ViewOptions {
   QCommandLineOption workspaceMap{
       "workspace-map", "Compute the workspace map at tool height Z (m) with KG of payload.",
       "Z,KG"};
+  QCommandLineOption banner{"status-banner", "Show the status banner over the 3D view."};
 };
 
 // Raises and hides the docks and starts the maps the options ask for: 0, or 2 after one line
@@ -125,6 +127,7 @@ int arrangeView(const QCommandLineParser& parser, const ViewOptions& o,
       option == &o.showDock ? dock->raise() : dock->hide();
     }
   }
+  if (parser.isSet(o.banner)) window.statusBanner()->show();
   auto* mapPanel = window.findChild<tipover::studio::MapPanel*>();
   if (opened && parser.isSet(o.map)) mapPanel->compute();
   if (opened && parser.isSet(o.workspaceMap)) {
@@ -186,7 +189,7 @@ int main(int argc, char** argv) {
   const QCommandLineOption startupTime(
       "print-startup-time", "Print the time from process start to the first 3D frame and exit.");
   parser.addOptions({session, screenshot, startupTime, view.showDock, view.hideDock, view.map,
-                     view.workspaceMap, view.layout, view.size});
+                     view.workspaceMap, view.layout, view.size, view.banner});
   const std::optional<QString> plateSize = takeBasePlateSize(arguments);
   parser.process(arguments);
 

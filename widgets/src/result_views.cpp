@@ -317,6 +317,7 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
   }
   chart->legend()->setAlignment(Qt::AlignBottom);
   view_->setMinimumSize(300, 220);
+  showTipsOnHover();
 
   // At once, not on a timer: the bars move in the frame the polygon and the 3D view move in.
   connect(document_, &StudioDocument::evaluated, this, &TomBarsChart::refreshNow);
@@ -325,15 +326,30 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
 
 QChart* TomBarsChart::chart() const { return view_->chart(); }
 
+void TomBarsChart::showTipsOnHover() {
+  const auto show = [](bool over, const QString& text) {
+    if (over)
+      QToolTip::showText(QCursor::pos(), text);
+    else
+      QToolTip::hideText();
+  };
+  connect(bars_, &QAbstractBarSeries::hovered, this, [this, show](bool over, int axis) {
+    const QString name = categories_->categories().value(axis);
+    show(over,
+         tr("%1: TOM = %2 N·m\n").arg(name, number(barValue(axis), 1)) + definitionTip(Term::Tom));
+  });
+}
+
 void TomBarsChart::explainMargin(const QLineSeries* line) {
   const TipOverMargins& margins = document_->parameters().margins;
   QToolTip::showText(
       QCursor::pos(),
-      line == tom1Line_
-          ? tr("TOM_1 = %1 N·m: past it Algorithm 1 stops the robot (red).").arg(margins.tom1)
-          : tr("TOM_2 = %1 N·m: from it up to TOM_1 the avoidance acts (amber); "
-               "below it the task goes on (green).")
-                .arg(margins.tom2),
+      (line == tom1Line_
+           ? tr("TOM_1 = %1 N·m: past it Algorithm 1 stops the robot (red).").arg(margins.tom1)
+           : tr("TOM_2 = %1 N·m: from it up to TOM_1 the avoidance acts (amber); "
+                "below it the task goes on (green).")
+                 .arg(margins.tom2)) +
+          "\n" + definitionTip(line == tom1Line_ ? Term::Tom1 : Term::Tom2),
       view_);
 }
 
@@ -431,10 +447,9 @@ AvoidancePanel::AvoidancePanel(StudioDocument* document, QWidget* parent)
   form->addRow(tr("action"), action_);
   form->addRow(tr("reason"), reason_);
   reason_->setWordWrap(true);
-  status_->setToolTip(
-      tr("Algorithm 1's status: safe below TOM_2, avoiding between TOM_2 and TOM_1, stop past "
-         "TOM_1 or without traction."));
-  action_->setToolTip(tr("What the avoidance asks for this period."));
+  status_->setToolTip(definitionTip(Term::AvoidanceStatus));
+  action_->setToolTip(definitionTip(Term::AvoidanceAction));
+  reason_->setToolTip(definitionTip(Term::AvoidanceReason));
   layout->addLayout(form);
   layout->addWidget(table_);
   table_->setToolTip(tr(

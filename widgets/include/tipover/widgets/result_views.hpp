@@ -93,6 +93,7 @@ class TomBarsChart : public QWidget {
  private:
   void styleBarSets();                          // the mapper's sets, coloured by AxisState
   void explainMargin(const QLineSeries* line);  // a tooltip: what TOM_1 or TOM_2 means
+  void showTipsOnHover();                       // a bar's definition (definitionTip) on hover
 
   QChartView* view_;
   StudioDocument* document_;
