@@ -410,7 +410,8 @@ void MotionPanel::syncToolPayloadRows() {
     QDoubleSpinBox* box = makeBox(0, 1000, 0.5, 2, " kg",
                                   tr("Mass of the payload carried by tool link %1.").arg(link));
     payloadForm_->insertRow(t, tr("payload at %1").arg(link), box);
-    bind(box, tr("payload mass at %1").arg(link), [t](State& s, double v) { payloadAt(s, t).mass = v; });
+    bind(box, tr("payload mass at %1").arg(link),
+         [t](State& s, double v) { payloadAt(s, t).mass = v; });
     otherPayloadMass_.push_back(box);
   }
 }

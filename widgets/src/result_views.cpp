@@ -25,8 +25,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tipover/widgets/panels.hpp"
 #include "tipover/widgets/chart_axes.hpp"
+#include "tipover/widgets/panels.hpp"
 #include "tipover/widgets/report_models.hpp"
 #include "tipover/widgets/studio_document.hpp"
 
