@@ -1,4 +1,4 @@
-// Long work off the UI thread: while a 10 s scenario simulates on the document's worker, the
+// Long work off the UI thread: while a 3 s scenario at 0.1 ms simulates on the document's worker, the
 // event loop goes on (a 20 ms timer keeps firing, progress shows, the UI thread spends only a
 // small share of the run's CPU time), and a run can be cancelled: its result never shows, the
 // state shown stays and the window goes on working.
@@ -31,17 +31,20 @@ double cpuSeconds(clockid_t clock) {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// Case 4's task under scheme 3 for 10 s at a 0.1 ms step: 100 001 periods, most of a second
-// of work or more on this machine.
-QString writeLongScenario(const QTemporaryDir& dir) {
+// Case 4's task under scheme 3 for `seconds` at a 0.1 ms step: 10 000 periods a second,
+// a fifth of a second of work or more on this machine for each second simulated (ten times
+// that under the sanitizers).
+QString writeLongScenario(const QTemporaryDir& dir, int seconds) {
   const QString path = dir.filePath("long.json");
   QFile file(path);
   file.open(QIODevice::WriteOnly);
-  file.write(R"({"name": "10 s at 0.1 ms", "duration": 10.0, "time_step": 0.0001,
+  file.write(QString(R"({"name": "%1 s at 0.1 ms", "duration": %1, "time_step": 0.0001,
     "initial": {"q": {"joint_1": 0.2617993877991494, "joint_2": 1.5707963267948966,
                       "joint_3": -2.0943951023931953, "joint_5": 0.5235987755982988}},
     "platform": [{"start": 0, "velocity": [0.1, 0, 0]}], "arm": {"type": "hold"}, "scheme": 3,
-    "avoidance": {"acceleration_limit": 2.0}})");
+    "avoidance": {"acceleration_limit": 2.0}})")
+                 .arg(seconds)
+                 .toUtf8());
   return path;
 }
 
@@ -64,7 +67,7 @@ class StudioWorkerTest : public QObject {
 
     QElapsedTimer clock;
     clock.start();
-    QVERIFY2(window.openScenario(writeLongScenario(dir), true), qPrintable(window.lastError()));
+    QVERIFY2(window.openScenario(writeLongScenario(dir, 3), true), qPrintable(window.lastError()));
     QVERIFY2(clock.elapsed() < 100,
              qPrintable(QString::number(clock.elapsed())));  // returns at once
     QVERIFY(document->isSimulating());
@@ -92,7 +95,7 @@ class StudioWorkerTest : public QObject {
     const double uiCpu = cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - uiStart;
     const double processCpu = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - processStart;
 
-    QCOMPARE(document->playback()->samples(), 100001);
+    QCOMPARE(document->playback()->samples(), 30001);
     QVERIFY(bar->isHidden());
     // The run lasted long enough to mean something, and the loop never waited a frame's worth.
     QVERIFY2(ticks >= 5, qPrintable(QString("%1 ticks in %2 ms").arg(ticks).arg(clock.elapsed())));
@@ -115,7 +118,7 @@ class StudioWorkerTest : public QObject {
     QSignalSpy progress(document, &StudioDocument::simulationProgressed);
     QSignalSpy finished(document, &StudioDocument::simulationFinished);
 
-    QVERIFY(window.openScenario(writeLongScenario(dir), true));
+    QVERIFY(window.openScenario(writeLongScenario(dir, 10), true));
     QVERIFY(progress.wait(10000));  // it runs
     auto* bar = window.findChild<SimulationProgress*>();
     bar->cancelButton()->click();
