@@ -1,7 +1,7 @@
-// Long work off the UI thread: while a 3 s scenario at 0.1 ms simulates on the document's worker, the
-// event loop goes on (a 20 ms timer keeps firing, progress shows, the UI thread spends only a
-// small share of the run's CPU time), and a run can be cancelled: its result never shows, the
-// state shown stays and the window goes on working.
+// Long work off the UI thread: while a 3 s scenario at 0.1 ms simulates on the document's
+// worker, the event loop goes on (a 20 ms timer keeps firing, progress shows, the UI thread
+// spends only a small share of the run's CPU time), and a run can be cancelled: its result
+// never shows, the state shown stays and the window goes on working.
 #include <QElapsedTimer>
 #include <QFile>
 #include <QProgressBar>
