@@ -14,6 +14,7 @@ add_library(tipover_widgets STATIC
   include/tipover/widgets/edit_commands.hpp
   include/tipover/widgets/chart_axes.hpp
   include/tipover/widgets/joint_torque_table.hpp
+  include/tipover/widgets/legend_line.hpp
   include/tipover/widgets/main_window.hpp
   include/tipover/widgets/map_panel.hpp
   include/tipover/widgets/map_runner.hpp

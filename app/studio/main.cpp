@@ -22,7 +22,6 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
-#include <functional>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -162,6 +161,40 @@ double millisecondsSinceProcessStart() {
   return 1e3 * (static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec) - start);
 }
 
+// Prints the time from the process's start to the 3D view's first frame, then quits.
+void printStartupTimeOnFirstFrame(tipover::studio::MainWindow& window) {
+  QObject::connect(
+      window.robotView(), &tipover::studio::RobotView::frameRendered, &window,
+      [] {
+        std::printf("tipover-studio: first frame %.0f ms after the process started\n",
+                    millisecondsSinceProcessStart());
+        std::fflush(stdout);
+        // The first frame may come before exec() runs: quit from the event loop.
+        QTimer::singleShot(0, [] { QApplication::exit(0); });
+      },
+      Qt::SingleShotConnection);
+}
+
+// Writes the window to `path` as PNG once it has laid out, a session's scenario has finished
+// simulating, the maps are computed and the 3D view and the charts have drawn, then quits:
+// 0, or 1 with the problem on standard error.
+void screenshotWhenReady(tipover::studio::MainWindow& window, const QString& path) {
+  auto* mapPanel = window.findChild<tipover::studio::MapPanel*>();
+  auto* poll = new QTimer(&window);
+  poll->setInterval(100);
+  QObject::connect(poll, &QTimer::timeout, &window, [&window, mapPanel, poll, path] {
+    if (window.document()->isSimulating() || mapPanel->isComputing() ||
+        mapPanel->isComputingWorkspace())
+      return;
+    poll->stop();
+    QString problem = window.lastError();
+    if (problem.isEmpty() && !window.saveScreenshot(path)) problem = "cannot write " + path;
+    if (!problem.isEmpty()) std::fprintf(stderr, "tipover-studio: %s\n", qPrintable(problem));
+    QApplication::exit(problem.isEmpty() ? 0 : 1);
+  });
+  QTimer::singleShot(700, poll, qOverload<>(&QTimer::start));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -206,54 +239,18 @@ int main(int argc, char** argv) {
                    [](const QString& sentence) {
                      std::fprintf(stderr, "tipover-studio: %s\n", qPrintable(sentence));
                    });
-  if (parser.isSet(startupTime)) {
-    QObject::connect(
-        window.robotView(), &tipover::studio::RobotView::frameRendered, &window,
-        [] {
-          std::printf("tipover-studio: first frame %.0f ms after the process started\n",
-                      millisecondsSinceProcessStart());
-          std::fflush(stdout);
-          // The first frame may come before exec() runs: quit from the event loop.
-          QTimer::singleShot(0, [] { QApplication::exit(0); });
-        },
-        Qt::SingleShotConnection);
-  }
+  if (parser.isSet(startupTime)) printStartupTimeOnFirstFrame(window);
   const bool quiet = parser.isSet(screenshot) || parser.isSet(startupTime);
   const bool ok = parser.isSet(session) ? window.openSession(parser.value(session), quiet)
                                         : window.openRobot(request, quiet);
   window.show();
   if (const int bad = arrangeView(parser, view, window, ok); bad != 0) return bad;
-  auto* mapPanel = window.findChild<tipover::studio::MapPanel*>();
-
-  // Alive until exec() returns: the timer's copy of `shoot` calls it again while work goes on.
-  int status = 0;
-  std::function<void()> shoot;
   if (parser.isSet(screenshot)) {
     if (!ok) {
       std::fprintf(stderr, "tipover-studio: %s\n", qPrintable(window.lastError()));
       return 1;
     }
-    // Let the window lay out, a session's scenario finish simulating, the 3D view draw and the
-    // charts redraw once, then write it.
-    shoot = [&] {
-      if (window.document()->isSimulating() || mapPanel->isComputing() ||
-          mapPanel->isComputingWorkspace()) {
-        QTimer::singleShot(100, &window, shoot);
-        return;
-      }
-      if (!window.lastError().isEmpty()) {
-        std::fprintf(stderr, "tipover-studio: %s\n", qPrintable(window.lastError()));
-        QApplication::exit(1);
-        return;
-      }
-      if (!window.saveScreenshot(parser.value(screenshot))) {
-        std::fprintf(stderr, "tipover-studio: cannot write %s\n",
-                     qPrintable(parser.value(screenshot)));
-        status = 1;
-      }
-      QApplication::exit(status);
-    };
-    QTimer::singleShot(700, &window, shoot);
+    screenshotWhenReady(window, parser.value(screenshot));
   }
   return QApplication::exec();
 }

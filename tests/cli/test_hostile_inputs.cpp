@@ -4,20 +4,21 @@
 // (nlohmann writes NaN and infinity as null), never exit 1 or 3.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cctype>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "support/cli_fixture.hpp"
+#include "support/json_keys.hpp"
 
 namespace tipover {
 namespace {
 
 using Json = nlohmann::json;
 using test_support::CliRun;
+using test_support::keyName;
+using test_support::numericKeys;
 
 const double kHostileValues[] = {1e308, 1e30, -1e30, 1e-308, 4.9e-324};
 
@@ -56,30 +57,6 @@ std::string firstNull(const Json& value, const std::string& path = "") {
     }
   }
   return {};
-}
-
-// `pointer` ("/payload/mass") as the messages name it ("payload.mass", "q[0]").
-std::string keyName(const std::string& pointer) {
-  std::string shown;
-  std::size_t start = 1;
-  while (start <= pointer.size()) {
-    const std::size_t end = std::min(pointer.find('/', start), pointer.size());
-    const std::string token = pointer.substr(start, end - start);
-    const bool index = !token.empty() && std::isdigit(static_cast<unsigned char>(token[0]));
-    shown += index ? "[" + token + "]" : (shown.empty() ? "" : ".") + token;
-    start = end + 1;
-  }
-  return shown;
-}
-
-// Every numeric leaf of `document`, as JSON pointers.
-void numericKeys(const Json& document, const std::string& pointer, std::vector<std::string>& keys) {
-  if (document.is_number()) keys.push_back(pointer);
-  if (document.is_array())
-    for (std::size_t i = 0; i < document.size(); ++i)
-      numericKeys(document[i], pointer + "/" + std::to_string(i), keys);
-  if (document.is_object())
-    for (const auto& [key, item] : document.items()) numericKeys(item, pointer + "/" + key, keys);
 }
 
 class HostileNumbers : public test_support::CliFixture {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "finish_run.hpp"
+#include "support/json_keys.hpp"
 #include "tipover/app/verdicts.hpp"
 #include "tipover/widgets/main_window.hpp"
 #include "tipover/widgets/robot_view.hpp"
@@ -21,6 +22,7 @@
 using namespace tipover;
 using namespace tipover::studio;
 using Json = nlohmann::json;
+using test_support::numericKeys;
 
 namespace {
 
@@ -41,28 +43,11 @@ const Json kSession = Json::parse(R"({
   "view": {"target": [0.1, 0.0, 0.5], "yaw": 0.7, "pitch": 0.4, "distance": 3.0},
   "scenario": {"paper_case": 1, "scheme": 1, "lambda": 0.5, "time_s": 0.5}})");
 
-// `pointer` ("/state/payload/mass") as the messages name it ("payload.mass"; a state key is
-// named without "state.", the state's own reader naming it inside the state).
+// `pointer` ("/state/payload/mass") as the messages name it: a state key without "state."
+// ("payload.mass"), the state's own reader naming it inside the state.
 std::string keyName(const std::string& pointer) {
-  std::string shown;
-  std::size_t start = 1;
-  while (start <= pointer.size()) {
-    const std::size_t end = std::min(pointer.find('/', start), pointer.size());
-    const std::string token = pointer.substr(start, end - start);
-    const bool index = !token.empty() && std::isdigit(static_cast<unsigned char>(token[0]));
-    shown += index ? "[" + token + "]" : (shown.empty() ? "" : ".") + token;
-    start = end + 1;
-  }
+  const std::string shown = test_support::keyName(pointer);
   return shown.rfind("state.", 0) == 0 ? shown.substr(6) : shown;
-}
-
-void numericKeys(const Json& document, const std::string& pointer, std::vector<std::string>& keys) {
-  if (document.is_number()) keys.push_back(pointer);
-  if (document.is_array())
-    for (std::size_t i = 0; i < document.size(); ++i)
-      numericKeys(document[i], pointer + "/" + std::to_string(i), keys);
-  if (document.is_object())
-    for (const auto& [key, item] : document.items()) numericKeys(item, pointer + "/" + key, keys);
 }
 
 bool finiteCamera(const Camera& camera) {

@@ -98,6 +98,13 @@ MainWindow::MainWindow(QWidget* parent)
 MainWindow::~MainWindow() = default;
 
 void MainWindow::buildMenus() {
+  buildFileMenu();
+  buildEditMenu();
+  buildScenarioMenu();
+  buildViewMenu();
+}
+
+void MainWindow::buildFileMenu() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&Open URDF…"), QKeySequence::Open, this, &MainWindow::chooseModel);
   file->addAction(tr("Open &built-in paper robot"), this, [this] { openModel("paper-wmm"); });
@@ -121,9 +128,9 @@ void MainWindow::buildMenus() {
   file->addAction(tr("Package search paths…"), this, &MainWindow::editPackagePaths);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+}
 
-  buildEditMenu();
-
+void MainWindow::buildScenarioMenu() {
   QMenu* scenario = menuBar()->addMenu(tr("&Scenario"));
   scenario->addAction(tr("&Paper case…"), this, [this] {
     QDockWidget* d = findChild<QDockWidget*>("timeline");
@@ -140,7 +147,9 @@ void MainWindow::buildMenus() {
   scenario->addAction(tr("&Back to live"), document_, &StudioDocument::leaveScenario);
   scenario->addAction(tr("&Export played scenario as CSV…"), this,
                       [this] { exportWithDialog("scenario"); });
+}
 
+void MainWindow::buildViewMenu() {
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   for (const auto& [name, preset] :
        {std::pair{tr("&Perspective"), Camera::Preset::Perspective},

@@ -26,6 +26,7 @@
 #include <cmath>
 
 #include "tipover/widgets/chart_axes.hpp"
+#include "tipover/widgets/legend_line.hpp"
 #include "tipover/widgets/panels.hpp"
 #include "tipover/widgets/report_models.hpp"
 #include "tipover/widgets/studio_document.hpp"
@@ -226,19 +227,11 @@ void PolygonView::paintEvent(QPaintEvent*) {
 void PolygonView::paintLegend(QPainter& painter, const Report& report) const {
   // Each bullet in the colour of what it names.
   const QFontMetricsF metrics(font());
-  QPointF at(6, height() - 4 - metrics.descent());
-  const auto entry = [&](const QString& bullet, const QColor& color, const QString& words) {
-    painter.setPen(color);
-    painter.drawText(at, bullet);
-    at.rx() += metrics.horizontalAdvance(bullet + " ");
-    painter.setPen(QColor(40, 40, 50));
-    painter.drawText(at, words);
-    at.rx() += metrics.horizontalAdvance(words + "   ");
-  };
-  entry(tr("●"), kComColor, tr("COM foot"));
-  entry(tr("●"), kZmpColor,
-        tr("ZMP (%1, %2) m").arg(number(report.zmp.x(), 3), number(report.zmp.y(), 3)));
-  entry(tr("+"), kCentroidColor, tr("centroid"));
+  LegendLine legend(painter, QPointF(6, height() - 4 - metrics.descent()));
+  legend.add(tr("●"), kComColor, tr("COM foot"));
+  legend.add(tr("●"), kZmpColor,
+             tr("ZMP (%1, %2) m").arg(number(report.zmp.x(), 3), number(report.zmp.y(), 3)));
+  legend.add(tr("+"), kCentroidColor, tr("centroid"));
 }
 
 // ---- TomBarsChart ----

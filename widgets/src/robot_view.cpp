@@ -15,6 +15,7 @@
 #include "tipover/core/geometry.hpp"
 #include "tipover/render/scene_renderer.hpp"
 #include "tipover/scene/label_layout.hpp"
+#include "tipover/widgets/legend_line.hpp"
 #include "tipover/widgets/studio_document.hpp"
 #include "tipover/widgets/teaching.hpp"
 
@@ -236,24 +237,14 @@ void RobotView::paintTipCaption(QPainter& painter, const QSize& size) const {
 QRectF RobotView::paintLegend(QPainter& painter, const QSize& size) const {
   // Each bullet in the colour of what it names; the box it takes, for the labels to avoid.
   const QFontMetricsF metrics(painter.font());
-  const QPointF start(8, size.height() - 6 - metrics.descent());
-  QPointF at = start;
-  const auto entry = [&](const QString& bullet, const QColor& color, const QString& words) {
-    painter.setPen(color);
-    painter.drawText(at, bullet);
-    at.rx() += metrics.horizontalAdvance(bullet + " ");
-    painter.setPen(QColor(40, 40, 48));
-    painter.drawText(at, words);
-    at.rx() += metrics.horizontalAdvance(words + "   ");
-  };
-  entry(tr("●"), QColor(30, 30, 38), tr("COM + plumb line"));
-  entry(tr("●"), QColor(217, 38, 191), tr("ZMP"));
-  entry(tr("axes:"), QColor(40, 40, 48), QString());
-  entry(tr("■"), toQColor(axisColor(AxisState::Safe)), tr("safe < TOM_2 ≤"));
-  entry(tr("■"), toQColor(axisColor(AxisState::TriggerBand)), tr("avoid ≤ TOM_1 <"));
-  entry(tr("■"), toQColor(axisColor(AxisState::PastTom1)), tr("stop"));
-  return {start.x() - 2, start.y() - metrics.ascent() - 2, at.x() - start.x() + 4,
-          metrics.height() + 4};
+  LegendLine legend(painter, QPointF(8, size.height() - 6 - metrics.descent()));
+  legend.add(tr("●"), QColor(30, 30, 38), tr("COM + plumb line"));
+  legend.add(tr("●"), QColor(217, 38, 191), tr("ZMP"));
+  legend.add(tr("axes:"), LegendLine::kWordsColor, QString());
+  legend.add(tr("■"), toQColor(axisColor(AxisState::Safe)), tr("safe < TOM_2 ≤"));
+  legend.add(tr("■"), toQColor(axisColor(AxisState::TriggerBand)), tr("avoid ≤ TOM_1 <"));
+  legend.add(tr("■"), toQColor(axisColor(AxisState::PastTom1)), tr("stop"));
+  return legend.box();
 }
 
 QImage RobotView::renderImage() {

@@ -116,7 +116,10 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildMenus();
+  void buildFileMenu();
   void buildEditMenu();  // undo, redo, the resets
+  void buildScenarioMenu();
+  void buildViewMenu();
   // A camera preset, undoable.
   void showCameraPreset(Camera::Preset preset, QString name);
   void buildDocks();
