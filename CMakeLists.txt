@@ -60,4 +60,6 @@ if(TIPOVER_FUZZ)
 endif()
 
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tipover-studio/models)
+install(DIRECTORY resources/scenarios/
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/tipover-studio/resources/scenarios)
 include(cmake/TipoverPackage.cmake)

@@ -15,7 +15,8 @@ function(tipover_add_test name)
     TIPOVER_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/tests/models"
     TIPOVER_SHARED_MODELS_DIR="${TIPOVER_SHARED_MODELS_DIR}"
     TIPOVER_SOURCE_MODELS_DIR="${TIPOVER_MODELS_SOURCE_DIR}"
-    TIPOVER_SESSIONS_DIR="${PROJECT_SOURCE_DIR}/resources/sessions")
+    TIPOVER_SESSIONS_DIR="${PROJECT_SOURCE_DIR}/resources/sessions"
+    TIPOVER_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -10,6 +10,7 @@ add_subdirectory(picture)
 find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Charts OpenGL OpenGLWidgets Svg)
 
 add_library(tipover_widgets STATIC
+  include/tipover/widgets/avoidance_panel.hpp
   include/tipover/widgets/base_plate.hpp
   include/tipover/widgets/edit_commands.hpp
   include/tipover/widgets/chart_axes.hpp
@@ -30,6 +31,7 @@ add_library(tipover_widgets STATIC
   include/tipover/widgets/studio_document.hpp
   include/tipover/widgets/timeline.hpp
   include/tipover/widgets/teaching.hpp
+  src/avoidance_panel.cpp
   src/base_plate.cpp
   src/edit_commands.cpp
   src/chart_axes.cpp

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <optional>
 
+#include "tipover/app/recovery_words.hpp"
 #include "tipover/app/robot.hpp"
 #include "tipover/app/verdicts.hpp"
 #include "tipover/core/avoidance.hpp"
@@ -157,19 +158,9 @@ std::string suggestionText(const Parameters& parameters, const AvoidanceWorkspac
 // At stop: the recovery, or plainly that nothing within the limits prevents tipping.
 std::string recoveryText(const RecoveryPlan& plan) {
   if (!plan.needed) return "";
-  std::string text = "recovery        ";
-  text += plan.reachesSafe
-              ? "TOM_max below TOM_1 after " + fixed(plan.time, 2) + " s, at " +
-                    fixed(plan.tomMax, 3) + " N·m\n"
-              : "nothing within the limits brings TOM_max below TOM_1; the best: TOM_max " +
-                    fixed(plan.tomMax, 3) + " N·m after " + fixed(plan.time, 2) + " s, highest " +
-                    fixed(plan.peakTomMax, 3) + "\n";
-  text += "  platform      to " + vectorText(plan.targetAcceleration, 3) + " (" +
-          fixed(100 * plan.decelerationFraction, 0) +
-          " % of the deceleration limit, jerk-limited, stops at standstill)\n";
-  text += "  arm           " + vectorText(plan.jointRates, 4) + " rad/s towards least sigma (" +
-          fixed(100 * plan.armFraction, 0) + " % of the rate limits)\n";
-  return text;
+  const RecoveryWords words = recoveryWords(plan);
+  return "recovery        " + words.outcome + "\n  platform      " + words.platform +
+         "\n  arm           " + words.arm + "\n";
 }
 
 }  // namespace

@@ -94,6 +94,9 @@ struct ViewOptions {
       "workspace-map", "Compute the workspace map at tool height Z (m) with KG of payload.",
       "Z,KG"};
   QCommandLineOption banner{"status-banner", "Show the status banner over the 3D view."};
+  QCommandLineOption teachingPreset{
+      "teaching-preset",
+      "Play the teaching preset with and without avoidance and show its instant T (s).", "T"};
 };
 
 // Raises and hides the docks and starts the maps the options ask for: 0, or 2 after one line
@@ -123,10 +126,28 @@ int arrangeView(const QCommandLineParser& parser, const ViewOptions& o,
                      qPrintable(option->names().front()), qPrintable(name));
         return 2;
       }
-      option == &o.showDock ? dock->raise() : dock->hide();
+      if (option == &o.showDock) {
+        dock->show();
+        dock->raise();
+      } else {
+        dock->hide();
+      }
     }
   }
   if (parser.isSet(o.banner)) window.statusBanner()->show();
+  if (opened && parser.isSet(o.teachingPreset)) {
+    bool ok = false;
+    const double time = parser.value(o.teachingPreset).toDouble(&ok);
+    if (!ok) {
+      std::fprintf(stderr, "tipover-studio: --teaching-preset: expected a time in s, got '%s'\n",
+                   qPrintable(parser.value(o.teachingPreset)));
+      return 2;
+    }
+    auto* document = window.document();
+    QObject::connect(document, &tipover::studio::StudioDocument::simulationFinished, &window,
+                     [document, time] { document->showScenarioTime(time); });
+    window.playTeachingPreset(true);
+  }
   auto* mapPanel = window.findChild<tipover::studio::MapPanel*>();
   if (opened && parser.isSet(o.map)) mapPanel->compute();
   if (opened && parser.isSet(o.workspaceMap)) {
@@ -222,7 +243,7 @@ int main(int argc, char** argv) {
   const QCommandLineOption startupTime(
       "print-startup-time", "Print the time from process start to the first 3D frame and exit.");
   parser.addOptions({session, screenshot, startupTime, view.showDock, view.hideDock, view.map,
-                     view.workspaceMap, view.layout, view.size, view.banner});
+                     view.workspaceMap, view.layout, view.size, view.banner, view.teachingPreset});
   const std::optional<QString> plateSize = takeBasePlateSize(arguments);
   parser.process(arguments);
 

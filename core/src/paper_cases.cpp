@@ -1,8 +1,10 @@
 #include "tipover/core/paper_cases.hpp"
 
+#include <algorithm>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "tipover/core/geometry.hpp"
 
@@ -95,6 +97,29 @@ Scenario paperCase(const Model& model, const Parameters& parameters, int caseNum
   return scenario;
 }
 
+PlatformProfile clampedAtStandstill(const PlatformMotion& motion, double duration) {
+  const Vec3& v = motion.velocity;
+  const Vec3& a = motion.acceleration;
+  // A component that brakes (its acceleration opposing its velocity) stops at −v/a.
+  const auto stopsAt = [&](int k) { return v[k] * a[k] < 0.0 ? -v[k] / a[k] : duration; };
+  std::vector<double> stops;
+  for (int k = 0; k < 3; ++k)
+    if (stopsAt(k) < duration) stops.push_back(stopsAt(k));
+  std::sort(stops.begin(), stops.end());
+  stops.erase(std::unique(stops.begin(), stops.end()), stops.end());
+  PlatformProfile profile;
+  profile.segments.push_back({0.0, v, a});
+  for (double stop : stops) {
+    const VelocitySegment& last = profile.segments.back();
+    VelocitySegment next{stop, last.velocity + last.acceleration * (stop - last.start),
+                         last.acceleration};
+    for (int k = 0; k < 3; ++k)
+      if (stopsAt(k) <= stop) next.velocity[k] = next.acceleration[k] = 0.0;
+    profile.segments.push_back(next);
+  }
+  return profile;
+}
+
 Scenario avoidanceScenario(const Model& model, const Parameters& parameters, const State& from,
                            double duration) {
   Scenario scenario;
@@ -103,9 +128,11 @@ Scenario avoidanceScenario(const Model& model, const Parameters& parameters, con
   scenario.initial.qd.setZero(model.jointCount());
   scenario.initial.qdd.setZero(model.jointCount());
   scenario.initial.platform = PlatformMotion{};
-  scenario.platform.segments = {{0.0, from.platform.velocity, Vec3::Zero()}};
+  scenario.platform = clampedAtStandstill(from.platform, duration);
   scenario.duration = duration;
   scenario.parameters = parameters;
+  // The avoidance changes the speed only: never the heading the user set.
+  scenario.parameters.platformStepAxes = PlatformStepAxes::Forward;
   return scenario;
 }
 

@@ -304,13 +304,13 @@ TEST(SimulationControl, CancellingStopsTheRunAtTheNextPoll) {
   EXPECT_THROW((void)simulate(model, cruise(), zero), std::invalid_argument);
 }
 
-TEST(AvoidanceScenario, HoldsTheArmAndKeepsTheVelocityOfTheState) {
+TEST(AvoidanceScenario, HoldsTheArmAndBrakesToStandstill) {
   const Model& model = paperRobot();
   State from = makeState(model);
   from.q = q0();
   from.qd.setConstant(0.3);  // not part of the task
   from.platform.velocity = Vec3(0.1, 0.0, 0.05);
-  from.platform.acceleration = Vec3(-2.0, 0.0, 0.0);  // not part of the task either
+  from.platform.acceleration = Vec3(-2.0, 0.0, 0.0);  // braking: standstill at 0.05 s
   from.slope = 3.0 * kPi / 180.0;
   from.payload.mass = 4.0;
   Parameters options = test_support::paperParameters();
@@ -320,21 +320,27 @@ TEST(AvoidanceScenario, HoldsTheArmAndKeepsTheVelocityOfTheState) {
   const SimulationHistory& h = run.history;
   ASSERT_EQ(h.samples(), 251);
 
-  // Without avoidance the arm is held and ξ constant: every instant is the state at rest
-  // relative to the platform, with only the heading turning at ω_z.
+  // Without avoidance the arm is held; v_x = 0.1 − 2t until 0.05 s, then 0 (never
+  // reversing); ω_z stays, the heading turning at it. Every instant is the closed-form state
+  // at rest relative to the platform.
   State still = from;
   still.qd.setZero();
-  still.platform.acceleration.setZero();
   Workspace ws = makeWorkspace(model);
-  for (int k : {0, 125, 250}) {
+  for (int k : {0, 10, 125, 250}) {
+    const double t = 2e-3 * k;
+    const bool braking = t < 0.05;
     EXPECT_EQ(h.q.col(k), from.q);
-    EXPECT_EQ(Vec3(h.platformVelocity.col(k)), from.platform.velocity);
-    EXPECT_NEAR(h.heading[static_cast<std::size_t>(k)], 0.05 * 2e-3 * k, 1e-12);
+    EXPECT_NEAR(h.platformVelocity(0, k), braking ? 0.1 - 2.0 * t : 0.0, 1e-12);
+    EXPECT_EQ(h.platformVelocity(2, k), 0.05);
+    EXPECT_NEAR(h.heading[static_cast<std::size_t>(k)], 0.05 * t, 1e-12);
     still.heading = h.heading[static_cast<std::size_t>(k)];
+    still.platform.velocity = Vec3(braking ? 0.1 - 2.0 * t : 0.0, 0.0, 0.05);
+    still.platform.acceleration = Vec3(braking ? -2.0 : 0.0, 0.0, 0.0);
     const Report& report = evaluate(model, options, still, ws);
     for (int i = 0; i < model.axisCount(); ++i)
       EXPECT_NEAR(h.tom(i, k), report.tom[static_cast<std::size_t>(i)], 1e-9);
   }
+  for (int k = 0; k < h.samples(); ++k) EXPECT_GE(h.platformVelocity(0, k), -1e-12);
 
   // With Algorithm 1 the arm moves and the TOM transfer falls.
   options.scheme = AvoidanceScheme::ArmAndPlatform;

@@ -14,6 +14,7 @@
 #include "tipover/widgets/main_window.hpp"
 #include "tipover/widgets/result_views.hpp"
 #include "tipover/widgets/studio_document.hpp"
+#include "tipover/widgets/timeline.hpp"
 
 namespace {
 
@@ -34,6 +35,7 @@ long residentKilobytes() {
 
 // One press of Auto-avoid for 60 s; true when the run ended without a problem.
 bool autoAvoidOnce(tipover::studio::MainWindow& window) {
+  window.timeline()->pause();  // the last run's playback: the button would stop it
   window.avoidancePanel()->autoAvoidDuration()->setValue(60.0);
   window.avoidancePanel()->autoAvoidButton()->click();
   const bool ended =

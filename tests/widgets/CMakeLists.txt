@@ -18,7 +18,8 @@ function(tipover_add_qt_test name)
     TIPOVER_SOURCE_MODELS_DIR="${TIPOVER_MODELS_SOURCE_DIR}"
     TIPOVER_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/tests/models"
     TIPOVER_SHARED_MODELS_DIR="${TIPOVER_SHARED_MODELS_DIR}"
-    TIPOVER_SESSIONS_DIR="${PROJECT_SOURCE_DIR}/resources/sessions")
+    TIPOVER_SESSIONS_DIR="${PROJECT_SOURCE_DIR}/resources/sessions"
+    TIPOVER_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
   if(TIPOVER_GUI_TESTS_XVFB)
@@ -38,6 +39,7 @@ tipover_add_qt_test(test_gui_exports)
 tipover_add_qt_test(test_gui_drag)
 tipover_add_qt_test(test_gui_tooltips)
 tipover_add_qt_test(test_gui_teaching)
+tipover_add_qt_test(test_gui_avoid)
 # The drag on a real display as well: the window shown, the GL view drawn (Mesa's software GL).
 find_program(TIPOVER_XVFB_RUN_FOR_DRAG xvfb-run)
 if(TIPOVER_XVFB_RUN_FOR_DRAG AND NOT TIPOVER_GUI_TESTS_XVFB)

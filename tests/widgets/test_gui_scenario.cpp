@@ -174,7 +174,7 @@ class StudioScenarioTest : public QObject {
     window.timeline()->pause();
 
     // The same run by hand: the arm holds the edited q, ξ stays, scheme 3 at the 1 ms period,
-    // no ramp on the avoidance's rates.
+    // no ramp on the avoidance's rates, the platform step on v_x only (never turning).
     const LoadedRobot robot = loadRobot({builtinModelUrdf("paper-wmm"), "", {}, {}});
     Scenario scenario;
     scenario.initial = edited;
@@ -182,6 +182,7 @@ class StudioScenarioTest : public QObject {
     scenario.duration = 1.0;
     scenario.parameters = robot.parameters;
     scenario.parameters.scheme = AvoidanceScheme::ArmAndPlatform;
+    scenario.parameters.platformStepAxes = PlatformStepAxes::Forward;
     const Simulation expected = simulate(robot.model, scenario);
     const SimulationHistory& h = document->playback()->simulation.history;
     QCOMPARE(h.samples(), 1001);

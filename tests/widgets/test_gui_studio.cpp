@@ -172,16 +172,19 @@ class StudioWindowTest : public QObject {
             suggestion.action == AvoidanceAction::AdjustArmAndPlatform);
     const double period = document->parameters().period;
     document->applySuggestion();
-    // q moves by the task's rate plus the suggestion's over one period; the rates set stay.
+    // q moves by the commanded rates over one period, which become the state's rates: the
+    // state is the one the suggestion predicted, and so are its numbers.
     const State& after = document->state();
     for (int i = 0; i < 6; ++i) {
-      QVERIFY(std::abs(after.q[i] -
-                       (before.q[i] + (before.qd[i] + suggestion.jointRates[i]) * period)) < 1e-15);
+      const double commanded = before.qd[i] + suggestion.jointRates[i];
+      QVERIFY(std::abs(after.q[i] - (before.q[i] + commanded * period)) < 1e-15);
+      QVERIFY(std::abs(after.qd[i] - commanded) < 1e-15);
     }
-    QCOMPARE(after.qd, before.qd);
     QVERIFY(after.platform.velocity ==
             before.platform.velocity + suggestion.platformVelocityChange);
     QCOMPARE(document->report().sigma, truthFor(after).ws.report.sigma);
+    QCOMPARE(document->report().sigma, suggestion.expectedSigma);
+    QCOMPARE(document->report().tomMax, suggestion.expectedTomMax);
   }
 
   void sessionSaveAndOpenRoundTrip() {

@@ -81,7 +81,13 @@ MainWindow::MainWindow(QWidget* parent)
   connect(document_, &StudioDocument::robotChanged, this, &MainWindow::updateTitle);
   connect(document_, &StudioDocument::simulationFinished, this, &MainWindow::onSimulationFinished);
   connect(document_, &StudioDocument::simulationFailed, this, [this](const QString& problem) {
+    autoAvoidSimulating_ = false;
+    showAutoAvoidActive();
     fail(tr("Cannot run the scenario"), problem, quietRun_);
+  });
+  connect(document_, &StudioDocument::simulationCancelled, this, [this] {
+    autoAvoidSimulating_ = false;
+    showAutoAvoidActive();
   });
 
   // Roomy on a big screen, never bigger than the screen.
@@ -141,6 +147,8 @@ void MainWindow::buildScenarioMenu() {
   scenario->addAction(tr("Run the &selected paper case"), this,
                       [this] { runScenario(timeline_->selectedPaperCase()); });
   scenario->addAction(tr("&Open scenario file…"), this, &MainWindow::chooseScenario);
+  scenario->addAction(tr("&Teaching preset: braking downhill, without avoidance and scheme 3"),
+                      this, [this] { playTeachingPreset(); });
   scenario->addSeparator();
   scenario->addAction(tr("Play / &pause"), this,
                       [this] { timeline_->isPlaying() ? timeline_->pause() : timeline_->play(); });
@@ -396,7 +404,20 @@ bool MainWindow::runScenario(const ScenarioSource& source, bool quiet) {
   }
   lastError_.clear();
   quietRun_ = quiet;
+  autoAvoidSimulating_ = source.isAutoAvoid();
+  showAutoAvoidActive();
   return true;
+}
+
+void MainWindow::showAutoAvoidActive() {
+  const Playback* playback = document_->playback();
+  const bool played = playback && playback->source.isAutoAvoid() && timeline_->isPlaying();
+  avoidancePanel_->setAutoAvoidActive(autoAvoidSimulating_ || played);
+}
+
+void MainWindow::stopAutoAvoid() {
+  if (autoAvoidSimulating_) document_->cancelSimulation();
+  timeline_->pause();
 }
 
 void MainWindow::onSimulationFinished() {
@@ -406,9 +427,23 @@ void MainWindow::onSimulationFinished() {
                                .arg(playback->samples())
                                .arg(playback->simulationMilliseconds, 0, 'f', 0),
                            10000);
-  // Auto-avoid shows what the avoidance does: it plays at once.
+  autoAvoidSimulating_ = false;
+  // Auto-avoid shows what the avoidance does: it plays at once, in real time at 1×.
   if (playback->source.isAutoAvoid()) timeline_->play();
+  showAutoAvoidActive();
   updateTitle();
+}
+
+bool MainWindow::playTeachingPreset(bool quiet) {
+  ScenarioSource source;
+  source.file = QString::fromStdString(shippedScenarioFile(kTeachingPreset));
+  source.withBaseline = true;
+  if (source.file.isEmpty()) {
+    fail(tr("Cannot run the scenario"),
+         tr("The teaching preset %1 is not installed.").arg(kTeachingPreset), quiet);
+    return false;
+  }
+  return runScenario(source, quiet);
 }
 
 bool MainWindow::openScenario(const QString& path, bool quiet) {

@@ -62,6 +62,8 @@ void MainWindow::buildDocks() {
   connect(timeline_, &TimelinePanel::openFileRequested, this, &MainWindow::chooseScenario);
   connect(avoidancePanel_, &AvoidancePanel::runRequested, this,
           [this](const ScenarioSource& source) { runScenario(source); });
+  connect(avoidancePanel_, &AvoidancePanel::stopRequested, this, &MainWindow::stopAutoAvoid);
+  connect(timeline_, &TimelinePanel::playingChanged, this, &MainWindow::showAutoAvoidActive);
 
   // The side columns take the whole height; the bottom area lies under the 3D view only.
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);

@@ -4,18 +4,12 @@
 #include <QBarSet>
 #include <QChart>
 #include <QChartView>
-#include <QComboBox>
 #include <QCursor>
-#include <QDoubleSpinBox>
-#include <QFormLayout>
-#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineSeries>
 #include <QPainter>
 #include <QPainterPath>
-#include <QPushButton>
-#include <QSignalBlocker>
 #include <QStackedBarSeries>
 #include <QTableView>
 #include <QToolTip>
@@ -57,7 +51,9 @@ const QColor kComColor(30, 30, 38);
 const QColor kZmpColor(217, 38, 191);
 const QColor kCentroidColor(64, 115, 217);
 
-QTableView* makeTable(QAbstractItemModel* model) {
+}  // namespace
+
+QTableView* makeReadOnlyTable(QAbstractItemModel* model) {
   auto* table = new QTableView;
   table->setModel(model);
   table->verticalHeader()->setVisible(false);
@@ -69,8 +65,6 @@ QTableView* makeTable(QAbstractItemModel* model) {
   table->setWordWrap(false);
   return table;
 }
-
-}  // namespace
 
 // ---- PolygonView ----
 
@@ -247,7 +241,7 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
       lineX_(new QValueAxis),
       valueAxis_(new QValueAxis),
       axes_(new AxesModel(document, this)),
-      table_(makeTable(axes_)),
+      table_(makeReadOnlyTable(axes_)),
       legend_(new QLabel) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -399,127 +393,13 @@ AxisState TomBarsChart::barState(int axis) const {
 // ---- CriteriaPanel ----
 
 CriteriaPanel::CriteriaPanel(StudioDocument* document, QWidget* parent)
-    : QWidget(parent), table_(makeTable(new CriteriaModel(document, this))) {
+    : QWidget(parent), table_(makeReadOnlyTable(new CriteriaModel(document, this))) {
   table_->setWordWrap(true);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(table_);
   table_->setToolTip(
       tr("The same loads judged by five criteria; each verdict is the sign of the core's number."));
-}
-
-// ---- AvoidancePanel ----
-
-AvoidancePanel::AvoidancePanel(StudioDocument* document, QWidget* parent)
-    : QWidget(parent),
-      document_(document),
-      scheme_(new QComboBox),
-      period_(new QDoubleSpinBox),
-      status_(new QLabel),
-      action_(new QLabel),
-      reason_(new QLabel),
-      table_(makeTable(new SuggestionModel(document, this))),
-      autoAvoid_(new QPushButton(tr("Auto-avoid"))),
-      duration_(new QDoubleSpinBox) {
-  auto* layout = new QVBoxLayout(this);
-  layout->setContentsMargins(2, 2, 2, 2);
-  auto* form = new QFormLayout;
-  scheme_->addItem(tr("1: hold the arm"), static_cast<int>(AvoidanceScheme::None));
-  scheme_->addItem(tr("2: adjust the arm"), static_cast<int>(AvoidanceScheme::ArmAdjustment));
-  scheme_->addItem(tr("3: arm, then platform"), static_cast<int>(AvoidanceScheme::ArmAndPlatform));
-  scheme_->setToolTip(
-      tr("The paper's schemes (Section V.A): which of the arm and the platform the avoidance may "
-         "move. One setting with the scenario panel's; while a run plays, the run's own."));
-  period_->setRange(0.1, 100.0);
-  period_->setDecimals(1);
-  period_->setSuffix(" ms");
-  period_->setToolTip(tr("Δt: one control period; the suggestion is a change over this time."));
-  form->addRow(tr("scheme"), scheme_);
-  form->addRow(tr("period Δt"), period_);
-  form->addRow(tr("status"), status_);
-  form->addRow(tr("action"), action_);
-  form->addRow(tr("reason"), reason_);
-  reason_->setWordWrap(true);
-  status_->setToolTip(definitionTip(Term::AvoidanceStatus));
-  action_->setToolTip(definitionTip(Term::AvoidanceAction));
-  reason_->setToolTip(definitionTip(Term::AvoidanceReason));
-  layout->addLayout(form);
-  layout->addWidget(table_);
-  table_->setToolTip(tr(
-      "Suggested joint-rate changes Δ(dq/dt) (Eq. 36), platform velocity change Δξ, and σ, √σ and "
-      "TOM_max now and one period later with the suggestion followed."));
-  auto* buttons = new QHBoxLayout;
-  auto* step = new QPushButton(tr("Apply one step"));
-  step->setToolTip(
-      tr("Follow the suggestion for one control period: the arm (or the platform) moves once."));
-  autoAvoid_->setToolTip(
-      tr("Simulate the avoidance from the edited state (the arm holds its joints, the platform "
-         "keeps its velocity, the scheme and period above) and play it on the timeline."));
-  duration_->setRange(0.1, 60.0);
-  duration_->setDecimals(1);
-  duration_->setValue(2.0);
-  duration_->setPrefix(tr("for "));
-  duration_->setSuffix(" s");
-  duration_->setToolTip(tr("How long the auto-avoid run lasts (simulated time)."));
-  buttons->addWidget(step);
-  buttons->addWidget(autoAvoid_);
-  buttons->addWidget(duration_);
-  layout->addLayout(buttons);
-
-  connect(autoAvoid_, &QPushButton::clicked, this, [this] {
-    ScenarioSource source;
-    source.autoAvoidSeconds = duration_->value();
-    emit runRequested(source);
-  });
-  connect(step, &QPushButton::clicked, document_, &StudioDocument::applySuggestion);
-  connect(scheme_, &QComboBox::currentIndexChanged, this, &AvoidancePanel::writeOptions);
-  connect(period_, &QDoubleSpinBox::valueChanged, this, &AvoidancePanel::writeOptions);
-  connect(document_, &StudioDocument::evaluated, this, &AvoidancePanel::refresh);
-  refresh();
-}
-
-void AvoidancePanel::writeOptions() {
-  Parameters parameters = document_->editedParameters();
-  const auto scheme = static_cast<AvoidanceScheme>(scheme_->currentData().toInt());
-  const double period = period_->value() / 1000.0;
-  if (scheme == parameters.scheme && period == parameters.period) return;
-  parameters.scheme = scheme;
-  parameters.period = period;
-  document_->setParameters(parameters, tr("avoidance scheme and period"));
-}
-
-void AvoidancePanel::refresh() {
-  // The document's parameters are the one source of the scheme: the run's while one plays.
-  const Parameters& parameters = document_->parameters();
-  const Playback* playback = document_->playback();
-  {
-    const QSignalBlocker a(scheme_), b(period_);
-    scheme_->setCurrentIndex(scheme_->findData(static_cast<int>(parameters.scheme)));
-    period_->setValue(parameters.period * 1000.0);
-  }
-  scheme_->setEnabled(playback == nullptr);
-  period_->setEnabled(playback == nullptr);
-  if (!document_->hasRobot()) return;
-  const Suggestion& s = document_->suggestion();
-  // While a run plays: what the simulator's Algorithm 1 did at the instant, under its scheme.
-  const TipOverStatus status =
-      playback ? playback->simulation.history.status[static_cast<std::size_t>(playback->sample)]
-               : s.status;
-  const AvoidanceAction action =
-      playback ? playback->simulation.history.action[static_cast<std::size_t>(playback->sample)]
-               : s.action;
-  status_->setText(playback ? tr("%1 (in the run, %2)")
-                                  .arg(QString::fromUtf8(toString(status)),
-                                       QString::fromUtf8(toString(parameters.scheme)))
-                            : QString::fromUtf8(toString(status)));
-  QPalette palette = status_->palette();
-  palette.setColor(QPalette::WindowText, toneColor(statusTone(status)));
-  status_->setPalette(palette);
-  QFont bold = status_->font();
-  bold.setBold(true);
-  status_->setFont(bold);
-  action_->setText(QString::fromUtf8(toString(action)));
-  reason_->setText(QString::fromUtf8(toString(s.reason)));
 }
 
 }  // namespace tipover::studio

@@ -124,6 +124,8 @@ SigmaHistory::SigmaHistory(StudioDocument* document, QWidget* parent)
       view_(new QChartView(new QChart)),  // a view made without a chart leaks its own
       sqrtSigma_(new QLineSeries),
       tomMax_(new QLineSeries),
+      baselineSqrtSigma_(new QLineSeries),
+      baselineTomMax_(new QLineSeries),
       timeAxis_(new QValueAxis),
       sigmaAxis_(new QValueAxis),
       tomAxis_(new QValueAxis),
@@ -135,12 +137,11 @@ SigmaHistory::SigmaHistory(StudioDocument* document, QWidget* parent)
   QChart* chart = view_->chart();
   chart->setTitle(tr("TOM transfer √σ and TOM_max"));
   chart->setMargins(QMargins(4, 4, 18, 4));  // room for the right axis's title
-  sqrtSigma_->setName(tr("√σ (N·m)"));
-  tomMax_->setName(tr("TOM_max (N·m)"));
   sqrtSigma_->setPen(QPen(QColor(40, 90, 200), 2));
   tomMax_->setPen(QPen(QColor(210, 90, 20), 2));
   chart->addSeries(sqrtSigma_);
   chart->addSeries(tomMax_);
+
   sigmaAxis_->setTitleText(tr("√σ (N·m)"));
   tomAxis_->setTitleText(tr("TOM_max"));  // the legend gives the unit; a longer title is cut
   chart->addAxis(timeAxis_, Qt::AlignBottom);
@@ -150,6 +151,7 @@ SigmaHistory::SigmaHistory(StudioDocument* document, QWidget* parent)
   sqrtSigma_->attachAxis(sigmaAxis_);
   tomMax_->attachAxis(timeAxis_);
   tomMax_->attachAxis(tomAxis_);
+  addBaselineSeries(chart);
   chart->legend()->setAlignment(Qt::AlignBottom);
   view_->setRenderHint(QPainter::Antialiasing);
   view_->setMinimumSize(300, 200);
@@ -245,10 +247,54 @@ void SigmaHistory::refreshNow() {
   tomMax_->setPointsVisible(markers);
   sqrtSigma_->replace(sigmaPoints);
   tomMax_->replace(tomPoints);
+  refreshBaseline(sigmaHigh, tomLow, tomHigh);
   timeAxis_->setTitleText(simulated ? tr("simulated time (s)") : tr("edit"));
   setNiceRange(timeAxis_, start, std::max({start + (simulated ? 0.1 : 10.0), end, timeAxisEnd_}));
   setNiceRange(sigmaAxis_, 0.0, sigmaHigh);
   setNiceRange(tomAxis_, tomLow, tomHigh);
+}
+
+void SigmaHistory::addBaselineSeries(QChart* chart) {
+  // Dashed, in the colours of the run's own curves.
+  baselineSqrtSigma_->setPen(QPen(QColor(40, 90, 200), 1.5, Qt::DashLine));
+  baselineTomMax_->setPen(QPen(QColor(210, 90, 20), 1.5, Qt::DashLine));
+  chart->addSeries(baselineSqrtSigma_);
+  chart->addSeries(baselineTomMax_);
+  baselineSqrtSigma_->attachAxis(timeAxis_);
+  baselineSqrtSigma_->attachAxis(sigmaAxis_);
+  baselineTomMax_->attachAxis(timeAxis_);
+  baselineTomMax_->attachAxis(tomAxis_);
+  nameSeries(false);
+}
+
+void SigmaHistory::nameSeries(bool baseline) {
+  const Playback* playback = document_->playback();
+  const int scheme = playback ? static_cast<int>(playback->scenario.parameters.scheme) : 0;
+  sqrtSigma_->setName(baseline ? tr("√σ, scheme %1").arg(scheme) : tr("√σ (N·m)"));
+  tomMax_->setName(baseline ? tr("TOM_max, scheme %1").arg(scheme) : tr("TOM_max (N·m)"));
+  baselineSqrtSigma_->setName(tr("√σ, without avoidance"));
+  baselineTomMax_->setName(tr("TOM_max, without avoidance"));
+  for (QLineSeries* series : {baselineSqrtSigma_, baselineTomMax_}) series->setVisible(baseline);
+}
+
+void SigmaHistory::refreshBaseline(double& sigmaHigh, double& tomLow, double& tomHigh) {
+  const Playback* playback = document_->playback();
+  const bool shown = playback && playback->baseline && model_->showsSimulation();
+  nameSeries(shown);
+  QList<QPointF> sigmaPoints, tomPoints;
+  if (shown) {
+    const SimulationHistory& h = playback->baseline->history;
+    for (int k = 0; k <= playback->sample && k < h.samples(); ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      sigmaPoints.append({h.time[i], h.sqrtSigma[i]});
+      tomPoints.append({h.time[i], h.tomMax[i]});
+      sigmaHigh = std::max(sigmaHigh, h.sqrtSigma[i]);
+      tomLow = std::min(tomLow, h.tomMax[i]);
+      tomHigh = std::max(tomHigh, h.tomMax[i]);
+    }
+  }
+  baselineSqrtSigma_->replace(sigmaPoints);
+  baselineTomMax_->replace(tomPoints);
 }
 
 QString SigmaHistory::csv() const {
@@ -265,6 +311,20 @@ QString SigmaHistory::csv() const {
     for (int column = HistoryModel::SqrtSigma; column < model_->columnCount(); ++column)
       columns[static_cast<std::size_t>(1 + column - HistoryModel::SqrtSigma)].numbers.push_back(
           model_->value(row, column));
+  }
+  // The run without avoidance at the same instants (the same time step).
+  const Playback* playback = document_->playback();
+  if (playback && playback->baseline && model_->showsSimulation()) {
+    const SimulationHistory& h = playback->baseline->history;
+    CsvColumn sigma{"sqrt_sigma_without_avoidance_Nm", {}, {}};
+    CsvColumn tom{"tom_max_without_avoidance_Nm", {}, {}};
+    for (int row = 0; row < model_->rowCount(); ++row) {
+      const bool has = row < h.samples();
+      sigma.numbers.push_back(has ? h.sqrtSigma[static_cast<std::size_t>(row)] : NAN);
+      tom.numbers.push_back(has ? h.tomMax[static_cast<std::size_t>(row)] : NAN);
+    }
+    columns.push_back(std::move(sigma));
+    columns.push_back(std::move(tom));
   }
   return QString::fromStdString(csvText(columns));
 }

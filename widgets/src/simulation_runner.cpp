@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <exception>
 
+#include "tipover/app/auto_avoid.hpp"
+
 namespace tipover::studio {
 
 namespace {
@@ -15,7 +17,8 @@ class SimulationWorker : public QObject {
   Q_OBJECT
 
  public:
-  void run(quint64 id, const Model& model, const Scenario& scenario, SimulationControl& control) {
+  void run(quint64 id, const Model& model, const Scenario& scenario, bool untilSafe,
+           const std::optional<Scenario>& baseline, SimulationControl& control) {
     const long steps = std::lround(scenario.duration / scenario.parameters.period) + 1;
     control.progressInterval = std::max(1L, steps / kProgressReports);
     control.progress = [this, id](long done, long total) {
@@ -24,9 +27,16 @@ class SimulationWorker : public QObject {
     QElapsedTimer timer;
     timer.start();
     try {
-      std::optional<Simulation> simulation = simulate(model, scenario, control);
+      std::optional<Simulation> simulation = untilSafe ? simulateUntilSafe(model, scenario, control)
+                                                       : simulate(model, scenario, control);
       if (!simulation) return;  // cancelled: the runner has moved on
-      emit finished(id, std::make_shared<Simulation>(std::move(*simulation)),
+      std::shared_ptr<Simulation> second;
+      if (baseline) {
+        std::optional<Simulation> without = simulate(model, *baseline, control);
+        if (!without) return;
+        second = std::make_shared<Simulation>(std::move(*without));
+      }
+      emit finished(id, std::make_shared<Simulation>(std::move(*simulation)), second,
                     static_cast<double>(timer.nsecsElapsed()) / 1e6);
     } catch (const std::exception& error) {
       emit failed(id, QString::fromStdString(error.what()));
@@ -35,7 +45,8 @@ class SimulationWorker : public QObject {
 
  signals:
   void progressed(quint64 id, double fraction);
-  void finished(quint64 id, std::shared_ptr<tipover::Simulation> simulation, double milliseconds);
+  void finished(quint64 id, std::shared_ptr<tipover::Simulation> simulation,
+                std::shared_ptr<tipover::Simulation> baseline, double milliseconds);
   void failed(quint64 id, const QString& problem);
 };
 
@@ -56,16 +67,22 @@ SimulationRunner::~SimulationRunner() {
   thread_.wait();
 }
 
-void SimulationRunner::start(const Model& model, const Scenario& scenario) {
+void SimulationRunner::start(const Model& model, const Scenario& scenario, bool untilSafe,
+                             const std::optional<Scenario>& baseline) {
   cancel();
   current_ = ++lastRun_;
   control_ = std::make_shared<SimulationControl>();
   // The worker's own copies: the document may change or drop its model while the run goes on.
-  auto job = std::make_shared<std::pair<Model, Scenario>>(model, scenario);
+  struct Job {
+    Model model;
+    Scenario scenario;
+    std::optional<Scenario> baseline;
+  };
+  auto job = std::make_shared<Job>(Job{model, scenario, baseline});
   QMetaObject::invokeMethod(
       worker_,
-      [worker = worker_, id = current_, job, control = control_] {
-        worker->run(id, job->first, job->second, *control);
+      [worker = worker_, id = current_, job, untilSafe, control = control_] {
+        worker->run(id, job->model, job->scenario, untilSafe, job->baseline, *control);
       },
       Qt::QueuedConnection);
 }
@@ -81,11 +98,11 @@ void SimulationRunner::onProgressed(quint64 run, double fraction) {
 }
 
 void SimulationRunner::onFinished(quint64 run, std::shared_ptr<Simulation> simulation,
-                                  double milliseconds) {
+                                  std::shared_ptr<Simulation> baseline, double milliseconds) {
   if (run != current_) return;  // cancelled or superseded
   current_ = 0;
   control_.reset();
-  emit finished(std::move(simulation), milliseconds);
+  emit finished(std::move(simulation), std::move(baseline), milliseconds);
 }
 
 void SimulationRunner::onFailed(quint64 run, const QString& problem) {

@@ -86,6 +86,8 @@ std::optional<QString> StudioDocument::open(const LoadOptions& options,
     next_ = makeState(robot_->model);
     workspace_ = makeWorkspace(robot_->model);
     avoidance_ = makeAvoidanceWorkspace(robot_->model);
+    recovery_ = makeRecoveryWorkspace(robot_->model);
+    stepWorkspace_ = makeWorkspace(robot_->model);
     meshes_ = MeshLibrary();
   } catch (const ModelError& error) {
     lastFailure_ = error.kind();
@@ -260,16 +262,30 @@ void StudioDocument::setSceneOptions(const SceneOptions& options) {
 }
 
 void StudioDocument::applySuggestion() {
-  if (!robot_) return;
-  const Suggestion& suggestion = avoidance_.suggestion;
-  if (suggestion.action == AvoidanceAction::Continue || suggestion.action == AvoidanceAction::Stop)
-    return;
-  advanceState(model(), parameters(), state_, suggestion, next_);
-  // The task's rates and accelerations stay what the user set; q, ξ and φ_m move.
-  next_.qd = state_.qd;
-  next_.qdd = state_.qdd;
-  next_.platform.acceleration = state_.platform.acceleration;
-  editState(next_, tr("apply one avoidance step"));
+  if (!robot_ || !hasStep_) return;
+  const State step = next_;
+  editState(step,
+            recovery_.plan.needed ? tr("apply one recovery step") : tr("apply one avoidance step"));
+}
+
+void StudioDocument::prepareStep() {
+  const Suggestion& s = avoidance_.suggestion;
+  recovery_.plan.needed = false;
+  hasStep_ = false;
+  if (playback_) return;
+  if (s.status == TipOverStatus::Stop) {
+    const RecoveryPlan& plan = planRecovery(model(), parameters(), state_, recovery_);
+    recoveryStateAt(model(), parameters(), state_, plan, parameters().period, next_);
+    const Report& r = evaluate(model(), parameters(), next_, stepWorkspace_);
+    stepSigma_ = r.sigma;
+    stepTomMax_ = r.tomMax;
+    hasStep_ = r.tomMax < s.tomMax;
+  } else if (s.action != AvoidanceAction::Continue && s.stepScale > 0.0) {
+    next_ = avoidance_.next;
+    stepSigma_ = s.expectedSigma;
+    stepTomMax_ = s.expectedTomMax;
+    hasStep_ = true;
+  }
 }
 
 std::optional<QString> StudioDocument::openRobotNamedBy(const ScenarioRobot& named,
@@ -313,7 +329,12 @@ std::optional<QString> StudioDocument::runScenario(const ScenarioSource& source,
   }
   pending_ = std::move(pending);
   pendingShowTime_ = showTime;
-  runner_->start(robot_->model, pending_->scenario);
+  std::optional<Scenario> baseline;
+  if (source.withBaseline) {
+    baseline = pending_->scenario;
+    baseline->parameters.scheme = AvoidanceScheme::None;
+  }
+  runner_->start(robot_->model, pending_->scenario, source.isAutoAvoid(), baseline);
   setModified(true);
   emit simulationStarted(source.title());
   return std::nullopt;
@@ -328,9 +349,11 @@ void StudioDocument::cancelSimulation() {
 
 bool StudioDocument::isSimulating() const { return pending_ != nullptr; }
 
-void StudioDocument::showSimulation(std::shared_ptr<Simulation> simulation, double milliseconds) {
+void StudioDocument::showSimulation(std::shared_ptr<Simulation> simulation,
+                                    std::shared_ptr<Simulation> baseline, double milliseconds) {
   std::unique_ptr<Playback> playback = std::move(pending_);
   playback->simulation = std::move(*simulation);
+  playback->baseline = std::move(baseline);
   playback->simulationMilliseconds = milliseconds;
   if (!playback_) editedState_ = state_;
   playback->sample = playback->sampleAt(pendingShowTime_);
@@ -377,6 +400,7 @@ void StudioDocument::reevaluate() {
   computeBodyPoses(model(), state_, workspace_);
   evaluateOnlyMicroseconds_ = static_cast<double>(timer.nsecsElapsed()) / 1000.0;
   suggestAvoidance(model(), parameters(), state_, avoidance_);
+  prepareStep();
   scene_ = buildScene(robot(), parameters(), state_, workspace_, sceneOptions_);
   evaluationMicroseconds_ = static_cast<double>(timer.nsecsElapsed()) / 1000.0;
 }

@@ -169,12 +169,15 @@ void TimelinePanel::play() {
   clock_.start();
   frames_.start();
   play_->setIcon(style()->standardIcon(QStyle::SP_MediaPause));
+  emit playingChanged(true);
 }
 
 void TimelinePanel::pause() {
+  const bool wasPlaying = isPlaying();
   frames_.stop();
   clock_.invalidate();
   play_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+  if (wasPlaying) emit playingChanged(false);
 }
 
 void TimelinePanel::advance() {

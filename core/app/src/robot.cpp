@@ -161,4 +161,14 @@ std::vector<JointChain> jointChains(const Model& model) {
   return chains;
 }
 
+std::string shippedScenarioFile(const std::string& name) {
+  // models/paper-wmm/paper-wmm.urdf → models/ → its parent holds resources/.
+  const std::string urdf = builtinModelUrdf("paper-wmm");
+  if (urdf.empty()) return {};
+  const std::filesystem::path file = std::filesystem::path(urdf).parent_path().parent_path() /
+                                     ".." / "resources" / "scenarios" / name;
+  std::error_code error;
+  return std::filesystem::is_regular_file(file, error) ? file.lexically_normal().string() : "";
+}
+
 }  // namespace tipover

@@ -32,11 +32,18 @@ inline constexpr double kPaperCase1DefaultLambda = 0.2;
 [[nodiscard]] Scenario paperCase(const Model& model, const Parameters& parameters, int caseNumber,
                                  AvoidanceScheme scheme, double lambda = kPaperCase1DefaultLambda);
 
+// The task profile of a platform moving at `motion`: its velocity with its acceleration
+// honoured, each component whose acceleration opposes its velocity (braking) held at zero
+// from its standstill on: it never reverses through zero speed.
+[[nodiscard]] PlatformProfile clampedAtStandstill(const PlatformMotion& motion, double duration);
+
 // Not the paper's: the avoidance run from one state (Tipover Studio's "auto-avoid"). The arm
-// holds the state's q, the platform keeps the state's velocity (no acceleration), on the
-// state's slope and heading with its payload and tool wrench, under `parameters` (the
-// scheme, the time step — their period —, the margins, gains, limits and the arm-optimal
-// rate). The state's joint rates and accelerations are not part of the task.
+// holds the state's q; the platform keeps the state's velocity and acceleration, clamped at
+// standstill (clampedAtStandstill); on the state's slope and heading with its payload and tool
+// wrench, under `parameters` (the scheme, the time step — their period —, the margins, gains,
+// limits and the arm-optimal rate) with the platform step on v_x only, so the avoidance never
+// turns the platform (its heading moves only with the state's own ω_z). The state's joint
+// rates and accelerations are not part of the task.
 [[nodiscard]] Scenario avoidanceScenario(const Model& model, const Parameters& parameters,
                                          const State& from, double duration);
 

@@ -68,6 +68,9 @@ class MainWindow : public QMainWindow {
   // stays. True when the run started.
   bool runScenario(const ScenarioSource& source, bool quiet = false);
   bool openScenario(const QString& path, bool quiet = false);
+  // The teaching preset (resources/scenarios/teaching-braking-downhill.json) under scheme 3,
+  // with the same run without avoidance overlaid in the σ/TOM chart and its CSV.
+  bool playTeachingPreset(bool quiet = false);
   // The played scenario's whole history, as `tipover simulate --csv` writes it.
   bool exportScenarioCsv(const QString& path);
   bool exportHistoryCsv(const QString& path);
@@ -125,6 +128,10 @@ class MainWindow : public QMainWindow {
   void buildDocks();
   void updateStatus();
   void onSimulationFinished();
+  // The avoidance panel's button says "Stop auto-avoid" while an auto-avoid run is simulated
+  // or played; stopping cancels the simulation or pauses the playback.
+  void showAutoAvoidActive();
+  void stopAutoAvoid();
   void updateTitle();
   void rememberRecent(const QString& path);
   void refreshRecentMenu();
@@ -149,6 +156,7 @@ class MainWindow : public QMainWindow {
   StudioDocument* document_;
   RobotView* robotView_;
   StatusBanner* statusBanner_ = nullptr;
+  bool autoAvoidSimulating_ = false;  // an auto-avoid run is being simulated
   TipIllustration* tipIllustration_ = nullptr;
   JointPanel* jointPanel_ = nullptr;
   MotionPanel* motionPanel_ = nullptr;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <QString>
+#include <memory>
 
 #include "tipover/core/avoidance.hpp"
 #include "tipover/core/paper_cases.hpp"
@@ -21,6 +22,9 @@ struct ScenarioSource {
   // > 0: "auto-avoid", avoidanceScenario() from the edited state for this long (s), under the
   // document's avoidance options; sessions do not keep it.
   double autoAvoidSeconds = 0.0;
+  // Also simulate the scenario without avoidance (scheme 1) and overlay it (the teaching
+  // preset); sessions do not keep it.
+  bool withBaseline = false;
 
   [[nodiscard]] bool isPaperCase() const { return paperCase != 0; }
   [[nodiscard]] bool isAutoAvoid() const { return autoAvoidSeconds > 0.0; }
@@ -33,8 +37,9 @@ struct Playback {
   ScenarioSource source;
   Scenario scenario;  // with the parameters it runs under
   Simulation simulation;
-  int sample = 0;                       // the instant shown, 0 … samples − 1
-  double simulationMilliseconds = 0.0;  // wall time simulate() took on the worker
+  std::shared_ptr<const Simulation> baseline;  // the run without avoidance, or null
+  int sample = 0;                              // the instant shown, 0 … samples − 1
+  double simulationMilliseconds = 0.0;         // wall time simulate() took on the worker
 
   [[nodiscard]] int samples() const { return simulation.history.samples(); }
   [[nodiscard]] double time() const {

@@ -1,6 +1,6 @@
 // Views of the core's results for the current instant: the support polygon from above, the
-// TOM bars, the criteria side by side and the avoidance suggestion. Each reads the
-// StudioDocument after evaluated(); none computes physics. The TOM bars redraw at every
+// TOM bars and the criteria side by side (the avoidance suggestion: avoidance_panel.hpp). Each
+// reads the StudioDocument after evaluated(); none computes physics. The TOM bars redraw at every
 // evaluation, so that they move in the frame the polygon moves in.
 #pragma once
 
@@ -15,17 +15,15 @@
 
 #include "tipover/core/model.hpp"
 #include "tipover/scene/scene.hpp"
-#include "tipover/widgets/playback.hpp"
+#include "tipover/widgets/avoidance_panel.hpp"
 
+class QAbstractItemModel;
 class QBarSet;
 class QChart;
 class QChartView;
-class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
 class QLineSeries;
 class QPainter;
-class QPushButton;
 class QStackedBarSeries;
 class QTableView;
 class QValueAxis;
@@ -37,6 +35,9 @@ class AxesModel;
 class StudioDocument;
 
 inline constexpr int kChartRedrawIntervalMs = 40;  // at most 25 redraws a second
+
+// A table of read-only rows sized to their contents, without selection.
+[[nodiscard]] QTableView* makeReadOnlyTable(QAbstractItemModel* model);
 
 // The support polygon in frame M seen from above (+x up, +y to the left): contacts with their
 // normal forces, axes coloured and labelled with their TOM, the COM's plumb-line foot and the
@@ -119,39 +120,6 @@ class CriteriaPanel : public QWidget {
 
  private:
   QTableView* table_;
-};
-
-// Algorithm 1's answer for the instant: state, action and reason, the suggested joint rates
-// and platform velocity change, σ now and one period later; apply one step, or auto-avoid:
-// a scenario (run on the document's worker) from the edited state for a chosen time.
-class AvoidancePanel : public QWidget {
-  Q_OBJECT
-
- public:
-  explicit AvoidancePanel(StudioDocument* document, QWidget* parent = nullptr);
-  [[nodiscard]] QTableView* table() const { return table_; }  // on a SuggestionModel
-  [[nodiscard]] QLabel* actionLabel() const { return action_; }
-  [[nodiscard]] QLabel* statusLabel() const { return status_; }
-  [[nodiscard]] QComboBox* schemeBox() const { return scheme_; }
-  [[nodiscard]] QPushButton* autoAvoidButton() const { return autoAvoid_; }
-  [[nodiscard]] QDoubleSpinBox* autoAvoidDuration() const { return duration_; }
-
- signals:
-  void runRequested(const tipover::studio::ScenarioSource& source);  // an auto-avoid run
-
- private:
-  void refresh();
-  void writeOptions();
-
-  StudioDocument* document_;
-  QComboBox* scheme_;
-  QDoubleSpinBox* period_;
-  QLabel* status_;
-  QLabel* action_;
-  QLabel* reason_;
-  QTableView* table_;
-  QPushButton* autoAvoid_;
-  QDoubleSpinBox* duration_;
 };
 
 }  // namespace tipover::studio

@@ -4,6 +4,8 @@
 // shown, against simulated time (the axis spanning the whole run). The samples are a
 // HistoryModel; the chart reads it at a bounded rate and replaces whole point lists
 // (replace()), the CSV export writes it. Pause, clear, and how many edits the chart shows.
+// A run played with a baseline (the teaching preset) shows the baseline dashed beside it, in
+// the chart and the CSV.
 #pragma once
 
 #include <QAbstractTableModel>
@@ -78,14 +80,23 @@ class SigmaHistory : public QWidget {
   void refreshNow();
   [[nodiscard]] QChart* chart() const;
   [[nodiscard]] QChartView* chartView() const { return view_; }
+  // The run without avoidance beside a played run that has one (the teaching preset): √σ and
+  // TOM_max dashed, up to the instant shown; empty otherwise.
+  [[nodiscard]] QLineSeries* baselineSqrtSigma() const { return baselineSqrtSigma_; }
+  [[nodiscard]] QLineSeries* baselineTomMax() const { return baselineTomMax_; }
 
  private:
   void onEvaluated();
+  void addBaselineSeries(QChart* chart);
+  void refreshBaseline(double& sigmaHigh, double& tomLow, double& tomHigh);
+  void nameSeries(bool baseline);  // "√σ (N·m)", or "√σ, scheme 3" and "√σ, without avoidance"
 
   StudioDocument* document_;
   QChartView* view_;
   QLineSeries* sqrtSigma_;
   QLineSeries* tomMax_;
+  QLineSeries* baselineSqrtSigma_;
+  QLineSeries* baselineTomMax_;
   QValueAxis* timeAxis_;
   QValueAxis* sigmaAxis_;
   QValueAxis* tomAxis_;

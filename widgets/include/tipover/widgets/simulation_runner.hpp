@@ -10,6 +10,7 @@
 #include <QString>
 #include <QThread>
 #include <memory>
+#include <optional>
 
 #include "tipover/core/model.hpp"
 #include "tipover/core/simulate.hpp"
@@ -25,20 +26,25 @@ class SimulationRunner : public QObject {
   explicit SimulationRunner(QObject* parent = nullptr);
   ~SimulationRunner() override;  // cancels the run and waits for the worker's thread
 
-  void start(const Model& model, const Scenario& scenario);
+  // `untilSafe`: the run ends at its first safe instant (simulateUntilSafe, auto-avoid).
+  // `baseline`: a second scenario simulated after it (the teaching preset's run without
+  // avoidance), handed back with it.
+  void start(const Model& model, const Scenario& scenario, bool untilSafe = false,
+             const std::optional<Scenario>& baseline = {});
   void cancel();
   [[nodiscard]] bool isRunning() const { return current_ != 0; }
 
  signals:
   void progressed(double fraction);  // 0 … 1, a few hundred times a run at most
-  // The run's history; wall time of simulate() on the worker, ms.
-  void finished(std::shared_ptr<tipover::Simulation> simulation, double milliseconds);
+  // The run's history (and the baseline's, or null); wall time of simulate() on the worker, ms.
+  void finished(std::shared_ptr<tipover::Simulation> simulation,
+                std::shared_ptr<tipover::Simulation> baseline, double milliseconds);
   void failed(const QString& problem);  // simulate() threw: the scenario does not fit the model
 
  private:
   void onProgressed(quint64 run, double fraction);
   void onFinished(quint64 run, std::shared_ptr<tipover::Simulation> simulation,
-                  double milliseconds);
+                  std::shared_ptr<tipover::Simulation> baseline, double milliseconds);
   void onFailed(quint64 run, const QString& problem);
 
   QThread thread_;

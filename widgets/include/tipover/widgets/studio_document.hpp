@@ -24,6 +24,7 @@
 
 #include "tipover/core/avoidance.hpp"
 #include "tipover/core/evaluate.hpp"
+#include "tipover/core/recovery.hpp"
 #include "tipover/io/scenario_json.hpp"
 #include "tipover/loader/loader.hpp"
 #include "tipover/render/mesh_library.hpp"
@@ -74,6 +75,16 @@ class StudioDocument : public QObject {
   [[nodiscard]] const State& initialState() const { return initialState_; }
   [[nodiscard]] const Report& report() const { return workspace_.report; }
   [[nodiscard]] const Suggestion& suggestion() const { return avoidance_.suggestion; }
+  // At "stop" in live editing, the way out (planRecovery); otherwise its `needed` is false.
+  [[nodiscard]] const RecoveryPlan& recovery() const { return recovery_.plan; }
+  // What "apply one step" will apply: the suggestion's state one period on (advanceState) or,
+  // at stop, the recovery's after one period (recoveryStateAt); with its σ and TOM_max as the
+  // core evaluates it. hasStep() is false when there is nothing to apply (continue, a run
+  // shown, or a stop the recovery cannot lower).
+  [[nodiscard]] bool hasStep() const { return hasStep_; }
+  [[nodiscard]] const State& stepState() const { return next_; }
+  [[nodiscard]] double stepSigma() const { return stepSigma_; }
+  [[nodiscard]] double stepTomMax() const { return stepTomMax_; }
   [[nodiscard]] const Workspace& workspace() const { return workspace_; }
   [[nodiscard]] const Scene& scene() const { return scene_; }
   [[nodiscard]] MeshLibrary& meshes() { return meshes_; }
@@ -146,9 +157,9 @@ class StudioDocument : public QObject {
   // Back to live editing at editedState().
   void leaveScenario();
 
-  // Follows the current suggestion for one control period (advanceState): q, the platform
-  // velocity and the heading move; the rates and accelerations the user set are kept as the
-  // task's. Auto-avoid is a scenario (ScenarioSource::autoAvoidSeconds).
+  // Makes stepState() the state (one undoable edit): exactly what the panel predicted. The
+  // commanded rates and accelerations become the state's. Auto-avoid is a scenario
+  // (ScenarioSource::autoAvoidSeconds).
   void applySuggestion();
 
  signals:
@@ -168,6 +179,7 @@ class StudioDocument : public QObject {
   friend class StateCommand;
   friend class ParametersCommand;
   void reevaluate();
+  void prepareStep();  // recovery_, next_, hasStep_ and the step's numbers for state_
   // Pushes the edit to `state` (nothing when it changes nothing and no run is shown).
   void editState(const State& state, const QString& what);
   // The commands' work: show `state` live (ending the run shown), show `run` again at
@@ -179,7 +191,8 @@ class StudioDocument : public QObject {
   std::optional<QString> openRobotNamedBy(const ScenarioRobot& named, const std::string& file);
   // The file a scenario's problem is in: the scenario file, or the robot's URDF.
   [[nodiscard]] std::string scenarioWhere(const ScenarioSource& source) const;
-  void showSimulation(std::shared_ptr<Simulation> simulation, double milliseconds);
+  void showSimulation(std::shared_ptr<Simulation> simulation, std::shared_ptr<Simulation> baseline,
+                      double milliseconds);
 
   std::unique_ptr<LoadedRobot> robot_;
   std::shared_ptr<Playback> playback_;  // shared with the edits that forked from it
@@ -198,6 +211,11 @@ class StudioDocument : public QObject {
   State next_;
   Workspace workspace_;
   AvoidanceWorkspace avoidance_;
+  RecoveryWorkspace recovery_;
+  Workspace stepWorkspace_;  // the recovery step's evaluation
+  bool hasStep_ = false;
+  double stepSigma_ = 0.0;
+  double stepTomMax_ = 0.0;
   Parameters parameters_;
   SceneOptions sceneOptions_;
   MeshLibrary meshes_;

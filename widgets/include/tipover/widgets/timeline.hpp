@@ -47,6 +47,7 @@ class TimelinePanel : public QWidget {
  signals:
   void runRequested(const tipover::studio::ScenarioSource& source);
   void openFileRequested();
+  void playingChanged(bool playing);
 
  private:
   void fillCaseChoices();  // the paper's cases and schemes, and case 1's λ

@@ -61,6 +61,12 @@ struct RobotOption {
 // none (the paper robot ships its q0 there).
 [[nodiscard]] std::string initialStateFile(const LoadedRobot& robot);
 
+// A scenario shipped with Tipover Studio (resources/scenarios/<name>, installed to
+// share/tipover-studio/resources/scenarios), found beside the built-in models' folder; empty
+// when it is not there.
+[[nodiscard]] std::string shippedScenarioFile(const std::string& name);
+inline constexpr const char* kTeachingPreset = "teaching-braking-downhill.json";
+
 // The initial state: initialStateFile() read for this model, else makeState(model) (every
 // joint at 0, at rest). Throws InputError naming the file when it exists but does not fit.
 [[nodiscard]] State initialState(const LoadedRobot& robot);
