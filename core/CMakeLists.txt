@@ -6,6 +6,7 @@ add_library(tipover_core STATIC
   src/parameters.cpp
   src/state.cpp
   src/evaluate.cpp
+  src/body_loads.cpp
   src/avoidance.cpp
   src/avoidance_plan.cpp
   src/recovery.cpp

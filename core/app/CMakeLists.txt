@@ -11,6 +11,7 @@ add_library(tipover_app STATIC
   src/report_content.cpp
   src/drag.cpp
   src/definitions.cpp
+  src/explain.cpp
 )
 target_include_directories(tipover_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tipover_app
