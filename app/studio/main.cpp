@@ -1,7 +1,7 @@
 // tipover-studio [--model M] [--profile P] [--package-path DIR]... [--base-plate[=WxD]]
 //                [--session S] [--screenshot FILE] [--show-dock NAME]... [--hide-dock NAME]...
 //                [--map] [--workspace-map Z,KG] [--layout analysis|teaching] [--size WxH]
-//                [--print-startup-time]
+//                [--status-banner] [--explain] [--print-startup-time]
 // Opens the main window on a model (the model options as `tipover` takes them,
 // tipover/app/robot.hpp; paper-wmm by default) or a session. With --screenshot it renders
 // the window once, writes it as PNG and exits; a URDF without wheels or profile then stands
@@ -9,9 +9,9 @@
 // a dock (its object name: margins, map, polygon, ...) and --hide-dock hides one, --map computes
 // the Map panel's map and --workspace-map the workspace map on the ground (tool height z in m,
 // payload in kg), each before the screenshot is taken. --layout arranges the docks as the View
-// menu's layout of that name, --size gives the window's size (1280x720), and
-// --print-startup-time prints the time from the process's start to the 3D view's first frame
-// and exits.
+// menu's layout of that name, --size gives the window's size (1280x720), --explain turns the
+// Explain overlay on (View → Explain), and --print-startup-time prints the time from the process's
+// start to the 3D view's first frame and exits.
 #include <unistd.h>
 
 #include <QApplication>
@@ -94,6 +94,8 @@ struct ViewOptions {
       "workspace-map", "Compute the workspace map at tool height Z (m) with KG of payload.",
       "Z,KG"};
   QCommandLineOption banner{"status-banner", "Show the status banner over the 3D view."};
+  QCommandLineOption explain{
+      "explain", "Draw the physics on the 3D view, with its sentence (View → Explain)."};
 };
 
 // Raises and hides the docks and starts the maps the options ask for: 0, or 2 after one line
@@ -127,6 +129,7 @@ int arrangeView(const QCommandLineParser& parser, const ViewOptions& o,
     }
   }
   if (parser.isSet(o.banner)) window.statusBanner()->show();
+  if (parser.isSet(o.explain)) window.setExplain(true);
   auto* mapPanel = window.findChild<tipover::studio::MapPanel*>();
   if (opened && parser.isSet(o.map)) mapPanel->compute();
   if (opened && parser.isSet(o.workspaceMap)) {
@@ -222,7 +225,7 @@ int main(int argc, char** argv) {
   const QCommandLineOption startupTime(
       "print-startup-time", "Print the time from process start to the first 3D frame and exit.");
   parser.addOptions({session, screenshot, startupTime, view.showDock, view.hideDock, view.map,
-                     view.workspaceMap, view.layout, view.size, view.banner});
+                     view.workspaceMap, view.layout, view.size, view.banner, view.explain});
   const std::optional<QString> plateSize = takeBasePlateSize(arguments);
   parser.process(arguments);
 

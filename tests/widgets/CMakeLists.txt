@@ -68,3 +68,15 @@ if(TIPOVER_XVFB_RUN_FOR_LAYOUT)
 else()
   message(STATUS "xvfb-run not found: test_gui_layout is built but not run")
 endif()
+# The Explain overlay in the shown window: Xvfb only, as test_gui_layout.
+add_executable(test_gui_explain test_gui_explain.cpp)
+set_target_properties(test_gui_explain PROPERTIES AUTOMOC ON)
+target_link_libraries(test_gui_explain PRIVATE tipover_widgets tipover_warnings Qt6::Test)
+if(TIPOVER_XVFB_RUN_FOR_LAYOUT)
+  add_test(NAME test_gui_explain COMMAND ${TIPOVER_XVFB_RUN_FOR_LAYOUT} -a -s "-screen 0 1600x1000x24"
+                                         $<TARGET_FILE:test_gui_explain>)
+  set_tests_properties(test_gui_explain PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT 300 RUN_SERIAL ON)
+else()
+  message(STATUS "xvfb-run not found: test_gui_explain is built but not run")
+endif()

@@ -21,6 +21,7 @@
 #include <QStatusBar>
 #include <QSvgGenerator>
 #include <QUndoStack>
+#include <QVBoxLayout>
 #include <algorithm>
 
 #include "tipover/app/robot.hpp"
@@ -58,7 +59,15 @@ MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       document_(new StudioDocument(this)),
       robotView_(new RobotView(document_)) {
-  setCentralWidget(robotView_);
+  // The 3D view, and under it the Explain overlay's sentence while the overlay is on.
+  auto* central = new QWidget;
+  auto* column = new QVBoxLayout(central);
+  column->setContentsMargins(0, 0, 0, 0);
+  column->setSpacing(0);
+  column->addWidget(robotView_, 1);
+  explainCaption_ = new ExplainCaption(document_);
+  column->addWidget(explainCaption_);
+  setCentralWidget(central);
   statusBanner_ = new StatusBanner(document_, robotView_);
   statusBanner_->hide();
   tipIllustration_ = new TipIllustration(document_, this);
@@ -167,6 +176,14 @@ void MainWindow::buildViewMenu() {
     options.showWrench = on;
     document_->setSceneOptions(options);
   });
+  explainAction_ = viewMenu_->addAction(tr("&Explain: the physics on the picture"));
+  explainAction_->setCheckable(true);
+  explainAction_->setObjectName("explain");
+  explainAction_->setToolTip(
+      tr("Each body's weight and d'Alembert force, their resultant through the COM, the critical "
+         "axis and the lever arm to the resultant, the weight split by the ground; and a "
+         "sentence under the view saying what uses the margin."));
+  connect(explainAction_, &QAction::toggled, this, &MainWindow::setExplain);
   QAction* banner = viewMenu_->addAction(tr("Status &banner (teaching)"));
   banner->setCheckable(true);
   banner->setToolTip(definitionTip(Term::AvoidanceStatus));
@@ -187,6 +204,13 @@ void MainWindow::buildViewMenu() {
     connect(action, &QAction::triggered, this, [this, name] { applyLayout(name); });
   }
   viewMenu_->addAction(tr("&Reset layout"), this, [this] { applyLayout(layoutName_); });
+}
+
+void MainWindow::setExplain(bool on) {
+  explainAction_->setChecked(on);
+  SceneOptions options = document_->sceneOptions();
+  options.explain = on;
+  document_->setSceneOptions(options);
 }
 
 void MainWindow::buildEditMenu() {

@@ -158,7 +158,12 @@ void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
   // critical first, never on another label or the legend, left out when there is no room.
   font.setBold(true);
   painter.setFont(font);
-  const std::vector<SceneLabel>& labels = document_->scene().labels;
+  // The axes' labels first, most critical first; then the Explain overlay's, in its order.
+  const Scene& scene = document_->scene();
+  std::vector<SceneLabel> labels = scene.labels;
+  const int axisLabels = static_cast<int>(labels.size());
+  if (scene.explain)
+    labels.insert(labels.end(), scene.explain->labels.begin(), scene.explain->labels.end());
   std::vector<ScreenBox> wanted;
   std::vector<int> priority;
   for (int i = 0; i < static_cast<int>(labels.size()); ++i) {
@@ -171,7 +176,9 @@ void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
     if (at) priority.push_back(i);
   }
   const std::vector<double>& tom = document_->report().tom;
-  std::stable_sort(priority.begin(), priority.end(), [&tom](int a, int b) {
+  const auto firstOverlayLabel = std::stable_partition(priority.begin(), priority.end(),
+                                                       [&](int i) { return i < axisLabels; });
+  std::stable_sort(priority.begin(), firstOverlayLabel, [&tom](int a, int b) {
     return a < static_cast<int>(tom.size()) && b < static_cast<int>(tom.size()) && tom[a] > tom[b];
   });
   const ScreenBox keepOut{static_cast<float>(legend.x()), static_cast<float>(legend.y()),
@@ -244,7 +251,28 @@ QRectF RobotView::paintLegend(QPainter& painter, const QSize& size) const {
   legend.add(tr("■"), toQColor(axisColor(AxisState::Safe)), tr("safe < TOM_2 ≤"));
   legend.add(tr("■"), toQColor(axisColor(AxisState::TriggerBand)), tr("avoid ≤ TOM_1 <"));
   legend.add(tr("■"), toQColor(axisColor(AxisState::PastTom1)), tr("stop"));
-  return legend.box();
+  if (!document_->hasRobot() || !document_->scene().explain) return legend.box();
+  return legend.box().united(paintExplainLegend(painter, legend.box().top() - 2));
+}
+
+QRectF RobotView::paintExplainLegend(QPainter& painter, qreal bottom) const {
+  // The overlay's two lines above: its arrows, then its lines and the arrows' scale, each in
+  // the colour drawn.
+  const ExplainOverlay& overlay = *document_->scene().explain;
+  const ExplainColors& colors = explainColors();
+  const QFontMetricsF metrics(painter.font());
+  const qreal lineHeight = metrics.height() + 4;
+  LegendLine lines(painter, QPointF(8, bottom - 2 - metrics.descent()));
+  lines.add(tr("▬"), toQColor(colors.lever), tr("lever arm"));
+  lines.add(tr("▬"), toQColor(colors.criticalAxis), tr("critical axis"));
+  lines.add(tr("scale:"), LegendLine::kWordsColor,
+            tr("10 cm = %1 N").arg(overlay.newtonsPerTenCentimetres, 0, 'g', 6));
+  LegendLine arrows(painter, QPointF(8, bottom - 2 - lineHeight - metrics.descent()));
+  arrows.add(tr("→"), toQColor(colors.weight), tr("weight"));
+  arrows.add(tr("→"), toQColor(colors.inertial), tr("d'Alembert"));
+  arrows.add(tr("→"), toQColor(colors.resultant), tr("resultant at the COM"));
+  arrows.add(tr("→"), toQColor(colors.split), tr("weight along, normal to ground"));
+  return lines.box().united(arrows.box());
 }
 
 QImage RobotView::renderImage() {

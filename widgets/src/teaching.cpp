@@ -66,6 +66,25 @@ void StatusBanner::place() {
   raise();
 }
 
+ExplainCaption::ExplainCaption(StudioDocument* document, QWidget* parent)
+    : QLabel(parent), document_(document) {
+  setWordWrap(true);
+  setTextInteractionFlags(Qt::TextSelectableByMouse);
+  setContentsMargins(10, 4, 10, 4);
+  setStyleSheet("QLabel { background: white; color: rgb(30, 30, 40); }");
+  setToolTip(
+      tr("Why the critical axis is critical: its tip-over moment (Eqs. 30–31) split into the "
+         "weight, the platform's motion, the arm's motion, the payload and the tool force."));
+  connect(document_, &StudioDocument::evaluated, this, &ExplainCaption::refresh);
+  refresh();
+}
+
+void ExplainCaption::refresh() {
+  const bool shown = document_->hasRobot() && document_->scene().explain.has_value();
+  setText(shown ? QString::fromStdString(document_->scene().explain->sentence) : QString());
+  setVisible(shown);
+}
+
 TipIllustration::TipIllustration(StudioDocument* document, QObject* parent)
     : QObject(parent), document_(document) {
   frames_.setInterval(kFrameIntervalMs);

@@ -65,9 +65,10 @@ SceneShape shapeOf(const VisualGeometry& visual, const Eigen::Matrix4f& linkInWo
   return shape;
 }
 
-// An arrow from `from` along `vector` (m), as a shaft and two barbs.
+}  // namespace
+
 void addArrow(std::vector<SceneLine>& lines, const Eigen::Vector3f& from,
-              const Eigen::Vector3f& vector, const Color& color) {
+              const Eigen::Vector3f& vector, const Color& color, float width) {
   const float length = vector.norm();
   if (length < 1e-4f) return;
   const Eigen::Vector3f to = from + vector;
@@ -76,12 +77,10 @@ void addArrow(std::vector<SceneLine>& lines, const Eigen::Vector3f& from,
   if (side.norm() < 1e-3f) side = direction.cross(Eigen::Vector3f::UnitX());
   side.normalize();
   const float barb = std::min(0.05f, 0.3f * length);
-  lines.push_back({from, to, color, 3.0f});
-  lines.push_back({to, to - barb * direction + 0.5f * barb * side, color, 3.0f});
-  lines.push_back({to, to - barb * direction - 0.5f * barb * side, color, 3.0f});
+  lines.push_back({from, to, color, width});
+  lines.push_back({to, to - barb * direction + 0.5f * barb * side, color, width});
+  lines.push_back({to, to - barb * direction - 0.5f * barb * side, color, width});
 }
-
-}  // namespace
 
 Color axisColor(AxisState state) {
   switch (state) {
@@ -194,6 +193,10 @@ Scene buildScene(const LoadedRobot& robot, const Parameters& parameters, const S
   }
 
   if (options.groundMap) addGroundMap(*options.groundMap, mInWorld, scene);
+  if (options.explain) {
+    scene.explain = explainOverlay(robot, state, ws);
+    addExplainLines(*scene.explain, scene.lines);
+  }
 
   scene.boundsCenter = 0.5f * (boundsMin + boundsMax);
   scene.boundsRadius = std::max(0.3f, 0.5f * (boundsMax - boundsMin).norm() + 0.15f);

@@ -17,6 +17,7 @@
 #include "tipover/picture/report_pdf.hpp"
 #include "tipover/scene/camera.hpp"
 
+class QAction;
 class QLabel;
 class QMenu;
 
@@ -29,6 +30,7 @@ class JointTorqueTable;
 class MotionPanel;
 class PolygonView;
 class RobotView;
+class ExplainCaption;
 class StatusBanner;
 class TipIllustration;
 class SigmaHistory;
@@ -104,6 +106,9 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] AvoidancePanel* avoidancePanel() const { return avoidancePanel_; }
   [[nodiscard]] RobotView* robotView() const { return robotView_; }
   [[nodiscard]] StatusBanner* statusBanner() const { return statusBanner_; }
+  [[nodiscard]] ExplainCaption* explainCaption() const { return explainCaption_; }
+  // The Explain overlay on the 3D view and its sentence under it (View → Explain).
+  void setExplain(bool on);
   [[nodiscard]] TipIllustration* tipIllustration() const { return tipIllustration_; }
   [[nodiscard]] TimelinePanel* timeline() const { return timeline_; }
 
@@ -149,6 +154,8 @@ class MainWindow : public QMainWindow {
   StudioDocument* document_;
   RobotView* robotView_;
   StatusBanner* statusBanner_ = nullptr;
+  ExplainCaption* explainCaption_ = nullptr;
+  QAction* explainAction_ = nullptr;
   TipIllustration* tipIllustration_ = nullptr;
   JointPanel* jointPanel_ = nullptr;
   MotionPanel* motionPanel_ = nullptr;

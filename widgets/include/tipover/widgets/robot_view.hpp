@@ -63,6 +63,8 @@ class RobotView : public QOpenGLWidget {
  private:
   void releaseRenderer();
   void paintTipCaption(QPainter& painter, const QSize& size) const;  // "illustration: …"
+  // The Explain overlay's legend line, its bottom at `bottom`; the box it takes.
+  QRectF paintExplainLegend(QPainter& painter, qreal bottom) const;
   void onRobotChanged();
   // A grabbed arm link: its workspace body, the grabbed point (the shape's centre) in the
   // body's link frame and in W.

@@ -1,4 +1,5 @@
-// The teaching view's two aids over the 3D view. StatusBanner: one large word (SAFE, AVOIDING,
+// The teaching view's aids around the 3D view. ExplainCaption: the Explain overlay's sentence
+// under the view. StatusBanner: one large word (SAFE, AVOIDING,
 // STOP, TIPPING; app statusBanner) in its colour, at the top of the view. TipIllustration:
 // during playback, once TOM_max passes 0, the robot turns about the critical axis (an
 // animation, labelled as an illustration: the core's model ends at the tip), and comes back
@@ -28,6 +29,20 @@ class StatusBanner : public QLabel {
  private:
   void refresh();
   void place();
+
+  StudioDocument* document_;
+};
+
+// The Explain overlay's sentence (app explainSentence, in the scene's overlay), under the 3D
+// view; shown while the overlay is.
+class ExplainCaption : public QLabel {
+  Q_OBJECT
+
+ public:
+  explicit ExplainCaption(StudioDocument* document, QWidget* parent = nullptr);
+
+ private:
+  void refresh();
 
   StudioDocument* document_;
 };

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,37 @@ struct SceneLabel {
   Color color = Color(1, 1, 1, 1);
 };
 
+// A force drawn as an arrow (the Explain overlay), in W: its tail, its tip at the overlay's
+// scale, and the force it stands for.
+struct SceneArrow {
+  Eigen::Vector3f from = Eigen::Vector3f::Zero();
+  Eigen::Vector3f to = Eigen::Vector3f::Zero();  // from + force × metresPerNewton
+  double newtons = 0.0;                          // |force|, N
+  Color color = Color(1, 1, 1, 1);
+};
+
+// The physics drawn on the picture (SceneOptions::explain), from the app layer's explain()
+// (tipover/app/explain.hpp): every body's weight and d'Alembert force at its COM, their
+// resultant through the COM, the weight split along and normal to the ground, the critical
+// axis and the lever arm from it to the resultant's line. In W; lengths in m.
+struct ExplainOverlay {
+  double metresPerNewton = 0.0;  // the arrows' scale: a round number of N per 10 cm
+  double newtonsPerTenCentimetres = 0.0;
+  std::vector<SceneArrow> weights;   // one per body and payload
+  std::vector<SceneArrow> inertial;  // their d'Alembert forces, where not zero
+  SceneArrow resultant;              // at the COM
+  SceneArrow weightAlongGround;      // at the COM
+  SceneArrow weightNormalToGround;   // at the COM
+  int axis = 0;                      // the critical axis (TOM_max's)
+  Eigen::Vector3f axisFrom = Eigen::Vector3f::Zero();
+  Eigen::Vector3f axisTo = Eigen::Vector3f::Zero();
+  Eigen::Vector3f leverOnAxis = Eigen::Vector3f::Zero();
+  Eigen::Vector3f leverOnResultant = Eigen::Vector3f::Zero();
+  double leverArm = 0.0;           // m
+  std::vector<SceneLabel> labels;  // the resultant's, the lever arm's, the split's
+  std::string sentence;            // explainSentence(): what the view's caption says
+};
+
 struct Scene {
   std::vector<SceneShape> shapes;  // robot visuals; a missing mesh is a placeholder box
   Eigen::Matrix4f ground = Eigen::Matrix4f::Identity();  // frame S in W
@@ -74,6 +106,7 @@ struct Scene {
   // SceneOptions::groundMap on the ground: four corners per cell (W), one colour per cell.
   std::vector<Eigen::Vector3f> groundMapCorners;
   std::vector<Color> groundMapColors;
+  std::optional<ExplainOverlay> explain;  // SceneOptions::explain; also drawn into `lines`
 };
 
 // A map drawn flat on the ground under the robot (the studio's workspace map): cells over
@@ -89,6 +122,7 @@ struct SceneOptions {
   double forceScale = 1.0 / 2000.0;  // m per N
   double momentScale = 1.0 / 400.0;  // m per N·m
   std::shared_ptr<const GroundMap> groundMap;  // none when null
+  bool explain = false;                        // the Explain overlay (Scene::explain)
 };
 
 // The scene for one evaluated instant. `ws` must hold computeBodyPoses and evaluate() results
@@ -96,5 +130,22 @@ struct SceneOptions {
 [[nodiscard]] Scene buildScene(const LoadedRobot& robot, const Parameters& parameters,
                                const State& state, const Workspace& ws,
                                const SceneOptions& options = {});
+
+// The Explain overlay of that instant (`ws` as for buildScene), and the lines that draw it:
+// the critical axis drawn wide and long, the resultant's line of action, the lever arm, the
+// arrows.
+[[nodiscard]] ExplainOverlay explainOverlay(const LoadedRobot& robot, const State& state,
+                                            const Workspace& ws);
+void addExplainLines(const ExplainOverlay& overlay, std::vector<SceneLine>& lines);
+// The colours it draws in, for a legend.
+struct ExplainColors {
+  Color weight, inertial, resultant, split, lever, criticalAxis;
+};
+[[nodiscard]] const ExplainColors& explainColors();
+
+// An arrow from `from` along `vector` (m, W) as a shaft and two barbs; none when shorter than
+// 0.1 mm.
+void addArrow(std::vector<SceneLine>& lines, const Eigen::Vector3f& from,
+              const Eigen::Vector3f& vector, const Color& color, float width = 3.0f);
 
 }  // namespace tipover::studio
