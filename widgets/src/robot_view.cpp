@@ -173,7 +173,9 @@ void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
     box.moveCenter(at ? QPointF(at->x(), at->y()) : QPointF(-1e4, -1e4));
     wanted.push_back({static_cast<float>(box.x()), static_cast<float>(box.y()),
                       static_cast<float>(box.width()), static_cast<float>(box.height())});
-    if (at) priority.push_back(i);
+    // With the overlay on, of the axes only the critical one keeps its label.
+    const bool hiddenByOverlay = scene.explain && i < axisLabels && i != scene.explain->axis;
+    if (at && !hiddenByOverlay) priority.push_back(i);
   }
   const std::vector<double>& tom = document_->report().tom;
   const auto firstOverlayLabel = std::stable_partition(priority.begin(), priority.end(),
