@@ -112,7 +112,7 @@ constexpr std::string_view kSimulateHelp =
     "\n"
     "Runs a closed-loop simulation at a fixed step (1 ms for the paper's cases): the arm\n"
     "follows its task, the platform its velocity profile, and Algorithm 1's avoidance adds\n"
-    "to them by scheme (1 none, 2 arm adjustment, 3 arm then platform velocity). Prints a\n"
+    "to them by scheme (1 none, 2 arm adjustment, 3 arm and platform velocity). Prints a\n"
     "summary: duration, steps, |delta TOM|max, TOM_max, sqrt(sum sigma / N) (Table 3's\n"
     "column), the mean of sqrt(sigma), stable (TOM_max < 0 throughout), whether a stop was\n"
     "requested, the time per step.\n"

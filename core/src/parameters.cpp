@@ -67,7 +67,7 @@ const char* toString(AvoidanceScheme scheme) {
     case AvoidanceScheme::ArmAdjustment:
       return "scheme 2: arm adjustment";
     case AvoidanceScheme::ArmAndPlatform:
-      return "scheme 3: arm, then platform velocity";
+      return "scheme 3: arm and platform velocity";
   }
   return "unknown";
 }

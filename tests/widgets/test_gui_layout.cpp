@@ -2,7 +2,9 @@
 // analysis layout, each raised in turn. Checked from the widgets' geometry: the window's
 // minimum size fits, no label's text is cut (a label is at least its size hint, or as tall as
 // its wrapped text), no panel needs a horizontal scroll bar, and the polygon's labels stay
-// inside the view without overlapping. The teaching layout shows fewer docks in larger type.
+// inside the view without overlapping. The teaching layout shows fewer docks in larger type,
+// and the status banner.
+#include <QAction>
 #include <QDockWidget>
 #include <QLabel>
 #include <QScrollArea>
@@ -16,6 +18,7 @@
 #include "tipover/widgets/main_window.hpp"
 #include "tipover/widgets/result_views.hpp"
 #include "tipover/widgets/robot_view.hpp"
+#include "tipover/widgets/teaching.hpp"
 
 using namespace tipover::studio;
 
@@ -116,12 +119,16 @@ class LayoutTest : public QObject {
     for (QDockWidget* dock : window.findChildren<QDockWidget*>()) shown += dock->isHidden() ? 0 : 1;
     QCOMPARE(shown, 3);
     QVERIFY(window.robotView()->width() > analysisViewWidth);
+    // The teaching layout shows the status banner (and checks its View menu entry).
+    QVERIFY(window.statusBanner()->isVisible());
+    QVERIFY(window.findChild<QAction*>("statusBanner")->isChecked());
     const QStringList clipped = clippedLabels(&window);
     QVERIFY2(clipped.isEmpty(), qPrintable(clipped.join("; ")));
     QVERIFY(!window.applyLayout("nonsense"));
     QCOMPARE(window.layoutName(), QString("teaching"));
     QVERIFY(window.applyLayout("analysis"));
     QCOMPARE(window.font().pointSizeF(), analysisPoints);
+    QVERIFY(!window.statusBanner()->isVisible());
   }
 
   // Round steps of 1, 2 or 5 × 10^k, the fewest that cover the range in five intervals.

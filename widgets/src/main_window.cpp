@@ -184,10 +184,11 @@ void MainWindow::buildViewMenu() {
          "axis and the lever arm to the resultant, the weight split by the ground; and a "
          "sentence under the view saying what uses the margin."));
   connect(explainAction_, &QAction::toggled, this, &MainWindow::setExplain);
-  QAction* banner = viewMenu_->addAction(tr("Status &banner (teaching)"));
-  banner->setCheckable(true);
-  banner->setToolTip(definitionTip(Term::AvoidanceStatus));
-  connect(banner, &QAction::toggled, statusBanner_, &QWidget::setVisible);
+  bannerAction_ = viewMenu_->addAction(tr("Status &banner (teaching)"));
+  bannerAction_->setCheckable(true);
+  bannerAction_->setObjectName("statusBanner");
+  bannerAction_->setToolTip(definitionTip(Term::AvoidanceStatus));
+  connect(bannerAction_, &QAction::toggled, statusBanner_, &QWidget::setVisible);
   viewMenu_->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) viewMenu_->addAction(d->toggleViewAction());
   viewMenu_->addSeparator();

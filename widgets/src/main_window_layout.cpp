@@ -120,6 +120,8 @@ bool MainWindow::applyLayout(const QString& name) {
     resizeDocks({findChild<QDockWidget*>("polygon")}, {470}, Qt::Horizontal);
     resizeDocks({timeline}, {timeline->minimumSizeHint().height()}, Qt::Vertical);
   }
+  // The status banner is the teaching layout's: large, at the top of the picture.
+  if (bannerAction_ != nullptr) bannerAction_->setChecked(teaching);
   layoutName_ = name;
   QSettings().setValue("window/layout", name);
   return true;

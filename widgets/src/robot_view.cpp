@@ -183,9 +183,16 @@ void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
   std::stable_sort(priority.begin(), firstOverlayLabel, [&tom](int a, int b) {
     return a < static_cast<int>(tom.size()) && b < static_cast<int>(tom.size()) && tom[a] > tom[b];
   });
-  const ScreenBox keepOut{static_cast<float>(legend.x()), static_cast<float>(legend.y()),
-                          static_cast<float>(legend.width()), static_cast<float>(legend.height())};
-  const auto placed = placeLabels(wanted, priority, {keepOut}, static_cast<float>(size.width()),
+  // Never under the legend, nor under the status banner when it is shown.
+  std::vector<ScreenBox> keepOut;
+  std::vector<QRectF> taken{legend};
+  if (const auto* banner = findChild<StatusBanner*>(); banner != nullptr && banner->isVisible())
+    taken.push_back(QRectF(banner->geometry()));
+  for (const QRectF& box : taken) {
+    keepOut.push_back({static_cast<float>(box.x()), static_cast<float>(box.y()),
+                       static_cast<float>(box.width()), static_cast<float>(box.height())});
+  }
+  const auto placed = placeLabels(wanted, priority, keepOut, static_cast<float>(size.width()),
                                   static_cast<float>(size.height()));
   for (std::size_t i = 0; i < labels.size(); ++i) {
     if (!placed[i]) continue;
@@ -207,22 +214,27 @@ void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
   }
   font.setBold(false);
   painter.setFont(font);
-  if (const Playback* playback = document_->playback()) {
-    // Which scenario and which instant the picture is.
-    const QString text =
-        tr("%1   t = %2 s").arg(playback->source.title()).arg(playback->time(), 0, 'f', 3);
-    font.setBold(true);
-    painter.setFont(font);
-    QRectF box = painter.fontMetrics().boundingRect(text);
-    box.adjust(-6, -3, 6, 3);
-    box.moveTopLeft(QPointF(8, 8));
-    painter.setPen(Qt::NoPen);
-    painter.setBrush(QColor(255, 255, 255, 225));
-    painter.drawRoundedRect(box, 4, 4);
-    painter.setPen(QColor(30, 30, 40));
-    painter.drawText(box, Qt::AlignCenter, text);
-  }
+  paintPlaybackCaption(painter);
   paintTipCaption(painter, size);
+}
+
+void RobotView::paintPlaybackCaption(QPainter& painter) const {
+  const Playback* playback = document_->playback();
+  if (playback == nullptr) return;
+  // Which scenario and which instant the picture is.
+  const QString text =
+      tr("%1   t = %2 s").arg(playback->source.title()).arg(playback->time(), 0, 'f', 3);
+  QFont font = painter.font();
+  font.setBold(true);
+  painter.setFont(font);
+  QRectF box = painter.fontMetrics().boundingRect(text);
+  box.adjust(-6, -3, 6, 3);
+  box.moveTopLeft(QPointF(8, 8));
+  painter.setPen(Qt::NoPen);
+  painter.setBrush(QColor(255, 255, 255, 225));
+  painter.drawRoundedRect(box, 4, 4);
+  painter.setPen(QColor(30, 30, 40));
+  painter.drawText(box, Qt::AlignCenter, text);
 }
 
 void RobotView::paintTipCaption(QPainter& painter, const QSize& size) const {

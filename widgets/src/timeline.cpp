@@ -127,7 +127,7 @@ void TimelinePanel::fillCaseChoices() {
       tr("The simulations of the paper's Section V.A: 2 s at the 1 ms planning cycle."));
   scheme_->addItem(tr("scheme 1: no avoidance"), 1);
   scheme_->addItem(tr("scheme 2: arm adjustment (Eq. 36)"), 2);
-  scheme_->addItem(tr("scheme 3: arm, then platform (Algorithm 1)"), 3);
+  scheme_->addItem(tr("scheme 3: arm and platform (Algorithm 1)"), 3);
   scheme_->setToolTip(
       tr("The avoidance layered on the task: one setting with the avoidance panel's; while a run "
          "plays, the run's own."));

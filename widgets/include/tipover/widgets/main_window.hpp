@@ -156,6 +156,7 @@ class MainWindow : public QMainWindow {
   StatusBanner* statusBanner_ = nullptr;
   ExplainCaption* explainCaption_ = nullptr;
   QAction* explainAction_ = nullptr;
+  QAction* bannerAction_ = nullptr;  // the teaching layout turns it on, the analysis one off
   TipIllustration* tipIllustration_ = nullptr;
   JointPanel* jointPanel_ = nullptr;
   MotionPanel* motionPanel_ = nullptr;
