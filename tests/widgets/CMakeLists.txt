@@ -54,29 +54,22 @@ tipover_add_qt_test(test_gui_joints)
 tipover_add_qt_test(test_gui_undo)
 tipover_add_qt_test(test_gui_hostile_sessions)
 target_link_libraries(test_gui_hostile_sessions PRIVATE nlohmann_json::nlohmann_json)
-# The window shown on screen needs a real GL context: this one runs on Xvfb only (the offscreen
-# platform of Qt 6.4 crashes showing a QOpenGLWidget), skipped without xvfb-run.
-find_program(TIPOVER_XVFB_RUN_FOR_LAYOUT xvfb-run)
-add_executable(test_gui_layout test_gui_layout.cpp)
-set_target_properties(test_gui_layout PROPERTIES AUTOMOC ON)
-target_link_libraries(test_gui_layout PRIVATE tipover_widgets tipover_warnings Qt6::Test)
-if(TIPOVER_XVFB_RUN_FOR_LAYOUT)
-  add_test(NAME test_gui_layout COMMAND ${TIPOVER_XVFB_RUN_FOR_LAYOUT} -a -s "-screen 0 1600x1000x24"
-                                        $<TARGET_FILE:test_gui_layout>)
-  set_tests_properties(test_gui_layout PROPERTIES
-    ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT 300 RUN_SERIAL ON)
-else()
-  message(STATUS "xvfb-run not found: test_gui_layout is built but not run")
-endif()
-# The Explain overlay in the shown window: Xvfb only, as test_gui_layout.
-add_executable(test_gui_explain test_gui_explain.cpp)
-set_target_properties(test_gui_explain PROPERTIES AUTOMOC ON)
-target_link_libraries(test_gui_explain PRIVATE tipover_widgets tipover_warnings Qt6::Test)
-if(TIPOVER_XVFB_RUN_FOR_LAYOUT)
-  add_test(NAME test_gui_explain COMMAND ${TIPOVER_XVFB_RUN_FOR_LAYOUT} -a -s "-screen 0 1600x1000x24"
-                                         $<TARGET_FILE:test_gui_explain>)
-  set_tests_properties(test_gui_explain PROPERTIES
-    ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT 300 RUN_SERIAL ON)
-else()
-  message(STATUS "xvfb-run not found: test_gui_explain is built but not run")
-endif()
+# The window shown on screen needs a real GL context: these run on Xvfb only (the offscreen
+# platform of Qt 6.4 crashes showing a QOpenGLWidget), built but skipped without xvfb-run.
+find_program(TIPOVER_XVFB_RUN_FOR_SHOWN xvfb-run)
+function(tipover_add_shown_window_test name)
+  add_executable(${name} ${name}.cpp)
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE tipover_widgets tipover_warnings Qt6::Test)
+  if(TIPOVER_XVFB_RUN_FOR_SHOWN)
+    add_test(NAME ${name} COMMAND ${TIPOVER_XVFB_RUN_FOR_SHOWN} -a -s "-screen 0 1600x1000x24"
+                                  $<TARGET_FILE:${name}>)
+    set_tests_properties(${name} PROPERTIES
+      ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT 300 RUN_SERIAL ON)
+  else()
+    message(STATUS "xvfb-run not found: ${name} is built but not run")
+  endif()
+endfunction()
+tipover_add_shown_window_test(test_gui_layout)
+# The Explain overlay in the shown window.
+tipover_add_shown_window_test(test_gui_explain)
