@@ -230,6 +230,10 @@ void RobotView::paintPlaybackCaption(QPainter& painter) const {
   QRectF box = painter.fontMetrics().boundingRect(text);
   box.adjust(-6, -3, 6, 3);
   box.moveTopLeft(QPointF(8, 8));
+  // Below the status banner where they would meet.
+  if (const auto* banner = findChild<StatusBanner*>();
+      banner != nullptr && banner->isVisible() && box.intersects(QRectF(banner->geometry())))
+    box.moveTop(banner->geometry().bottom() + 6);
   painter.setPen(Qt::NoPen);
   painter.setBrush(QColor(255, 255, 255, 225));
   painter.drawRoundedRect(box, 4, 4);
