@@ -11,7 +11,9 @@ add_library(tipover_core STATIC
   src/recovery.cpp
   src/margins.cpp
   src/simulate.cpp
+  src/scenario_motion.cpp
   src/rate_solver.cpp
+  src/halfspace_projection.cpp
   src/parallel.cpp
   src/sweep.cpp
   src/position_ik.cpp

@@ -26,14 +26,11 @@ constexpr double kJointStep = 1e-5;
 // acceleration of 1 m/s² (1 rad/s² for ω_z), a load change of ~1e2 N·m against δ ≈ 1e-13.
 constexpr double kPlatformProbeAcceleration = 1.0;
 
-// ΔTOM (Eq. 34) at `state` into `deltaTom`: the loads and the tip-over moments only.
+// ΔTOM (Eq. 34) at `state` into `deltaTom`.
 void evaluateDeltaTom(const Model& model, const Parameters& parameters, const State& state,
                       Workspace& ws, Eigen::Ref<Eigen::VectorXd> deltaTom) {
-  computeArmKinematics(model, state, ws);
-  computeArmBaseWrench(model, state, ws);
-  computePlatformLoads(model, state, ws);
-  computeTipOverMoments(model, parameters, ws);
-  for (int i = 0; i < model.axisCount(); ++i) deltaTom[i] = ws.report.deltaTom[i];
+  const Report& report = evaluateTipOverMoments(model, parameters, state, ws);
+  for (int i = 0; i < model.axisCount(); ++i) deltaTom[i] = report.deltaTom[i];
 }
 
 // The change of the joint rates to the Eq. 36 command (qd − held) − k ∂σ/∂q, limited:
@@ -88,6 +85,15 @@ Vec3 limitedPlatformStep(const Parameters& limits, const State& state,
 }
 
 }  // namespace
+
+const Report& evaluateTipOverMoments(const Model& model, const Parameters& parameters,
+                                     const State& state, Workspace& ws) {
+  computeArmKinematics(model, state, ws);
+  computeArmBaseWrench(model, state, ws);
+  computePlatformLoads(model, state, ws);
+  computeTipOverMoments(model, parameters, ws);
+  return ws.report;
+}
 
 const char* toString(AvoidanceAction action) {
   switch (action) {

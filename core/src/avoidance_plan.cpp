@@ -99,7 +99,7 @@ void reshapeStep(const Model& model, const Parameters& parameters, const State& 
     probe[c] = kReshapeProbe;
     toSuggestion(probe, 1.0, joints, s, parameters.period);
     advanceState(model, parameters, state, s, ws.next);
-    const Report& r = evaluate(model, parameters, ws.next, ws.evaluation);
+    const Report& r = evaluateTipOverMoments(model, parameters, ws.next, ws.evaluation);
     rise[c] = (r.tom[static_cast<std::size_t>(highest)] - ws.tomWithout[highest]) / kReshapeProbe;
     sigmaGradient[c] = (r.sigma - without.sigma) / kReshapeProbe;
   }

@@ -19,12 +19,6 @@ constexpr double kJointGain = 1e-4;   // k_i
 constexpr double kCruiseSpeed = 0.1;  // v_x of cases 2–4, m/s
 constexpr double kCase1Rate = 0.04;   // v_x = 0.04 λ t
 constexpr double kCase2SlopeDeg = 5.0;
-// Not in the paper, kept for now: the avoidance's joint rates ramp at 2 rad/s² in the
-// presets. Without it, the suggestion's one-period check (which holds the arm's d'Alembert
-// loads of the step out of the state one period on) lets the start-up transient through;
-// with the transient in the check, the step is refused or drifts (docs/theory.md, "The
-// verified plan", open questions).
-constexpr double kAvoidanceAccelerationLimit = 2.0;
 
 // Case 2's circle in frame R: x = 0.1 + 0.05 sin(πt/2), y = 0.1 − 0.05 cos(πt/2), z = 0.27
 // (docs/theory.md: the paper's cos(t/2) read as cos(πt/2)).
@@ -64,7 +58,6 @@ Scenario paperCase(const Model& model, const Parameters& parameters, int caseNum
   run = parameters;
   run.scheme = scheme;
   run.period = kTimeStep;
-  run.avoidanceAccelerationLimit = kAvoidanceAccelerationLimit;
   // Case 4 changes the platform's ẋ only (Section V.A).
   run.platformStepAxes = PlatformStepAxes::Forward;
   run.margins = TipOverMargins{-10.0, -600.0};

@@ -6,12 +6,26 @@
 #include <stdexcept>
 #include <string>
 
+#include "halfspace_projection.hpp"
 #include "tipover/core/rate_solver.hpp"
 
 namespace tipover {
 namespace {
 
 constexpr long kMaxSteps = 10'000'000;
+
+// The shaping of the avoidance's joint acceleration (Simulator::shapeAcceleration): its
+// bound per joint (rad/s², m/s²; the rate limit of 2 rad/s is reached in 0.2 s), the probe
+// of ∂TOM/∂a (TOM is affine in q̈; the probe's rate change, a·Δt = 1e-3 rad/s, is too small
+// for the velocity terms' curvature to show), how far below the bound the first-order
+// solution aims (N·m: the velocity terms of a·Δt ≈ 0.01 rad/s are ~1e-5 N·m; for σ, a
+// fraction of it), the projection's sweeps and the line search's halvings.
+constexpr double kShapingAccelerationLimit = 10.0;
+constexpr double kShapingProbe = 1.0;
+constexpr double kShapingMargin = 1e-3;
+constexpr double kShapingSigmaMargin = 1e-4;  // of σ
+constexpr int kShapingSweeps = 10;
+constexpr int kShapingHalvings = 8;
 
 std::string indexed(const std::string& name, std::size_t index) {
   return name + "[" + std::to_string(index) + "]";
@@ -96,7 +110,9 @@ class Simulator {
         evaluation_(makeWorkspace(model)),
         avoidance_(makeAvoidanceWorkspace(model)),
         rateSolver_(model.jointCount()),
-        jacobian_(3, model.jointCount()) {
+        jacobian_(3, model.jointCount()),
+        projection_(model.jointCount(), model.axisCount() + 1),
+        boundRows_(Eigen::MatrixXd::Zero(model.axisCount() + 1, model.jointCount())) {
     record_ = scenario.initial;
     record_.qd.setZero(n_);
     record_.qdd.setZero(n_);
@@ -104,24 +120,25 @@ class Simulator {
     probe_ = record_;
     for (Eigen::VectorXd* v :
          {&q_, &rate_, &previousRate_, &nominal_, &previousNominal_, &preferred_, &lower_, &upper_,
-          &desiredNext_, &zero_, &avoidanceTarget_, &avoidanceRate_, &avoidanceOffset_}) {
+          &desiredNext_, &zero_, &avoidanceTarget_, &avoidanceRate_, &avoidanceOffset_,
+          &wantedAcceleration_, &acceleration_, &probeRate_}) {
       v->setZero(n_);
     }
+    heldValues_.setZero(model.axisCount() + 1);
+    boundRoom_.setZero(model.axisCount() + 1);
     sizeHistory();
   }
 
+  // Steps alongside `reference` (the same scenario without avoidance), whose TOM_max bounds
+  // the shaping of the avoidance's joint acceleration.
+  void followReference(Simulator& reference) { reference_ = &reference; }
+
   // False when `control` asked to cancel.
   bool run(SimulationControl* control) {
-    q_ = scenario_.initial.q;
-    heading_ = scenario_.initial.heading;
-    velocity_ = clampPlatform(scenario_.platform.velocity(0.0));
-    if (scenario_.arm.kind == ArmTaskKind::ToolPath) {
-      record_.q = q_;
-      computeBodyPoses(model_, record_, evaluation_);
-      const ToolPath& path = scenario_.arm.toolPath;
-      pathOffset_ = path.startAtTool ? Vec3(toolInR() - path.position(0.0)) : Vec3::Zero();
-    }
+    start();
+    if (reference_ != nullptr) reference_->start();
     for (long k = 0; k <= steps_; ++k) {
+      if (reference_ != nullptr) reference_->step(k);
       step(k);
       if (control == nullptr || (k + 1) % control->progressInterval != 0) continue;
       if (control->cancelRequested.load(std::memory_order_relaxed)) return false;
@@ -132,6 +149,18 @@ class Simulator {
   }
 
  private:
+  void start() {
+    q_ = scenario_.initial.q;
+    heading_ = scenario_.initial.heading;
+    velocity_ = clampPlatform(scenario_.platform.velocity(0.0));
+    if (scenario_.arm.kind == ArmTaskKind::ToolPath) {
+      record_.q = q_;
+      computeBodyPoses(model_, record_, evaluation_);
+      const ToolPath& path = scenario_.arm.toolPath;
+      pathOffset_ = path.startAtTool ? Vec3(toolInR() - path.position(0.0)) : Vec3::Zero();
+    }
+  }
+
   void sizeHistory() {
     const auto samples = static_cast<std::size_t>(steps_ + 1);
     const auto columns = static_cast<Eigen::Index>(samples);
@@ -197,6 +226,113 @@ class Simulator {
     }
   }
 
+  // Algorithm 1 on the task's motion at t_k: its rates for the next period (the suggestion
+  // adds to them) and its accelerations, without the transients of earlier suggestions. Sets
+  // avoidanceTarget_ (the joint rates it asks to add) and `velocityChange`.
+  AvoidanceAction suggest(const Vec3& taskAcceleration, Vec3& velocityChange) {
+    avoidanceTarget_.setZero();
+    if (parameters_.scheme == AvoidanceScheme::None) return AvoidanceAction::Continue;
+    probe_.q = q_;
+    probe_.qd = nominal_;
+    probe_.qdd = (nominal_ - previousNominal_) / dt_;
+    probe_.platform.velocity = velocity_;
+    probe_.platform.acceleration = taskAcceleration;
+    probe_.heading = heading_;
+    const Suggestion& suggestion = suggestAvoidance(model_, parameters_, probe_, avoidance_);
+    const AvoidanceAction action = suggestion.action;
+    if (action == AvoidanceAction::AdjustArm || action == AvoidanceAction::AdjustArmAndPlatform)
+      avoidanceTarget_ = avoidance_.fullArmStep;
+    if (action == AvoidanceAction::AdjustPlatform ||
+        action == AvoidanceAction::AdjustArmAndPlatform)
+      velocityChange = suggestion.platformVelocityChange;
+    return action;
+  }
+
+  // The joint rates for the period with the avoidance adding `added` to the task's, within
+  // the limits; a tool path keeps priority (the avoidance acts in its null space).
+  void ratesWith(const Eigen::VectorXd& added, Eigen::VectorXd& rates) {
+    preferred_ = nominal_ + added;
+    if (scenario_.arm.kind == ArmTaskKind::ToolPath) {
+      rateSolver_.solve(jacobian_, toolVelocity_, scenario_.arm.inverseKinematics.damping,
+                        preferred_, lower_, upper_, rates);
+    } else {
+      rates = preferred_.cwiseMax(lower_).cwiseMin(upper_);
+    }
+  }
+
+  // The state at t_k with the joint rates `rates` for the period (and the acceleration that
+  // reached them), evaluated: fully, or (a probe) its tip-over moments only.
+  const Report& recordWith(const Eigen::VectorXd& rates, bool probe = false) {
+    record_.qd = rates;
+    record_.qdd = (rates - previousRate_) / dt_;
+    return probe ? evaluateTipOverMoments(model_, parameters_, record_, evaluation_)
+                 : evaluate(model_, parameters_, record_, evaluation_);
+  }
+
+  // The avoidance's rates for the period (avoidanceRate_, rate_) and the state at t_k
+  // evaluated with them. With Parameters::avoidanceAccelerationLimit finite, they ramp
+  // towards the target at that limit; otherwise their acceleration is shaped (shapeAcceleration).
+  const Report& applyAvoidanceRates(long k) {
+    if (std::isfinite(parameters_.avoidanceAccelerationLimit)) {
+      const double maxChange = parameters_.avoidanceAccelerationLimit * dt_;
+      avoidanceRate_ = avoidanceTarget_.array()
+                           .max(avoidanceRate_.array() - maxChange)
+                           .min(avoidanceRate_.array() + maxChange)
+                           .matrix();
+    } else if (reference_ != nullptr) {
+      const auto s = static_cast<std::size_t>(k);
+      const Report* shaped =
+          shapeAcceleration(reference_->history_.tomMax[s], reference_->history_.sigma[s]);
+      if (shaped != nullptr) return *shaped;
+    }
+    ratesWith(avoidanceRate_, rate_);
+    return recordWith(rate_);
+  }
+
+  // The acceleration a of the avoidance's rates for the period (docs/theory.md, "The verified
+  // plan"): the nearest to reaching avoidanceTarget_ within |a_i| <= kShapingAccelerationLimit
+  // such that, to first order in a (TOM is affine in q̈, σ smooth), no TOM of the state at t_k
+  // exceeds `tomBound` and σ does not exceed `sigmaBound` (those of the run without avoidance
+  // at t_k); then a, a/2, a/4, ... the first whose evaluation keeps TOM_max within the larger
+  // of the bound and holding the rates (a = 0), else a = 0. Returns the evaluation at the
+  // rates chosen (rate_), or null when the last one evaluated is not it.
+  const Report* shapeAcceleration(double tomBound, double sigmaBound) {
+    const int axes = model_.axisCount();
+    ratesWith(avoidanceRate_, rate_);
+    const Report& held = recordWith(rate_);
+    const double heldMax = held.tomMax;
+    for (int i = 0; i < axes; ++i) heldValues_[i] = held.tom[static_cast<std::size_t>(i)];
+    heldValues_[axes] = held.sigma;
+    wantedAcceleration_ = (avoidanceTarget_ - avoidanceRate_) / dt_;
+    if (wantedAcceleration_.isZero(0.0)) return &held;
+    for (int j = 0; j < n_; ++j) {
+      probeRate_ = avoidanceRate_;
+      probeRate_[j] += kShapingProbe * dt_;
+      ratesWith(probeRate_, rate_);
+      const Report& probe = recordWith(rate_, true);
+      for (int i = 0; i < axes; ++i)
+        boundRows_(i, j) =
+            (probe.tom[static_cast<std::size_t>(i)] - heldValues_[i]) / kShapingProbe;
+      boundRows_(axes, j) = (probe.sigma - heldValues_[axes]) / kShapingProbe;
+    }
+    boundRoom_ = (tomBound - kShapingMargin) - heldValues_.array();
+    boundRoom_[axes] = sigmaBound * (1.0 - kShapingSigmaMargin) - heldValues_[axes];
+    projection_.project(wantedAcceleration_, kShapingAccelerationLimit, boundRows_, boundRoom_,
+                        kShapingSweeps, acceleration_);
+    const double tomAllowed = std::max(tomBound, heldMax);
+    for (int halving = 0; halving <= kShapingHalvings; ++halving) {
+      probeRate_ = avoidanceRate_ + acceleration_ * dt_;
+      ratesWith(probeRate_, rate_);
+      const Report& trial = recordWith(rate_);
+      if (trial.tomMax <= tomAllowed) {
+        avoidanceRate_ = probeRate_;
+        return &trial;
+      }
+      acceleration_ /= 2.0;
+    }
+    return nullptr;
+  }
+
   void step(long k) {
     const double time = static_cast<double>(k) * dt_;
     record_.q = q_;
@@ -216,50 +352,15 @@ class Simulator {
     const Vec3 taskAcceleration =
         (scenario_.platform.velocity(time + dt_) - scenario_.platform.velocity(time)) / dt_;
 
-    // Algorithm 1 on the task's motion at t_k: its rates for the next period (the suggestion
-    // adds to them) and its accelerations, without the transients of earlier suggestions.
     Vec3 velocityChange = Vec3::Zero();
-    AvoidanceAction action = AvoidanceAction::Continue;
-    avoidanceTarget_.setZero();
-    if (parameters_.scheme != AvoidanceScheme::None) {
-      probe_.q = q_;
-      probe_.qd = nominal_;
-      probe_.qdd = (nominal_ - previousNominal_) / dt_;
-      probe_.platform.velocity = velocity_;
-      probe_.platform.acceleration = taskAcceleration;
-      probe_.heading = heading_;
-      const Suggestion& suggestion = suggestAvoidance(model_, parameters_, probe_, avoidance_);
-      action = suggestion.action;
-      const bool arm =
-          action == AvoidanceAction::AdjustArm || action == AvoidanceAction::AdjustArmAndPlatform;
-      if (arm) avoidanceTarget_ = suggestion.jointRates;
-      if (action == AvoidanceAction::AdjustPlatform ||
-          action == AvoidanceAction::AdjustArmAndPlatform)
-        velocityChange = suggestion.platformVelocityChange;
-    }
-    // The avoidance's joint rates ramp towards what it asks for at a bounded acceleration.
-    const double maxChange = parameters_.avoidanceAccelerationLimit * dt_;
-    avoidanceRate_ = avoidanceTarget_.array()
-                         .max(avoidanceRate_.array() - maxChange)
-                         .min(avoidanceRate_.array() + maxChange)
-                         .matrix();
-    preferred_ = nominal_ + avoidanceRate_;
-    if (scenario_.arm.kind == ArmTaskKind::ToolPath) {
-      // The path keeps priority: the avoidance acts in the task's null space.
-      rateSolver_.solve(jacobian_, toolVelocity_, scenario_.arm.inverseKinematics.damping,
-                        preferred_, lower_, upper_, rate_);
-    } else {
-      rate_ = preferred_.cwiseMax(lower_).cwiseMin(upper_);
-    }
+    const AvoidanceAction action = suggest(taskAcceleration, velocityChange);
     const Vec3 nextVelocity = clampPlatform(velocity_ + taskAcceleration * dt_ + velocityChange);
 
     // The state at t_k as the integrated motion has it, evaluated and recorded.
-    record_.qd = rate_;
-    record_.qdd = (rate_ - previousRate_) / dt_;
     record_.platform.velocity = velocity_;
     record_.platform.acceleration = (nextVelocity - velocity_) / dt_;
     record_.heading = heading_;
-    const Report& report = evaluate(model_, parameters_, record_, evaluation_);
+    const Report& report = applyAvoidanceRates(k);
     store(k, time, report, action);
 
     // Integrate over [t_k, t_k+1): joint rates held, ξ linear, heading by the trapezoid.
@@ -321,8 +422,15 @@ class Simulator {
   Eigen::VectorXd desiredNext_, zero_;
   Eigen::VectorXd avoidanceOffset_;  // Σ avoidanceRate_ · Δt: the joint trajectory's shift
   Eigen::VectorXd avoidanceTarget_;  // the joint rates the avoidance asks for at t_k
-  Eigen::VectorXd avoidanceRate_;    // the joint rates it adds, ramped towards the target
-  Vec3 velocity_ = Vec3::Zero();     // ξ at t_k
+  Eigen::VectorXd avoidanceRate_;    // the joint rates it adds, shaped towards the target
+  // The run without avoidance, stepped alongside (its TOM_max bounds the shaping); null for it.
+  Simulator* reference_ = nullptr;
+  HalfspaceProjection projection_;
+  Eigen::MatrixXd boundRows_;   // ∂TOM_i/∂a (one row per axis), then ∂σ/∂a
+  Eigen::VectorXd heldValues_;  // TOM_i and σ with the avoidance's rates held (a = 0)
+  Eigen::VectorXd boundRoom_;   // how far each may rise
+  Eigen::VectorXd wantedAcceleration_, acceleration_, probeRate_;
+  Vec3 velocity_ = Vec3::Zero();  // ξ at t_k
   double heading_ = 0.0;
   Vec3 pathOffset_ = Vec3::Zero();
   Vec3 target_ = Vec3::Zero();
@@ -358,34 +466,6 @@ SimulationSummary summarize(const Scenario& scenario, const SimulationHistory& h
 }
 
 }  // namespace
-
-Vec3 PlatformProfile::velocity(double time) const {
-  const VelocitySegment* current = nullptr;
-  for (const VelocitySegment& segment : segments) {
-    if (segment.start > time) break;
-    current = &segment;
-  }
-  if (current == nullptr) return Vec3::Zero();
-  return current->velocity + current->acceleration * (time - current->start);
-}
-
-Vec3 ToolPath::position(double time) const {
-  return center + amplitude.cwiseProduct((angularFrequency * time + phase).array().sin().matrix());
-}
-
-// Only the joints on the tool's path move it; a mimic there moves it with its leader.
-void toolPositionJacobian(const Model& model, const Workspace& ws, PositionJacobian& jacobian) {
-  const Vec3& tool = ws.toolPose.translation;
-  jacobian.setZero();
-  for (const int k : model.toolPath()) {
-    const Model::AxisAlignedJoint& aligned = model.axisAlignedJoints()[static_cast<std::size_t>(k)];
-    const Pose& link = ws.linkPose[static_cast<std::size_t>(k + 1)];
-    const Vec3 axis = link.rotation * aligned.axisFrameInLink.col(2);
-    const Vec3 column =
-        aligned.type == JointType::Revolute ? Vec3(axis.cross(tool - link.translation)) : axis;
-    jacobian.col(aligned.stateJoint) += aligned.multiplier * column;
-  }
-}
 
 void validateScenario(const Model& model, const Scenario& scenario) {
   validateParameters(model, scenario.parameters);
@@ -465,7 +545,18 @@ std::optional<Simulation> simulateWith(const Model& model, const Scenario& scena
   validateScenario(model, scenario);
   if (control != nullptr && control->progressInterval <= 0)
     throw std::invalid_argument("progress interval: must be positive");
-  if (!Simulator(model, scenario, simulation.history).run(control)) return std::nullopt;
+  Simulator simulator(model, scenario, simulation.history);
+  // Without the ramp option, the run without avoidance bounds the avoidance's acceleration.
+  Scenario withoutAvoidance;
+  SimulationHistory withoutHistory;
+  std::optional<Simulator> reference;
+  if (scenario.parameters.scheme != AvoidanceScheme::None &&
+      !std::isfinite(scenario.parameters.avoidanceAccelerationLimit)) {
+    withoutAvoidance = scenario;
+    withoutAvoidance.parameters.scheme = AvoidanceScheme::None;
+    simulator.followReference(reference.emplace(model, withoutAvoidance, withoutHistory));
+  }
+  if (!simulator.run(control)) return std::nullopt;
   simulation.summary = summarize(scenario, simulation.history);
   return simulation;
 }
@@ -479,17 +570,6 @@ Simulation simulate(const Model& model, const Scenario& scenario) {
 std::optional<Simulation> simulate(const Model& model, const Scenario& scenario,
                                    SimulationControl& control) {
   return simulateWith(model, scenario, &control);
-}
-
-State recordedState(const Scenario& scenario, const SimulationHistory& history, int sample) {
-  State state = scenario.initial;
-  state.q = history.q.col(sample);
-  state.qd = history.qd.col(sample);
-  state.qdd = history.qdd.col(sample);
-  state.platform.velocity = history.platformVelocity.col(sample);
-  state.platform.acceleration = history.platformAcceleration.col(sample);
-  state.heading = history.heading[static_cast<std::size_t>(sample)];
-  return state;
 }
 
 }  // namespace tipover

@@ -179,7 +179,6 @@ constexpr const char* kCase3Scheme2 = R"({
   "platform": [{"start": 0, "velocity": [0.1, 0, 0]}],
   "arm": {"type": "hold"},
   "scheme": 2,
-  "avoidance": {"acceleration_limit": 2.0},
   "gains": {"joints": 1e-4, "platform": [0.2, 0.2, 0.6]},
   "margins": {"tom1": -10, "tom2": -600},
   "rolling_friction": 0.02

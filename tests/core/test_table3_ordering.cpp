@@ -43,10 +43,28 @@ TEST(Table3Ordering, AtTheEndOfTheRunScheme3IsAheadOfScheme2IsAheadOfScheme1) {
   EXPECT_LT(two.finalTomMax, one.finalTomMax);
   // Scheme 1 is a constant state: its end is its run maximum.
   EXPECT_NEAR(one.finalTomMax, one.tomMax, 1e-9);
-  // Over the run, scheme 3 never raises TOM_max above holding the arm. (Scheme 2 does, by its
-  // start-up transient: docs/theory.md, "The verified plan"; not asserted here.)
+  // Over the run, neither avoidance raises TOM_max above holding the arm (issue 9).
+  EXPECT_LE(two.tomMax, one.tomMax);
   EXPECT_LE(three.tomMax, one.tomMax);
   EXPECT_TRUE(one.stable && two.stable && three.stable);
+}
+
+// The simulator shapes the avoidance's joint acceleration against the run without avoidance
+// (docs/theory.md, "The verified plan"): at every instant TOM_max is no higher than scheme 1's
+// at the same instant, the start-up's d'Alembert loads included.
+TEST(Table3Ordering, NoInstantOfTheAvoidedRunsIsWorseThanHoldingTheArm) {
+  const SimulationHistory one = run(3, AvoidanceScheme::None).history;
+  for (const auto& [caseNumber, scheme] : {std::pair{3, AvoidanceScheme::ArmAdjustment},
+                                           std::pair{4, AvoidanceScheme::ArmAndPlatform}}) {
+    const SimulationHistory avoided = run(caseNumber, scheme).history;
+    ASSERT_EQ(avoided.samples(), one.samples());
+    for (int k = 0; k < one.samples(); ++k) {
+      const auto s = static_cast<std::size_t>(k);
+      ASSERT_LE(avoided.tomMax[s], one.tomMax[s]) << toString(scheme) << " at t = " << one.time[s];
+    }
+    // And the arm moved: the bound did not simply freeze it.
+    EXPECT_GT((avoided.q.col(one.samples() - 1) - one.q.col(0)).norm(), 1e-3) << toString(scheme);
+  }
 }
 
 }  // namespace

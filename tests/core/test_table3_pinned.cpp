@@ -21,11 +21,11 @@ struct PinnedRow {
 };
 
 // `tipover paper table3 --json`, December 2026, after issue 9 (the verified plan; scheme 3
-// steps the arm and v_x together).
+// steps the arm and v_x together; the ramp replaced by the shaped acceleration).
 constexpr PinnedRow kPinned[] = {
     {3, AvoidanceScheme::None, 101.67749638313967, -412.99140061686046, 108.58769531614145},
-    {3, AvoidanceScheme::ArmAdjustment, 114.13602406655525, -403.2126960252774, 108.49413006115373},
-    {4, AvoidanceScheme::ArmAndPlatform, 94.25758716297275, -420.4113312126211, 96.65301892592592},
+    {3, AvoidanceScheme::ArmAdjustment, 106.05744282202807, -412.9923632664645, 108.57858314093359},
+    {4, AvoidanceScheme::ArmAndPlatform, 97.66319022969265, -417.36022181968167, 78.0443907352004},
 };
 
 // The runs integrate 2000 steps; a rounding-level change in the arithmetic may move the last

@@ -256,7 +256,7 @@ class StudioScenarioTest : public QObject {
                         "joint_3": -2.0943951023931953, "joint_5": 0.5235987755982988},
                   "payload": {"mass": 1.0, "com": [0.0, 0.0, 0.05]}},
       "platform": [{"start": 0, "velocity": [0.1, 0, 0]}], "arm": {"type": "hold"}, "scheme": 2,
-      "avoidance": {"acceleration_limit": 2.0}, "gains": {"joints": 1e-4, "platform": [0.2, 0.2, 0.6]},
+      "gains": {"joints": 1e-4, "platform": [0.2, 0.2, 0.6]},
       "margins": {"tom1": -10, "tom2": -600}, "rolling_friction": 0.02})");
     QVERIFY2(window.openScenario(good, true), qPrintable(window.lastError()));
     QVERIFY2(finishRun(window), qPrintable(window.lastError()));

@@ -143,6 +143,13 @@ struct AvoidanceWorkspace {
 
 [[nodiscard]] AvoidanceWorkspace makeAvoidanceWorkspace(const Model& model);
 
+// The loads and the tip-over moments only, for the probes of the avoidance and the simulator:
+// evaluate() without the traction check and the other criteria. TOM, TOM_max, ΔTOM and σ of
+// ws.report are those of `state`; its status, traction, support forces and criteria are left
+// from the last full evaluation. Returns ws.report.
+const Report& evaluateTipOverMoments(const Model& model, const Parameters& parameters,
+                                     const State& state, Workspace& ws);
+
 // ΔTOM at the state, its Jacobians and σ's gradients: fills ws.deltaTom,
 // ws.deltaTomJacobianQ, ws.deltaTomJacobianXi and, in ws.suggestion, sigma, tomMax, status,
 // statusReason, sigmaGradientQ and sigmaGradientXi.
