@@ -14,7 +14,9 @@ class HalfspaceProjection {
   // The x nearest to `wanted` with |x_i| <= limit and rows · x <= right (each row of `rows`
   // one bound), into `x`: x = clamp(wanted − rowsᵀ λ) with the bounds' multipliers λ >= 0
   // found by coordinate ascent on the dual (each multiplier exactly, the others held), for
-  // `sweeps` sweeps. Where the bounds cannot all be met in the box, the result goes as far
+  // `sweeps` sweeps. The ascent converges, slowly where bounds are nearly parallel: after a
+  // few sweeps x may still pass a bound a little (the simulator checks its answer by a full
+  // evaluation). Where the bounds cannot all be met in the box, the result goes as far
   // towards them as the box allows.
   void project(const Eigen::VectorXd& wanted, double limit, const Eigen::MatrixXd& rows,
                const Eigen::VectorXd& right, int sweeps, Eigen::VectorXd& x);

@@ -15,6 +15,7 @@ tipover_add_test(test_margins SOURCES test_margins.cpp LIBS tipover_core tipover
 tipover_add_test(test_table3_pinned SOURCES test_table3_pinned.cpp LIBS tipover_core)
 tipover_add_test(test_recovery SOURCES test_recovery.cpp LIBS tipover_core)
 tipover_add_test(test_table3_ordering SOURCES test_table3_ordering.cpp LIBS tipover_core)
+tipover_add_test(test_halfspace_projection SOURCES test_halfspace_projection.cpp LIBS tipover_core)
 tipover_add_test(test_sweep SOURCES test_sweep.cpp LIBS tipover_core tipover_allocation_counter)
 
 # Our Newton–Euler against orocos KDL's, where KDL is installed.
