@@ -158,7 +158,12 @@ void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
   // critical first, never on another label or the legend, left out when there is no room.
   font.setBold(true);
   painter.setFont(font);
-  const std::vector<SceneLabel>& labels = document_->scene().labels;
+  // The axes' labels first, most critical first; then the Explain overlay's, in its order.
+  const Scene& scene = document_->scene();
+  std::vector<SceneLabel> labels = scene.labels;
+  const int axisLabels = static_cast<int>(labels.size());
+  if (scene.explain)
+    labels.insert(labels.end(), scene.explain->labels.begin(), scene.explain->labels.end());
   std::vector<ScreenBox> wanted;
   std::vector<int> priority;
   for (int i = 0; i < static_cast<int>(labels.size()); ++i) {
@@ -168,15 +173,26 @@ void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
     box.moveCenter(at ? QPointF(at->x(), at->y()) : QPointF(-1e4, -1e4));
     wanted.push_back({static_cast<float>(box.x()), static_cast<float>(box.y()),
                       static_cast<float>(box.width()), static_cast<float>(box.height())});
-    if (at) priority.push_back(i);
+    // With the overlay on, of the axes only the critical one keeps its label.
+    const bool hiddenByOverlay = scene.explain && i < axisLabels && i != scene.explain->axis;
+    if (at && !hiddenByOverlay) priority.push_back(i);
   }
   const std::vector<double>& tom = document_->report().tom;
-  std::stable_sort(priority.begin(), priority.end(), [&tom](int a, int b) {
+  const auto firstOverlayLabel = std::stable_partition(priority.begin(), priority.end(),
+                                                       [&](int i) { return i < axisLabels; });
+  std::stable_sort(priority.begin(), firstOverlayLabel, [&tom](int a, int b) {
     return a < static_cast<int>(tom.size()) && b < static_cast<int>(tom.size()) && tom[a] > tom[b];
   });
-  const ScreenBox keepOut{static_cast<float>(legend.x()), static_cast<float>(legend.y()),
-                          static_cast<float>(legend.width()), static_cast<float>(legend.height())};
-  const auto placed = placeLabels(wanted, priority, {keepOut}, static_cast<float>(size.width()),
+  // Never under the legend, nor under the status banner when it is shown.
+  std::vector<ScreenBox> keepOut;
+  std::vector<QRectF> taken{legend};
+  if (const auto* banner = findChild<StatusBanner*>(); banner != nullptr && banner->isVisible())
+    taken.push_back(QRectF(banner->geometry()));
+  for (const QRectF& box : taken) {
+    keepOut.push_back({static_cast<float>(box.x()), static_cast<float>(box.y()),
+                       static_cast<float>(box.width()), static_cast<float>(box.height())});
+  }
+  const auto placed = placeLabels(wanted, priority, keepOut, static_cast<float>(size.width()),
                                   static_cast<float>(size.height()));
   for (std::size_t i = 0; i < labels.size(); ++i) {
     if (!placed[i]) continue;
@@ -198,22 +214,31 @@ void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
   }
   font.setBold(false);
   painter.setFont(font);
-  if (const Playback* playback = document_->playback()) {
-    // Which scenario and which instant the picture is.
-    const QString text =
-        tr("%1   t = %2 s").arg(playback->source.title()).arg(playback->time(), 0, 'f', 3);
-    font.setBold(true);
-    painter.setFont(font);
-    QRectF box = painter.fontMetrics().boundingRect(text);
-    box.adjust(-6, -3, 6, 3);
-    box.moveTopLeft(QPointF(8, 8));
-    painter.setPen(Qt::NoPen);
-    painter.setBrush(QColor(255, 255, 255, 225));
-    painter.drawRoundedRect(box, 4, 4);
-    painter.setPen(QColor(30, 30, 40));
-    painter.drawText(box, Qt::AlignCenter, text);
-  }
+  paintPlaybackCaption(painter);
   paintTipCaption(painter, size);
+}
+
+void RobotView::paintPlaybackCaption(QPainter& painter) const {
+  const Playback* playback = document_->playback();
+  if (playback == nullptr) return;
+  // Which scenario and which instant the picture is.
+  const QString text =
+      tr("%1   t = %2 s").arg(playback->source.title()).arg(playback->time(), 0, 'f', 3);
+  QFont font = painter.font();
+  font.setBold(true);
+  painter.setFont(font);
+  QRectF box = painter.fontMetrics().boundingRect(text);
+  box.adjust(-6, -3, 6, 3);
+  box.moveTopLeft(QPointF(8, 8));
+  // Below the status banner where they would meet.
+  if (const auto* banner = findChild<StatusBanner*>();
+      banner != nullptr && banner->isVisible() && box.intersects(QRectF(banner->geometry())))
+    box.moveTop(banner->geometry().bottom() + 6);
+  painter.setPen(Qt::NoPen);
+  painter.setBrush(QColor(255, 255, 255, 225));
+  painter.drawRoundedRect(box, 4, 4);
+  painter.setPen(QColor(30, 30, 40));
+  painter.drawText(box, Qt::AlignCenter, text);
 }
 
 void RobotView::paintTipCaption(QPainter& painter, const QSize& size) const {
@@ -244,7 +269,28 @@ QRectF RobotView::paintLegend(QPainter& painter, const QSize& size) const {
   legend.add(tr("■"), toQColor(axisColor(AxisState::Safe)), tr("safe < TOM_2 ≤"));
   legend.add(tr("■"), toQColor(axisColor(AxisState::TriggerBand)), tr("avoid ≤ TOM_1 <"));
   legend.add(tr("■"), toQColor(axisColor(AxisState::PastTom1)), tr("stop"));
-  return legend.box();
+  if (!document_->hasRobot() || !document_->scene().explain) return legend.box();
+  return legend.box().united(paintExplainLegend(painter, legend.box().top() - 2));
+}
+
+QRectF RobotView::paintExplainLegend(QPainter& painter, qreal bottom) const {
+  // The overlay's two lines above: its arrows, then its lines and the arrows' scale, each in
+  // the colour drawn.
+  const ExplainOverlay& overlay = *document_->scene().explain;
+  const ExplainColors& colors = explainColors();
+  const QFontMetricsF metrics(painter.font());
+  const qreal lineHeight = metrics.height() + 4;
+  LegendLine lines(painter, QPointF(8, bottom - 2 - metrics.descent()));
+  lines.add(tr("▬"), toQColor(colors.lever), tr("lever arm"));
+  lines.add(tr("▬"), toQColor(colors.criticalAxis), tr("critical axis"));
+  lines.add(tr("scale:"), LegendLine::kWordsColor,
+            tr("10 cm = %1 N").arg(overlay.newtonsPerTenCentimetres, 0, 'g', 6));
+  LegendLine arrows(painter, QPointF(8, bottom - 2 - lineHeight - metrics.descent()));
+  arrows.add(tr("→"), toQColor(colors.weight), tr("weight"));
+  arrows.add(tr("→"), toQColor(colors.inertial), tr("d'Alembert"));
+  arrows.add(tr("→"), toQColor(colors.resultant), tr("resultant at the COM"));
+  arrows.add(tr("→"), toQColor(colors.split), tr("weight along, normal to ground"));
+  return lines.box().united(arrows.box());
 }
 
 QImage RobotView::renderImage() {
