@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "tipover/core/elementary.hpp"
 #include "tipover/core/geometry.hpp"
 
 namespace tipover {
@@ -24,11 +25,12 @@ Vec3 planar(const Vec2& p) { return {p.x(), p.y(), 0.0}; }
 
 // Acceleration of a point at r (frame M, fixed to the platform), components in frame M:
 // O_M's acceleration plus the tangential and centripetal terms (Eqs. 15, 18).
+// With ω and α along z: α × r = α (−r_y, r_x, 0) and ω × (ω × r) = −ω² (r_x, r_y, 0).
 Vec3 platformPointAcceleration(const Vec3& originAcceleration, double yawRate,
                                double yawAcceleration, const Vec3& r) {
-  const Vec3 omega(0.0, 0.0, yawRate);
-  const Vec3 alpha(0.0, 0.0, yawAcceleration);
-  return originAcceleration + alpha.cross(r) + omega.cross(omega.cross(r));
+  const double omegaSquared = yawRate * yawRate;
+  return originAcceleration + Vec3(-yawAcceleration * r.y() - omegaSquared * r.x(),
+                                   yawAcceleration * r.x() - omegaSquared * r.y(), 0.0);
 }
 
 // Inertial acceleration of O_M in frame M: ξ̇ plus the Coriolis term ω_z × v (Eq. 18).
@@ -44,9 +46,9 @@ void jointTransform(const Model::AxisAlignedJoint& aligned, JointType type, doub
   const Mat3& fixed = aligned.fixedRotation;
   offset = aligned.offset;
   if (type == JointType::Revolute) {
-    const double c = std::cos(q), s = std::sin(q);
-    rotation.col(0) = c * fixed.col(0) + s * fixed.col(1);
-    rotation.col(1) = c * fixed.col(1) - s * fixed.col(0);
+    const SineCosine sc = sineCosine(q);
+    rotation.col(0) = sc.cos * fixed.col(0) + sc.sin * fixed.col(1);
+    rotation.col(1) = sc.cos * fixed.col(1) - sc.sin * fixed.col(0);
     rotation.col(2) = fixed.col(2);
   } else {
     rotation = fixed;
@@ -76,18 +78,18 @@ void addToolLoads(const Model& model, const State& state, Workspace& ws) {
   }
 }
 
-// Body i's own gravity and inertia (Eqs. 11, 24–25) added to what its children pass it.
-void addBodyLoads(const RigidBodyInertia& body, std::size_t i, Workspace& ws) {
+// Body i's own gravity and inertia (Eqs. 11, 24–25) added to what its children pass it, about
+// its frame's origin: f = m (a − g) + ω̇ × h + ω × (ω × h), n = I_O ω̇ + ω × I_O ω + h × (a − g).
+void addBodyLoads(const Model::SpatialInertia& body, std::size_t i, Workspace& ws) {
   const Vec3& omega = ws.omega[i];
   const Vec3& omegaDot = ws.omegaDot[i];
-  const Vec3 comAccel =
-      ws.accelMinusG[i] + omegaDot.cross(body.com) + omega.cross(omega.cross(body.com));  // Eq. 11
-  const Vec3 inertialForce = body.mass * comAccel;
-  ws.jointForce[i] += inertialForce;
-  ws.jointMoment[i] += body.inertiaAboutCom * omegaDot + omega.cross(body.inertiaAboutCom * omega) +
-                       body.com.cross(inertialForce);
+  const Vec3& accel = ws.accelMinusG[i];
+  const Vec3& h = body.firstMoment;
+  ws.jointForce[i] += body.mass * accel + omegaDot.cross(h) + omega.cross(omega.cross(h));
+  ws.jointMoment[i] += body.inertiaAboutOrigin * omegaDot +
+                       omega.cross(body.inertiaAboutOrigin * omega) + h.cross(accel);
   ws.subtreeMass[i] += body.mass;
-  ws.subtreeMassMoment[i] += body.mass * body.com;
+  ws.subtreeMassMoment[i] += h;
 }
 
 // Body i's wrench and mass moment carried into its parent p's frame (Eqs. 27–28).
@@ -194,19 +196,26 @@ void computeArmKinematics(const Model& model, const State& state, Workspace& ws)
   ws.omegaDot[0] = toRoot.col(2) * motion.acceleration.z();
   ws.accelMinusG[0] = toRoot * (rootAcceleration - ws.gravity);
 
+  // Every joint's transform first, apart from the recursion (Eqs. 2–3); a mimic body takes its
+  // leader's q, q̇, q̈ scaled (URDF <mimic>).
+  const std::vector<Model::AxisAlignedJoint>& joints = model.axisAlignedJoints();
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    const Model::AxisAlignedJoint& aligned = joints[k];
+    const double q = aligned.multiplier * state.q[aligned.stateJoint] + aligned.qOffset;
+    jointTransform(aligned, aligned.type, q, ws.jointRotation[k + 1], ws.jointOffset[k + 1]);
+  }
+
   // Outward recursion over the tree, parents first, each body in its axis-aligned frame
-  // (Eqs. 7–10); a mimic body takes its leader's q, q̇, q̈ scaled (URDF <mimic>).
+  // (Eqs. 7–10).
   for (const int k : model.treeOrder()) {
-    const Model::AxisAlignedJoint& aligned = model.axisAlignedJoints()[k];
+    const Model::AxisAlignedJoint& aligned = joints[static_cast<std::size_t>(k)];
     const auto i = static_cast<std::size_t>(k + 1),
                p = static_cast<std::size_t>(aligned.parentBody);
-    const double scale = aligned.multiplier;
-    const double q = scale * state.q[aligned.stateJoint] + aligned.qOffset;
-    const double qd = scale * state.qd[aligned.stateJoint];
-    const double qdd = scale * state.qdd[aligned.stateJoint];
-    Mat3& rotation = ws.jointRotation[i];
-    Vec3& offset = ws.jointOffset[i];
-    jointTransform(aligned, aligned.type, q, rotation, offset);
+    const double qd = aligned.multiplier * state.qd[aligned.stateJoint];
+    const double qdd = aligned.multiplier * state.qdd[aligned.stateJoint];
+    const bool revolute = aligned.type == JointType::Revolute;
+    const Mat3& rotation = ws.jointRotation[i];
+    const Vec3& offset = ws.jointOffset[i];
 
     const Vec3& omegaParent = ws.omega[p];
     const Vec3 carriedOmega = rotation.transpose() * omegaParent;
@@ -215,7 +224,7 @@ void computeArmKinematics(const Model& model, const State& state, Workspace& ws)
     const Vec3 originAccel =
         rotation.transpose() * (ws.accelMinusG[p] + ws.omegaDot[p].cross(offset) +
                                 omegaParent.cross(omegaParent.cross(offset)));  // Eq. 10
-    if (aligned.type == JointType::Revolute) {
+    if (revolute) {
       ws.omega[i] = carriedOmega + Vec3(0.0, 0.0, qd);                              // Eq. 7
       ws.omegaDot[i] = carriedOmegaDot + qd * carriedCrossZ + Vec3(0.0, 0.0, qdd);  // Eq. 8
       ws.accelMinusG[i] = originAccel;
@@ -264,10 +273,10 @@ void computeArmBaseWrench(const Model& model, const State& state, Workspace& ws)
   for (auto k = order.rbegin(); k != order.rend(); ++k) {
     const Model::AxisAlignedJoint& aligned = model.axisAlignedJoints()[*k];
     const auto i = static_cast<std::size_t>(*k + 1);
-    addBodyLoads(aligned.body, i, ws);
+    addBodyLoads(aligned.spatial, i, ws);
     passToParent(i, static_cast<std::size_t>(aligned.parentBody), ws);
   }
-  addBodyLoads(model.armRoot(), 0, ws);
+  addBodyLoads(model.armRootSpatial(), 0, ws);
 
   Report& r = ws.report;
   // Joint torques: the wrench on body k along its axis, z of the axis-aligned frame (Eq. 28).
@@ -295,12 +304,13 @@ void computePlatformLoads(const Model& model, const State& state, Workspace& ws)
   const Vec3 comAccel =
       platformPointAcceleration(platformOriginAcceleration(motion), motion.velocity.z(),
                                 motion.acceleration.z(), platform.com);
-  const Vec3 omega(0.0, 0.0, motion.velocity.z());
-  const Vec3 alpha(0.0, 0.0, motion.acceleration.z());
+  // With ω = ω_z z and α = α_z z: I α = α_z I_z and ω × I ω = ω_z² z × I_z (I_z: I's z column).
+  const double yawRate = motion.velocity.z(), yawAcceleration = motion.acceleration.z();
+  const auto inertiaZ = platform.inertiaAboutCom.col(2);
   r.platformForce = platform.mass * (ws.gravity - comAccel);
   r.platformMoment =
       platform.com.cross(r.platformForce) -
-      (platform.inertiaAboutCom * alpha + omega.cross(platform.inertiaAboutCom * omega));
+      (yawAcceleration * inertiaZ + yawRate * yawRate * Vec3(-inertiaZ.y(), inertiaZ.x(), 0.0));
 
   // Whole robot with the payload, frame M: the platform and the arm subtree.
   r.mass = platform.mass + ws.subtreeMass[0];
@@ -421,18 +431,17 @@ void computeStabilityCriteria(const Model& model, Workspace& ws) {
     // Force-angle: the force normal to the axis plus the couple about it as a force pair,
     // f* = (1 − â âᵀ) f_r + l × (â âᵀ n_r) / |l|², against l, the perpendicular from the COM
     // to the axis. Both lie in the plane normal to â, so f* × l is along â and
-    // θ = atan2(−(f* × l)·â, f*·l): positive while f* passes inside the axis.
+    // θ = atan2(−(f* × l)·â, f*·l): positive while f* passes inside the axis. With l ⊥ â
+    // the |l|² cancels: (f* × l)·â = (f_r × l)·â + n_r·â and f*·l = f_r·l (docs/theory.md).
     const Vec3 axis = planar(o2);
     const Vec3 toAxis = planar(p2) - r.com;
     const Vec3 lever = toAxis - toAxis.dot(axis) * axis;
-    const double leverSquared = lever.squaredNorm();
     double angle = 0.0;
-    if (leverSquared > 1e-24) {
-      const Vec3 effective = force - force.dot(axis) * axis +
-                             lever.cross(axis) * (momentAtCom.dot(axis) / leverSquared);
-      const double sine = -effective.cross(lever).dot(axis), cosine = effective.dot(lever);
-      // atan is twice as fast as atan2 here and exact in the right half-plane, the usual case.
-      angle = cosine > 0.0 ? std::atan(sine / cosine) : std::atan2(sine, cosine);
+    if (lever.squaredNorm() > 1e-24) {
+      const double sine = -(force.cross(lever).dot(axis) + momentAtCom.dot(axis));
+      const double cosine = force.dot(lever);
+      // The inlined atan is exact in the right half-plane, the usual case, and saves a call.
+      angle = cosine > 0.0 ? arcTangent(sine / cosine) : std::atan2(sine, cosine);
     }
     r.forceAngle[i] = angle;
     r.forceAngleMeasure = std::min(r.forceAngleMeasure, angle * forceMagnitude);

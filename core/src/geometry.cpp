@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "tipover/core/elementary.hpp"
 #include "tipover/core/parameters.hpp"
 
 namespace tipover {
@@ -86,8 +87,8 @@ std::vector<int> convexHull(const std::vector<Vec2>& points) {
 
 Pose vehicleInWorld(double slope, double heading, const Vec3& positionInWorld) {
   // Eq. 1: W_S R = R_y(−θ_m) (the ground pitched by θ_m), S_M R = R_z(φ_m).
-  const double st = std::sin(slope), ct = std::cos(slope);
-  const double sp = std::sin(heading), cp = std::cos(heading);
+  const auto [st, ct] = sineCosine(slope);
+  const auto [sp, cp] = sineCosine(heading);
   Pose pose;
   pose.rotation << ct * cp, -ct * sp, -st,  //
       sp, cp, 0.0,                          //

@@ -179,6 +179,12 @@ Mat3 frameWithZAlong(const Vec3& axis) {
   return frame;
 }
 
+// The body about its frame's origin (parallel-axis theorem for the inertia).
+Model::SpatialInertia aboutOrigin(const RigidBodyInertia& body) {
+  return {body.mass, body.mass * body.com,
+          body.inertiaAboutCom + parallelAxisTerm(body.mass, body.com)};
+}
+
 }  // namespace
 
 RigidBodyInertia RigidBodyInertia::combinedWith(const RigidBodyInertia& other) const {
@@ -287,12 +293,14 @@ void Model::alignJointAxes() {
         parentAxisFrame.transpose() * joint.parentToJoint.rotation * aligned.axisFrameInLink;
     aligned.offset = parentAxisFrame.transpose() * joint.parentToJoint.translation;
     aligned.body = d_.armBodies[k].expressedIn({aligned.axisFrameInLink.transpose(), Vec3::Zero()});
+    aligned.spatial = aboutOrigin(aligned.body);
     aligned.type = joint.type;
     aligned.parentBody = p + 1;
     aligned.stateJoint = mimic ? d_.mimics[k - n].leader : k;
     aligned.multiplier = mimic ? d_.mimics[k - n].multiplier : 1.0;
     aligned.qOffset = mimic ? d_.mimics[k - n].offset : 0.0;
   }
+  armRootSpatial_ = aboutOrigin(d_.armRoot);
   const auto inAxisFrame = [&](int body, const Pose& inBody) {
     const Mat3& axisFrame = axisAlignedJoints_[static_cast<std::size_t>(body)].axisFrameInLink;
     return Pose{axisFrame.transpose(), Vec3::Zero()}.compose(inBody);

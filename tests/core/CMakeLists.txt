@@ -1,6 +1,7 @@
 # The physics, the avoidance and the simulator, against independent truths.
 tipover_add_test(test_model SOURCES test_model.cpp LIBS tipover_core)
 tipover_add_test(test_geometry SOURCES test_geometry.cpp LIBS tipover_core)
+tipover_add_test(test_elementary SOURCES test_elementary.cpp LIBS tipover_core)
 tipover_add_test(test_statics SOURCES test_statics.cpp LIBS tipover_core)
 tipover_add_test(test_dynamics SOURCES test_dynamics.cpp LIBS tipover_core)
 tipover_add_test(test_joint_torques SOURCES test_joint_torques.cpp LIBS tipover_core)

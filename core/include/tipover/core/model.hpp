@@ -163,11 +163,20 @@ class Model {
     int body = 0;
     Pose inAxisFrame;  // the tool link frame in that body's axis-aligned frame
   };
+  // A body's mass, first moment h = m c and rotational inertia I_O = I_c + m ([c]ᵀ[c]) about its
+  // frame's origin: the Newton–Euler loads about O (Eqs. 11, 24–25) without the COM's acceleration,
+  // f = m a_O + ω̇ × h + ω × (ω × h) and n_O = I_O ω̇ + ω × I_O ω + h × a_O.
+  struct SpatialInertia {
+    double mass = 0.0;
+    Vec3 firstMoment = Vec3::Zero();         // kg·m
+    Mat3 inertiaAboutOrigin = Mat3::Zero();  // kg·m²
+  };
   struct AxisAlignedJoint {
-    Mat3 fixedRotation;     // body frame at q = 0 in the parent's axis-aligned frame
-    Vec3 offset;            // body origin at q = 0 in the parent's axis-aligned frame
-    Mat3 axisFrameInLink;   // the axis-aligned frame's axes in the link frame (z = joint axis)
-    RigidBodyInertia body;  // armBodies[k] in the axis-aligned frame
+    Mat3 fixedRotation;      // body frame at q = 0 in the parent's axis-aligned frame
+    Vec3 offset;             // body origin at q = 0 in the parent's axis-aligned frame
+    Mat3 axisFrameInLink;    // the axis-aligned frame's axes in the link frame (z = joint axis)
+    RigidBodyInertia body;   // armBodies[k] in the axis-aligned frame
+    SpatialInertia spatial;  // the same body about the axis-aligned frame's origin
     JointType type = JointType::Revolute;
     int parentBody = 0;       // workspace body index of the parent: 0 the arm root, k + 1 joint k
     int stateJoint = 0;       // q = multiplier · q[stateJoint] + qOffset
@@ -220,6 +229,8 @@ class Model {
     return axisAlignedJoints_;
   }
   [[nodiscard]] const Pose& toolInAxisFrame() const { return tools_.front().inAxisFrame; }
+  // The arm root (armRoot()) about its link frame's origin.
+  [[nodiscard]] const SpatialInertia& armRootSpatial() const { return armRootSpatial_; }
   // Every tool, the first (toolLink) first; a payload and a tool wrench act at each.
   [[nodiscard]] const std::vector<Tool>& tools() const { return tools_; }
   [[nodiscard]] int toolCount() const { return static_cast<int>(tools_.size()); }
@@ -255,6 +266,7 @@ class Model {
   std::vector<double> platformInertiaAboutAxes_;
   Eigen::Matrix<double, Eigen::Dynamic, 3> supportForceMap_;
   std::vector<AxisAlignedJoint> axisAlignedJoints_;
+  SpatialInertia armRootSpatial_;
   std::vector<Tool> tools_;
   std::vector<int> parents_;
   std::vector<int> treeOrder_;
