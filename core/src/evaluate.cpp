@@ -335,7 +335,7 @@ void computeWheelTerrain(const Model& model, const Parameters& parameters, const
   const Vec2 travel(v.x(), v.y());
   const double speed = travel.norm();
   const Vec2 resistance =
-      speed > 1e-9 ? Vec2(parameters.terrain.rollingFriction * r.normalForce * travel / speed)
+      speed > 1e-9 ? Vec2(travel * (parameters.terrain.rollingFriction * r.normalForce / speed))
                    : Vec2::Zero();
   r.tractionForce = -r.appliedForce.head<2>() + resistance;
   r.tractionOk = groundLoaded(r) &&
@@ -440,8 +440,8 @@ void computeStabilityCriteria(const Model& model, Workspace& ws) {
     if (lever.squaredNorm() > 1e-24) {
       const double sine = -(force.cross(lever).dot(axis) + momentAtCom.dot(axis));
       const double cosine = force.dot(lever);
-      // The inlined atan is exact in the right half-plane, the usual case, and saves a call.
-      angle = cosine > 0.0 ? arcTangent(sine / cosine) : std::atan2(sine, cosine);
+      // In the right half-plane, the usual case, the inlined atan2 saves a call and a division.
+      angle = cosine > 0.0 ? arcTangentOf(sine, cosine) : std::atan2(sine, cosine);
     }
     r.forceAngle[i] = angle;
     r.forceAngleMeasure = std::min(r.forceAngleMeasure, angle * forceMagnitude);

@@ -1,8 +1,8 @@
-// The inlined sin, cos and atan against the C library's, which rounds them correctly or within
-// an ulp: at most one ulp apart on seeded random arguments over every range the reductions
-// treat apart (the kernels' |x| ≤ π/4, near multiples of π/2 where sin or cos cancels, joint
-// angles to ±1000 rad, tangents from 1e-12 to 1e20), and the same values where the library
-// takes over (huge, infinite, NaN) and at signed zeros.
+// The inlined sin, cos, atan and right-half-plane atan2 against the C library's, which rounds
+// them correctly or within an ulp: at most one ulp apart on seeded random arguments over every
+// range the reductions treat apart (the kernels' |x| ≤ π/4, near multiples of π/2 where sin or
+// cos cancels, joint angles to ±1000 rad, tangents from 1e-12 to 1e20, x over 24 decades), and
+// the same values where the library takes over (huge, infinite, NaN) and at signed zeros.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -77,6 +77,15 @@ TEST(Elementary, ArcTangentWithinAnUlpOfTheLibrary) {
       EXPECT_LE(ulpsApart(arcTangent(x), std::atan(x)), 1.0) << x;
     }
   }
+  // atan(y / x) as atan2 in the right half-plane, over twenty-four decades of x.
+  std::uniform_real_distribution<double> scale(-12.0, 12.0);
+  for (int k = 0; k < kSamples; ++k) {
+    const double x = std::pow(10.0, scale(random));
+    const double y = x * std::tan(angle(random));
+    EXPECT_LE(ulpsApart(arcTangentOf(y, x), std::atan2(y, x)), 1.0) << y << " / " << x;
+    if (HasFailure()) return;
+  }
+  EXPECT_EQ(arcTangentOf(1e300, 1e-300), std::atan2(1e300, 1e-300));
   EXPECT_TRUE(std::signbit(arcTangent(-0.0)));
   EXPECT_EQ(arcTangent(1e300), std::atan(1e300));
   EXPECT_EQ(arcTangent(-std::numeric_limits<double>::infinity()), -std::numbers::pi / 2);

@@ -107,8 +107,10 @@ inline int reduceByHalfPi(double x, double& head, double& tail) {
   }
 }
 
-// atan x (s_atan.c): |x| reduced to one of five intervals around 0, 0.5, 1, 1.5 and ∞.
-[[nodiscard]] inline double arcTangent(double x) {
+// atan(y / x) for x > 0, i.e. atan2(y, x) in the right half-plane (s_atan.c): y / x reduced
+// to one of five intervals around 0, 0.5, 1, 1.5 and ∞, with one division and no rounding of
+// y / x itself.
+[[nodiscard]] inline double arcTangentOf(double y, double x) {
   constexpr double atanHigh[4] = {4.63647609000806093515e-01, 7.85398163397448278999e-01,
                                   9.82793723247329054082e-01, 1.57079632679489655800e+00};
   constexpr double atanLow[4] = {2.26987774529616870924e-17, 3.06161699786838301793e-17,
@@ -118,24 +120,25 @@ inline int reduceByHalfPi(double x, double& head, double& tail) {
       -1.11111104054623557880e-01, 9.09088713343650656196e-02,  -7.69187620504482999495e-02,
       6.66107313738753120669e-02,  -5.83357013379057348645e-02, 4.97687799461593236017e-02,
       -3.65315727442169155270e-02, 1.62858201153657823623e-02};
-  const double magnitude = std::abs(x);
-  if (!(magnitude < 0x1p66)) return std::atan(x);  // ±π/2 to rounding, or NaN
+  const double magnitude = std::abs(y);
+  if (!(magnitude < 0x1p66 * x)) return std::atan2(y, x);  // ±π/2 to rounding, or NaN
   int interval = -1;
-  double t = x;
-  if (magnitude >= 0.4375) {
-    if (magnitude < 0.6875) {
-      interval = 0;
-      t = (2.0 * magnitude - 1.0) / (2.0 + magnitude);
-    } else if (magnitude < 1.1875) {
-      interval = 1;
-      t = (magnitude - 1.0) / (magnitude + 1.0);
-    } else if (magnitude < 2.4375) {
-      interval = 2;
-      t = (magnitude - 1.5) / (1.0 + 1.5 * magnitude);
-    } else {
-      interval = 3;
-      t = -1.0 / magnitude;
-    }
+  double t = 0.0;
+  if (magnitude < 0.4375 * x) {
+    t = y / x;
+    if (magnitude < 0x1p-27 * x) return t;  // atan t = t to rounding, and −0 stays −0
+  } else if (magnitude < 0.6875 * x) {
+    interval = 0;
+    t = (2.0 * magnitude - x) / (2.0 * x + magnitude);
+  } else if (magnitude < 1.1875 * x) {
+    interval = 1;
+    t = (magnitude - x) / (magnitude + x);
+  } else if (magnitude < 2.4375 * x) {
+    interval = 2;
+    t = (magnitude - 1.5 * x) / (x + 1.5 * magnitude);
+  } else {
+    interval = 3;
+    t = -x / magnitude;
   }
   // s_atan.c's two polynomials in w = t⁴, by Estrin's scheme rather than Horner's: the same
   // terms in a shorter chain of dependent operations.
@@ -145,7 +148,10 @@ inline int reduceByHalfPi(double x, double& head, double& tail) {
   const double even = w * ((a[1] + w * a[3]) + w2 * (a[5] + w * a[7]) + w4 * a[9]);
   if (interval < 0) return t - t * (odd + even);
   const double angle = atanHigh[interval] - ((t * (odd + even) - atanLow[interval]) - t);
-  return x < 0.0 ? -angle : angle;
+  return y < 0.0 ? -angle : angle;
 }
+
+// atan x.
+[[nodiscard]] inline double arcTangent(double x) { return arcTangentOf(x, 1.0); }
 
 }  // namespace tipover
