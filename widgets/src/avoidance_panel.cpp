@@ -42,7 +42,7 @@ AvoidancePanel::AvoidancePanel(StudioDocument* document, QWidget* parent)
   auto* form = new QFormLayout;
   scheme_->addItem(tr("1: hold the arm"), static_cast<int>(AvoidanceScheme::None));
   scheme_->addItem(tr("2: adjust the arm"), static_cast<int>(AvoidanceScheme::ArmAdjustment));
-  scheme_->addItem(tr("3: arm, then platform"), static_cast<int>(AvoidanceScheme::ArmAndPlatform));
+  scheme_->addItem(tr("3: arm and platform"), static_cast<int>(AvoidanceScheme::ArmAndPlatform));
   scheme_->setToolTip(
       tr("The paper's schemes (Section V.A): which of the arm and the platform the avoidance may "
          "move. One setting with the scenario panel's; while a run plays, the run's own."));

@@ -7,6 +7,8 @@
 #include <QCursor>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QPainter>
 #include <QPainterPath>
@@ -368,8 +370,11 @@ void TomBarsChart::refreshNow() {
     categories_->append(names);
   }
   lineX_->setRange(-0.5, n - 0.5);
-  tom1Line_->setName(tr("TOM_1 = %1 N·m (stop)").arg(margins.tom1));
-  tom2Line_->setName(tr("TOM_2 = %1 N·m (avoid)").arg(margins.tom2));
+  // The colours are said in words under the chart; its legend keeps only the two margins,
+  // whose values would be elided among five entries on a laptop screen.
+  for (QLegendMarker* marker : view_->chart()->legend()->markers(bars_)) marker->setVisible(false);
+  tom1Line_->setName(tr("TOM_1 = %1 N·m").arg(margins.tom1));
+  tom2Line_->setName(tr("TOM_2 = %1 N·m").arg(margins.tom2));
   legend_->setText(legendInWords(margins));
   tom1Line_->replace({QPointF(-0.5, margins.tom1), QPointF(n - 0.5, margins.tom1)});
   tom2Line_->replace({QPointF(-0.5, margins.tom2), QPointF(n - 0.5, margins.tom2)});
