@@ -14,6 +14,7 @@ add_library(tipover_app STATIC
   src/recovery_words.cpp
   src/auto_avoid.cpp
   src/explain.cpp
+  src/travel.cpp
 )
 target_include_directories(tipover_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tipover_app

@@ -10,3 +10,4 @@ else()
 endif()
 # The scene's geometry (no GL).
 tipover_add_test(test_tilt SOURCES test_tilt.cpp LIBS tipover_scene tipover_app)
+tipover_add_test(test_travel_scene SOURCES test_travel_scene.cpp LIBS tipover_scene tipover_app)

@@ -7,6 +7,7 @@ add_library(tipover_scene STATIC
   src/label_layout.cpp
   src/scene.cpp
   src/tilt.cpp
+  src/travel_scene.cpp
 )
 target_include_directories(tipover_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tipover_scene PUBLIC tipover_core tipover_loader tipover_app PRIVATE tipover_warnings)

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tipover/app/travel.hpp"
+
 namespace tipover::studio {
 
 QString ScenarioSource::title() const {
@@ -18,11 +20,22 @@ QString ScenarioSource::title() const {
 }
 
 int Playback::sampleAt(double seconds) const {
-  const std::vector<double>& time = simulation.history.time;
+  return nearestSample(simulation.history.time, seconds);
+}
+
+int nearestSample(const std::vector<double>& time, double seconds) {
   const auto after = std::lower_bound(time.begin(), time.end(), seconds);
   if (after == time.begin()) return 0;
-  if (after == time.end()) return samples() - 1;
+  if (after == time.end()) return static_cast<int>(time.size()) - 1;
   const auto before = after - 1;
   return static_cast<int>((seconds - *before <= *after - seconds ? before : after) - time.begin());
 }
+
+std::vector<Eigen::Vector2f> groundPath(const SimulationHistory& history) {
+  std::vector<Eigen::Vector2f> path;
+  for (const GroundPose& pose : travel(history))
+    path.emplace_back(static_cast<float>(pose.x), static_cast<float>(pose.y));
+  return path;
+}
+
 }  // namespace tipover::studio

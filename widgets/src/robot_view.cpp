@@ -61,6 +61,10 @@ RobotView::RobotView(StudioDocument* document, QWidget* parent)
          "tip-over moment: green below TOM_2, amber between TOM_2 and TOM_1, red past TOM_1."));
   connect(document_, &StudioDocument::evaluated, this, qOverload<>(&QWidget::update));
   connect(document_, &StudioDocument::robotChanged, this, &RobotView::onRobotChanged);
+  // A run shown with another beside it widens the scene: a preset not moved away from frames it.
+  connect(document_, &StudioDocument::scenarioChanged, this, [this] {
+    if (framedPreset_) showPreset(*framedPreset_);
+  });
 }
 
 RobotView::~RobotView() {
@@ -164,6 +168,7 @@ void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
   const int axisLabels = static_cast<int>(labels.size());
   if (scene.explain)
     labels.insert(labels.end(), scene.explain->labels.begin(), scene.explain->labels.end());
+  if (scene.ghost) labels.push_back(scene.ghost->label);
   std::vector<ScreenBox> wanted;
   std::vector<int> priority;
   for (int i = 0; i < static_cast<int>(labels.size()); ++i) {

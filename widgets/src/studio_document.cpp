@@ -2,12 +2,15 @@
 
 #include <QElapsedTimer>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "tipover/app/robot.hpp"
+#include "tipover/app/travel.hpp"
 #include "tipover/core/paper_cases.hpp"
 #include "tipover/core/simulate.hpp"
 #include "tipover/io/json_io.hpp"
+#include "tipover/scene/tilt.hpp"
 #include "tipover/widgets/edit_commands.hpp"
 
 namespace tipover::studio {
@@ -88,6 +91,7 @@ std::optional<QString> StudioDocument::open(const LoadOptions& options,
     avoidance_ = makeAvoidanceWorkspace(robot_->model);
     recovery_ = makeRecoveryWorkspace(robot_->model);
     stepWorkspace_ = makeWorkspace(robot_->model);
+    baselineWorkspace_ = makeWorkspace(robot_->model);
     meshes_ = MeshLibrary();
   } catch (const ModelError& error) {
     lastFailure_ = error.kind();
@@ -354,6 +358,8 @@ void StudioDocument::showSimulation(std::shared_ptr<Simulation> simulation,
   std::unique_ptr<Playback> playback = std::move(pending_);
   playback->simulation = std::move(*simulation);
   playback->baseline = std::move(baseline);
+  playback->path = groundPath(playback->simulation.history);
+  if (playback->baseline) playback->baselinePath = groundPath(playback->baseline->history);
   playback->simulationMilliseconds = milliseconds;
   if (!playback_) editedState_ = state_;
   playback->sample = playback->sampleAt(pendingShowTime_);
@@ -402,7 +408,51 @@ void StudioDocument::reevaluate() {
   suggestAvoidance(model(), parameters(), state_, avoidance_);
   prepareStep();
   scene_ = buildScene(robot(), parameters(), state_, workspace_, sceneOptions_);
+  if (playback_) addPlaybackTravel();
   evaluationMicroseconds_ = static_cast<double>(timer.nsecsElapsed()) / 1000.0;
+}
+
+void StudioDocument::addPlaybackTravel() {
+  addTravel(scene_, playback_->path, playback_->sample);
+  if (!playback_->baseline) return;
+  // The run without avoidance at the same instant, beside the shown one: where it has
+  // travelled relative to it, a polygon's width and a half to its right; once its TOM_max has
+  // passed 0 it turns over about its critical axis there (the illustration, in simulated
+  // time: the model ends at the tip, so the picture shows it tipped from then on).
+  const SimulationHistory& other = playback_->baseline->history;
+  const int sample = nearestSample(other.time, playback_->time());
+  const std::optional<int> tipped = firstTippingSample(other, sample);
+  const auto timeAt = [&other](int k) { return other.time[static_cast<std::size_t>(k)]; };
+  const State state = recordedState(playback_->scenario, other, sample);
+  evaluate(model(), parameters(), state, baselineWorkspace_);
+  computeBodyPoses(model(), state, baselineWorkspace_);
+  Scene ghost = buildScene(robot(), parameters(), state, baselineWorkspace_);
+  if (tipped) {
+    int axis = 0;
+    other.tom.col(*tipped).maxCoeff(&axis);  // TOM_max's axis where it passed 0
+    tiltAboutAxis(ghost, axis,
+                  static_cast<float>(tipIllustrationAngle(timeAt(sample) - timeAt(*tipped))));
+  }
+  float width = 0.0f;
+  for (const Vec2& a : model().polygon())
+    for (const Vec2& b : model().polygon())
+      width = std::max(width, static_cast<float>((a - b).norm()));
+  const float heading = static_cast<float>(state_.heading);
+  const Eigen::Vector2f aside =
+      1.5f * width * Eigen::Vector2f(std::sin(heading), -std::cos(heading));
+  const auto at = [](const std::vector<Eigen::Vector2f>& path, int k) {
+    return k < static_cast<int>(path.size()) ? path[static_cast<std::size_t>(k)]
+                                             : Eigen::Vector2f::Zero().eval();
+  };
+  const Eigen::Vector2f offset =
+      at(playback_->baselinePath, sample) - at(playback_->path, playback_->sample) + aside;
+  const double tomMax = baselineWorkspace_.report.tomMax;
+  const QString label =
+      tipped ? tr("without avoidance: TOM_max %1 N·m; tipped at t = %2 s (illustration)")
+                   .arg(tomMax, 0, 'f', 1)
+                   .arg(timeAt(*tipped), 0, 'f', 2)
+             : tr("without avoidance: TOM_max %1 N·m").arg(tomMax, 0, 'f', 1);
+  addGhost(scene_, ghost, offset, label.toStdString());
 }
 
 }  // namespace tipover::studio

@@ -1,8 +1,8 @@
 #include "tipover/widgets/teaching.hpp"
 
 #include <QEvent>
-#include <algorithm>
 
+#include "tipover/app/travel.hpp"
 #include "tipover/app/verdicts.hpp"
 #include "tipover/scene/tilt.hpp"
 #include "tipover/widgets/report_models.hpp"
@@ -13,10 +13,6 @@ namespace tipover::studio {
 namespace {
 
 constexpr int kFrameIntervalMs = 16;
-// The illustration's fall: a constant angular acceleration up to a resting angle (a picture,
-// not the dynamics past the tip, which the paper's model does not cover).
-constexpr double kTipAcceleration = 1.5;  // rad/s²
-constexpr double kTipRestAngle = 0.6;     // rad, about 34°
 
 Tone bannerTone(const Report& report) {
   return report.tomMax > 0.0 ? Tone::Bad : statusTone(report.status);
@@ -122,8 +118,8 @@ void TipIllustration::onEvaluated() {
 
 void TipIllustration::advance() {
   const double t = static_cast<double>(clock_.nsecsElapsed()) / 1e9;
-  angle_ = std::min(kTipRestAngle, 0.5 * kTipAcceleration * t * t);
-  if (angle_ >= kTipRestAngle) frames_.stop();
+  angle_ = tipIllustrationAngle(t);
+  if (angle_ >= kTipIllustrationRestAngle) frames_.stop();
   tilted_ = document_->scene();
   tiltAboutAxis(tilted_, axis_, static_cast<float>(angle_));
   emit changed();

@@ -340,15 +340,24 @@ struct SceneRenderer::Impl {
         scene.ground.topLeftCorner<3, 3>() * Eigen::Vector3f(0, 0, -0.0025f);
     draw(box, GL_TRIANGLES, 6, plate, Color(0.80f, 0.82f, 0.84f, 1.0f), true);
 
-    // A 0.25 m grid on the ground, in frame S.
+    // A 0.25 m grid on the ground, in frame S, moved back by the platform's travel.
+    constexpr float kSpacing = 0.25f;
     std::vector<float> grid;
     const Eigen::Matrix3f r = scene.ground.topLeftCorner<3, 3>();
     const Eigen::Vector3f up = r.col(2);
-    for (float s = -half; s <= half + 1e-4f; s += 0.25f) {
-      for (const Eigen::Vector3f& p : std::initializer_list<Eigen::Vector3f>{
-               Eigen::Vector3f(s, -half, 0.0005f), Eigen::Vector3f(s, half, 0.0005f),
-               Eigen::Vector3f(-half, s, 0.0005f), Eigen::Vector3f(half, s, 0.0005f)}) {
-        addVertex(grid, r * p, up);
+    const Eigen::Vector2f shift(-std::fmod(scene.groundScroll.x(), kSpacing),
+                                -std::fmod(scene.groundScroll.y(), kSpacing));
+    const int lines = static_cast<int>(std::ceil(half / kSpacing)) + 1;
+    for (int k = -lines; k <= lines; ++k) {
+      const float x = static_cast<float>(k) * kSpacing + shift.x();
+      const float y = static_cast<float>(k) * kSpacing + shift.y();
+      if (std::abs(x) <= half + 1e-4f) {
+        addVertex(grid, r * Eigen::Vector3f(x, -half, 0.0005f), up);
+        addVertex(grid, r * Eigen::Vector3f(x, half, 0.0005f), up);
+      }
+      if (std::abs(y) <= half + 1e-4f) {
+        addVertex(grid, r * Eigen::Vector3f(-half, y, 0.0005f), up);
+        addVertex(grid, r * Eigen::Vector3f(half, y, 0.0005f), up);
       }
     }
     gl.LineWidth(1.0f);
@@ -443,7 +452,11 @@ struct SceneRenderer::Impl {
          placed(groundRotation, scene.zmp, Eigen::Vector3f(0.03f, 0.03f, 0.008f)),
          Color(0.85f, 0.15f, 0.75f, 1.0f), false);
 
-    for (const SceneLine& line : scene.lines) {
+    drawLines(scene.lines);
+  }
+
+  void drawLines(const std::vector<SceneLine>& lines) {
+    for (const SceneLine& line : lines) {
       std::vector<float> segment;
       addVertex(segment, line.from, Eigen::Vector3f::UnitZ());
       addVertex(segment, line.to, Eigen::Vector3f::UnitZ());
@@ -451,6 +464,34 @@ struct SceneRenderer::Impl {
       drawScratch(segment, GL_LINES, line.color);
     }
     gl.LineWidth(1.0f);
+  }
+
+  // One shape; a mesh in its file's material colours where it has them and `ownColors` is
+  // set, else in the shape's colour.
+  void drawShape(const SceneShape& shape, MeshLibrary& library, bool ownColors) {
+    switch (shape.kind) {
+      case SceneShape::Kind::Box:
+        draw(box, GL_TRIANGLES, 6, shape.transform, shape.color, true);
+        break;
+      case SceneShape::Kind::Cylinder:
+        draw(cylinder, GL_TRIANGLES, 6, shape.transform, shape.color, true);
+        break;
+      case SceneShape::Kind::Sphere:
+        draw(sphere, GL_TRIANGLES, 6, shape.transform, shape.color, true);
+        break;
+      case SceneShape::Kind::Mesh: {
+        const int mesh = library.load(shape.meshPath, shape.meshUri);
+        if (mesh < 0) {
+          draw(box, GL_TRIANGLES, 6, placeholderTransform(shape.transform),
+               ownColors ? kPlaceholderColor : shape.color, true);
+          break;
+        }
+        uploadNewMeshes(library);
+        draw(meshes[mesh], GL_TRIANGLES, MeshData::kFloatsPerVertex, shape.transform, shape.color,
+             true, ownColors && library.mesh(mesh).hasMaterialColor);
+        break;
+      }
+    }
   }
 
   void releaseAll() {
@@ -497,31 +538,14 @@ void SceneRenderer::render(const Scene& scene, MeshLibrary& meshes, const Camera
   r.drawGround(scene);
   r.drawGroundMap(scene);
   r.drawPolygon(scene);
-  for (const SceneShape& shape : scene.shapes) {
-    switch (shape.kind) {
-      case SceneShape::Kind::Box:
-        r.draw(r.box, GL_TRIANGLES, 6, shape.transform, shape.color, true);
-        break;
-      case SceneShape::Kind::Cylinder:
-        r.draw(r.cylinder, GL_TRIANGLES, 6, shape.transform, shape.color, true);
-        break;
-      case SceneShape::Kind::Sphere:
-        r.draw(r.sphere, GL_TRIANGLES, 6, shape.transform, shape.color, true);
-        break;
-      case SceneShape::Kind::Mesh: {
-        const int mesh = meshes.load(shape.meshPath, shape.meshUri);
-        if (mesh < 0) {
-          r.draw(r.box, GL_TRIANGLES, 6, placeholderTransform(shape.transform), kPlaceholderColor,
-                 true);
-          break;
-        }
-        r.uploadNewMeshes(meshes);
-        // The file's own material colours where it has them, else the URDF's colour.
-        r.draw(r.meshes[mesh], GL_TRIANGLES, MeshData::kFloatsPerVertex, shape.transform,
-               shape.color, true, meshes.mesh(mesh).hasMaterialColor);
-        break;
-      }
-    }
+  for (const SceneShape& shape : scene.shapes) r.drawShape(shape, meshes, true);
+  r.drawLines(scene.trail);
+  if (scene.ghost) {
+    // The other run: in its one translucent colour, behind nothing it does not cover.
+    r.drawLines(scene.ghost->lines);
+    r.beginTranslucent();
+    for (const SceneShape& shape : scene.ghost->shapes) r.drawShape(shape, meshes, false);
+    r.endTranslucent();
   }
   // Markers stay visible through the robot: drawn last, the COM over everything.
   r.gl.Disable(GL_DEPTH_TEST);

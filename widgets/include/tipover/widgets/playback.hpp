@@ -4,8 +4,10 @@
 // core like any edited state.
 #pragma once
 
+#include <Eigen/Core>
 #include <QString>
 #include <memory>
+#include <vector>
 
 #include "tipover/core/avoidance.hpp"
 #include "tipover/core/paper_cases.hpp"
@@ -38,8 +40,11 @@ struct Playback {
   Scenario scenario;  // with the parameters it runs under
   Simulation simulation;
   std::shared_ptr<const Simulation> baseline;  // the run without avoidance, or null
-  int sample = 0;                              // the instant shown, 0 … samples − 1
-  double simulationMilliseconds = 0.0;         // wall time simulate() took on the worker
+  // O_M's path on the ground (frame S, m) at every sample (app travel()); the baseline's.
+  std::vector<Eigen::Vector2f> path;
+  std::vector<Eigen::Vector2f> baselinePath;
+  int sample = 0;                       // the instant shown, 0 … samples − 1
+  double simulationMilliseconds = 0.0;  // wall time simulate() took on the worker
 
   [[nodiscard]] int samples() const { return simulation.history.samples(); }
   [[nodiscard]] double time() const {
@@ -49,5 +54,11 @@ struct Playback {
   // The recorded sample nearest to `seconds`, clamped to the run.
   [[nodiscard]] int sampleAt(double seconds) const;
 };
+
+// The sample of `time` (ascending, s) nearest to `seconds`, clamped to it; 0 when empty.
+[[nodiscard]] int nearestSample(const std::vector<double>& time, double seconds);
+
+// O_M's path on the ground, frame S (m): app travel()'s positions.
+[[nodiscard]] std::vector<Eigen::Vector2f> groundPath(const SimulationHistory& history);
 
 }  // namespace tipover::studio

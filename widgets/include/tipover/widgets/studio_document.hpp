@@ -188,6 +188,9 @@ class StudioDocument : public QObject {
   void restoreRun(const std::shared_ptr<Playback>& run, int sample, const State& editedBefore);
   void applyParameters(const Parameters& parameters);
   void endPlayback();  // drops the scenario; the caller re-evaluates
+  // The played run's travel on scene_, and the run without avoidance beside it (the teaching
+  // preset's baseline).
+  void addPlaybackTravel();
   std::optional<QString> openRobotNamedBy(const ScenarioRobot& named, const std::string& file);
   // The file a scenario's problem is in: the scenario file, or the robot's URDF.
   [[nodiscard]] std::string scenarioWhere(const ScenarioSource& source) const;
@@ -212,7 +215,8 @@ class StudioDocument : public QObject {
   Workspace workspace_;
   AvoidanceWorkspace avoidance_;
   RecoveryWorkspace recovery_;
-  Workspace stepWorkspace_;  // the recovery step's evaluation
+  Workspace stepWorkspace_;      // the recovery step's evaluation
+  Workspace baselineWorkspace_;  // the baseline run's instant shown
   bool hasStep_ = false;
   double stepSigma_ = 0.0;
   double stepTomMax_ = 0.0;

@@ -89,6 +89,15 @@ struct ExplainOverlay {
   std::string sentence;            // explainSentence(): what the view's caption says
 };
 
+// The teaching playback's run without avoidance, drawn as a translucent robot beside the
+// shown one (addGhost): its shapes in one colour, its support polygon's axes in their margins'
+// colours, and a label over it.
+struct GhostRobot {
+  std::vector<SceneShape> shapes;
+  std::vector<SceneLine> lines;
+  SceneLabel label;
+};
+
 struct Scene {
   std::vector<SceneShape> shapes;  // robot visuals; a missing mesh is a placeholder box
   Eigen::Matrix4f ground = Eigen::Matrix4f::Identity();  // frame S in W
@@ -107,6 +116,11 @@ struct Scene {
   std::vector<Eigen::Vector3f> groundMapCorners;
   std::vector<Color> groundMapColors;
   std::optional<ExplainOverlay> explain;  // SceneOptions::explain; also drawn into `lines`
+  // A played run's travel (addTravel): O_M's position on the ground (frame S, m), the grid
+  // drawn moved back by it; the path travelled, on the ground.
+  Eigen::Vector2f groundScroll = Eigen::Vector2f::Zero();
+  std::vector<SceneLine> trail;
+  std::optional<GhostRobot> ghost;  // addGhost
 };
 
 // A map drawn flat on the ground under the robot (the studio's workspace map): cells over
@@ -142,6 +156,17 @@ struct ExplainColors {
   Color weight, inertial, resultant, split, lever, criticalAxis;
 };
 [[nodiscard]] const ExplainColors& explainColors();
+
+// The platform's travel on a scene built at the instant `current` of a run whose O_M poses
+// on the ground (frame S) are `path`: the robot stays at the origin, the ground's grid
+// scrolls back by path[current] and the path travelled so far is drawn on the ground as a
+// trail, relative to it. Nothing for a `current` outside `path`.
+void addTravel(Scene& scene, const std::vector<Eigen::Vector2f>& path, int current);
+
+// `other` (a scene of another run at the same instant, tilted already where it tips) drawn
+// translucent in `scene`, its robot moved by `offset` (frame S, m) and labelled `label`;
+// the scene's bounds grow to hold it.
+void addGhost(Scene& scene, const Scene& other, const Eigen::Vector2f& offset, std::string label);
 
 // An arrow from `from` along `vector` (m, W) as a shaft and two barbs; none when shorter than
 // 0.1 mm.
