@@ -75,3 +75,5 @@ endfunction()
 tipover_add_shown_window_test(test_gui_layout)
 # The Explain overlay in the shown window.
 tipover_add_shown_window_test(test_gui_explain)
+# The 3D view exported at a size unlike the widget's, rendered afresh.
+tipover_add_shown_window_test(test_gui_view_export)

@@ -182,13 +182,11 @@ bool MainWindow::savePng(const QImage& picture, const QString& path) {
   return saveFile(path, image.data());
 }
 
-// The view's frame scaled to the chosen size (the renderer draws at the widget's size).
+// The view drawn afresh by the renderer at the chosen size, or as shown.
 bool MainWindow::exportView(const QString& path, const ImageSize& size) {
-  QImage image = robotView_->renderImage();
-  if (!size.pixels.isEmpty()) {
-    image = image.scaled(size.pixels, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
-    setDpi(image, size.dpi);
-  }
+  if (size.pixels.isEmpty()) return savePng(robotView_->renderImage(), path);
+  QImage image = robotView_->renderImage(size.pixels);
+  setDpi(image, size.dpi);
   return savePng(image, path);
 }
 

@@ -5,6 +5,7 @@
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
 #include <QPainter>
 #include <QWheelEvent>
 #include <algorithm>
@@ -302,6 +303,28 @@ QImage RobotView::renderImage() {
   QImage image = grabFramebuffer();
   QPainter painter(&image);
   paintLabels(painter, size());
+  return image;
+}
+
+QImage RobotView::renderImage(const QSize& pixels) {
+  if (!renderer_ || !document_->hasRobot() || context() == nullptr || pixels.isEmpty())
+    return renderImage().scaled(pixels, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
+  makeCurrent();
+  QOpenGLFramebufferObjectFormat format;
+  format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
+  format.setSamples(4);
+  QOpenGLFramebufferObject target(pixels, format);
+  target.bind();
+  renderer_->render(illustration_ ? illustration_->scene() : document_->scene(),
+                    document_->meshes(), camera_, pixels.width(), pixels.height());
+  target.release();
+  QImage image = target.toImage().convertToFormat(QImage::Format_RGB32);
+  doneCurrent();
+  // The labels at the size they have on screen, relative to the view's height.
+  const qreal scale = static_cast<qreal>(pixels.height()) / std::max(1, height());
+  QPainter painter(&image);
+  painter.scale(scale, scale);
+  paintLabels(painter, QSize(static_cast<int>(std::lround(pixels.width() / scale)), height()));
   return image;
 }
 

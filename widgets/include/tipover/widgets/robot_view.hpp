@@ -40,6 +40,11 @@ class RobotView : public QOpenGLWidget {
   [[nodiscard]] QString rendererProblem() const { return rendererProblem_; }
   // The picture with its labels, as the user sees it.
   [[nodiscard]] QImage renderImage();
+  // The picture drawn afresh at `pixels` (an offscreen framebuffer in the view's context, the
+  // same renderer and camera, the labels laid out as on a view of that shape at the widget's
+  // height, scaled up with the picture): sharp at any size. Without a renderer, renderImage()
+  // scaled to `pixels`.
+  [[nodiscard]] QImage renderImage(const QSize& pixels);
   void paintLabels(QPainter& painter, const QSize& size) const;
   // The legend along the bottom, each bullet in its colour; the box it takes.
   QRectF paintLegend(QPainter& painter, const QSize& size) const;
