@@ -11,3 +11,6 @@ endif()
 # The scene's geometry (no GL).
 tipover_add_test(test_tilt SOURCES test_tilt.cpp LIBS tipover_scene tipover_app)
 tipover_add_test(test_travel_scene SOURCES test_travel_scene.cpp LIBS tipover_scene tipover_app)
+# The PDF report's robot drawing: meshes as their triangles (the picture library's own header).
+tipover_add_test(test_report_faces SOURCES test_report_faces.cpp LIBS tipover_picture)
+target_include_directories(test_report_faces PRIVATE ${PROJECT_SOURCE_DIR}/widgets/picture/src)

@@ -2,10 +2,15 @@
 // of the painter's page, in points.
 #pragma once
 
+#include <Eigen/Core>
+#include <QColor>
 #include <QPainter>
 #include <QRectF>
+#include <vector>
 
+#include "tipover/loader/mesh.hpp"
 #include "tipover/picture/report_pdf.hpp"
+#include "tipover/scene/scene.hpp"
 
 namespace tipover::picture {
 
@@ -20,6 +25,19 @@ void drawTomBars(QPainter& painter, const QRectF& box, const ReportInput& input)
 // The run's TOM per axis and √σ against time, the reported instant marked; a note for one
 // state.
 void drawHistory(QPainter& painter, const QRectF& box, const ReportInput& input);
+
+// A face of the robot's drawing, in W: its corners and colour.
+struct Face {
+  std::vector<Eigen::Vector3f> corners;
+  QColor colour;
+};
+// Every shape's faces: boxes, cylinders (16-sided prisms) and spheres (8 × 6 quads) from the
+// unit shapes, a mesh as its file's triangles (in the file's material colours where it has
+// them, else the shape's); none for a mesh that cannot be read.
+[[nodiscard]] std::vector<Face> sceneFaces(const studio::Scene& scene);
+// The triangles of `mesh` placed by `t`, appended to `faces`.
+void meshFaces(const Eigen::Matrix4f& t, const MeshData& mesh, const QColor& colour,
+               std::vector<Face>& faces);
 
 // The k-th axis's colour in the charts.
 [[nodiscard]] QColor axisColour(int k);

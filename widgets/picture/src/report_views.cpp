@@ -24,12 +24,6 @@ using studio::SceneShape;
 
 QColor qColour(const studio::Color& c) { return QColor::fromRgbF(c[0], c[1], c[2], c[3]); }
 
-// A face in W: its corners and colour.
-struct Face {
-  std::vector<Vector3f> corners;
-  QColor colour;
-};
-
 Vector3f apply(const Eigen::Matrix4f& t, const Vector3f& p) {
   return (t * p.homogeneous()).head<3>();
 }
@@ -78,7 +72,26 @@ void sphereFaces(const Eigen::Matrix4f& t, const QColor& colour, std::vector<Fac
           {{point(i, j), point(i + 1, j), point(i + 1, j + 1), point(i, j + 1)}, colour});
 }
 
-// Every shape's faces; a mesh as the box of its bounds (none when it cannot be read).
+}  // namespace
+
+void meshFaces(const Eigen::Matrix4f& t, const MeshData& mesh, const QColor& colour,
+               std::vector<Face>& faces) {
+  const std::vector<float>& v = mesh.vertices;
+  constexpr int kStride = MeshData::kFloatsPerVertex;
+  const auto corner = [&](std::size_t vertex) {
+    return apply(t,
+                 Vector3f(v[vertex * kStride], v[vertex * kStride + 1], v[vertex * kStride + 2]));
+  };
+  const auto colourOf = [&](std::size_t vertex) {
+    if (!mesh.hasMaterialColor) return colour;
+    const float* c = &v[vertex * kStride + 6];
+    return QColor::fromRgbF(c[0], c[1], c[2], c[3]);
+  };
+  const auto triangles = static_cast<std::size_t>(mesh.vertexCount() / 3);
+  for (std::size_t k = 0; k < triangles; ++k)
+    faces.push_back({{corner(3 * k), corner(3 * k + 1), corner(3 * k + 2)}, colourOf(3 * k)});
+}
+
 std::vector<Face> sceneFaces(const Scene& scene) {
   std::vector<Face> faces;
   for (const SceneShape& shape : scene.shapes) {
@@ -97,13 +110,15 @@ std::vector<Face> sceneFaces(const Scene& scene) {
       case SceneShape::Kind::Mesh: {
         std::string problem;
         if (const auto mesh = readMesh(shape.meshPath, problem))
-          boxFaces(shape.transform, mesh->boundsMin, mesh->boundsMax, colour, faces);
+          meshFaces(shape.transform, *mesh, colour, faces);
         break;
       }
     }
   }
   return faces;
 }
+
+namespace {
 
 // Projects points of W into the box, the camera framing the robot.
 struct Projector {
