@@ -13,3 +13,8 @@ target_link_libraries(tipover-bench PRIVATE tipover_test_support tipover_kdl_arm
 # The tree robot written for the tests (BM_EvaluateDualArm).
 target_compile_definitions(tipover-bench PRIVATE
   TIPOVER_TEST_MODELS_DIR="${PROJECT_SOURCE_DIR}/tests/models")
+
+# tipover-bench-studio: one slider edit through Tipover Studio's document to every view,
+# on the offscreen platform.
+add_executable(tipover-bench-studio bench_studio.cpp)
+target_link_libraries(tipover-bench-studio PRIVATE tipover_widgets benchmark::benchmark tipover_warnings)
