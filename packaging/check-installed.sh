@@ -28,7 +28,9 @@ for f in /usr/bin/tipover /usr/bin/tipover-studio \
          /usr/share/metainfo/tipover-studio.metainfo.xml \
          /usr/share/man/man1/tipover.1.gz /usr/share/man/man1/tipover-studio.1.gz \
          /usr/share/tipover-studio/models/paper-wmm/paper-wmm.urdf \
-         /usr/share/tipover-studio/sessions/paper-wmm-near-tipping.json; do
+         /usr/share/tipover-studio/sessions/paper-wmm-near-tipping.json \
+         /usr/share/tipover-studio/resources/scenarios/teaching-braking-downhill.json \
+         /usr/share/doc/tipover-studio/copyright; do
   [ -s "$f" ] || fail "the package did not install $f"
 done
 [ "$(command -v tipover)" = /usr/bin/tipover ] || fail "tipover is not /usr/bin/tipover"
@@ -61,6 +63,7 @@ shot() {  # shot NAME ARGS...: tipover-studio ARGS --screenshot /tmp/NAME.png on
 }
 shot shot --model paper-wmm
 shot session --session /usr/share/tipover-studio/sessions/paper-wmm-near-tipping.json
+shot teaching --model paper-wmm --teaching-preset 1.0
 
 step "apt-get remove"
 apt-get remove -y -q tipover-studio >/dev/null

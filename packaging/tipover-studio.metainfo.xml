@@ -2,6 +2,7 @@
 <component type="desktop-application">
   <id>tipover-studio</id>
   <metadata_license>CC0-1.0</metadata_license>
+  <project_license>Apache-2.0</project_license>
   <name>Tipover Studio</name>
   <summary>Live tip-over stability of wheeled mobile manipulators</summary>
   <description>

@@ -148,7 +148,11 @@ int arrangeView(const QCommandLineParser& parser, const ViewOptions& o,
     auto* document = window.document();
     QObject::connect(document, &tipover::studio::StudioDocument::simulationFinished, &window,
                      [document, time] { document->showScenarioTime(time); });
-    window.playTeachingPreset(true);
+    if (!window.playTeachingPreset(true)) {
+      std::fprintf(stderr, "tipover-studio: --teaching-preset: %s\n",
+                   qPrintable(window.lastError()));
+      return 2;
+    }
   }
   if (parser.isSet(o.explain)) window.setExplain(true);
   auto* mapPanel = window.findChild<tipover::studio::MapPanel*>();

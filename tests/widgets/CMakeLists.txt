@@ -7,6 +7,17 @@ option(TIPOVER_GUI_TESTS_XVFB "Also run the GUI tests on Xvfb (xcb, Mesa softwar
 if(TIPOVER_GUI_TESTS_XVFB)
   find_program(TIPOVER_XVFB_RUN xvfb-run REQUIRED)
 endif()
+# The environment of every test on Xvfb. Under the sanitizers Mesa's GL libraries are preloaded:
+# the GLX loader dlcloses them at exit, and LeakSanitizer then reports their caches as leaks of
+# "<unknown module>", which no suppression can name. Loaded for the whole run, they keep their
+# names (tests/sanitizers/lsan.supp).
+set(TIPOVER_XCB_TEST_ENV "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
+if(TIPOVER_SANITIZE)
+  find_file(TIPOVER_MESA_SWRAST swrast_dri.so
+            PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri REQUIRED NO_DEFAULT_PATH)
+  find_library(TIPOVER_MESA_GLX NAMES libGLX_mesa.so.0 REQUIRED)
+  list(APPEND TIPOVER_XCB_TEST_ENV "LD_PRELOAD=${TIPOVER_MESA_SWRAST} ${TIPOVER_MESA_GLX}")
+endif()
 
 # tipover_add_qt_test(NAME): a Qt Test executable run on the offscreen platform.
 function(tipover_add_qt_test name)
@@ -21,12 +32,12 @@ function(tipover_add_qt_test name)
     TIPOVER_SESSIONS_DIR="${PROJECT_SOURCE_DIR}/resources/sessions"
     TIPOVER_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
   if(TIPOVER_GUI_TESTS_XVFB)
     add_test(NAME ${name}_xcb
              COMMAND ${TIPOVER_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${name}>)
     set_tests_properties(${name}_xcb PROPERTIES
-      ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT 300 RUN_SERIAL ON)
+      ENVIRONMENT "${TIPOVER_XCB_TEST_ENV}" TIMEOUT 300 RUN_SERIAL ON)
   endif()
 endfunction()
 
@@ -47,7 +58,7 @@ if(TIPOVER_XVFB_RUN_FOR_DRAG AND NOT TIPOVER_GUI_TESTS_XVFB)
            COMMAND ${TIPOVER_XVFB_RUN_FOR_DRAG} -a -s "-screen 0 1600x1000x24"
                    $<TARGET_FILE:test_gui_drag>)
   set_tests_properties(test_gui_drag_xcb PROPERTIES
-    ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT 300 RUN_SERIAL ON)
+    ENVIRONMENT "${TIPOVER_XCB_TEST_ENV}" TIMEOUT 300 RUN_SERIAL ON)
 endif()
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(test_gui_files PRIVATE nlohmann_json::nlohmann_json)
@@ -67,7 +78,7 @@ function(tipover_add_shown_window_test name)
     add_test(NAME ${name} COMMAND ${TIPOVER_XVFB_RUN_FOR_SHOWN} -a -s "-screen 0 1600x1000x24"
                                   $<TARGET_FILE:${name}>)
     set_tests_properties(${name} PROPERTIES
-      ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT 300 RUN_SERIAL ON)
+      ENVIRONMENT "${TIPOVER_XCB_TEST_ENV}" TIMEOUT 300 RUN_SERIAL ON)
   else()
     message(STATUS "xvfb-run not found: ${name} is built but not run")
   endif()

@@ -8,10 +8,10 @@
 
 namespace tipover::studio {
 
-// Processes events until the run ends (at most a minute); true when it ended and showed
-// without a problem.
+// Processes events until the run ends (at most four minutes: a sanitized build under load is slow);
+// true when it ended and showed without a problem.
 inline bool finishRun(MainWindow& window) {
-  const bool ended = QTest::qWaitFor([&] { return !window.document()->isSimulating(); }, 60000);
+  const bool ended = QTest::qWaitFor([&] { return !window.document()->isSimulating(); }, 240000);
   return ended && window.lastError().isEmpty() && window.document()->playback() != nullptr;
 }
 
