@@ -49,6 +49,22 @@ void BM_SliderEditEveryView(benchmark::State& state) {
 }
 BENCHMARK(BM_SliderEditEveryView)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
+// The same edit through the document alone (the core, the avoidance, the scene), the views
+// connected but not painted: what the edit costs before any drawing.
+void BM_SliderEditDocument(benchmark::State& state) {
+  MainWindow window;
+  if (!window.openModel("paper-wmm", {}, true)) {
+    state.SkipWithError("paper-wmm does not open");
+    return;
+  }
+  tipover::studio::StudioDocument* document = window.document();
+  const double start = document->state().q[1];
+  long step = 0;
+  for (auto _ : state)
+    document->setJointPosition(1, start + 0.2 * std::sin(0.01 * static_cast<double>(++step)));
+}
+BENCHMARK(BM_SliderEditDocument)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+
 }  // namespace
 
 int main(int argc, char** argv) {
