@@ -78,29 +78,17 @@ void addToolLoads(const Model& model, const State& state, Workspace& ws) {
   }
 }
 
-// Body i's own gravity and inertia (Eqs. 11, 24–25) added to what its children pass it, about
-// its frame's origin: f = m (a − g) + ω̇ × h + ω × (ω × h), n = I_O ω̇ + ω × I_O ω + h × (a − g).
-void addBodyLoads(const Model::SpatialInertia& body, std::size_t i, Workspace& ws) {
-  const Vec3& omega = ws.omega[i];
-  const Vec3& omegaDot = ws.omegaDot[i];
-  const Vec3& accel = ws.accelMinusG[i];
+// Body i's own gravity and inertia (Eqs. 11, 24–25) about its frame's origin, where its
+// children's loads are added next: f = m (a − g) + ω̇ × h + ω × (ω × h),
+// n = I_O ω̇ + ω × I_O ω + h × (a − g).
+void setBodyLoads(const Model::SpatialInertia& body, const Vec3& omega, const Vec3& omegaDot,
+                  const Vec3& accel, Vec3& force, Vec3& moment) {
   const Vec3& h = body.firstMoment;
-  ws.jointForce[i] += body.mass * accel + omegaDot.cross(h) + omega.cross(omega.cross(h));
-  ws.jointMoment[i] += body.inertiaAboutOrigin * omegaDot +
-                       omega.cross(body.inertiaAboutOrigin * omega) + h.cross(accel);
-  ws.subtreeMass[i] += body.mass;
-  ws.subtreeMassMoment[i] += h;
-}
-
-// Body i's wrench and mass moment carried into its parent p's frame (Eqs. 27–28).
-void passToParent(std::size_t i, std::size_t p, Workspace& ws) {
-  const Mat3& rotation = ws.jointRotation[i];
-  const Vec3& offset = ws.jointOffset[i];
-  const Vec3 carriedForce = rotation * ws.jointForce[i];
-  ws.jointForce[p] += carriedForce;
-  ws.jointMoment[p] += rotation * ws.jointMoment[i] + offset.cross(carriedForce);
-  ws.subtreeMass[p] += ws.subtreeMass[i];
-  ws.subtreeMassMoment[p] += rotation * ws.subtreeMassMoment[i] + ws.subtreeMass[i] * offset;
+  const Mat3& inertia = body.inertiaAboutOrigin;
+  const Vec3 ownForce = body.mass * accel + omegaDot.cross(h) + omega.cross(omega.cross(h));
+  const Vec3 ownMoment = inertia * omegaDot + omega.cross(inertia * omega) + h.cross(accel);
+  force = ownForce;
+  moment = ownMoment;
 }
 
 }  // namespace
@@ -197,41 +185,53 @@ void computeArmKinematics(const Model& model, const State& state, Workspace& ws)
   ws.accelMinusG[0] = toRoot * (rootAcceleration - ws.gravity);
 
   // Every joint's transform first, apart from the recursion (Eqs. 2–3); a mimic body takes its
-  // leader's q, q̇, q̈ scaled (URDF <mimic>).
-  const std::vector<Model::AxisAlignedJoint>& joints = model.axisAlignedJoints();
-  for (std::size_t k = 0; k < joints.size(); ++k) {
+  // leader's q, q̇, q̈ scaled (URDF <mimic>). The workspace's arrays through local pointers:
+  // Eigen's packet stores may alias anything, so a vector's own storage pointer would be
+  // reloaded after every store otherwise.
+  const Model::AxisAlignedJoint* joints = model.axisAlignedJoints().data();
+  Mat3* rotations = ws.jointRotation.data();
+  Vec3* offsets = ws.jointOffset.data();
+  Vec3* omega = ws.omega.data();
+  Vec3* omegaDot = ws.omegaDot.data();
+  Vec3* accelMinusG = ws.accelMinusG.data();
+  const double* q = state.q.data();
+  const double* qd = state.qd.data();
+  const double* qdd = state.qdd.data();
+  const int tree = model.treeJointCount();
+  for (int k = 0; k < tree; ++k) {
     const Model::AxisAlignedJoint& aligned = joints[k];
-    const double q = aligned.multiplier * state.q[aligned.stateJoint] + aligned.qOffset;
-    jointTransform(aligned, aligned.type, q, ws.jointRotation[k + 1], ws.jointOffset[k + 1]);
+    const double position = aligned.multiplier * q[aligned.stateJoint] + aligned.qOffset;
+    jointTransform(aligned, aligned.type, position, rotations[k + 1], offsets[k + 1]);
   }
 
   // Outward recursion over the tree, parents first, each body in its axis-aligned frame
   // (Eqs. 7–10).
   for (const int k : model.treeOrder()) {
-    const Model::AxisAlignedJoint& aligned = joints[static_cast<std::size_t>(k)];
-    const auto i = static_cast<std::size_t>(k + 1),
-               p = static_cast<std::size_t>(aligned.parentBody);
-    const double qd = aligned.multiplier * state.qd[aligned.stateJoint];
-    const double qdd = aligned.multiplier * state.qdd[aligned.stateJoint];
-    const bool revolute = aligned.type == JointType::Revolute;
-    const Mat3& rotation = ws.jointRotation[i];
-    const Vec3& offset = ws.jointOffset[i];
+    const Model::AxisAlignedJoint& aligned = joints[k];
+    const int i = k + 1, p = aligned.parentBody;
+    const double rate = aligned.multiplier * qd[aligned.stateJoint];
+    const double rateDot = aligned.multiplier * qdd[aligned.stateJoint];
+    const Mat3& rotation = rotations[i];
+    const Vec3& offset = offsets[i];
 
-    const Vec3& omegaParent = ws.omega[p];
+    const Vec3 omegaParent = omega[p];
     const Vec3 carriedOmega = rotation.transpose() * omegaParent;
-    const Vec3 carriedOmegaDot = rotation.transpose() * ws.omegaDot[p];
+    const Vec3 carriedOmegaDot = rotation.transpose() * omegaDot[p];
     const Vec3 carriedCrossZ(carriedOmega.y(), -carriedOmega.x(), 0.0);  // ω × z
-    const Vec3 originAccel =
-        rotation.transpose() * (ws.accelMinusG[p] + ws.omegaDot[p].cross(offset) +
-                                omegaParent.cross(omegaParent.cross(offset)));  // Eq. 10
-    if (revolute) {
-      ws.omega[i] = carriedOmega + Vec3(0.0, 0.0, qd);                              // Eq. 7
-      ws.omegaDot[i] = carriedOmegaDot + qd * carriedCrossZ + Vec3(0.0, 0.0, qdd);  // Eq. 8
-      ws.accelMinusG[i] = originAccel;
+    // Eq. 10; a joint at its parent's origin (offset zero, common) carries the acceleration.
+    Vec3 parentOriginAccel = accelMinusG[p];
+    if (!offset.isZero(0.0)) {
+      parentOriginAccel += omegaDot[p].cross(offset) + omegaParent.cross(omegaParent.cross(offset));
+    }
+    const Vec3 originAccel = rotation.transpose() * parentOriginAccel;
+    if (aligned.type == JointType::Revolute) {
+      omega[i] = carriedOmega + Vec3(0.0, 0.0, rate);                                  // Eq. 7
+      omegaDot[i] = carriedOmegaDot + rate * carriedCrossZ + Vec3(0.0, 0.0, rateDot);  // Eq. 8
+      accelMinusG[i] = originAccel;
     } else {
-      ws.omega[i] = carriedOmega;
-      ws.omegaDot[i] = carriedOmegaDot;
-      ws.accelMinusG[i] = originAccel + 2.0 * qd * carriedCrossZ + Vec3(0.0, 0.0, qdd);
+      omega[i] = carriedOmega;
+      omegaDot[i] = carriedOmegaDot;
+      accelMinusG[i] = originAccel + 2.0 * rate * carriedCrossZ + Vec3(0.0, 0.0, rateDot);
     }
   }
 }
@@ -259,39 +259,60 @@ void computeBodyPoses(const Model& model, const State& state, Workspace& ws) {
 
 void computeArmBaseWrench(const Model& model, const State& state, Workspace& ws) {
   assert(ws.joints == model.jointCount() && "computeArmKinematics checks the workspace first");
-  for (std::size_t i = 0; i < ws.jointForce.size(); ++i) {
-    ws.jointForce[i].setZero();
-    ws.jointMoment[i].setZero();
-    ws.subtreeMass[i] = 0.0;
-    ws.subtreeMassMoment[i].setZero();
+  const Model::AxisAlignedJoint* joints = model.axisAlignedJoints().data();
+  const int tree = model.treeJointCount();
+  // Local pointers as in computeArmKinematics.
+  const Vec3* omega = ws.omega.data();
+  const Vec3* omegaDot = ws.omegaDot.data();
+  const Vec3* accelMinusG = ws.accelMinusG.data();
+  Vec3* force = ws.jointForce.data();
+  Vec3* moment = ws.jointMoment.data();
+  double* mass = ws.subtreeMass.data();
+  Vec3* massMoment = ws.subtreeMassMoment.data();
+  for (int i = 0; i <= tree; ++i) {
+    const Model::SpatialInertia& body = i == 0 ? model.armRootSpatial() : joints[i - 1].spatial;
+    setBodyLoads(body, omega[i], omegaDot[i], accelMinusG[i], force[i], moment[i]);
+    mass[i] = body.mass;
+    massMoment[i] = body.firstMoment;
   }
   addToolLoads(model, state, ws);
-  // Inward recursion (Eqs. 11, 24–28), children before parents: each body's
-  // f_k = m_k (a_ck − g) + Σ_children R f_c,
-  // n_k = I_ck ω̇_k + ω_k × I_ck ω_k + c_k × m_k (a_ck − g) + Σ_children (R n_c + p_c × R f_c).
+  // Inward recursion (Eqs. 27–28), children before parents: each body's wrench and mass moment
+  // carried into its parent's frame, f_p += R f_i, n_p += R n_i + p_i × R f_i.
+  const Mat3* rotations = ws.jointRotation.data();
+  const Vec3* offsets = ws.jointOffset.data();
   const std::vector<int>& order = model.treeOrder();
   for (auto k = order.rbegin(); k != order.rend(); ++k) {
-    const Model::AxisAlignedJoint& aligned = model.axisAlignedJoints()[*k];
-    const auto i = static_cast<std::size_t>(*k + 1);
-    addBodyLoads(aligned.spatial, i, ws);
-    passToParent(i, static_cast<std::size_t>(aligned.parentBody), ws);
+    const int i = *k + 1, p = joints[*k].parentBody;
+    const Mat3& rotation = rotations[i];
+    const Vec3& offset = offsets[i];
+    const Vec3 carriedForce = rotation * force[i];
+    const Vec3 carriedMoment = rotation * moment[i];
+    const Vec3 carriedMassMoment = rotation * massMoment[i];
+    force[p] += carriedForce;
+    mass[p] += mass[i];
+    if (offset.isZero(0.0)) {  // at its parent's origin
+      moment[p] += carriedMoment;
+      massMoment[p] += carriedMassMoment;
+    } else {
+      moment[p] += carriedMoment + offset.cross(carriedForce);
+      massMoment[p] += carriedMassMoment + mass[i] * offset;
+    }
   }
-  addBodyLoads(model.armRootSpatial(), 0, ws);
 
   Report& r = ws.report;
   // Joint torques: the wrench on body k along its axis, z of the axis-aligned frame (Eq. 28).
   // A mimic joint's load is its leader's too, by virtual work: τ_leader += multiplier · τ_k.
   std::fill(r.jointTorque.begin(), r.jointTorque.end(), 0.0);
-  for (int k = 0; k < model.treeJointCount(); ++k) {
-    const Model::AxisAlignedJoint& aligned = model.axisAlignedJoints()[k];
-    const auto i = static_cast<std::size_t>(k + 1);
+  double* torque = r.jointTorque.data();
+  for (int k = 0; k < tree; ++k) {
+    const Model::AxisAlignedJoint& aligned = joints[k];
     const double alongAxis =
-        aligned.type == JointType::Revolute ? ws.jointMoment[i].z() : ws.jointForce[i].z();
-    r.jointTorque[static_cast<std::size_t>(aligned.stateJoint)] += aligned.multiplier * alongAxis;
+        aligned.type == JointType::Revolute ? moment[k + 1].z() : force[k + 1].z();
+    torque[aligned.stateJoint] += aligned.multiplier * alongAxis;
   }
   // Eq. 29: the arm's wrench on the platform is −w, here about O_R in frame R (parallel to M).
-  r.baseForce = -(model.armRootRotation() * ws.jointForce[0]);
-  r.baseMoment = -(model.armRootRotation() * ws.jointMoment[0]);
+  r.baseForce = -(model.armRootRotation() * force[0]);
+  r.baseMoment = -(model.armRootRotation() * moment[0]);
 }
 
 void computePlatformLoads(const Model& model, const State& state, Workspace& ws) {
@@ -433,12 +454,17 @@ void computeStabilityCriteria(const Model& model, Workspace& ws) {
     // to the axis. Both lie in the plane normal to â, so f* × l is along â and
     // θ = atan2(−(f* × l)·â, f*·l): positive while f* passes inside the axis. With l ⊥ â
     // the |l|² cancels: (f* × l)·â = (f_r × l)·â + n_r·â and f*·l = f_r·l (docs/theory.md).
-    const Vec3 axis = planar(o2);
+    // With â = (o_x, o_y, 0) in the ground plane, component by component.
     const Vec3 toAxis = planar(p2) - r.com;
-    const Vec3 lever = toAxis - toAxis.dot(axis) * axis;
+    const double along = toAxis.x() * o2.x() + toAxis.y() * o2.y();
+    const Vec3 lever(toAxis.x() - along * o2.x(), toAxis.y() - along * o2.y(), toAxis.z());
     double angle = 0.0;
     if (lever.squaredNorm() > 1e-24) {
-      const double sine = -(force.cross(lever).dot(axis) + momentAtCom.dot(axis));
+      const double forceCrossLeverAlongAxis =
+          o2.x() * (force.y() * lever.z() - force.z() * lever.y()) +
+          o2.y() * (force.z() * lever.x() - force.x() * lever.z());
+      const double sine =
+          -(forceCrossLeverAlongAxis + momentAtCom.x() * o2.x() + momentAtCom.y() * o2.y());
       const double cosine = force.dot(lever);
       // In the right half-plane, the usual case, the inlined atan2 saves a call and a division.
       angle = cosine > 0.0 ? arcTangentOf(sine, cosine) : std::atan2(sine, cosine);
