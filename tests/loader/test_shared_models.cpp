@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "loader_test_support.hpp"
 #include "support/checks.hpp"
 #include "support/plan_checks.hpp"
 #include "tipover/core/evaluate.hpp"
@@ -192,6 +193,12 @@ TEST_P(SharedModels, EveryMeshResolves) {
 TEST_P(SharedModels, SuggestionsPredictTheirStateAndAreNeverWorseThanNothing) {
   test::Rng rng(2026);
   test::checkPlans(robot_->model, robot_->parameters, rng);
+}
+
+// TOM against the independent d'Alembert sum of tests/support/reference at 1e-9 relative, on
+// 1,000 random moving states (payloads and tool wrenches at every tool) of each robot.
+TEST_P(SharedModels, TomEqualsTheIndependentReferenceOnRandomMovingStates) {
+  loader_test::expectTomEqualsTheReference(robot_->model, 2027, 1000);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -1,6 +1,7 @@
 // The tree robot's Newton–Euler pass against orocos KDL's TreeIdSolver_RNE (a second,
 // independent implementation) on a static platform: every joint torque and the wrench on the
-// platform (through six virtual base joints, tests/support/kdl_arm.hpp), for random states.
+// platform (through six virtual base joints, tests/support/kdl_arm.hpp), for random states
+// with both tools loaded.
 // KDL knows no mimic: there a mimic is a joint of its own, moved as its leader says, and its
 // torque reaches the leader by virtual work (τ_leader += multiplier · τ_mimic).
 #include <kdl/jntarray.hpp>
@@ -23,14 +24,13 @@ TEST(DualArmKdl, TorquesAndBaseWrenchEqualKdlTreeRne) {
   for (int trial = 0; trial < 200; ++trial) {
     State state = test::randomMovingState(model, rng);
     state.platform = PlatformMotion{};
-    // The KDL tree carries the first tool's payload and wrench; the second arm's tool is bare
-    // here (the d'Alembert reference checks both tools loaded, test_tree_robots).
-    for (Payload& payload : state.otherPayloads) payload = Payload{};
-    for (Vec6& wrench : state.otherToolWrenches) wrench.setZero();
+    // Both arms loaded: each tool's payload and wrench (randomMovingState gives both).
     computeArmKinematics(model, state, ws);
     computeArmBaseWrench(model, state, ws);
 
-    const KDL::Tree tree = kdlArmTree(model, state.payload);
+    std::vector<Payload> payloads{state.payload};
+    payloads.insert(payloads.end(), state.otherPayloads.begin(), state.otherPayloads.end());
+    const KDL::Tree tree = kdlArmTree(model, payloads);
     const unsigned joints = tree.getNrOfJoints();
     KDL::JntArray q(joints), qd(joints), qdd(joints), torques(joints);
     const auto indexOf = [&](int k) {
@@ -43,7 +43,13 @@ TEST(DualArmKdl, TorquesAndBaseWrenchEqualKdlTreeRne) {
       qdd(indexOf(k)) = source.multiplier * state.qdd[source.stateJoint];
     }
     KDL::WrenchMap external;
-    external[kdlSegmentName(model, model.toolBody())] = kdlToolWrench(model, state.toolWrench);
+    for (int t = 0; t < model.toolCount(); ++t) {
+      const Vec6& wrench = toolWrenchAt(state, t);
+      const std::string& segment =
+          kdlSegmentName(model, model.tools()[static_cast<std::size_t>(t)].body);
+      const KDL::Wrench onSegment = kdlToolWrench(model, t, wrench);
+      external[segment] = external.count(segment) ? external[segment] + onSegment : onSegment;
+    }
     KDL::TreeIdSolver_RNE solver(tree, kdlVector(ws.gravity));
     ASSERT_GE(solver.CartToJnt(q, qd, qdd, external, torques), 0) << "KDL's RNE failed";
 

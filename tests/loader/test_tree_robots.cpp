@@ -94,31 +94,78 @@ TEST(DualArm, LinkPosesEqualTheReferenceTreeKinematics) {
 }
 
 // At rest τ_i = ∂V/∂q_i, V the reference's potential (a mimic's share reaches its leader by
-// the chain rule, as the model's τ_leader += multiplier · τ_mimic).
-TEST(DualArm, JointTorquesAtRestEqualVirtualWork) {
+// the chain rule, as the model's τ_leader += multiplier · τ_mimic), by a 5-point stencil.
+std::vector<double> virtualWorkTorques(const Model& model, const State& state) {
+  const std::vector<Payload> payloads{state.payload, state.otherPayloads.front()};
+  const Vec3 gravity = test::gravityInM(state.slope, state.heading);
+  std::vector<double> torques;
+  for (int i = 0; i < model.jointCount(); ++i) {
+    const auto at = [&](double offset) {
+      Eigen::VectorXd q = state.q;
+      q[i] += offset;
+      return test::potentialEnergy(model, q, payloads, gravity);
+    };
+    const double h = 1e-3;
+    torques.push_back((at(-2 * h) - 8 * at(-h) + 8 * at(h) - at(2 * h)) / (12 * h));
+  }
+  return torques;
+}
+
+// At rest the closed form, with no differencing: tree joint k holds the weight of everything
+// outboard of it, τ_k = −z_k · Σ (c_b − o_k) × m_b g (revolute) or −z_k · Σ m_b g
+// (prismatic), over the bodies and payloads of its subtree, poses from the reference's
+// kinematics; a mimic's share reaches its leader times its multiplier (virtual work).
+std::vector<double> staticTorques(const Model& model, const State& state) {
+  const int n = model.jointCount();
+  const test::ArmPoses poses = test::armPoses(model, state.q);
+  const std::vector<test::BodyInM> bodies = test::bodiesInM(model, state);
+  const Vec3 gravity = test::gravityInM(state.slope, state.heading);
+  const auto outboard = [&](int body, int k) {  // tree joint `body` is k or below it
+    for (int b = body; b >= 0; b = model.parent(b))
+      if (b == k) return true;
+    return false;
+  };
+  std::vector<double> torques(static_cast<std::size_t>(n), 0.0);
+  for (int k = 0; k < model.treeJointCount(); ++k) {
+    const bool mimic = k >= n;
+    const MimicJoint* follower = mimic ? &model.mimics()[static_cast<std::size_t>(k - n)] : nullptr;
+    const ArmJoint& joint = mimic ? follower->joint : model.joints()[static_cast<std::size_t>(k)];
+    const Pose& frame = poses.body[static_cast<std::size_t>(k) + 1];
+    const Vec3 axis = frame.rotation * joint.axis.normalized();
+    Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+    const auto add = [&](const test::BodyInM& body) {
+      force += body.mass * gravity;
+      moment += (body.com - frame.translation).cross(body.mass * gravity);
+    };
+    for (int b = 0; b < model.treeJointCount(); ++b)
+      if (outboard(b, k)) add(bodies[static_cast<std::size_t>(b) + 2]);
+    for (int t = 0; t < model.toolCount(); ++t) {
+      if (outboard(model.tools()[static_cast<std::size_t>(t)].body, k))
+        add(bodies[static_cast<std::size_t>(model.treeJointCount() + 2 + t)]);
+    }
+    const double tau = -(joint.type == JointType::Revolute ? moment : force).dot(axis);
+    torques[static_cast<std::size_t>(mimic ? follower->leader : k)] +=
+        (mimic ? follower->multiplier : 1.0) * tau;
+  }
+  return torques;
+}
+
+// Both truths at 1e-9 of the load scale. Only positions are differenced (once), so the
+// stencil's truncation (h⁴/30 |V⁽⁵⁾|) and rounding (ε |V| / h) fit within it; the 1e-8 of
+// test_joint_torques budgets the second differences of the moving checks.
+TEST(DualArm, JointTorquesAtRestEqualVirtualWorkAndTheSubtreesWeight) {
   const Model model = dualArm().model;
   test::Rng rng(5);
   Workspace ws = makeWorkspace(model);
-  for (int trial = 0; trial < 50; ++trial) {
+  for (int trial = 0; trial < 200; ++trial) {
     State state = test::randomStateAtRestOnASlope(model, rng);
     state.toolWrench.setZero();
     for (Vec6& wrench : state.otherToolWrenches) wrench.setZero();
-    const std::vector<Payload> payloads{state.payload, state.otherPayloads.front()};
-    const Vec3 gravity = test::gravityInM(state.slope, state.heading);
-    std::vector<double> expected;
-    for (int i = 0; i < model.jointCount(); ++i) {
-      const auto at = [&](double offset) {
-        Eigen::VectorXd q = state.q;
-        q[i] += offset;
-        return test::potentialEnergy(model, q, payloads, gravity);
-      };
-      const double h = 1e-3;
-      expected.push_back((at(-2 * h) - 8 * at(-h) + 8 * at(h) - at(2 * h)) / (12 * h));
-    }
     const Report& report = evaluate(model, defaultParameters(model), state, ws);
     const std::vector<test::BodyMotion> still(test::bodiesInM(model, state).size());
-    EXPECT_TRUE(allNear(expected, report.jointTorque, 1e-8 * test::loadScale(model, state, still)))
-        << trial;
+    const double tolerance = 1e-9 * test::loadScale(model, state, still);
+    EXPECT_TRUE(allNear(virtualWorkTorques(model, state), report.jointTorque, tolerance)) << trial;
+    EXPECT_TRUE(allNear(staticTorques(model, state), report.jointTorque, tolerance)) << trial;
   }
 }
 

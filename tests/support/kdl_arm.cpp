@@ -67,15 +67,25 @@ KDL::Chain kdlArmChain(const Model& model, const Payload& payload, bool withVirt
   return chain;
 }
 
-KDL::Wrench kdlToolWrench(const Model& model, const Vec6& toolWrench) {
+namespace {
+
+// Tool t's link frame in its body's link frame.
+const Pose& toolInBody(const Model& model, int t) {
+  return t == 0 ? model.toolInBody()
+                : model.description().otherTools[static_cast<std::size_t>(t - 1)].inBody;
+}
+
+}  // namespace
+
+KDL::Wrench kdlToolWrench(const Model& model, int tool, const Vec6& toolWrench) {
   const KDL::Wrench onTool(kdlVector(toolWrench.head<3>()), kdlVector(toolWrench.tail<3>()));
-  return toKdl(model.toolInBody()) * onTool;
+  return toKdl(toolInBody(model, tool)) * onTool;
 }
 
 std::vector<KDL::Wrench> kdlExternalWrenches(const KDL::Chain& chain, const Model& model,
                                              const Vec6& toolWrench) {
   std::vector<KDL::Wrench> wrenches(chain.getNrOfSegments(), KDL::Wrench::Zero());
-  wrenches.back() = kdlToolWrench(model, toolWrench);  // into the last body, about its origin
+  wrenches.back() = kdlToolWrench(model, 0, toolWrench);  // into the last body, about its origin
   return wrenches;
 }
 
@@ -85,10 +95,10 @@ const std::string& kdlSegmentName(const Model& model, int k) {
                : model.mimics()[static_cast<std::size_t>(k - n)].joint.name;
 }
 
-KDL::Tree kdlArmTree(const Model& model, const Payload& payload) {
+KDL::Tree kdlArmTree(const Model& model, const std::vector<Payload>& payloads) {
   KDL::Tree tree("R");
   // The virtual base and the arm root: the chain's first segments.
-  const KDL::Chain base = kdlArmChain(model, payload, true);
+  const KDL::Chain base = kdlArmChain(model, Payload{}, true);
   std::string hook = "R";
   for (unsigned s = 0; s < kKdlVirtualBaseJoints; ++s) {
     const KDL::Segment& segment = base.getSegment(s);
@@ -115,8 +125,10 @@ KDL::Tree kdlArmTree(const Model& model, const Payload& payload) {
           joint.name, parentToJoint.p, parentToJoint.M * kdlVector(joint.axis.normalized()),
           joint.type == JointType::Revolute ? KDL::Joint::RotAxis : KDL::Joint::TransAxis);
       KDL::RigidBodyInertia inertia = toKdl(d.armBodies[k]);
-      if (static_cast<int>(k) == model.toolBody()) {
-        const Vec3 payloadCom = model.toolInBody().apply(payload.com);
+      for (int t = 0; t < model.toolCount(); ++t) {
+        if (model.tools()[static_cast<std::size_t>(t)].body != static_cast<int>(k)) continue;
+        const Payload& payload = payloads[static_cast<std::size_t>(t)];
+        const Vec3 payloadCom = toolInBody(model, t).apply(payload.com);
         inertia = inertia + KDL::RigidBodyInertia(payload.mass, kdlVector(payloadCom));
       }
       const std::string& parentSegment =

@@ -34,13 +34,13 @@ constexpr unsigned kKdlVirtualBaseJoints = 6;
 
 // The whole tree for KDL::TreeIdSolver_RNE: the virtual base and the arm root as in
 // kdlArmChain, then one segment per tree joint (state joints, then mimics), named after its
-// joint and hung from its parent's; the payload is a point mass on the tool's body. KDL knows
+// joint and hung from its parent's; payloads[t] is a point mass on tool t's body. KDL knows
 // no mimic: a mimic is an independent joint there, its q set from its leader's.
-[[nodiscard]] KDL::Tree kdlArmTree(const Model& model, const Payload& payload);
+[[nodiscard]] KDL::Tree kdlArmTree(const Model& model, const std::vector<Payload>& payloads);
 // The segment of tree joint k (state joints, then mimics) and of the tool's body.
 [[nodiscard]] const std::string& kdlSegmentName(const Model& model, int k);
-// The environment's wrench on the tool in the tool body's segment frame, about its origin.
-[[nodiscard]] KDL::Wrench kdlToolWrench(const Model& model, const Vec6& toolWrench);
+// The environment's wrench on tool `tool` in its body's segment frame, about its origin.
+[[nodiscard]] KDL::Wrench kdlToolWrench(const Model& model, int tool, const Vec6& toolWrench);
 
 [[nodiscard]] KDL::Vector kdlVector(const Vec3& v);
 
