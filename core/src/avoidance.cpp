@@ -160,7 +160,7 @@ AvoidanceWorkspace makeAvoidanceWorkspace(const Model& model) {
 }
 
 void computeSigmaGradients(const Model& model, const Parameters& parameters, const State& state,
-                           AvoidanceWorkspace& ws) {
+                           AvoidanceWorkspace& ws, bool platform) {
   requireFits(model, state, ws.evaluation, "computeSigmaGradients");
   if (ws.armStep.size() != model.jointCount() || ws.deltaTom.size() != model.axisCount()) {
     throw std::invalid_argument(
@@ -194,6 +194,8 @@ void computeSigmaGradients(const Model& model, const Parameters& parameters, con
         (ws.deltaTomPlus - ws.deltaTomJacobianQ.col(j)) / (2.0 * kJointStep);
     ws.probe.q[j] = state.q[j];
   }
+  s.sigmaGradientQ.noalias() = ws.deltaTomJacobianQ.transpose() * ws.deltaTom;
+  if (!platform) return;
 
   // ∂ΔTOM/∂ξ_next: the commanded velocity and, with it, the acceleration over the period.
   const double velocityStep = kPlatformProbeAcceleration * parameters.period;
@@ -209,8 +211,6 @@ void computeSigmaGradients(const Model& model, const Parameters& parameters, con
     ws.probe.platform.velocity[k] = state.platform.velocity[k];
     ws.probe.platform.acceleration[k] = state.platform.acceleration[k];
   }
-
-  s.sigmaGradientQ.noalias() = ws.deltaTomJacobianQ.transpose() * ws.deltaTom;
   s.sigmaGradientXi.noalias() = ws.deltaTomJacobianXi.transpose() * ws.deltaTom;
 }
 
@@ -222,8 +222,10 @@ const Suggestion& suggestAvoidance(const Model& model, const Parameters& paramet
 
 const Suggestion& suggestAvoidance(const Model& model, const Parameters& parameters,
                                    const State& state, const Eigen::VectorXd& heldAvoidance,
-                                   AvoidanceWorkspace& ws) {
-  computeSigmaGradients(model, parameters, state, ws);
+                                   AvoidanceWorkspace& ws, SuggestionExtent extent) {
+  const bool scheme3 = parameters.scheme == AvoidanceScheme::ArmAndPlatform;
+  computeSigmaGradients(model, parameters, state, ws,
+                        extent == SuggestionExtent::VerifiedPlan || scheme3);
   if (heldAvoidance.size() != model.jointCount()) {
     throw std::invalid_argument("suggestAvoidance: " + std::to_string(heldAvoidance.size()) +
                                 " held avoidance rates, the model has " +
@@ -241,7 +243,6 @@ const Suggestion& suggestAvoidance(const Model& model, const Parameters& paramet
   // first and the platform only once the arm is optimal.
   ws.fullArmStep.setZero();
   Vec3 platformStep = Vec3::Zero();
-  const bool scheme3 = parameters.scheme == AvoidanceScheme::ArmAndPlatform;
   if (s.status == TipOverStatus::Stop) {
     s.action = AvoidanceAction::Stop;
     s.reason = s.statusReason == StatusReason::TractionLacking ? AvoidanceReason::TractionLacking
@@ -267,7 +268,10 @@ const Suggestion& suggestAvoidance(const Model& model, const Parameters& paramet
     s.reason = AvoidanceReason::ArmOptimal;
     platformStep = limitedPlatformStep(parameters, state, ws.deltaTomJacobianXi, s.sigmaGradientXi);
   }
-  verifyPlan(model, parameters, state, platformStep, ws);
+  const bool platformChanges = s.action == AvoidanceAction::AdjustPlatform ||
+                               s.action == AvoidanceAction::AdjustArmAndPlatform;
+  if (extent == SuggestionExtent::VerifiedPlan || platformChanges)
+    verifyPlan(model, parameters, state, platformStep, ws);
   return s;
 }
 

@@ -139,6 +139,7 @@ Workspace makeWorkspace(const Model& model) {
   ws.axes = model.axisCount();
   ws.jointRotation.assign(bodies, Mat3::Identity());
   ws.jointOffset.assign(bodies, Vec3::Zero());
+  ws.transformQ.assign(bodies - 1, std::numeric_limits<double>::quiet_NaN());
   ws.omega.assign(bodies, Vec3::Zero());
   ws.omegaDot.assign(bodies, Vec3::Zero());
   ws.accelMinusG.assign(bodies, Vec3::Zero());
@@ -184,7 +185,11 @@ void requireFits(const Model& model, const State& state, const Workspace& ws, co
 void computeArmKinematics(const Model& model, const State& state, Workspace& ws) {
   requireFits(model, state, ws, "computeArmKinematics");
   // Gravity in frame M (Eqs. 1, 14): g_W = [0, 0, −g] seen in M is −g times W_M R's last row.
-  ws.gravity = -kGravity * vehicleInWorld(state.slope, state.heading).rotation.row(2).transpose();
+  if (state.slope != ws.gravitySlope || state.heading != ws.gravityHeading) {
+    ws.gravity = -kGravity * vehicleInWorld(state.slope, state.heading).rotation.row(2).transpose();
+    ws.gravitySlope = state.slope;
+    ws.gravityHeading = state.heading;
+  }
 
   // The arm root (body 0) moves with the platform (Eqs. 15–18 at O_R).
   const PlatformMotion& motion = state.platform;
@@ -202,7 +207,9 @@ void computeArmKinematics(const Model& model, const State& state, Workspace& ws)
   for (std::size_t k = 0; k < joints.size(); ++k) {
     const Model::AxisAlignedJoint& aligned = joints[k];
     const double q = aligned.multiplier * state.q[aligned.stateJoint] + aligned.qOffset;
+    if (q == ws.transformQ[k]) continue;
     jointTransform(aligned, aligned.type, q, ws.jointRotation[k + 1], ws.jointOffset[k + 1]);
+    ws.transformQ[k] = q;
   }
 
   // Outward recursion over the tree, parents first, each body in its axis-aligned frame

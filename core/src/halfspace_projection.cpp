@@ -47,12 +47,17 @@ void HalfspaceProjection::project(const Eigen::VectorXd& wanted, double limit,
                                   int sweeps, Eigen::VectorXd& x) {
   multipliers_.setZero();
   for (int sweep = 0; sweep < sweeps; ++sweep) {
+    bool changed = false;
     for (Eigen::Index j = 0; j < rows.rows(); ++j) {
       row_ = rows.row(j).transpose();
       shift_.noalias() = rows.transpose() * multipliers_;
       centre_ = wanted - shift_ + multipliers_[j] * row_;
-      multipliers_[j] = multiplier(right[j], limit);
+      const double updated = multiplier(right[j], limit);
+      changed = changed || updated != multipliers_[j];
+      multipliers_[j] = updated;
     }
+    // A sweep that changes no multiplier is repeated exactly by every later one.
+    if (!changed) break;
   }
   shift_.noalias() = rows.transpose() * multipliers_;
   x = (wanted - shift_).cwiseMax(-limit).cwiseMin(limit);

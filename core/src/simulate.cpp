@@ -238,7 +238,9 @@ class Simulator {
     probe_.platform.velocity = velocity_;
     probe_.platform.acceleration = taskAcceleration;
     probe_.heading = heading_;
-    const Suggestion& suggestion = suggestAvoidance(model_, parameters_, probe_, avoidance_);
+    avoidance_.held.setZero();
+    const Suggestion& suggestion = suggestAvoidance(model_, parameters_, probe_, avoidance_.held,
+                                                    avoidance_, SuggestionExtent::ArmStep);
     const AvoidanceAction action = suggestion.action;
     if (action == AvoidanceAction::AdjustArm || action == AvoidanceAction::AdjustArmAndPlatform)
       avoidanceTarget_ = avoidance_.fullArmStep;

@@ -153,8 +153,16 @@ const Report& evaluateTipOverMoments(const Model& model, const Parameters& param
 // ΔTOM at the state, its Jacobians and σ's gradients: fills ws.deltaTom,
 // ws.deltaTomJacobianQ, ws.deltaTomJacobianXi and, in ws.suggestion, sigma, tomMax, status,
 // statusReason, sigmaGradientQ and sigmaGradientXi.
+// Without `platform`, ws.deltaTomJacobianXi and sigmaGradientXi are left as they were.
 void computeSigmaGradients(const Model& model, const Parameters& parameters, const State& state,
-                           AvoidanceWorkspace& ws);
+                           AvoidanceWorkspace& ws, bool platform = true);
+
+// How much of a suggestion to compute. VerifiedPlan: all of it. ArmStep: Algorithm 1's decision
+// (status, action, reason, armOptimal) and the limited Eq. 36 arm step (ws.fullArmStep) only,
+// for the simulator, which checks the arm's rates itself (docs/theory.md, "The verified plan");
+// it falls back to VerifiedPlan when the action changes the platform's velocity, whose step the
+// plan's check shapes. σ's platform gradient is then not computed either.
+enum class SuggestionExtent { VerifiedPlan, ArmStep };
 
 // Algorithm 1 for one state, as a verified plan: the status, the action, the limited Eq. 36
 // step scaled by the check (stepScale), and the σ and TOM_max one period on (ws.next) and
@@ -166,7 +174,8 @@ const Suggestion& suggestAvoidance(const Model& model, const Parameters& paramet
 // suggestions added (the simulator's closed loop): the Eq. 36 command replaces it.
 const Suggestion& suggestAvoidance(const Model& model, const Parameters& parameters,
                                    const State& state, const Eigen::VectorXd& heldAvoidance,
-                                   AvoidanceWorkspace& ws);
+                                   AvoidanceWorkspace& ws,
+                                   SuggestionExtent extent = SuggestionExtent::VerifiedPlan);
 
 // The check suggestAvoidance ends with: from the limited step (ws.fullArmStep and
 // `platformStep`), the step scale and everything Suggestion lists after it, ws.next and

@@ -11,6 +11,7 @@
 // does not, with the sizes; the steps after them assume it (debug asserts).
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -115,6 +116,11 @@ struct Workspace {
   std::vector<Vec3> omegaDot;       // angular acceleration, rad/s²
   std::vector<Vec3> accelMinusG;    // origin's inertial acceleration minus gravity, m/s²
   Vec3 gravity = Vec3::Zero();      // g in frame M (Eq. 14), m/s²
+  // What the transforms and gravity above were computed at (NaN: not yet), so that a probe
+  // that changes one joint or only the motion recomputes only what it changed.
+  std::vector<double> transformQ;  // per axis-aligned joint, its q
+  double gravitySlope = std::numeric_limits<double>::quiet_NaN();
+  double gravityHeading = std::numeric_limits<double>::quiet_NaN();
 
   // Filled by computeArmBaseWrench (Eqs. 24–28), in frame B_i.
   std::vector<Vec3> jointForce;         // force the parent exerts on body i (gravity folded in), N
