@@ -17,6 +17,20 @@ Vec3 PlatformProfile::velocity(double time) const {
   return current->velocity + current->acceleration * (time - current->start);
 }
 
+void keepFirstSamples(SimulationHistory& h, int samples) {
+  const auto count = static_cast<std::size_t>(samples);
+  for (std::vector<double>* perSample : {&h.time, &h.heading, &h.tomMax, &h.sigma, &h.sqrtSigma})
+    perSample->resize(count);
+  h.status.resize(count);
+  h.action.resize(count);
+  for (Eigen::MatrixXd* matrix :
+       {&h.q, &h.qd, &h.qdd, &h.tom, &h.deltaTom, &h.supportForces, &h.jointTorque})
+    matrix->conservativeResize(Eigen::NoChange, samples);
+  for (Eigen::Matrix3Xd* matrix :
+       {&h.platformVelocity, &h.platformAcceleration, &h.toolPosition, &h.toolTarget})
+    matrix->conservativeResize(Eigen::NoChange, samples);
+}
+
 Vec3 ToolPath::position(double time) const {
   return center + amplitude.cwiseProduct((angularFrequency * time + phase).array().sin().matrix());
 }

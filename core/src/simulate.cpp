@@ -140,6 +140,10 @@ class Simulator {
     for (long k = 0; k <= steps_; ++k) {
       if (reference_ != nullptr) reference_->step(k);
       step(k);
+      if (control != nullptr && control->stopAt && k < steps_ && control->stopAt(history_, k)) {
+        keepFirstSamples(history_, static_cast<int>(k + 1));
+        break;
+      }
       if (control == nullptr || (k + 1) % control->progressInterval != 0) continue;
       if (control->cancelRequested.load(std::memory_order_relaxed)) return false;
       if (control->progress) control->progress(k + 1, steps_ + 1);

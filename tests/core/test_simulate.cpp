@@ -262,6 +262,32 @@ TEST(SimulationControl, ReportsProgressAndRecordsWhatThePlainRunRecords) {
   EXPECT_EQ(controlled->summary.rmsSqrtSigma, plain.summary.rmsSqrtSigma);
 }
 
+TEST(SimulationControl, AStopPredicateEndsTheRunAsAShorterRunWould) {
+  const Model& model = paperRobot();
+  Scenario scenario =
+      paperCase(model, test_support::paperParameters(), 4, AvoidanceScheme::ArmAndPlatform);
+  constexpr long kStop = 700;
+  SimulationControl control;
+  long asked = 0;
+  control.stopAt = [&asked](const SimulationHistory&, long sample) {
+    ++asked;
+    return sample == kStop;
+  };
+  const std::optional<Simulation> stopped = simulate(model, scenario, control);
+  ASSERT_TRUE(stopped.has_value());
+  EXPECT_EQ(asked, kStop + 1);  // once per sample up to the stop: one run
+  scenario.duration = kStop * scenario.parameters.period;
+  const Simulation shorter = simulate(model, scenario);
+  ASSERT_EQ(stopped->history.samples(), kStop + 1);
+  EXPECT_EQ(stopped->history.tom, shorter.history.tom);
+  EXPECT_EQ(stopped->history.q, shorter.history.q);
+  EXPECT_EQ(stopped->history.platformVelocity, shorter.history.platformVelocity);
+  EXPECT_EQ(stopped->history.status, shorter.history.status);
+  EXPECT_EQ(stopped->summary.steps, shorter.summary.steps);
+  EXPECT_EQ(stopped->summary.rmsSqrtSigma, shorter.summary.rmsSqrtSigma);
+  EXPECT_EQ(stopped->summary.maxAbsDeltaTom, shorter.summary.maxAbsDeltaTom);
+}
+
 TEST(SimulationControl, AllocatesNothingPerPoll) {
   if (!test_support::allocationCountingAvailable())
     GTEST_SKIP() << "allocation counting needs glibc and no AddressSanitizer";

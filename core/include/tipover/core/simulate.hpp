@@ -168,6 +168,9 @@ struct SimulationControl {
   std::atomic<bool> cancelRequested{false};
   long progressInterval = 100;                          // periods, > 0
   std::function<void(long done, long total)> progress;  // may be empty
+  // May be empty; true ends the run at that sample (the history and the summary are those of
+  // the samples up to it: the run is causal, so the same as a run of that duration).
+  std::function<bool(const SimulationHistory& history, long sample)> stopAt;
 };
 
 // As simulate(model, scenario), with `control`'s hooks: nothing when cancelled (what was
@@ -177,6 +180,9 @@ struct SimulationControl {
 
 // The state the simulator evaluated at `sample`: the scenario's initial state (slope, payload,
 // tool wrench) with the history's q, q̇, q̈, ξ, dξ/dt and heading at that instant.
+// The first `samples` samples of `history` (fewer than it has), the rest dropped.
+void keepFirstSamples(SimulationHistory& history, int samples);
+
 [[nodiscard]] State recordedState(const Scenario& scenario, const SimulationHistory& history,
                                   int sample);
 

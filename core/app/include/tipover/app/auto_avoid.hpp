@@ -14,8 +14,8 @@ namespace tipover {
 [[nodiscard]] int firstSafeSample(const SimulationHistory& history);
 
 // simulate(model, scenario, control), ended at firstSafeSample(): the run up to there (the
-// simulation is causal, so it is the same run stopped at that instant). Nothing when
-// cancelled.
+// simulation is causal, so it is the same run stopped at that instant), in one run: it sets
+// control.stopAt for the run and clears it after. Nothing when cancelled.
 [[nodiscard]] std::optional<Simulation> simulateUntilSafe(const Model& model,
                                                           const Scenario& scenario,
                                                           SimulationControl& control);
