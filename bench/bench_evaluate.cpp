@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/jntarray.hpp>
 #include <numbers>
@@ -46,12 +47,28 @@ tipover::State staticBaseState(const tipover::Model& model) {
   return state;
 }
 
+// The state and a copy with every joint 0.1 rad away, evaluated in turn: the workspace keeps the
+// joint transforms of the last q and skips those that did not change, and a benchmark that
+// evaluated one state over and over would time that shortcut, not an evaluation.
+std::array<tipover::State, 2> alternatingStates(const tipover::Model& model,
+                                                const tipover::State& state) {
+  std::array<tipover::State, 2> states{state, state};
+  for (int i = 0; i < model.jointCount(); ++i) {
+    const tipover::ArmJoint& joint = model.joints()[static_cast<std::size_t>(i)];
+    const double away = state.q[i] - 0.1 >= joint.lowerLimit ? -0.1 : 0.1;
+    states[1].q[i] = std::clamp(state.q[i] + away, joint.lowerLimit, joint.upperLimit);
+  }
+  return states;
+}
+
 void BM_Evaluate(benchmark::State& bench) {
   const tipover::Model& model = paperRobot();
-  const tipover::State state = movingState(model);
+  const auto states = alternatingStates(model, movingState(model));
   const tipover::Parameters& parameters = tipover::test_support::paperParameters();
   tipover::Workspace ws = tipover::makeWorkspace(model);
+  std::size_t turn = 0;
   for (auto _ : bench) {
+    const tipover::State& state = states[turn ^= 1];
     const tipover::Report& report = tipover::evaluate(model, parameters, state, ws);
     benchmark::DoNotOptimize(&report);
     benchmark::ClobberMemory();
@@ -63,9 +80,11 @@ void BM_EvaluateDualArm(benchmark::State& bench) {
   tipover::LoadOptions options;
   options.urdfPath = std::string(TIPOVER_TEST_MODELS_DIR) + "/trees/dual_arm.urdf";
   const tipover::LoadedRobot robot = tipover::loadRobot(options);
-  const tipover::State state = movingState(robot.model);
+  const auto states = alternatingStates(robot.model, movingState(robot.model));
   tipover::Workspace ws = tipover::makeWorkspace(robot.model);
+  std::size_t turn = 0;
   for (auto _ : bench) {
+    const tipover::State& state = states[turn ^= 1];
     const tipover::Report& report = tipover::evaluate(robot.model, robot.parameters, state, ws);
     benchmark::DoNotOptimize(&report);
     benchmark::ClobberMemory();
@@ -73,10 +92,13 @@ void BM_EvaluateDualArm(benchmark::State& bench) {
 }
 BENCHMARK(BM_EvaluateDualArm);
 
-void armBaseWrench(benchmark::State& bench, const tipover::State& state) {
+void armBaseWrench(benchmark::State& bench, const tipover::State& given) {
   const tipover::Model& model = paperRobot();
+  const auto states = alternatingStates(model, given);
   tipover::Workspace ws = tipover::makeWorkspace(model);
+  std::size_t turn = 0;
   for (auto _ : bench) {
+    const tipover::State& state = states[turn ^= 1];
     tipover::computeArmKinematics(model, state, ws);
     tipover::computeArmBaseWrench(model, state, ws);
     benchmark::DoNotOptimize(&ws.report);

@@ -127,6 +127,7 @@ Workspace makeWorkspace(const Model& model) {
   ws.axes = model.axisCount();
   ws.jointRotation.assign(bodies, Mat3::Identity());
   ws.jointOffset.assign(bodies, Vec3::Zero());
+  ws.transformQ.assign(bodies - 1, std::numeric_limits<double>::quiet_NaN());
   ws.omega.assign(bodies, Vec3::Zero());
   ws.omegaDot.assign(bodies, Vec3::Zero());
   ws.accelMinusG.assign(bodies, Vec3::Zero());
@@ -172,7 +173,11 @@ void requireFits(const Model& model, const State& state, const Workspace& ws, co
 void computeArmKinematics(const Model& model, const State& state, Workspace& ws) {
   requireFits(model, state, ws, "computeArmKinematics");
   // Gravity in frame M (Eqs. 1, 14): g_W = [0, 0, −g] seen in M is −g times W_M R's last row.
-  ws.gravity = -kGravity * vehicleInWorld(state.slope, state.heading).rotation.row(2).transpose();
+  if (state.slope != ws.gravitySlope || state.heading != ws.gravityHeading) {
+    ws.gravity = -kGravity * vehicleInWorld(state.slope, state.heading).rotation.row(2).transpose();
+    ws.gravitySlope = state.slope;
+    ws.gravityHeading = state.heading;
+  }
 
   // The arm root (body 0) moves with the platform (Eqs. 15–18 at O_R).
   const PlatformMotion& motion = state.platform;
@@ -201,7 +206,9 @@ void computeArmKinematics(const Model& model, const State& state, Workspace& ws)
   for (int k = 0; k < tree; ++k) {
     const Model::AxisAlignedJoint& aligned = joints[k];
     const double position = aligned.multiplier * q[aligned.stateJoint] + aligned.qOffset;
+    if (position == ws.transformQ[k]) continue;  // unchanged since the last evaluation
     jointTransform(aligned, aligned.type, position, rotations[k + 1], offsets[k + 1]);
+    ws.transformQ[k] = position;
   }
 
   // Outward recursion over the tree, parents first, each body in its axis-aligned frame
