@@ -40,6 +40,11 @@ void checkGains(const Model& model, const Parameters& p) {
   if ((p.platformGains.array() < 0.0).any()) {
     fail(ErrorKind::OutOfRange, "gains.platform", "a gain is negative");
   }
+  if (!p.ikJoints.empty() && static_cast<int>(p.ikJoints.size()) != model.jointCount()) {
+    fail(ErrorKind::WrongType, "ik_joints",
+         "has " + std::to_string(p.ikJoints.size()) + " flags, the arm has " +
+             std::to_string(model.jointCount()) + " joints");
+  }
 }
 
 void checkLimitsAndTerrain(const Parameters& p) {
@@ -100,6 +105,13 @@ Parameters defaultParameters(const Model& model) {
   Parameters parameters;
   parameters.jointGains.assign(static_cast<std::size_t>(model.jointCount()), kDefaultJointGain);
   return parameters;
+}
+
+std::vector<int> avoidanceJoints(const Parameters& parameters) {
+  std::vector<int> joints;
+  for (std::size_t i = 0; i < parameters.jointGains.size(); ++i)
+    if (parameters.jointGains[i] > 0.0) joints.push_back(static_cast<int>(i));
+  return joints;
 }
 
 void validateParameters(const Model& model, const Parameters& parameters) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "tipover/core/parameters.hpp"
 #include "tipover/core/simulate.hpp"
 
 namespace tipover {
@@ -32,7 +33,7 @@ bool solvePositionIk(const Model& model, const Eigen::VectorXd& start, const Vec
     if (distance < options.tolerance) return true;
     if (iteration == options.maxIterations) break;
     if (distance > options.maxStep) error *= options.maxStep / distance;
-    toolPositionJacobian(model, ws.evaluation, ws.jacobian);
+    toolPositionJacobian(model, options.ikJoints, ws.evaluation, ws.jacobian);
     for (int i = 0; i < model.jointCount(); ++i) {
       const ArmJoint& joint = model.joints()[static_cast<std::size_t>(i)];
       ws.lower[i] = joint.lowerLimit - q[i];
@@ -73,9 +74,25 @@ bool stepToHeight(const Model& model, const Eigen::VectorXd& start, double heigh
 
 }  // namespace
 
-std::vector<Eigen::VectorXd> heightSeeds(const Model& model, const Eigen::VectorXd& start) {
+std::vector<int> toolIkJoints(const Model& model, const std::vector<bool>& ikJoints) {
+  std::vector<bool> moves(static_cast<std::size_t>(model.jointCount()), false);
+  for (const int k : model.toolPath()) {
+    const int joint = model.axisAlignedJoints()[static_cast<std::size_t>(k)].stateJoint;
+    if (ikMayMove(ikJoints, joint)) moves[static_cast<std::size_t>(joint)] = true;
+  }
+  std::vector<int> joints;
+  for (int i = 0; i < model.jointCount(); ++i)
+    if (moves[static_cast<std::size_t>(i)]) joints.push_back(i);
+  return joints;
+}
+
+std::vector<Eigen::VectorXd> heightSeeds(const Model& model, const Eigen::VectorXd& start,
+                                         const std::vector<bool>& ikJoints) {
+  std::vector<int> allowed;
+  for (int i = 0; i < model.jointCount(); ++i)
+    if (ikMayMove(ikJoints, i)) allowed.push_back(i);
   std::vector<Eigen::VectorXd> seeds;
-  if (model.jointCount() < 2) return seeds;
+  if (allowed.size() < 2) return seeds;
   const auto range = [&](int i, double t) {
     const ArmJoint& joint = model.joints()[static_cast<std::size_t>(i)];
     const double lower = std::isfinite(joint.lowerLimit) ? joint.lowerLimit : -std::numbers::pi;
@@ -86,10 +103,10 @@ std::vector<Eigen::VectorXd> heightSeeds(const Model& model, const Eigen::Vector
   for (const double shoulder : fractions) {
     for (const double elbow : fractions) {
       Eigen::VectorXd seed = start;
-      seed[1] = range(1, shoulder);
-      if (model.jointCount() > 2) seed[2] = range(2, elbow);
+      seed[allowed[1]] = range(allowed[1], shoulder);
+      if (allowed.size() > 2) seed[allowed[2]] = range(allowed[2], elbow);
       seeds.push_back(seed);
-      if (model.jointCount() == 2) break;
+      if (allowed.size() == 2) break;
     }
   }
   return seeds;
@@ -98,7 +115,7 @@ std::vector<Eigen::VectorXd> heightSeeds(const Model& model, const Eigen::Vector
 bool reachHeight(const Model& model, const Eigen::VectorXd& start, double height,
                  const PositionIkOptions& options, PositionIkWorkspace& ws, Eigen::VectorXd& q) {
   if (stepToHeight(model, start, height, options, ws, q)) return true;
-  for (const Eigen::VectorXd& seed : heightSeeds(model, start))
+  for (const Eigen::VectorXd& seed : heightSeeds(model, start, options.ikJoints))
     if (stepToHeight(model, seed, height, options, ws, q)) return true;
   return false;
 }

@@ -35,18 +35,26 @@ Vec3 ToolPath::position(double time) const {
   return center + amplitude.cwiseProduct((angularFrequency * time + phase).array().sin().matrix());
 }
 
-// Only the joints on the tool's path move it; a mimic there moves it with its leader.
-void toolPositionJacobian(const Model& model, const Workspace& ws, PositionJacobian& jacobian) {
-  const Vec3& tool = ws.toolPose.translation;
+// Walked from the body to the root, each joint's column added to its state joint's.
+void pointPositionJacobian(const Model& model, const std::vector<bool>& ikJoints,
+                           const Workspace& ws, int body, const Vec3& point,
+                           PositionJacobian& jacobian) {
   jacobian.setZero();
-  for (const int k : model.toolPath()) {
+  for (int k = body - 1; k >= 0; k = model.parent(k)) {
     const Model::AxisAlignedJoint& aligned = model.axisAlignedJoints()[static_cast<std::size_t>(k)];
+    if (!ikMayMove(ikJoints, aligned.stateJoint)) continue;
     const Pose& link = ws.linkPose[static_cast<std::size_t>(k + 1)];
     const Vec3 axis = link.rotation * aligned.axisFrameInLink.col(2);
     const Vec3 column =
-        aligned.type == JointType::Revolute ? Vec3(axis.cross(tool - link.translation)) : axis;
+        aligned.type == JointType::Revolute ? Vec3(axis.cross(point - link.translation)) : axis;
     jacobian.col(aligned.stateJoint) += aligned.multiplier * column;
   }
+}
+
+void toolPositionJacobian(const Model& model, const std::vector<bool>& ikJoints,
+                          const Workspace& ws, PositionJacobian& jacobian) {
+  pointPositionJacobian(model, ikJoints, ws, model.toolBody() + 1, ws.toolPose.translation,
+                        jacobian);
 }
 
 State recordedState(const Scenario& scenario, const SimulationHistory& history, int sample) {

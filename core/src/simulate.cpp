@@ -220,7 +220,7 @@ class Simulator {
         const ToolPath& path = scenario_.arm.toolPath;
         target_ = path.position(time) + pathOffset_;
         const Vec3 targetNext = path.position(time + dt_) + pathOffset_;
-        toolPositionJacobian(model_, evaluation_, jacobian_);
+        toolPositionJacobian(model_, parameters_.ikJoints, evaluation_, jacobian_);
         toolVelocity_ = (targetNext - target_) / dt_ +
                         scenario_.arm.inverseKinematics.gain * (target_ - toolPosition_);
         rateSolver_.solve(jacobian_, toolVelocity_, scenario_.arm.inverseKinematics.damping, zero_,

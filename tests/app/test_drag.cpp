@@ -17,7 +17,8 @@ namespace {
 using test_support::loadedPaperRobot;
 using test_support::paperRobot;
 
-constexpr int kForearm = 4;  // arm_link_4, the child of joint_4 (tree joint 3)
+constexpr int kForearm = 4;           // arm_link_4, the child of joint_4 (tree joint 3)
+const std::vector<bool> kEveryJoint;  // Parameters::ikJoints empty: the drag may move any joint
 
 // The arm half stretched: the elbow (joint_3) at −60°, within its ±120° limits. (At q0 the
 // elbow sits at its lower limit, −120°, so a drag down cannot use it; see the next test.)
@@ -36,7 +37,8 @@ TEST(Drag, TheForearmDraggedDownTurnsTheElbowMoreThanTheRoll) {
   for (const Vec3& grabbed : {Vec3(0.06, 0.0, 0.2), Vec3(0.0, 0.06, 0.2)}) {
     const Vec3 start = dragPoint(model, state, kForearm, grabbed, ws);
     const Vec3 target = start - Vec3(0.0, 0.0, 0.05);
-    const Eigen::VectorXd dq = dragStep(model, state, kForearm, grabbed, target, 0.05, ws);
+    const Eigen::VectorXd dq =
+        dragStep(model, state, kForearm, grabbed, target, 0.05, kEveryJoint, ws);
     EXPECT_GT(std::abs(dq[2]), std::abs(dq[3])) << dq.transpose();
     EXPECT_GT(std::abs(dq[2]), 1e-3) << dq.transpose();
     EXPECT_EQ(dq[4], 0.0);  // the wrist is past the forearm
@@ -59,7 +61,7 @@ TEST(Drag, AtQ0TheElbowIsAtItsLimitAndStaysThere) {
   const Vec3 grabbed(0.06, 0.0, 0.2);
   const Vec3 start = dragPoint(model, state, kForearm, grabbed, ws);
   const Eigen::VectorXd dq =
-      dragStep(model, state, kForearm, grabbed, start - Vec3(0, 0, 0.05), 0.05, ws);
+      dragStep(model, state, kForearm, grabbed, start - Vec3(0, 0, 0.05), 0.05, kEveryJoint, ws);
   EXPECT_EQ(dq[2], 0.0);
   State moved = state;
   moved.q += dq;
@@ -76,7 +78,8 @@ TEST(Drag, ASmallUndampedStepReachesTheTargetByForwardKinematics) {
   const Vec3 grabbed(0.03, -0.02, 0.25);
   const Vec3 start = dragPoint(model, state, kForearm, grabbed, ws);
   const auto miss = [&](const Vec3& offset) {
-    const Eigen::VectorXd dq = dragStep(model, state, kForearm, grabbed, start + offset, 1e-9, ws);
+    const Eigen::VectorXd dq =
+        dragStep(model, state, kForearm, grabbed, start + offset, 1e-9, kEveryJoint, ws);
     State moved = state;
     moved.q += dq;
     return (dragPoint(model, moved, kForearm, grabbed, ws) - (start + offset)).norm();
@@ -99,7 +102,8 @@ TEST(Drag, TheStepKeepsEveryJointWithinItsLimits) {
   const Vec3 start = dragPoint(model, state, kForearm, grabbed, ws);
   for (const Vec3& offset :
        {Vec3(0.3, 0, 0), Vec3(0, 0, 0.3), Vec3(0, 0, -0.3), Vec3(-0.3, 0.2, 0)}) {
-    const Eigen::VectorXd dq = dragStep(model, state, kForearm, grabbed, start + offset, 0.05, ws);
+    const Eigen::VectorXd dq =
+        dragStep(model, state, kForearm, grabbed, start + offset, 0.05, kEveryJoint, ws);
     for (int i = 0; i < model.jointCount(); ++i) {
       const ArmJoint& joint = model.joints()[static_cast<std::size_t>(i)];
       EXPECT_GE(state.q[i] + dq[i], joint.lowerLimit - 1e-12) << i;
@@ -112,7 +116,7 @@ TEST(Drag, ABodyThatIsNoArmLinkIsRefused) {
   const Model& model = paperRobot();
   const State state = initialState(loadedPaperRobot());
   DragWorkspace ws(model);
-  EXPECT_THROW((void)dragStep(model, state, 0, Vec3::Zero(), Vec3::Zero(), 0.05, ws),
+  EXPECT_THROW((void)dragStep(model, state, 0, Vec3::Zero(), Vec3::Zero(), 0.05, kEveryJoint, ws),
                std::invalid_argument);
   EXPECT_THROW((void)dragPoint(model, state, model.treeJointCount() + 1, Vec3::Zero(), ws),
                std::invalid_argument);

@@ -237,6 +237,37 @@ TEST_F(Cli, ListsAndTakesEveryJointOfATree) {
       << unknown.err;
 }
 
+// The joints the IK moves: the chain to the first tool by default, the profile's ik_joints
+// else, in the text and the JSON; a bad name in ik_joints is one line, exit 2.
+TEST_F(Cli, ReportsTheIkJointsAndRefusesABadOne) {
+  const std::string urdf = std::string(TIPOVER_TEST_MODELS_DIR) + "/trees/dual_arm.urdf";
+  const Json plain = Json::parse(run("model --model '" + urdf + "' --json").out);
+  ASSERT_EQ(plain["ik_joints"].size(), 8u);  // the torso and the left arm's seven
+  EXPECT_EQ(plain["ik_joints"][0], "torso_lift_joint");
+  EXPECT_EQ(plain["ik_joints"][7], "left_wrist_roll_joint");
+  EXPECT_EQ(plain["avoidance_joints"].size(), 19u);
+  const std::string profile =
+      write("ik.json", R"({"ik_joints": ["left_shoulder_lift_joint", "left_elbow_flex_joint"]})")
+          .string();
+  const std::string model = "--model '" + urdf + "' --profile '" + profile + "'";
+  const Json json = Json::parse(run("model " + model + " --json").out);
+  EXPECT_EQ(json["ik_joints"], Json::array({"left_shoulder_lift_joint", "left_elbow_flex_joint"}));
+  const CliRun text = run("model " + model);
+  const std::string line = text.out.substr(text.out.find("IK joints"));
+  EXPECT_EQ(line.substr(0, line.find('\n'))
+                .find("2 of 19: left_shoulder_lift_joint, left_elbow_flex_joint  (to "
+                      "left_gripper_tool_frame)"),
+            18u)  // after the label, padded to "Avoidance joints" and two spaces
+      << text.out;
+  const std::string bad = write("bad.json", R"({"ik_joints": ["left_wheel_joint"]})").string();
+  const CliRun refused = run("model --model '" + urdf + "' --profile '" + bad + "'");
+  EXPECT_EQ(refused.exitCode, 2);
+  EXPECT_EQ(lineCount(refused.err), 1) << refused.err;
+  EXPECT_NE(refused.err.find("ik_joints[0]: joint 'left_wheel_joint' is a wheel, no state joint"),
+            std::string::npos)
+      << refused.err;
+}
+
 // Both grippers are tools: `tipover model` lists them, `eval` takes a payload per tool (more
 // mass in the report) and names a key that is no tool on one line, exit 2.
 TEST_F(Cli, TakesAPayloadPerToolOfATree) {

@@ -74,7 +74,7 @@ TEST(ToolJacobian, MatchesCentralDifferencesOfTheForwardKinematics) {
     Workspace ws = makeWorkspace(model);
     computeBodyPoses(model, state, ws);
     Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian(3, 6);
-    toolPositionJacobian(model, ws, jacobian);
+    toolPositionJacobian(model, {}, ws, jacobian);  // every joint may move
     constexpr double h = 1e-6;
     for (int j = 0; j < 6; ++j) {
       Eigen::VectorXd plus = q, minus = q;

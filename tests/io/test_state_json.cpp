@@ -348,11 +348,11 @@ TEST(ModelJson, DescribesTheRobotWithoutPayload) {
   robot.warnings = {{"robot.urdf", "link 'tool'", "no <inertial>"}};
   const Json json = Json::parse(modelJson(robot));
 
-  EXPECT_EQ(
-      keysOf(json),
-      (std::set<std::string>{"mass", "com", "platform_link", "arm_root_link", "joints", "mimics",
-                             "tool_link", "tools", "frame_M", "frame_R", "drive", "wheels",
-                             "polygon", "contact_names", "detected", "warnings", "initial_state"}));
+  EXPECT_EQ(keysOf(json),
+            (std::set<std::string>{"mass", "com", "platform_link", "arm_root_link", "joints",
+                                   "mimics", "tool_link", "tools", "ik_joints", "avoidance_joints",
+                                   "frame_M", "frame_R", "drive", "wheels", "polygon",
+                                   "contact_names", "detected", "warnings", "initial_state"}));
   EXPECT_EQ(json["drive"], toString(robot.model.drive()));
   EXPECT_TRUE(json["initial_state"].is_null());
   EXPECT_EQ(Json::parse(modelJson(robot, "states/q0-rest.json"))["initial_state"],
@@ -374,6 +374,9 @@ TEST(ModelJson, DescribesTheRobotWithoutPayload) {
   EXPECT_EQ(json["arm_root_link"], "arm_base");
   EXPECT_EQ(json["tool_link"], "tool");
   EXPECT_EQ(json["tools"], Json::array({"tool"}));
+  // Both joints carry the tool and have a gain: the IK and the avoidance move both.
+  EXPECT_EQ(json["ik_joints"], Json::array({"shoulder", "slide"}));
+  EXPECT_EQ(json["avoidance_joints"], Json::array({"shoulder", "slide"}));
   ASSERT_EQ(json["joints"].size(), 2u);
   EXPECT_EQ(json["mimics"], Json::array());
   EXPECT_EQ(json["joints"][0], Json({{"name", "shoulder"},

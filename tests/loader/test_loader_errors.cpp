@@ -269,6 +269,62 @@ INSTANTIATE_TEST_SUITE_P(
                  {"platform_link", "joint2"}}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
 
+// The lists of state joints (ik_joints, avoidance_joints) on the dual-arm tree robot: a name
+// that is no joint, a wheel, a caster's swivel, a mimic, twice, an empty list.
+const std::string kDualArm = "trees/dual_arm.urdf";
+
+INSTANTIATE_TEST_SUITE_P(
+    JointLists, Errors,
+    ::testing::Values(
+        BadInput{"UnknownIkJoint",
+                 ErrorKind::UnknownName,
+                 kDualArm,
+                 R"({"ik_joints": ["left_elbow_flex_joint", "elbow"]})",
+                 {"ik_joints[1]: no joint named 'elbow' in dual_arm.urdf"}},
+        BadInput{"WheelInIkJoints",
+                 ErrorKind::Structure,
+                 kDualArm,
+                 R"({"ik_joints": ["left_elbow_flex_joint", "left_wheel_joint"]})",
+                 {"ik_joints[1]: joint 'left_wheel_joint' is a wheel, no state joint"}},
+        BadInput{"CasterSwivelInIkJoints",
+                 ErrorKind::Structure,
+                 kDualArm,
+                 R"({"ik_joints": ["front_caster_swivel"]})",
+                 {"ik_joints[0]: joint 'front_caster_swivel' is no state joint"}},
+        BadInput{"MimicInIkJoints",
+                 ErrorKind::Structure,
+                 kDualArm,
+                 R"({"ik_joints": ["left_gripper_r_finger_joint"]})",
+                 {"ik_joints[0]: joint 'left_gripper_r_finger_joint' is a mimic joint: it "
+                  "follows its leader"}},
+        BadInput{"IkJointListedTwice",
+                 ErrorKind::UnknownKey,
+                 kDualArm,
+                 R"({"ik_joints": ["left_elbow_flex_joint", "torso_lift_joint",
+                                   "left_elbow_flex_joint"]})",
+                 {"ik_joints[2]: 'left_elbow_flex_joint' is listed twice"}},
+        BadInput{"EmptyIkJoints",
+                 ErrorKind::WrongType,
+                 kDualArm,
+                 R"({"ik_joints": []})",
+                 {"ik_joints: lists no joint"}},
+        BadInput{"IkJointsNoArray",
+                 ErrorKind::WrongType,
+                 kDualArm,
+                 R"({"ik_joints": "left_elbow_flex_joint"})",
+                 {"ik_joints: expected an array"}},
+        BadInput{"WheelInAvoidanceJoints",
+                 ErrorKind::Structure,
+                 kDualArm,
+                 R"({"avoidance_joints": ["right_wheel_joint"]})",
+                 {"avoidance_joints[0]: joint 'right_wheel_joint' is a wheel, no state joint"}},
+        BadInput{"EmptyAvoidanceJoints",
+                 ErrorKind::WrongType,
+                 kDualArm,
+                 R"({"avoidance_joints": []})",
+                 {"avoidance_joints: lists no joint"}}),
+    [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
+
 TEST(Errors, MissingProfileNamesTheProfile) {
   LoadOptions options;
   options.urdfPath = smallWmm();

@@ -372,7 +372,7 @@ void RobotView::dragTo(const QPoint& position) {
   const Eigen::VectorXd start = state.q;
   for (int k = 0; k < kDragStepsPerMove; ++k)
     state.q += dragStep(model, state, grab_->body, grab_->pointInBody, target, kDragDamping,
-                        *dragWorkspace_);
+                        document_->parameters().ikJoints, *dragWorkspace_);
   QList<int> moved;
   for (int i = 0; i < model.jointCount(); ++i) {
     if (state.q[i] == start[i]) continue;

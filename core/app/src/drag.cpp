@@ -1,8 +1,9 @@
 #include "tipover/app/drag.hpp"
 
-#include <Eigen/Geometry>
 #include <stdexcept>
 #include <string>
+
+#include "tipover/core/simulate.hpp"
 
 namespace tipover {
 
@@ -24,19 +25,10 @@ Vec3 dragPoint(const Model& model, const State& state, int body, const Vec3& poi
 }
 
 Eigen::VectorXd dragStep(const Model& model, const State& state, int body, const Vec3& pointInLink,
-                         const Vec3& target, double damping, DragWorkspace& ws) {
+                         const Vec3& target, double damping, const std::vector<bool>& ikJoints,
+                         DragWorkspace& ws) {
   const Vec3 point = dragPoint(model, state, body, pointInLink, ws);
-  // Column of joint k on the path: z_k × (p − o_k) for a revolute joint, z_k for a prismatic
-  // one (the geometric Jacobian over Eqs. 2–6's poses), summed into its state joint.
-  ws.jacobian.setZero();
-  for (int k = body - 1; k >= 0; k = model.parent(k)) {
-    const Model::AxisAlignedJoint& aligned = model.axisAlignedJoints()[static_cast<std::size_t>(k)];
-    const Pose& link = ws.poses.linkPose[static_cast<std::size_t>(k + 1)];
-    const Vec3 axis = link.rotation * aligned.axisFrameInLink.col(2);
-    const Vec3 column =
-        aligned.type == JointType::Revolute ? Vec3(axis.cross(point - link.translation)) : axis;
-    ws.jacobian.col(aligned.stateJoint) += aligned.multiplier * column;
-  }
+  pointPositionJacobian(model, ikJoints, ws.poses, body, point, ws.jacobian);
   for (int i = 0; i < model.jointCount(); ++i) {
     const ArmJoint& joint = model.joints()[static_cast<std::size_t>(i)];
     ws.lower[i] = joint.lowerLimit - state.q[i];

@@ -60,6 +60,7 @@ MapSpec workspaceMapSpec(const Model& model, const Parameters& parameters,
   PositionIkWorkspace ik(model);
   PositionIkOptions options;
   options.tolerance = kHeightTolerance;
+  options.ikJoints = parameters.ikJoints;
   if (!reachHeight(model, base.q, height, options, ik, start.q))
     throw InputError(ErrorKind::Structure, where, "height",
                      "the tool cannot reach z = " + compactNumber(height) + " m");

@@ -5,6 +5,7 @@
 
 #include "tipover/app/robot.hpp"
 #include "tipover/core/geometry.hpp"
+#include "tipover/core/position_ik.hpp"
 #include "tipover/io/json_io.hpp"
 
 namespace tipover {
@@ -16,6 +17,17 @@ std::string fixedText(double value, int decimals) {
 }
 
 namespace {
+
+// "all 6: joint_1, …" or "8 of 19: torso_lift_joint, …": state joints by name.
+std::string stateJointsText(const Model& model, const std::vector<int>& joints) {
+  std::string text =
+      joints.size() == static_cast<std::size_t>(model.jointCount())
+          ? "all " + std::to_string(joints.size())
+          : std::to_string(joints.size()) + " of " + std::to_string(model.jointCount());
+  for (std::size_t i = 0; i < joints.size(); ++i)
+    text += (i == 0 ? ": " : ", ") + model.joints()[static_cast<std::size_t>(joints[i])].name;
+  return text;
+}
 
 std::vector<SummaryLine> summaryLines(const LoadedRobot& robot) {
   const Model& model = robot.model;
@@ -31,6 +43,9 @@ std::vector<SummaryLine> summaryLines(const LoadedRobot& robot) {
       {"Platform link", model.platformLink()},
       {"Arm root link", model.armRootLink()},
       {model.toolCount() > 1 ? "Tool links" : "Tool link", tools},
+      {"IK joints", stateJointsText(model, toolIkJoints(model, robot.parameters.ikJoints)) +
+                        "  (to " + model.toolLink() + ")"},
+      {"Avoidance joints", stateJointsText(model, avoidanceJoints(robot.parameters))},
       {"Drive", toString(model.drive())},
       {"Frame M", "xyz " + vectorText(model.platformToM().translation, 4) + " m, rpy " +
                       vectorText(rollPitchYaw(model.platformToM().rotation), 4) + " rad  (in " +

@@ -77,6 +77,7 @@ class MapSpecReader : strict_json::Reader {
     rejectUnknownKeys(root, "", {"robot", "base_state", "axes", "outputs"});
     MapSpec spec;
     spec.sweep.base = baseState(find(root, "base_state"));
+    spec.sweep.ik.ikJoints = parameters_.ikJoints;  // the profile's ik_joints
     const strict_json::Json* axes = find(root, "axes");
     if (axes == nullptr) fail(ErrorKind::MissingKey, "axes", "missing: one or two axes");
     if (!axes->is_array() || axes->empty() || axes->size() > 2)
@@ -268,7 +269,8 @@ class MapSpecReader : strict_json::Reader {
     layout.ik = hasToolAxis(spec.sweep);
     layout.margins = spec.sweep.margins;
     // The fingerprint: the spec as written (keys sorted), the base state it resolved to and
-    // the model's mass properties, so parts of another spec or another robot are refused.
+    // the model's mass properties (and the IK's joints when the profile names them), so parts
+    // of another spec or another robot are refused.
     strict_json::Json identity = root;
     identity.erase("robot");
     const State& base = spec.sweep.base;
@@ -286,6 +288,7 @@ class MapSpecReader : strict_json::Reader {
                    {base.slope, base.heading, base.payload.mass, model_.platform().mass,
                     model_.armRoot().mass, layout.tom1, layout.tom2});
     for (const RigidBodyInertia& body : model_.armBodies()) numbers.push_back(body.mass);
+    for (const bool moves : parameters_.ikJoints) numbers.push_back(moves ? 1.0 : 0.0);
     for (const double x : numbers) {
       text += ',';
       text += shortestNumber(x);

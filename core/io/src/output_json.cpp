@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "readable_json.hpp"
+#include "tipover/core/position_ik.hpp"
 #include "tipover/io/json_io.hpp"
 
 namespace tipover {
@@ -176,6 +177,12 @@ std::string modelJson(const LoadedRobot& robot, const std::string& initialState)
 
   Json tools = Json::array();
   for (const Model::Tool& tool : model.tools()) tools.push_back(tool.link);
+  const auto names = [&](const std::vector<int>& stateJoints) {
+    Json list = Json::array();
+    for (const int i : stateJoints)
+      list.push_back(model.joints()[static_cast<std::size_t>(i)].name);
+    return list;
+  };
   const Json result = {
       {"mass", unloaded.mass},
       {"com", array(unloaded.com)},
@@ -185,6 +192,8 @@ std::string modelJson(const LoadedRobot& robot, const std::string& initialState)
       {"mimics", mimics},
       {"tool_link", model.toolLink()},
       {"tools", tools},
+      {"ik_joints", names(toolIkJoints(model, robot.parameters.ikJoints))},
+      {"avoidance_joints", names(avoidanceJoints(robot.parameters))},
       {"frame_M",
        pose(model.platformToM().translation, rollPitchYaw(model.platformToM().rotation))},
       {"frame_R", pose(model.originR(), Vec3::Zero())},  // R is parallel to M (Eq. 1)

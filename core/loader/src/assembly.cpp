@@ -1,5 +1,6 @@
 // The model description, its parameters and the drawing from the choices the builder made;
 // loadRobot, which runs it and makes the Model.
+#include <algorithm>
 #include <filesystem>
 
 #include "robot_builder.hpp"
@@ -107,7 +108,14 @@ void RobotBuilder::fillParameters() {
   if (!profile_) return;
   if (profile_->margins) parameters.margins = *profile_->margins;
   if (profile_->jointGains) parameters.jointGains = perJoint(*profile_->jointGains, n);
-  if (profile_->avoidanceJoints) keepAvoidanceJoints(parameters.jointGains);
+  if (profile_->avoidanceJoints) {
+    // The joints Eq. 36 may not move get the gain k_i = 0: their rates stay as the task
+    // gives them.
+    const std::vector<bool> listed = stateJointMask("avoidance_joints", *profile_->avoidanceJoints);
+    for (std::size_t i = 0; i < listed.size(); ++i)
+      if (!listed[i]) parameters.jointGains[i] = 0.0;
+  }
+  if (profile_->ikJoints) parameters.ikJoints = stateJointMask("ik_joints", *profile_->ikJoints);
   if (profile_->platformGains) parameters.platformGains = *profile_->platformGains;
   if (profile_->platformVelocityLimits) {
     parameters.platformVelocityMin = profile_->platformVelocityLimits->first;
@@ -121,21 +129,29 @@ void RobotBuilder::fillParameters() {
   if (profile_->terrain) parameters.terrain = *profile_->terrain;
 }
 
-// avoidance_joints: the state joints Eq. 36 may move; the others get the gain k_i = 0, so the
-// avoidance leaves their rates as the task gives them.
-void RobotBuilder::keepAvoidanceJoints(std::vector<double>& gains) const {
-  std::vector<bool> listed(gains.size(), false);
-  const std::vector<std::string>& names = *profile_->avoidanceJoints;
+// The state joints a profile's list names (avoidance_joints, ik_joints), one flag per state
+// joint; a wheel, a mimic or another joint off the state is refused, naming the key.
+std::vector<bool> RobotBuilder::stateJointMask(const std::string& key,
+                                               const std::vector<std::string>& names) const {
+  std::vector<bool> listed(arm_.size(), false);
   for (std::size_t i = 0; i < names.size(); ++i) {
-    const int k = armIndexOf(robot_.jointIndex.at(names[i]));
-    if (k < 0) {
-      failInProfile(ErrorKind::Structure, "avoidance_joints[" + std::to_string(i) + "]",
-                    "joint " + inQuotes(names[i]) + " is no state joint");
+    const int j = robot_.jointIndex.at(names[i]);
+    const int k = armIndexOf(j);
+    if (k >= 0) {
+      listed[static_cast<std::size_t>(k)] = true;
+      continue;
     }
-    listed[static_cast<std::size_t>(k)] = true;
+    const std::string element = key + "[" + std::to_string(i) + "]";
+    const std::string name = "joint " + inQuotes(names[i]);
+    if (joint(j).mimic)
+      failInProfile(ErrorKind::Structure, element,
+                    name + " is a mimic joint: it follows its leader");
+    const bool wheel = rollsOnPlatform(j) || std::find(wheelLinks_.begin(), wheelLinks_.end(),
+                                                       joint(j).child) != wheelLinks_.end();
+    failInProfile(ErrorKind::Structure, element,
+                  name + (wheel ? " is a wheel, no state joint" : " is no state joint"));
   }
-  for (std::size_t i = 0; i < gains.size(); ++i)
-    if (!listed[i]) gains[i] = 0.0;
+  return listed;
 }
 
 ModelError RobotBuilder::refused(const DescriptionError& error) const {

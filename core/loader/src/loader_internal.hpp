@@ -110,6 +110,7 @@ struct Profile {
   std::optional<TipOverMargins> margins;
   std::optional<PerJointValues> jointGains;
   std::optional<std::vector<std::string>> avoidanceJoints;  // the joints Eq. 36 may move
+  std::optional<std::vector<std::string>> ikJoints;         // the joints the IK may move
   std::optional<Vec3> platformGains;
   std::optional<std::vector<std::pair<double, double>>> jointLimits;
   std::optional<PerJointValues> jointRateLimits;

@@ -198,6 +198,20 @@ class ProfileReader {
     return name;
   }
 
+  // A non-empty list of joint names, none twice (arm_joints, avoidance_joints, ik_joints).
+  std::vector<std::string> jointNames(const Json& value, const std::string& key) const {
+    requireArray(value, key);
+    if (value.empty()) fail(ErrorKind::WrongType, key, "lists no joint");
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      std::string name = jointName(value[i], indexed(key, i));
+      if (std::find(names.begin(), names.end(), name) != names.end())
+        fail(ErrorKind::UnknownKey, indexed(key, i), "'" + name + "' is listed twice");
+      names.push_back(std::move(name));
+    }
+    return names;
+  }
+
   void requireArray(const Json& value, const std::string& key) const {
     requireType(value, key, Json::value_t::array, "an array");
   }
@@ -288,21 +302,8 @@ namespace {
 void readRoles(const Json& root, const ProfileReader& read, Profile& profile) {
   if (root.contains("platform_link"))
     profile.platformLink = read.linkName(root["platform_link"], "platform_link");
-  if (root.contains("arm_joints")) {
-    const Json& joints = root["arm_joints"];
-    read.requireArray(joints, "arm_joints");
-    if (joints.empty()) read.fail(ErrorKind::WrongType, "arm_joints", "lists no joint");
-    profile.armJoints.emplace();
-    for (std::size_t i = 0; i < joints.size(); ++i) {
-      std::string name = read.jointName(joints[i], indexed("arm_joints", i));
-      for (std::size_t j = 0; j < profile.armJoints->size(); ++j) {
-        if ((*profile.armJoints)[j] == name)
-          read.fail(ErrorKind::UnknownKey, indexed("arm_joints", i),
-                    "'" + name + "' is listed twice");
-      }
-      profile.armJoints->push_back(name);
-    }
-  }
+  if (root.contains("arm_joints"))
+    profile.armJoints = read.jointNames(root["arm_joints"], "arm_joints");
   if (root.contains("held_joints")) {
     const Json& held = root["held_joints"];
     read.requireObject(held, "held_joints");
@@ -425,13 +426,10 @@ void readPayloadMarginsGains(const Json& root, const ProfileReader& read, Profil
   }
   if (root.contains("joint_gains"))
     profile.jointGains = read.perJoint(root["joint_gains"], "joint_gains");
-  if (root.contains("avoidance_joints")) {
-    const Json& joints = root["avoidance_joints"];
-    read.requireArray(joints, "avoidance_joints");
-    profile.avoidanceJoints.emplace();
-    for (std::size_t i = 0; i < joints.size(); ++i)
-      profile.avoidanceJoints->push_back(read.jointName(joints[i], indexed("avoidance_joints", i)));
-  }
+  if (root.contains("avoidance_joints"))
+    profile.avoidanceJoints = read.jointNames(root["avoidance_joints"], "avoidance_joints");
+  if (root.contains("ik_joints"))
+    profile.ikJoints = read.jointNames(root["ik_joints"], "ik_joints");
   if (root.contains("platform_gains")) {
     profile.platformGains = read.vec3(root["platform_gains"], "platform_gains");
     if (profile.platformGains->minCoeff() < 0.0)
@@ -532,6 +530,7 @@ Profile readProfile(const std::string& path, const UrdfRobot& robot) {
                     "margins",
                     "joint_gains",
                     "avoidance_joints",
+                    "ik_joints",
                     "platform_gains",
                     "joint_limits",
                     "joint_rate_limits",

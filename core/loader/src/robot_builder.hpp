@@ -124,7 +124,8 @@ class RobotBuilder {
   Pose inBody(int body, int linkIndex) const;
   void fillModel();
   void fillParameters();
-  void keepAvoidanceJoints(std::vector<double>& gains) const;
+  std::vector<bool> stateJointMask(const std::string& key,
+                                   const std::vector<std::string>& names) const;
   ArmJoint armJoint(int i) const;
   void applyProfileLimits(ModelDescription& model);
   std::vector<double> perJoint(const PerJointValues& values, int n) const;

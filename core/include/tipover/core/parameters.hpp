@@ -50,6 +50,10 @@ struct Parameters {
   Vec3 platformGains = Vec3(0.2, 0.2, 0.6);           // k_m = [k_x, k_y, k_z] (Eq. 36)
   Vec3 platformVelocityMin = Vec3(-0.4, -0.4, -0.8);  // ξ_min: [v_x, v_y, ω_z], m/s and rad/s
   Vec3 platformVelocityMax = Vec3(0.4, 0.4, 0.8);     // ξ_max
+  // The state joints the IK (tool targets, a tool path, a 3D drag) may move, one flag per
+  // state joint (the profile's ik_joints); empty: every state joint. A joint left out keeps
+  // its position: its column of the IK's Jacobian is zero.
+  std::vector<bool> ikJoints;
   // The platform's acceleration the avoidance may command, |ξ̇| per component (m/s², m/s²,
   // rad/s²): 1 m/s² is a tenth of g and a sixth of what a traction coefficient of 0.6 allows;
   // not from the paper, which gives none (docs/theory.md, "The verified plan").
@@ -79,13 +83,22 @@ struct Parameters {
   double avoidanceAccelerationLimit = std::numeric_limits<double>::infinity();
 };
 
+// Whether the IK may move state joint `joint` under `ikJoints` (Parameters::ikJoints).
+[[nodiscard]] inline bool ikMayMove(const std::vector<bool>& ikJoints, int joint) {
+  return ikJoints.empty() || ikJoints[static_cast<std::size_t>(joint)];
+}
+
+// The state joints the avoidance (Eq. 36) moves: those with a gain k_i > 0, in state order.
+[[nodiscard]] std::vector<int> avoidanceJoints(const Parameters& parameters);
+
 // The defaults for `model`: every field as above, k_i = kDefaultJointGain for each joint.
 [[nodiscard]] Parameters defaultParameters(const Model& model);
 
 // Checks `parameters` against `model`: one finite, non-negative gain per joint, finite
 // non-negative platform gains, ξ_min <= ξ_max, finite TOM_2 < TOM_1, μ >= 0, a positive
 // traction coefficient, a positive finite period, a non-negative arm-optimal rate, a
-// positive acceleration limit, positive platform acceleration limits and a finite horizon >= 0.
+// positive acceleration limit, positive platform acceleration limits, a finite horizon >= 0
+// and no IK flags or one per joint.
 // Throws DescriptionError naming the key as the profile and scenario files spell it
 // (joint_gains[2], margins, period, ...).
 void validateParameters(const Model& model, const Parameters& parameters);

@@ -24,7 +24,14 @@ struct PositionIkOptions {
   // The pull stops within this distance of the target (m): with it, the damping would leave
   // a small offset; without it the last iterations converge to the tolerance.
   double pullRadius = 1e-3;
+  // The state joints it may move (Parameters::ikJoints); empty: every joint on the tool's
+  // path. The others keep the start's positions.
+  std::vector<bool> ikJoints;
 };
+
+// The state joints the tool's IK moves: those on the path from the arm root to the tool (a
+// mimic there through its leader) that `ikJoints` allows (empty: all), in state order.
+[[nodiscard]] std::vector<int> toolIkJoints(const Model& model, const std::vector<bool>& ikJoints);
 
 // Buffers of solvePositionIk, sized once for a model.
 struct PositionIkWorkspace {
@@ -54,11 +61,12 @@ bool solvePositionIk(const Model& model, const Eigen::VectorXd& start, const Vec
 bool reachHeight(const Model& model, const Eigen::VectorXd& start, double height,
                  const PositionIkOptions& options, PositionIkWorkspace& ws, Eigen::VectorXd& q);
 
-// The seeds reachHeight tries after its start: `start` with its second and third joints (a
-// serial arm's shoulder and elbow) each at 1/6, 1/2 and 5/6 of its position range (±π for an
-// unlimited joint), the second joint slowest: elbow-up and elbow-down variants, 9 in all
-// (3 for a two-joint arm, none for fewer).
+// The seeds reachHeight tries after its start: `start` with the second and third of the
+// joints `ikJoints` allows (every state joint when empty: a serial arm's shoulder and elbow)
+// each at 1/6, 1/2 and 5/6 of its position range (±π for an unlimited joint), the second
+// joint slowest: elbow-up and elbow-down variants, 9 in all (3 for two joints, none for fewer).
 [[nodiscard]] std::vector<Eigen::VectorXd> heightSeeds(const Model& model,
-                                                       const Eigen::VectorXd& start);
+                                                       const Eigen::VectorXd& start,
+                                                       const std::vector<bool>& ikJoints = {});
 
 }  // namespace tipover

@@ -186,11 +186,19 @@ void keepFirstSamples(SimulationHistory& history, int samples);
 [[nodiscard]] State recordedState(const Scenario& scenario, const SimulationHistory& history,
                                   int sample);
 
-// The geometric Jacobian of the tool link origin's position in frame M (3 × joints):
-// column i is z_i × (p − o_i) for a revolute joint, z_i for a prismatic one, with z_i and o_i
-// joint i's axis and origin from computeBodyPoses. `ws` must have been filled by
-// computeBodyPoses at the state.
-void toolPositionJacobian(const Model& model, const Workspace& ws,
-                          Eigen::Matrix<double, 3, Eigen::Dynamic>& jacobian);
+// The geometric Jacobian of a point p of workspace body `body` (1 … treeJointCount: the body
+// of tree joint body − 1) in frame M (3 × state joints), over the tree joints on the path from
+// the arm root to that body: joint k adds z_k × (p − o_k) for a revolute joint, z_k for a
+// prismatic one (z_k and o_k its axis and origin from computeBodyPoses), times its multiplier,
+// to the column of its state joint (a mimic through its leader). The columns of the state
+// joints `ikJoints` leaves out (Parameters::ikJoints; empty: none) are zero. `ws` must have
+// been filled by computeBodyPoses at the state.
+void pointPositionJacobian(const Model& model, const std::vector<bool>& ikJoints,
+                           const Workspace& ws, int body, const Vec3& point,
+                           Eigen::Matrix<double, 3, Eigen::Dynamic>& jacobian);
+
+// pointPositionJacobian of the tool link origin: the joints on the tool's path move it.
+void toolPositionJacobian(const Model& model, const std::vector<bool>& ikJoints,
+                          const Workspace& ws, Eigen::Matrix<double, 3, Eigen::Dynamic>& jacobian);
 
 }  // namespace tipover

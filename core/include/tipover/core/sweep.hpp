@@ -46,7 +46,7 @@ struct SweepSpec {
   State base;                   // every cell is this state with the axes' values set
   bool margins = false;         // compute every cell's margins too
   MarginOptions marginOptions;
-  PositionIkOptions ik;
+  PositionIkOptions ik;  // a map spec's ik.ikJoints are the robot's Parameters::ikJoints
 };
 
 [[nodiscard]] long cellCount(const SweepSpec& spec);

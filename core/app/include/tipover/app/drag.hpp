@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "tipover/core/evaluate.hpp"
 #include "tipover/core/model.hpp"
@@ -25,11 +26,12 @@ struct DragWorkspace {
 // `body` (1 … treeJointCount: the link of tree joint body − 1; its link frame) towards
 // `target` (frame M): argmin |J dq − (target − p)|² + λ² |dq|² with λ = `damping` (m per rad),
 // J the point's position Jacobian over the joints on the path from the arm root to the body
-// (mimic joints through their leaders), q + dq held within the joint limits. A joint off that
-// path gets 0. Throws std::invalid_argument for a body out of range.
+// (pointPositionJacobian: mimic joints through their leaders) that `ikJoints` allows
+// (Parameters::ikJoints; empty: all), q + dq held within the joint limits. Any other joint
+// gets 0. Throws std::invalid_argument for a body out of range.
 [[nodiscard]] Eigen::VectorXd dragStep(const Model& model, const State& state, int body,
                                        const Vec3& pointInLink, const Vec3& target, double damping,
-                                       DragWorkspace& ws);
+                                       const std::vector<bool>& ikJoints, DragWorkspace& ws);
 
 // The grabbed point in frame M at the state: where the drag starts from, and the check of
 // the step.
