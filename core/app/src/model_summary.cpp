@@ -18,12 +18,11 @@ std::string fixedText(double value, int decimals) {
 
 namespace {
 
-// "all 6: joint_1, …" or "8 of 19: torso_lift_joint, …": state joints by name.
+// "all 6 state joints", or "8 of 19: torso_lift_joint, …" by name.
 std::string stateJointsText(const Model& model, const std::vector<int>& joints) {
-  std::string text =
-      joints.size() == static_cast<std::size_t>(model.jointCount())
-          ? "all " + std::to_string(joints.size())
-          : std::to_string(joints.size()) + " of " + std::to_string(model.jointCount());
+  if (joints.size() == static_cast<std::size_t>(model.jointCount()))
+    return "all " + std::to_string(joints.size()) + " state joints";
+  std::string text = std::to_string(joints.size()) + " of " + std::to_string(model.jointCount());
   for (std::size_t i = 0; i < joints.size(); ++i)
     text += (i == 0 ? ": " : ", ") + model.joints()[static_cast<std::size_t>(joints[i])].name;
   return text;
