@@ -26,6 +26,22 @@ constexpr double kShapingMargin = 1e-3;
 constexpr double kShapingSigmaMargin = 1e-4;  // of σ
 constexpr int kShapingSweeps = 10;
 constexpr int kShapingHalvings = 8;
+// How hard a joint brakes as it nears a position limit (rad/s², m/s²): no harder than the
+// shaping may accelerate it, so reaching a limit adds no larger d'Alembert load than the
+// avoidance's own steps (without it, a joint at its rate limit stopped within two periods,
+// ~1,400 rad/s², and its load alone set a "stop").
+constexpr double kLimitBrakingAcceleration = kShapingAccelerationLimit;
+
+// The largest rate towards a limit `distance` away from which braking by a·Δt per period
+// stops on it, within one period of the limit braking by less. In units of a·Δt the rate
+// m = n + f (0 <= f < 1) covers (n+1)(n/2 + f)·a·Δt² over the periods m, m−1, …, f, so the
+// next period's rate is m − 1 exactly, and the last one, f, ends on the limit.
+double stoppingRate(double distance, double deceleration, double dt) {
+  if (std::isinf(distance)) return distance;  // no limit (a continuous joint)
+  const double x = std::max(distance, 0.0) / (deceleration * dt * dt);
+  const double n = std::floor(0.5 * (std::sqrt(1.0 + 8.0 * x) - 1.0));  // n(n+1)/2 <= x
+  return deceleration * dt * (n + x / (n + 1.0) - 0.5 * n);
+}
 
 std::string indexed(const std::string& name, std::size_t index) {
   return name + "[" + std::to_string(index) + "]";
@@ -196,13 +212,17 @@ class Simulator {
         .cwiseMin(parameters_.platformVelocityMax);
   }
 
-  // The rates the joints may take over the next period: within the rate limits and with
-  // q + q̇·Δt within the position limits.
+  // The rates the joints may take over the next period: within the rate limits and slow
+  // enough to stop on a position limit braking at kLimitBrakingAcceleration (so q + q̇·Δt
+  // stays within the limits).
   void rateBounds() {
     for (int i = 0; i < n_; ++i) {
       const ArmJoint& joint = model_.joints()[static_cast<std::size_t>(i)];
-      lower_[i] = std::max(-joint.velocityLimit, (joint.lowerLimit - q_[i]) / dt_);
-      upper_[i] = std::min(joint.velocityLimit, (joint.upperLimit - q_[i]) / dt_);
+      const double below = q_[i] - joint.lowerLimit, above = joint.upperLimit - q_[i];
+      lower_[i] =
+          -std::min(joint.velocityLimit, stoppingRate(below, kLimitBrakingAcceleration, dt_));
+      upper_[i] =
+          std::min(joint.velocityLimit, stoppingRate(above, kLimitBrakingAcceleration, dt_));
     }
   }
 
@@ -371,6 +391,9 @@ class Simulator {
 
     // Integrate over [t_k, t_k+1): joint rates held, ξ linear, heading by the trapezoid.
     q_ += rate_ * dt_;
+    // Only what the bounds let through counts as the avoidance's: a joint held at a limit
+    // neither shifts the trajectory nor builds up a rate it would release at once later.
+    avoidanceRate_ = avoidanceRate_.cwiseMax(lower_ - nominal_).cwiseMin(upper_ - nominal_);
     avoidanceOffset_ += avoidanceRate_ * dt_;
     for (int i = 0; i < n_; ++i) {
       const ArmJoint& joint = model_.joints()[static_cast<std::size_t>(i)];

@@ -21,6 +21,12 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// The largest change of any axis's TOM between two consecutive samples.
+double largestTomChange(const SimulationHistory& history) {
+  const Eigen::MatrixXd& tom = history.tom;
+  return (tom.rightCols(tom.cols() - 1) - tom.leftCols(tom.cols() - 1)).cwiseAbs().maxCoeff();
+}
+
 // The near-tipping session's state: the arm stretched forward with 20 kg, braking at 3 m/s².
 State nearTipping() {
   State s = makeState(paperRobot());
@@ -116,4 +122,8 @@ TEST(TeachingPreset, TipsWithoutAvoidanceAndStaysUprightWithScheme3) {
   EXPECT_FALSE(tipping.summary.stable);
   EXPECT_LT(upright.summary.tomMax, 0.0);
   EXPECT_TRUE(upright.summary.stable);
+  // Avoidance that keeps it upright adds no jolt of its own: no "stop" instant, and no
+  // tip-over moment changes from one sample to the next by more than braking does without it.
+  EXPECT_FALSE(upright.summary.stopRequested);
+  EXPECT_LE(largestTomChange(upright.history), largestTomChange(tipping.history));
 }

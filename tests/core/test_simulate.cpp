@@ -208,6 +208,33 @@ TEST(Simulate, RatesAndPositionsStayWithinTheLimits) {
   EXPECT_EQ(h.q(1, h.samples() - 1), model.joints()[1].upperLimit);  // reached, not passed
 }
 
+TEST(Simulate, AJointBrakesAtTenRadPerSecondSquaredIntoItsLimit) {
+  // Joint 2 runs at its 2 rad/s limit towards its upper limit. Braking at a = 10 rad/s²
+  // (docs/theory.md, "Joint limits") takes v/a = 0.2 s and v²/2a = 0.2 rad: it must start
+  // when the limit is that far away, never brake harder, and come to rest on the limit.
+  const Model& model = paperRobot();
+  Scenario scenario = cruise();
+  scenario.duration = 1.0;
+  scenario.arm.kind = ArmTaskKind::JointTrajectory;
+  Eigen::VectorXd target = q0();
+  target[1] = model.joints()[1].upperLimit;  // 0.52 rad in 0.1 s: far faster than allowed
+  scenario.arm.waypoints = {{0.1, target}};
+  const SimulationHistory h = simulate(model, scenario).history;
+  const double limit = model.joints()[1].upperLimit, speed = model.joints()[1].velocityLimit;
+  const double a = 10.0, dt = scenario.parameters.period;
+  int brakingStarts = -1, stopped = -1;
+  for (int k = 1; k < h.samples(); ++k) {
+    EXPECT_GE(h.qdd(1, k), -a * (1.0 + 1e-9)) << "t = " << h.time[static_cast<std::size_t>(k)];
+    if (brakingStarts < 0 && h.qd(1, k) < speed) brakingStarts = k;
+    if (stopped < 0 && h.qd(1, k) == 0.0) stopped = k;
+  }
+  ASSERT_GT(brakingStarts, 0);
+  ASSERT_GT(stopped, brakingStarts);
+  EXPECT_NEAR(limit - h.q(1, brakingStarts), speed * speed / (2.0 * a), speed * dt);
+  EXPECT_NEAR((stopped - brakingStarts) * dt, speed / a, 2.0 * dt);
+  EXPECT_EQ(h.q(1, stopped), limit);
+}
+
 TEST(Simulate, PlatformVelocityIsClampedToItsLimits) {
   Scenario scenario = cruise();
   scenario.duration = 1.0;

@@ -193,6 +193,9 @@ bool MainWindow::exportView(const QString& path, const ImageSize& size) {
 bool MainWindow::saveScreenshot(const QString& path) {
   tomBars_->refreshNow();
   sigmaHistory_->refreshNow();
+  // The charts lay their legends out on a posted event: let them, or a legend whose series
+  // were just renamed (a teaching preset's two runs) is grabbed half laid out.
+  QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
   return savePng(grab().toImage(), path);
 }
 

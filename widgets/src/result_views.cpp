@@ -42,9 +42,8 @@ QString legendInWords(const TipOverMargins& margins) {
         .arg(toQColor(axisColor(state)).name());
   };
   return QObject::tr(
-             "%1 green: margin beyond TOM_2 (below %4 N·m) — no action &nbsp; %2 amber: "
-             "between TOM_2 and TOM_1 — avoidance acts &nbsp; %3 red: past TOM_1 (%5 N·m) — "
-             "stop")
+             "%1 green: beyond TOM_2 (%4 N·m), no action &nbsp; %2 amber: avoidance acts "
+             "&nbsp; %3 red: past TOM_1 (%5 N·m), stop")
       .arg(swatch(AxisState::Safe), swatch(AxisState::TriggerBand), swatch(AxisState::PastTom1))
       .arg(margins.tom2)
       .arg(margins.tom1);

@@ -159,6 +159,7 @@ void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
   painter.setRenderHint(QPainter::Antialiasing);
   QFont font = painter.font();
   const QRectF legend = paintLegend(painter, size);
+  const QRectF caption = paintPlaybackCaption(painter);
   // Each axis's name and TOM beside it, in its state's colour on a light plate; placed most
   // critical first, never on another label or the legend, left out when there is no room.
   font.setBold(true);
@@ -189,9 +190,11 @@ void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
   std::stable_sort(priority.begin(), firstOverlayLabel, [&tom](int a, int b) {
     return a < static_cast<int>(tom.size()) && b < static_cast<int>(tom.size()) && tom[a] > tom[b];
   });
-  // Never under the legend, nor under the status banner when it is shown.
+  // Never under the legend or the playback's caption, nor under the status banner when it is
+  // shown.
   std::vector<ScreenBox> keepOut;
   std::vector<QRectF> taken{legend};
+  if (!caption.isEmpty()) taken.push_back(caption);
   if (const auto* banner = findChild<StatusBanner*>(); banner != nullptr && banner->isVisible())
     taken.push_back(QRectF(banner->geometry()));
   for (const QRectF& box : taken) {
@@ -220,13 +223,12 @@ void RobotView::paintLabels(QPainter& painter, const QSize& size) const {
   }
   font.setBold(false);
   painter.setFont(font);
-  paintPlaybackCaption(painter);
   paintTipCaption(painter, size);
 }
 
-void RobotView::paintPlaybackCaption(QPainter& painter) const {
+QRectF RobotView::paintPlaybackCaption(QPainter& painter) const {
   const Playback* playback = document_->playback();
-  if (playback == nullptr) return;
+  if (playback == nullptr) return {};
   // Which scenario and which instant the picture is.
   const QString text =
       tr("%1   t = %2 s").arg(playback->source.title()).arg(playback->time(), 0, 'f', 3);
@@ -245,6 +247,7 @@ void RobotView::paintPlaybackCaption(QPainter& painter) const {
   painter.drawRoundedRect(box, 4, 4);
   painter.setPen(QColor(30, 30, 40));
   painter.drawText(box, Qt::AlignCenter, text);
+  return box;
 }
 
 void RobotView::paintTipCaption(QPainter& painter, const QSize& size) const {

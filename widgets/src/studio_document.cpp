@@ -416,9 +416,10 @@ void StudioDocument::addPlaybackTravel() {
   addTravel(scene_, playback_->path, playback_->sample);
   if (!playback_->baseline) return;
   // The run without avoidance at the same instant, beside the shown one: where it has
-  // travelled relative to it, a polygon's width and a half to its right; once its TOM_max has
-  // passed 0 it turns over about its critical axis there (the illustration, in simulated
-  // time: the model ends at the tip, so the picture shows it tipped from then on).
+  // travelled relative to it, two and a half polygon widths to its right (clear of its arm
+  // once tipped); once its TOM_max has passed 0 it turns over about its critical axis there
+  // (the illustration, in simulated time: the model ends at the tip, so the picture shows it
+  // tipped from then on).
   const SimulationHistory& other = playback_->baseline->history;
   const int sample = nearestSample(other.time, playback_->time());
   const std::optional<int> tipped = firstTippingSample(other, sample);
@@ -439,7 +440,7 @@ void StudioDocument::addPlaybackTravel() {
       width = std::max(width, static_cast<float>((a - b).norm()));
   const float heading = static_cast<float>(state_.heading);
   const Eigen::Vector2f aside =
-      1.5f * width * Eigen::Vector2f(std::sin(heading), -std::cos(heading));
+      2.5f * width * Eigen::Vector2f(std::sin(heading), -std::cos(heading));
   const auto at = [](const std::vector<Eigen::Vector2f>& path, int k) {
     return k < static_cast<int>(path.size()) ? path[static_cast<std::size_t>(k)]
                                              : Eigen::Vector2f::Zero().eval();

@@ -68,7 +68,7 @@ class RobotView : public QOpenGLWidget {
  private:
   void releaseRenderer();
   void paintTipCaption(QPainter& painter, const QSize& size) const;  // "illustration: …"
-  void paintPlaybackCaption(QPainter& painter) const;                // "case 3 … t = 1.234 s"
+  QRectF paintPlaybackCaption(QPainter& painter) const;  // "case 3 … t = 1.234 s"; its box
   // The Explain overlay's legend line, its bottom at `bottom`; the box it takes.
   QRectF paintExplainLegend(QPainter& painter, qreal bottom) const;
   void onRobotChanged();
