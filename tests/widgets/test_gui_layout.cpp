@@ -7,6 +7,7 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QLabel>
+#include <QLayout>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QStandardPaths>
@@ -45,6 +46,25 @@ QStringList clippedLabels(const QWidget* root) {
     }
   }
   return clipped;
+}
+
+// The docks shown in `window` that are given less height than their contents need: their
+// layout then lays the contents over each other (a chart's legend under the text below it).
+QStringList squeezedDocks(const QWidget* window) {
+  QStringList squeezed;
+  for (const QDockWidget* dock : window->findChildren<QDockWidget*>()) {
+    const QWidget* contents = dock->widget();
+    if (!dock->isVisible() || contents == nullptr || contents->layout() == nullptr) continue;
+    const QLayout* layout = contents->layout();
+    const int need = layout->hasHeightForWidth() ? layout->minimumHeightForWidth(contents->width())
+                                                 : layout->minimumSize().height();
+    if (need > contents->height())
+      squeezed << QString("%1 is %2 px high, needs %3")
+                      .arg(dock->objectName())
+                      .arg(contents->height())
+                      .arg(need);
+  }
+  return squeezed;
 }
 
 bool scrollsSideways(const QWidget* root) {
@@ -88,6 +108,8 @@ class LayoutTest : public QObject {
     }
     const QStringList status = clippedLabels(&window);
     QVERIFY2(status.isEmpty(), qPrintable(status.join("; ")));
+    const QStringList squeezed = squeezedDocks(&window);
+    QVERIFY2(squeezed.isEmpty(), qPrintable(squeezed.join("; ")));
 
     // The polygon's axis and force labels: inside the view, none on another.
     window.findChild<QDockWidget*>("polygon")->raise();
@@ -124,6 +146,8 @@ class LayoutTest : public QObject {
     QVERIFY(window.findChild<QAction*>("statusBanner")->isChecked());
     const QStringList clipped = clippedLabels(&window);
     QVERIFY2(clipped.isEmpty(), qPrintable(clipped.join("; ")));
+    const QStringList squeezed = squeezedDocks(&window);
+    QVERIFY2(squeezed.isEmpty(), qPrintable(squeezed.join("; ")));
     QVERIFY(!window.applyLayout("nonsense"));
     QCOMPARE(window.layoutName(), QString("teaching"));
     QVERIFY(window.applyLayout("analysis"));

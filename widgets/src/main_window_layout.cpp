@@ -111,6 +111,9 @@ bool MainWindow::applyLayout(const QString& name) {
   QFont font = QApplication::font();
   if (teaching) font.setPointSizeF(font.pointSizeF() * kTeachingFontScale);
   setFont(font);
+  // The bars, their words and the 3D labels say what a class reads; the table of numbers would
+  // take the bars' height in large type.
+  tomBars_->setAxesTableVisible(!teaching);
   if (teaching) {
     // The picture and what a class reads off it: the polygon, the bars, the timeline.
     for (QDockWidget* d : findChildren<QDockWidget*>()) {

@@ -42,8 +42,8 @@ QString legendInWords(const TipOverMargins& margins) {
         .arg(toQColor(axisColor(state)).name());
   };
   return QObject::tr(
-             "%1 green: beyond TOM_2 (%4 N·m), no action &nbsp; %2 amber: avoidance acts "
-             "&nbsp; %3 red: past TOM_1 (%5 N·m), stop")
+             "%1 green: beyond TOM_2 (%4 N·m), no action<br>%2 amber: avoidance acts<br>%3 "
+             "red: past TOM_1 (%5 N·m), stop")
       .arg(swatch(AxisState::Safe), swatch(AxisState::TriggerBand), swatch(AxisState::PastTom1))
       .arg(margins.tom2)
       .arg(margins.tom1);
@@ -247,7 +247,8 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(view_, 1);
-  legend_->setWordWrap(true);
+  // A line per colour, not wrapped: a layout's minimum does not see a wrapped label's height
+  // at its width, and a dock given less lays the words over the chart's legend.
   legend_->setToolTip(marginsExplanation());
   layout->addWidget(legend_);
   layout->addWidget(table_);
@@ -304,7 +305,7 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
     });
   }
   chart->legend()->setAlignment(Qt::AlignBottom);
-  view_->setMinimumSize(300, 220);
+  view_->setMinimumSize(300, 190);
   showTipsOnHover();
 
   // At once, not on a timer: the bars move in the frame the polygon and the 3D view move in.
@@ -313,6 +314,8 @@ TomBarsChart::TomBarsChart(StudioDocument* document, QWidget* parent)
 }
 
 QChart* TomBarsChart::chart() const { return view_->chart(); }
+
+void TomBarsChart::setAxesTableVisible(bool visible) { table_->setVisible(visible); }
 
 void TomBarsChart::showTipsOnHover() {
   const auto show = [](bool over, const QString& text) {

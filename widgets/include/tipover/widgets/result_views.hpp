@@ -90,6 +90,7 @@ class TomBarsChart : public QWidget {
   [[nodiscard]] QTableView* table() const { return table_; }
   // The colours in words: green, amber, red and what Algorithm 1 does in each.
   [[nodiscard]] QLabel* marginLegend() const { return legend_; }
+  void setAxesTableVisible(bool visible);  // the table under the bars
 
  private:
   void styleBarSets();                          // the mapper's sets, coloured by AxisState
