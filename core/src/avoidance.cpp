@@ -84,6 +84,32 @@ Vec3 limitedPlatformStep(const Parameters& limits, const State& state,
   return step;
 }
 
+// ∂ΔTOM/∂ξ_next and σ's platform gradient (computeSigmaGradients), probing only the components
+// where `components` is nonzero; the others' columns are zero. ws.probe is `state` on entry.
+void computePlatformGradient(const Model& model, const Parameters& parameters, const State& state,
+                             AvoidanceWorkspace& ws, const Vec3& components) {
+  Suggestion& s = ws.suggestion;
+  // ∂ΔTOM/∂ξ_next: the commanded velocity and, with it, the acceleration over the period.
+  const double velocityStep = kPlatformProbeAcceleration * parameters.period;
+  for (int k = 0; k < 3; ++k) {
+    if (components[k] == 0.0) {
+      ws.deltaTomJacobianXi.col(k).setZero();
+      continue;
+    }
+    ws.probe.platform.velocity[k] = state.platform.velocity[k] + velocityStep;
+    ws.probe.platform.acceleration[k] = state.platform.acceleration[k] + kPlatformProbeAcceleration;
+    evaluateDeltaTom(model, parameters, ws.probe, ws.evaluation, ws.deltaTomPlus);
+    ws.probe.platform.velocity[k] = state.platform.velocity[k] - velocityStep;
+    ws.probe.platform.acceleration[k] = state.platform.acceleration[k] - kPlatformProbeAcceleration;
+    evaluateDeltaTom(model, parameters, ws.probe, ws.evaluation, ws.deltaTomJacobianXi.col(k));
+    ws.deltaTomJacobianXi.col(k) =
+        (ws.deltaTomPlus - ws.deltaTomJacobianXi.col(k)) / (2.0 * velocityStep);
+    ws.probe.platform.velocity[k] = state.platform.velocity[k];
+    ws.probe.platform.acceleration[k] = state.platform.acceleration[k];
+  }
+  s.sigmaGradientXi.noalias() = ws.deltaTomJacobianXi.transpose() * ws.deltaTom;
+}
+
 }  // namespace
 
 const Report& evaluateTipOverMoments(const Model& model, const Parameters& parameters,
@@ -195,23 +221,7 @@ void computeSigmaGradients(const Model& model, const Parameters& parameters, con
     ws.probe.q[j] = state.q[j];
   }
   s.sigmaGradientQ.noalias() = ws.deltaTomJacobianQ.transpose() * ws.deltaTom;
-  if (!platform) return;
-
-  // ∂ΔTOM/∂ξ_next: the commanded velocity and, with it, the acceleration over the period.
-  const double velocityStep = kPlatformProbeAcceleration * parameters.period;
-  for (int k = 0; k < 3; ++k) {
-    ws.probe.platform.velocity[k] = state.platform.velocity[k] + velocityStep;
-    ws.probe.platform.acceleration[k] = state.platform.acceleration[k] + kPlatformProbeAcceleration;
-    evaluateDeltaTom(model, parameters, ws.probe, ws.evaluation, ws.deltaTomPlus);
-    ws.probe.platform.velocity[k] = state.platform.velocity[k] - velocityStep;
-    ws.probe.platform.acceleration[k] = state.platform.acceleration[k] - kPlatformProbeAcceleration;
-    evaluateDeltaTom(model, parameters, ws.probe, ws.evaluation, ws.deltaTomJacobianXi.col(k));
-    ws.deltaTomJacobianXi.col(k) =
-        (ws.deltaTomPlus - ws.deltaTomJacobianXi.col(k)) / (2.0 * velocityStep);
-    ws.probe.platform.velocity[k] = state.platform.velocity[k];
-    ws.probe.platform.acceleration[k] = state.platform.acceleration[k];
-  }
-  s.sigmaGradientXi.noalias() = ws.deltaTomJacobianXi.transpose() * ws.deltaTom;
+  if (platform) computePlatformGradient(model, parameters, state, ws, Vec3::Ones());
 }
 
 const Suggestion& suggestAvoidance(const Model& model, const Parameters& parameters,
@@ -224,8 +234,12 @@ const Suggestion& suggestAvoidance(const Model& model, const Parameters& paramet
                                    const State& state, const Eigen::VectorXd& heldAvoidance,
                                    AvoidanceWorkspace& ws, SuggestionExtent extent) {
   const bool scheme3 = parameters.scheme == AvoidanceScheme::ArmAndPlatform;
-  computeSigmaGradients(model, parameters, state, ws,
-                        extent == SuggestionExtent::VerifiedPlan || scheme3);
+  computeSigmaGradients(model, parameters, state, ws, extent == SuggestionExtent::VerifiedPlan);
+  // For the simulator, only the components the platform step may change.
+  if (extent == SuggestionExtent::ArmStep && scheme3) {
+    computePlatformGradient(model, parameters, state, ws,
+                            platformStepMask(parameters.platformStepAxes));
+  }
   if (heldAvoidance.size() != model.jointCount()) {
     throw std::invalid_argument("suggestAvoidance: " + std::to_string(heldAvoidance.size()) +
                                 " held avoidance rates, the model has " +

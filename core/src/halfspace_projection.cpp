@@ -46,20 +46,22 @@ void HalfspaceProjection::project(const Eigen::VectorXd& wanted, double limit,
                                   const Eigen::MatrixXd& rows, const Eigen::VectorXd& right,
                                   int sweeps, Eigen::VectorXd& x) {
   multipliers_.setZero();
+  // shift_ is rowsᵀ λ throughout, formed again only when a multiplier changes.
+  shift_.noalias() = rows.transpose() * multipliers_;
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     bool changed = false;
     for (Eigen::Index j = 0; j < rows.rows(); ++j) {
       row_ = rows.row(j).transpose();
-      shift_.noalias() = rows.transpose() * multipliers_;
       centre_ = wanted - shift_ + multipliers_[j] * row_;
       const double updated = multiplier(right[j], limit);
-      changed = changed || updated != multipliers_[j];
+      if (updated == multipliers_[j]) continue;
+      changed = true;
       multipliers_[j] = updated;
+      shift_.noalias() = rows.transpose() * multipliers_;
     }
     // A sweep that changes no multiplier is repeated exactly by every later one.
     if (!changed) break;
   }
-  shift_.noalias() = rows.transpose() * multipliers_;
   x = (wanted - shift_).cwiseMax(-limit).cwiseMin(limit);
 }
 

@@ -161,7 +161,8 @@ void computeSigmaGradients(const Model& model, const Parameters& parameters, con
 // (status, action, reason, armOptimal) and the limited Eq. 36 arm step (ws.fullArmStep) only,
 // for the simulator, which checks the arm's rates itself (docs/theory.md, "The verified plan");
 // it falls back to VerifiedPlan when the action changes the platform's velocity, whose step the
-// plan's check shapes. σ's platform gradient is then not computed either.
+// plan's check shapes. σ's platform gradient is then computed only for scheme 3, and only in the
+// components Parameters::platformStepAxes lets the step change (the others are zero).
 enum class SuggestionExtent { VerifiedPlan, ArmStep };
 
 // Algorithm 1 for one state, as a verified plan: the status, the action, the limited Eq. 36
