@@ -121,6 +121,14 @@ const Report& evaluateTipOverMoments(const Model& model, const Parameters& param
   return ws.report;
 }
 
+const Report& completeEvaluation(const Model& model, const Parameters& parameters,
+                                 const State& state, Workspace& ws) {
+  computeWheelTerrain(model, parameters, state, ws);
+  computeTipOverMoments(model, parameters, ws);  // again, for the status with the traction
+  computeStabilityCriteria(model, ws);
+  return ws.report;
+}
+
 const char* toString(AvoidanceAction action) {
   switch (action) {
     case AvoidanceAction::Continue:

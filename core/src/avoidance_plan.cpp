@@ -27,11 +27,14 @@ struct Outcome {
   double horizonSigma = 0.0;
 };
 
-// σ and TOM_max one period on (in `next`, already advanced) and along the horizon.
+// σ and TOM_max one period on (in `next`, already advanced) and along the horizon. A trial
+// of the line search evaluates `next` as a probe (its status is then left unset: completeTrial
+// gives it to the trial accepted).
 Outcome assess(const Model& model, const Parameters& parameters, const State& state,
                const Eigen::VectorXd& jointRates, const Vec3& platformStep, const State& next,
-               AvoidanceWorkspace& ws, Eigen::VectorXd& tom) {
-  const Report& report = evaluate(model, parameters, next, ws.evaluation);
+               AvoidanceWorkspace& ws, Eigen::VectorXd& tom, bool trial = false) {
+  const Report& report = trial ? evaluateTipOverMoments(model, parameters, next, ws.evaluation)
+                               : evaluate(model, parameters, next, ws.evaluation);
   Outcome outcome{report.sigma, report.tomMax, report.status, report.tomMax, report.sigma};
   for (int i = 0; i < model.axisCount(); ++i) tom[i] = report.tom[static_cast<std::size_t>(i)];
   const double horizon = parameters.horizon;
@@ -41,11 +44,20 @@ Outcome assess(const Model& model, const Parameters& parameters, const State& st
   for (int j = 1; j <= samples; ++j) {
     planStateAt(model, parameters, state, jointRates, platformStep, horizon * j / samples,
                 ws.along);
-    const Report& along = evaluate(model, parameters, ws.along, ws.evaluation);
+    const Report& along = evaluateTipOverMoments(model, parameters, ws.along, ws.evaluation);
     outcome.horizonTomMax = std::max(outcome.horizonTomMax, along.tomMax);
     outcome.horizonSigma = along.sigma;
   }
   return outcome;
+}
+
+// The status of the accepted trial, `next`: the rest of evaluate() on the loads still in
+// ws.evaluation when no horizon sample came after them, else `next` evaluated again.
+TipOverStatus completeTrial(const Model& model, const Parameters& parameters, const State& next,
+                            AvoidanceWorkspace& ws) {
+  return parameters.horizon > parameters.period
+             ? evaluate(model, parameters, next, ws.evaluation).status
+             : completeEvaluation(model, parameters, next, ws.evaluation).status;
 }
 
 void setStep(Suggestion& s, const Eigen::VectorXd& armStep, const Vec3& platformStep, double scale,
@@ -199,10 +211,11 @@ void verifyPlan(const Model& model, const Parameters& parameters, const State& s
     s.stepScale = scale;
     advanceState(model, parameters, state, s, ws.next);
     const Outcome trial = assess(model, parameters, state, s.jointRates, s.platformVelocityChange,
-                                 ws.next, ws, ws.deltaTomPlus);
+                                 ws.next, ws, ws.deltaTomPlus, true);
     if (trial.tomMax <= without.tomMax && trial.sigma <= sigmaBound &&
         trial.horizonTomMax <= without.horizonTomMax) {
       chosen = trial;
+      chosen.status = completeTrial(model, parameters, ws.next, ws);
       accepted = true;
       break;
     }

@@ -131,7 +131,12 @@ class Simulator {
 
   // Steps alongside `reference` (the same scenario without avoidance), whose TOM_max bounds
   // the shaping of the avoidance's joint acceleration.
-  void followReference(Simulator& reference) { reference_ = &reference; }
+  // The reference evaluates its states' tip-over moments only: its history's TOM, TOM_max and σ
+  // are all the shaping reads, and the history is not returned.
+  void followReference(Simulator& reference) {
+    reference_ = &reference;
+    reference.momentsOnly_ = true;
+  }
 
   // False when `control` asked to cancel.
   bool run(SimulationControl* control) {
@@ -292,7 +297,7 @@ class Simulator {
       if (shaped != nullptr) return *shaped;
     }
     ratesWith(avoidanceRate_, rate_);
-    return recordWith(rate_);
+    return recordWith(rate_, momentsOnly_);
   }
 
   // The acceleration a of the avoidance's rates for the period (docs/theory.md, "The verified
@@ -300,17 +305,18 @@ class Simulator {
   // such that, to first order in a (TOM is affine in q̈, σ smooth), no TOM of the state at t_k
   // exceeds `tomBound` and σ does not exceed `sigmaBound` (those of the run without avoidance
   // at t_k); then a, a/2, a/4, ... the first whose evaluation keeps TOM_max within the larger
-  // of the bound and holding the rates (a = 0), else a = 0. Returns the evaluation at the
+  // of the bound and holding the rates (a = 0), else a = 0 (the trials evaluated as probes, the
+  // one accepted completed). Returns the evaluation at the
   // rates chosen (rate_), or null when the last one evaluated is not it.
   const Report* shapeAcceleration(double tomBound, double sigmaBound) {
     const int axes = model_.axisCount();
     ratesWith(avoidanceRate_, rate_);
-    const Report& held = recordWith(rate_);
+    wantedAcceleration_ = (avoidanceTarget_ - avoidanceRate_) / dt_;
+    if (wantedAcceleration_.isZero(0.0)) return &recordWith(rate_);
+    const Report& held = recordWith(rate_, true);
     const double heldMax = held.tomMax;
     for (int i = 0; i < axes; ++i) heldValues_[i] = held.tom[static_cast<std::size_t>(i)];
     heldValues_[axes] = held.sigma;
-    wantedAcceleration_ = (avoidanceTarget_ - avoidanceRate_) / dt_;
-    if (wantedAcceleration_.isZero(0.0)) return &held;
     for (int j = 0; j < n_; ++j) {
       probeRate_ = avoidanceRate_;
       probeRate_[j] += kShapingProbe * dt_;
@@ -329,10 +335,9 @@ class Simulator {
     for (int halving = 0; halving <= kShapingHalvings; ++halving) {
       probeRate_ = avoidanceRate_ + acceleration_ * dt_;
       ratesWith(probeRate_, rate_);
-      const Report& trial = recordWith(rate_);
-      if (trial.tomMax <= tomAllowed) {
+      if (recordWith(rate_, true).tomMax <= tomAllowed) {
         avoidanceRate_ = probeRate_;
-        return &trial;
+        return &completeEvaluation(model_, parameters_, record_, evaluation_);
       }
       acceleration_ /= 2.0;
     }
@@ -431,6 +436,7 @@ class Simulator {
   Eigen::VectorXd avoidanceRate_;    // the joint rates it adds, shaped towards the target
   // The run without avoidance, stepped alongside (its TOM_max bounds the shaping); null for it.
   Simulator* reference_ = nullptr;
+  bool momentsOnly_ = false;  // this is a reference (followReference)
   HalfspaceProjection projection_;
   Eigen::MatrixXd boundRows_;   // ∂TOM_i/∂a (one row per axis), then ∂σ/∂a
   Eigen::VectorXd heldValues_;  // TOM_i and σ with the avoidance's rates held (a = 0)

@@ -149,6 +149,10 @@ struct AvoidanceWorkspace {
 // from the last full evaluation. Returns ws.report.
 const Report& evaluateTipOverMoments(const Model& model, const Parameters& parameters,
                                      const State& state, Workspace& ws);
+// The rest of evaluate() after evaluateTipOverMoments of the same `state` in `ws` (nothing
+// evaluated in between): ws.report becomes exactly evaluate()'s. Returns ws.report.
+const Report& completeEvaluation(const Model& model, const Parameters& parameters,
+                                 const State& state, Workspace& ws);
 
 // ΔTOM at the state, its Jacobians and σ's gradients: fills ws.deltaTom,
 // ws.deltaTomJacobianQ, ws.deltaTomJacobianXi and, in ws.suggestion, sigma, tomMax, status,
