@@ -26,6 +26,22 @@ constexpr double kShapingMargin = 1e-3;
 constexpr double kShapingSigmaMargin = 1e-4;  // of σ
 constexpr int kShapingSweeps = 10;
 constexpr int kShapingHalvings = 8;
+// How hard a joint brakes as it nears a position limit (rad/s², m/s²): no harder than the
+// shaping may accelerate it, so reaching a limit adds no larger d'Alembert load than the
+// avoidance's own steps (without it, a joint at its rate limit stopped within two periods,
+// ~1,400 rad/s², and its load alone set a "stop").
+constexpr double kLimitBrakingAcceleration = kShapingAccelerationLimit;
+
+// The largest rate towards a limit `distance` away from which braking by a·Δt per period
+// stops on it, within one period of the limit braking by less. In units of a·Δt the rate
+// m = n + f (0 <= f < 1) covers (n+1)(n/2 + f)·a·Δt² over the periods m, m−1, …, f, so the
+// next period's rate is m − 1 exactly, and the last one, f, ends on the limit.
+double stoppingRate(double distance, double deceleration, double dt) {
+  if (std::isinf(distance)) return distance;  // no limit (a continuous joint)
+  const double x = std::max(distance, 0.0) / (deceleration * dt * dt);
+  const double n = std::floor(0.5 * (std::sqrt(1.0 + 8.0 * x) - 1.0));  // n(n+1)/2 <= x
+  return deceleration * dt * (n + x / (n + 1.0) - 0.5 * n);
+}
 
 std::string indexed(const std::string& name, std::size_t index) {
   return name + "[" + std::to_string(index) + "]";
@@ -131,7 +147,12 @@ class Simulator {
 
   // Steps alongside `reference` (the same scenario without avoidance), whose TOM_max bounds
   // the shaping of the avoidance's joint acceleration.
-  void followReference(Simulator& reference) { reference_ = &reference; }
+  // The reference evaluates its states' tip-over moments only: its history's TOM, TOM_max and σ
+  // are all the shaping reads, and the history is not returned.
+  void followReference(Simulator& reference) {
+    reference_ = &reference;
+    reference.momentsOnly_ = true;
+  }
 
   // False when `control` asked to cancel.
   bool run(SimulationControl* control) {
@@ -196,13 +217,17 @@ class Simulator {
         .cwiseMin(parameters_.platformVelocityMax);
   }
 
-  // The rates the joints may take over the next period: within the rate limits and with
-  // q + q̇·Δt within the position limits.
+  // The rates the joints may take over the next period: within the rate limits and slow
+  // enough to stop on a position limit braking at kLimitBrakingAcceleration (so q + q̇·Δt
+  // stays within the limits).
   void rateBounds() {
     for (int i = 0; i < n_; ++i) {
       const ArmJoint& joint = model_.joints()[static_cast<std::size_t>(i)];
-      lower_[i] = std::max(-joint.velocityLimit, (joint.lowerLimit - q_[i]) / dt_);
-      upper_[i] = std::min(joint.velocityLimit, (joint.upperLimit - q_[i]) / dt_);
+      const double below = q_[i] - joint.lowerLimit, above = joint.upperLimit - q_[i];
+      lower_[i] =
+          -std::min(joint.velocityLimit, stoppingRate(below, kLimitBrakingAcceleration, dt_));
+      upper_[i] =
+          std::min(joint.velocityLimit, stoppingRate(above, kLimitBrakingAcceleration, dt_));
     }
   }
 
@@ -292,7 +317,7 @@ class Simulator {
       if (shaped != nullptr) return *shaped;
     }
     ratesWith(avoidanceRate_, rate_);
-    return recordWith(rate_);
+    return recordWith(rate_, momentsOnly_);
   }
 
   // The acceleration a of the avoidance's rates for the period (docs/theory.md, "The verified
@@ -300,17 +325,18 @@ class Simulator {
   // such that, to first order in a (TOM is affine in q̈, σ smooth), no TOM of the state at t_k
   // exceeds `tomBound` and σ does not exceed `sigmaBound` (those of the run without avoidance
   // at t_k); then a, a/2, a/4, ... the first whose evaluation keeps TOM_max within the larger
-  // of the bound and holding the rates (a = 0), else a = 0. Returns the evaluation at the
+  // of the bound and holding the rates (a = 0), else a = 0 (the trials evaluated as probes, the
+  // one accepted completed). Returns the evaluation at the
   // rates chosen (rate_), or null when the last one evaluated is not it.
   const Report* shapeAcceleration(double tomBound, double sigmaBound) {
     const int axes = model_.axisCount();
     ratesWith(avoidanceRate_, rate_);
-    const Report& held = recordWith(rate_);
+    wantedAcceleration_ = (avoidanceTarget_ - avoidanceRate_) / dt_;
+    if (wantedAcceleration_.isZero(0.0)) return &recordWith(rate_);
+    const Report& held = recordWith(rate_, true);
     const double heldMax = held.tomMax;
     for (int i = 0; i < axes; ++i) heldValues_[i] = held.tom[static_cast<std::size_t>(i)];
     heldValues_[axes] = held.sigma;
-    wantedAcceleration_ = (avoidanceTarget_ - avoidanceRate_) / dt_;
-    if (wantedAcceleration_.isZero(0.0)) return &held;
     for (int j = 0; j < n_; ++j) {
       probeRate_ = avoidanceRate_;
       probeRate_[j] += kShapingProbe * dt_;
@@ -329,10 +355,9 @@ class Simulator {
     for (int halving = 0; halving <= kShapingHalvings; ++halving) {
       probeRate_ = avoidanceRate_ + acceleration_ * dt_;
       ratesWith(probeRate_, rate_);
-      const Report& trial = recordWith(rate_);
-      if (trial.tomMax <= tomAllowed) {
+      if (recordWith(rate_, true).tomMax <= tomAllowed) {
         avoidanceRate_ = probeRate_;
-        return &trial;
+        return &completeEvaluation(model_, parameters_, record_, evaluation_);
       }
       acceleration_ /= 2.0;
     }
@@ -371,6 +396,9 @@ class Simulator {
 
     // Integrate over [t_k, t_k+1): joint rates held, ξ linear, heading by the trapezoid.
     q_ += rate_ * dt_;
+    // Only what the bounds let through counts as the avoidance's: a joint held at a limit
+    // neither shifts the trajectory nor builds up a rate it would release at once later.
+    avoidanceRate_ = avoidanceRate_.cwiseMax(lower_ - nominal_).cwiseMin(upper_ - nominal_);
     avoidanceOffset_ += avoidanceRate_ * dt_;
     for (int i = 0; i < n_; ++i) {
       const ArmJoint& joint = model_.joints()[static_cast<std::size_t>(i)];
@@ -431,6 +459,7 @@ class Simulator {
   Eigen::VectorXd avoidanceRate_;    // the joint rates it adds, shaped towards the target
   // The run without avoidance, stepped alongside (its TOM_max bounds the shaping); null for it.
   Simulator* reference_ = nullptr;
+  bool momentsOnly_ = false;  // this is a reference (followReference)
   HalfspaceProjection projection_;
   Eigen::MatrixXd boundRows_;   // ∂TOM_i/∂a (one row per axis), then ∂σ/∂a
   Eigen::VectorXd heldValues_;  // TOM_i and σ with the avoidance's rates held (a = 0)

@@ -149,6 +149,10 @@ struct AvoidanceWorkspace {
 // from the last full evaluation. Returns ws.report.
 const Report& evaluateTipOverMoments(const Model& model, const Parameters& parameters,
                                      const State& state, Workspace& ws);
+// The rest of evaluate() after evaluateTipOverMoments of the same `state` in `ws` (nothing
+// evaluated in between): ws.report becomes exactly evaluate()'s. Returns ws.report.
+const Report& completeEvaluation(const Model& model, const Parameters& parameters,
+                                 const State& state, Workspace& ws);
 
 // ΔTOM at the state, its Jacobians and σ's gradients: fills ws.deltaTom,
 // ws.deltaTomJacobianQ, ws.deltaTomJacobianXi and, in ws.suggestion, sigma, tomMax, status,
@@ -161,7 +165,8 @@ void computeSigmaGradients(const Model& model, const Parameters& parameters, con
 // (status, action, reason, armOptimal) and the limited Eq. 36 arm step (ws.fullArmStep) only,
 // for the simulator, which checks the arm's rates itself (docs/theory.md, "The verified plan");
 // it falls back to VerifiedPlan when the action changes the platform's velocity, whose step the
-// plan's check shapes. σ's platform gradient is then not computed either.
+// plan's check shapes. σ's platform gradient is then computed only for scheme 3, and only in the
+// components Parameters::platformStepAxes lets the step change (the others are zero).
 enum class SuggestionExtent { VerifiedPlan, ArmStep };
 
 // Algorithm 1 for one state, as a verified plan: the status, the action, the limited Eq. 36
