@@ -12,6 +12,7 @@ add_library(tipover_core STATIC
   src/recovery.cpp
   src/margins.cpp
   src/simulate.cpp
+  src/scenario_validation.cpp
   src/scenario_motion.cpp
   src/rate_solver.cpp
   src/halfspace_projection.cpp
