@@ -186,15 +186,21 @@ TEST(Simulate, JointWaypointsArePassedOnTime) {
   }
 }
 
-TEST(Simulate, RatesAndPositionsStayWithinTheLimits) {
-  const Model& model = paperRobot();
+// One second of cruise() with joint 2 asked to reach its upper limit at 0.1 s: 0.52 rad in
+// 0.1 s, 5.2 rad/s asked, 2 allowed.
+Scenario joint2ToItsUpperLimit() {
   Scenario scenario = cruise();
   scenario.duration = 1.0;
   scenario.arm.kind = ArmTaskKind::JointTrajectory;
   Eigen::VectorXd target = q0();
-  target[1] = model.joints()[1].upperLimit;  // 0.52 rad in 0.1 s: 5.2 rad/s asked, 2 allowed
+  target[1] = paperRobot().joints()[1].upperLimit;
   scenario.arm.waypoints = {{0.1, target}};
-  const SimulationHistory h = simulate(model, scenario).history;
+  return scenario;
+}
+
+TEST(Simulate, RatesAndPositionsStayWithinTheLimits) {
+  const Model& model = paperRobot();
+  const SimulationHistory h = simulate(model, joint2ToItsUpperLimit()).history;
   double fastest = 0.0;
   for (int k = 0; k < h.samples(); ++k) {
     for (int i = 0; i < 6; ++i) {
@@ -213,12 +219,7 @@ TEST(Simulate, AJointBrakesAtTenRadPerSecondSquaredIntoItsLimit) {
   // (docs/theory.md, "Joint limits") takes v/a = 0.2 s and v²/2a = 0.2 rad: it must start
   // when the limit is that far away, never brake harder, and come to rest on the limit.
   const Model& model = paperRobot();
-  Scenario scenario = cruise();
-  scenario.duration = 1.0;
-  scenario.arm.kind = ArmTaskKind::JointTrajectory;
-  Eigen::VectorXd target = q0();
-  target[1] = model.joints()[1].upperLimit;  // 0.52 rad in 0.1 s: far faster than allowed
-  scenario.arm.waypoints = {{0.1, target}};
+  const Scenario scenario = joint2ToItsUpperLimit();
   const SimulationHistory h = simulate(model, scenario).history;
   const double limit = model.joints()[1].upperLimit, speed = model.joints()[1].velocityLimit;
   const double a = 10.0, dt = scenario.parameters.period;
