@@ -287,8 +287,8 @@ class Simulator {
   // exceeds `tomBound` and σ does not exceed `sigmaBound` (those of the run without avoidance
   // at t_k); then a, a/2, a/4, ... the first whose evaluation keeps TOM_max within the larger
   // of the bound and holding the rates (a = 0), else a = 0 (the trials evaluated as probes, the
-  // one accepted completed). Returns the evaluation at the
-  // rates chosen (rate_), or null when the last one evaluated is not it.
+  // one accepted completed). Returns the evaluation at the rates chosen (rate_), or null when
+  // the last one evaluated is not it.
   const Report* shapeAcceleration(double tomBound, double sigmaBound) {
     const int axes = model_.axisCount();
     ratesWith(avoidanceRate_, rate_);
