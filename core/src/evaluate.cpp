@@ -21,8 +21,6 @@ constexpr double kUnloadedFraction = 1e-9;
 
 bool groundLoaded(const Report& r) { return r.normalForce > kUnloadedFraction * r.mass * kGravity; }
 
-Vec3 planar(const Vec2& p) { return {p.x(), p.y(), 0.0}; }
-
 // Acceleration of a point at r (frame M, fixed to the platform), components in frame M:
 // O_M's acceleration plus the tangential and centripetal terms (Eqs. 15, 18).
 // With ω and α along z: α × r = α (−r_y, r_x, 0) and ω × (ω × r) = −ω² (r_x, r_y, 0).
@@ -41,8 +39,10 @@ Vec3 platformOriginAcceleration(const PlatformMotion& motion) {
 }
 
 // B_i's axes and origin in B_{i-1} at joint position q (Eqs. 2–3, axis along z of B_i).
-void jointTransform(const Model::AxisAlignedJoint& aligned, JointType type, double q,
-                    Mat3& rotation, Vec3& offset) {
+// Forced inline: GCC keeps it a call otherwise, once per joint of every evaluation.
+[[gnu::always_inline]] inline void jointTransform(const Model::AxisAlignedJoint& aligned,
+                                                  JointType type, double q, Mat3& rotation,
+                                                  Vec3& offset) {
   const Mat3& fixed = aligned.fixedRotation;
   offset = aligned.offset;
   if (type == JointType::Revolute) {
@@ -136,6 +136,7 @@ Workspace makeWorkspace(const Model& model) {
   ws.subtreeMass.assign(bodies, 0.0);
   ws.subtreeMassMoment.assign(bodies, Vec3::Zero());
   ws.linkPose.assign(bodies, Pose{});
+  ws.forceAngleCosine.assign(axes, 0.0);
   Report& r = ws.report;
   for (auto* perAxis : {&r.tom, &r.tomOpt, &r.deltaTom, &r.zmpDistance, &r.forceAngle,
                         &r.momentHeight, &r.supportForces}) {
@@ -147,6 +148,13 @@ Workspace makeWorkspace(const Model& model) {
 
 void requireFits(const Model& model, const State& state, const Workspace& ws, const char* caller) {
   const int n = model.jointCount();
+  const auto others = static_cast<std::size_t>(model.toolCount() - 1);
+  // The usual case, checked before any message is built.
+  if (state.q.size() == n && state.qd.size() == n && state.qdd.size() == n &&
+      state.otherPayloads.size() == others && state.otherToolWrenches.size() == others &&
+      ws.joints == n && ws.axes == model.axisCount()) {
+    return;
+  }
   for (const auto& [vector, name] :
        {std::pair{&state.q, "q"}, {&state.qd, "qd"}, {&state.qdd, "qdd"}}) {
     if (vector->size() != n) {
@@ -155,7 +163,6 @@ void requireFits(const Model& model, const State& state, const Workspace& ws, co
                                   std::to_string(n) + " joints");
     }
   }
-  const auto others = static_cast<std::size_t>(model.toolCount() - 1);
   if (state.otherPayloads.size() != others || state.otherToolWrenches.size() != others) {
     throw std::invalid_argument(std::string(caller) + ": the state has " +
                                 std::to_string(state.otherPayloads.size() + 1) +
@@ -461,29 +468,33 @@ void computeStabilityCriteria(const Model& model, Workspace& ws) {
     // to the axis. Both lie in the plane normal to â, so f* × l is along â and
     // θ = atan2(−(f* × l)·â, f*·l): positive while f* passes inside the axis. With l ⊥ â
     // the |l|² cancels: (f* × l)·â = (f_r × l)·â + n_r·â and f*·l = f_r·l (docs/theory.md).
-    // With â = (o_x, o_y, 0) in the ground plane, component by component.
-    const Vec3 toAxis = planar(p2) - r.com;
-    const double along = toAxis.x() * o2.x() + toAxis.y() * o2.y();
-    const Vec3 lever(toAxis.x() - along * o2.x(), toAxis.y() - along * o2.y(), toAxis.z());
-    double angle = 0.0;
-    if (lever.squaredNorm() > 1e-24) {
-      const double forceCrossLeverAlongAxis =
-          o2.x() * (force.y() * lever.z() - force.z() * lever.y()) +
-          o2.y() * (force.z() * lever.x() - force.x() * lever.z());
-      const double sine =
-          -(forceCrossLeverAlongAxis + momentAtCom.x() * o2.x() + momentAtCom.y() * o2.y());
-      const double cosine = force.dot(lever);
-      // In the right half-plane, the usual case, the inlined atan2 saves a call and a division.
-      angle = cosine > 0.0 ? arcTangentOf(sine, cosine) : std::atan2(sine, cosine);
+    // With â = (o_x, o_y, 0) and the inward normal ν = z × â in the ground plane,
+    // l = d ν − c_z z, d = ν·(p − c); then (f_r × l)·â = −d f_z − c_z (f_r·ν).
+    // The arc tangents come in a loop of their own below, where the latency of one overlaps
+    // the next; r.forceAngle holds the sine until then. An axis through the COM has θ = 0.
+    const double d = inward.x() * (p2.x() - r.com.x()) + inward.y() * (p2.y() - r.com.y());
+    double sine = 0.0, cosine = 1.0;
+    if (d * d + r.com.z() * r.com.z() > 1e-24) {
+      const double inwardForce = force.x() * inward.x() + force.y() * inward.y();  // f_r·ν
+      sine = d * force.z() + r.com.z() * inwardForce -
+             (momentAtCom.x() * o2.x() + momentAtCom.y() * o2.y());
+      cosine = d * inwardForce - r.com.z() * force.z();
     }
-    r.forceAngle[i] = angle;
-    r.forceAngleMeasure = std::min(r.forceAngleMeasure, angle * forceMagnitude);
+    r.forceAngle[i] = sine;
+    ws.forceAngleCosine[i] = cosine;
 
     // Moment-height (Moosavian–Alipour): the platform's inertia about the axis times the
     // restoring moment about it.
     const double inertiaAboutAxis = model.platformInertiaAboutAxes()[i];
     r.momentHeight[i] = inertiaAboutAxis * -r.tom[i];
     r.momentHeightMeasure = std::min(r.momentHeightMeasure, r.momentHeight[i]);
+  }
+  for (int i = 0; i < n; ++i) {
+    const double sine = r.forceAngle[i], cosine = ws.forceAngleCosine[i];
+    // In the right half-plane, the usual case, the inlined atan2 saves a call and a division.
+    const double angle = cosine > 0.0 ? arcTangentOf(sine, cosine) : std::atan2(sine, cosine);
+    r.forceAngle[i] = angle;
+    r.forceAngleMeasure = std::min(r.forceAngleMeasure, angle * forceMagnitude);
   }
 
   // Normal support forces: least-norm balance of [N, −M_x, −M_y] (a chassis on equal springs).

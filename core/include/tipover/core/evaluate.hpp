@@ -132,6 +132,9 @@ struct Workspace {
   std::vector<Pose> linkPose;  // body i's link frame (the URDF child link of tree joint i − 1)
   Pose toolPose;               // the tool link frame
 
+  // computeStabilityCriteria's f*·l per axis (the force-angle's cosine), between its loops.
+  std::vector<double> forceAngleCosine;
+
   Report report;
 };
 
