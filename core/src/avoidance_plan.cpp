@@ -127,6 +127,36 @@ void reshapeStep(const Model& model, const Parameters& parameters, const State& 
   }
 }
 
+// What a trial must not exceed: doing nothing's TOM_max one period on, the larger of σ now and
+// σ doing nothing, and doing nothing's highest TOM_max along the horizon.
+struct Acceptance {
+  double tomMax;
+  double sigma;
+  double horizonTomMax;
+};
+
+// The reshaped step's smallest scale: 2^−(kMaxHalvings − 1), the whole step's trial being the
+// first of kMaxHalvings + 1.
+const double kSmallestScale = std::ldexp(1.0, -(kMaxHalvings - 1));
+
+// One trial of the line search: ws.step scaled by `scale` into the suggestion and ws.next,
+// assessed; true, with `chosen` its outcome (status completed), if it passes `acceptance`.
+bool tryScale(const Model& model, const Parameters& parameters, const State& state, double scale,
+              const Acceptance& acceptance, AvoidanceWorkspace& ws, Outcome& chosen) {
+  Suggestion& s = ws.suggestion;
+  toSuggestion(ws.step, scale, model.jointCount(), s, parameters.period);
+  s.stepScale = scale;
+  advanceState(model, parameters, state, s, ws.next);
+  const Outcome trial = assess(model, parameters, state, s.jointRates, s.platformVelocityChange,
+                               ws.next, ws, ws.deltaTomPlus, true);
+  if (trial.tomMax > acceptance.tomMax || trial.sigma > acceptance.sigma ||
+      trial.horizonTomMax > acceptance.horizonTomMax)
+    return false;
+  chosen = trial;
+  chosen.status = completeTrial(model, parameters, ws.next, ws);
+  return true;
+}
+
 }  // namespace
 
 void advanceState(const Model& model, const Parameters& parameters, const State& state,
@@ -196,38 +226,35 @@ void verifyPlan(const Model& model, const Parameters& parameters, const State& s
   s.withoutTomMax = without.tomMax;
   s.horizonTomMaxWithout = without.horizonTomMax;
   s.horizonSigmaWithout = without.horizonSigma;
-  const double sigmaBound = std::max(s.sigma, without.sigma);
+  const Acceptance acceptance{without.tomMax, std::max(s.sigma, without.sigma),
+                              without.horizonTomMax};
 
-  // The largest scale that is no worse than doing nothing: the Eq. 36 step whole, else
-  // reshaped (reshapeStep) and then scaled by 1, 1/2, 1/4, ... (a line search).
+  // The largest rung no worse than doing nothing (docs/theory.md, "The verified plan"): the
+  // Eq. 36 step whole, else reshaped (reshapeStep) and scaled by 1, 1/2, 1/4, ... (a line
+  // search), from the rung ws.searchStart names down.
   Eigen::VectorXd& step = ws.step;
   step.head(joints) = ws.fullArmStep;
   step.tail<3>() = platformStep;
   Outcome chosen = without;
+  s.reshaped = false;
   bool accepted = false;
-  double scale = step.isZero(0.0) ? 0.0 : 1.0;
-  for (int attempt = 0; attempt <= kMaxHalvings && scale > 0.0; ++attempt) {
-    toSuggestion(step, scale, joints, s, period);
-    s.stepScale = scale;
-    advanceState(model, parameters, state, s, ws.next);
-    const Outcome trial = assess(model, parameters, state, s.jointRates, s.platformVelocityChange,
-                                 ws.next, ws, ws.deltaTomPlus, true);
-    if (trial.tomMax <= without.tomMax && trial.sigma <= sigmaBound &&
-        trial.horizonTomMax <= without.horizonTomMax) {
-      chosen = trial;
-      chosen.status = completeTrial(model, parameters, ws.next, ws);
-      accepted = true;
-      break;
-    }
-    if (attempt == 0) {
+  if (!step.isZero(0.0)) {
+    const bool wholeFirst = ws.searchStart > 1.0;
+    accepted = wholeFirst && tryScale(model, parameters, state, 1.0, acceptance, ws, chosen);
+    if (!accepted) {
       reshapeStep(model, parameters, state, without, ws);
-      scale = step.isZero(0.0) ? 0.0 : 1.0;
-    } else {
-      scale /= 2.0;
+      s.reshaped = true;
+      // The reshaped step at scale 1 is the whole step again when the reshape left it as it
+      // was: that trial has just failed.
+      const bool unchanged = wholeFirst && step == ws.reshape.col(0);
+      double scale = unchanged ? 0.5 : std::min(1.0, ws.searchStart);
+      for (; !accepted && scale >= kSmallestScale && !step.isZero(0.0); scale /= 2.0)
+        accepted = tryScale(model, parameters, state, scale, acceptance, ws, chosen);
     }
   }
   if (!accepted) {
     setStep(s, ws.zeroRates, Vec3::Zero(), 0.0, period);
+    s.reshaped = false;
     ws.next = ws.without;
   }
   s.expectedSigma = chosen.sigma;
@@ -235,6 +262,11 @@ void verifyPlan(const Model& model, const Parameters& parameters, const State& s
   s.expectedStatus = chosen.status;
   s.horizonTomMax = chosen.horizonTomMax;
   s.horizonSigma = chosen.horizonSigma;
+}
+
+double nextSearchStart(const Suggestion& suggestion) {
+  if (suggestion.stepScale == 0.0) return kWholeStepFirst;
+  return suggestion.reshaped ? 2.0 * suggestion.stepScale : kWholeStepFirst;
 }
 
 }  // namespace tipover

@@ -235,8 +235,11 @@ class Simulator {
     if (action == AvoidanceAction::AdjustArm || action == AvoidanceAction::AdjustArmAndPlatform)
       avoidanceTarget_ = avoidance_.fullArmStep;
     if (action == AvoidanceAction::AdjustPlatform ||
-        action == AvoidanceAction::AdjustArmAndPlatform)
+        action == AvoidanceAction::AdjustArmAndPlatform) {
       velocityChange = suggestion.platformVelocityChange;
+      // The plan's line search starts next period one rung above this one's (a warm start).
+      avoidance_.searchStart = nextSearchStart(suggestion);
+    }
     return action;
   }
 

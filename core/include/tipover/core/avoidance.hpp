@@ -93,12 +93,15 @@ struct Suggestion {
   double armDecreaseRate = 0.0;
 
   // The verified plan (docs/theory.md, "The verified plan"): the fraction of the limited
-  // Eq. 36 step kept, 1 the whole step, 0 none (doing nothing). It is the largest of 1, the
-  // linear estimate and its halvings for which, against holding the current command
+  // Eq. 36 step kept, 1 the whole step, 0 none (doing nothing). It is the first of the whole
+  // step, the reshaped step and its halvings (from AvoidanceWorkspace::searchStart down; from
+  // the whole step for a one-off suggestion) for which, against holding the current command
   // (the same period with jointRates and platformVelocityChange zero), TOM_max one period on
   // is not higher, σ one period on is not above the larger of σ now and σ without, and,
   // for a horizon H > 0, the highest TOM_max along H is not higher.
   double stepScale = 0.0;
+  // The step kept is the reshaped one (docs/theory.md, "The verified plan"), not the whole.
+  bool reshaped = false;
 
   // At the state advanced by one period with the suggestion followed (advanceState, in
   // AvoidanceWorkspace::next), fully re-evaluated.
@@ -117,8 +120,16 @@ struct Suggestion {
   double horizonSigmaWithout = 0.0;
 };
 
-// Buffers sized once for a model. Read `suggestion`; the rest is scratch.
+// The rungs of the verified plan's line search, from the top (docs/theory.md, "The verified
+// plan"): the Eq. 36 step whole (this value), then the reshaped step scaled by 1, 1/2, 1/4, ...
+inline constexpr double kWholeStepFirst = 2.0;
+
+// Buffers sized once for a model. Read `suggestion`; the rest is scratch but `searchStart`.
 struct AvoidanceWorkspace {
+  // The rung verifyPlan's line search starts from: kWholeStepFirst (a one-off suggestion: the
+  // search from the top), or a scale s <= 1, the reshaped step scaled by s, s/2, ... A closed
+  // loop sets it each period to nextSearchStart of the last suggestion (a warm start).
+  double searchStart = kWholeStepFirst;
   Workspace evaluation;         // evaluations of the state and of the probes
   State probe;                  // the state with one variable perturbed
   State next;                   // the state advanced by one period with the suggestion
@@ -187,6 +198,11 @@ const Suggestion& suggestAvoidance(const Model& model, const Parameters& paramet
 // ws.without. Exposed for the tests; the callers use suggestAvoidance.
 void verifyPlan(const Model& model, const Parameters& parameters, const State& state,
                 const Vec3& platformStep, AvoidanceWorkspace& ws);
+
+// The warm start after `suggestion` (AvoidanceWorkspace::searchStart): one rung above the rung
+// it accepted, so the scale may grow back by 2 a period; from the top after the whole step or
+// none.
+[[nodiscard]] double nextSearchStart(const Suggestion& suggestion);
 
 // The state one period later with the suggestion followed: q + (qd + Δq̇)·Δt, qd + Δq̇,
 // qdd (the state one period on, once the rate is reached: the task's accelerations); ξ + ξ̇·Δt + Δξ,
