@@ -292,6 +292,9 @@ const Suggestion& suggestAvoidance(const Model& model, const Parameters& paramet
   }
   const bool platformChanges = s.action == AvoidanceAction::AdjustPlatform ||
                                s.action == AvoidanceAction::AdjustArmAndPlatform;
+  // The simulator shapes the arm's rates itself (SuggestionExtent::ArmStep): its plan checks
+  // the platform's step alone, the one it applies as the check scales it.
+  if (extent == SuggestionExtent::ArmStep && platformChanges) ws.fullArmStep.setZero();
   if (extent == SuggestionExtent::VerifiedPlan || platformChanges)
     verifyPlan(model, parameters, state, platformStep, ws);
   return s;

@@ -233,7 +233,7 @@ class Simulator {
                                                     avoidance_, SuggestionExtent::ArmStep);
     const AvoidanceAction action = suggestion.action;
     if (action == AvoidanceAction::AdjustArm || action == AvoidanceAction::AdjustArmAndPlatform)
-      avoidanceTarget_ = avoidance_.fullArmStep;
+      avoidanceTarget_ = avoidance_.armStep;
     if (action == AvoidanceAction::AdjustPlatform ||
         action == AvoidanceAction::AdjustArmAndPlatform) {
       velocityChange = suggestion.platformVelocityChange;

@@ -173,11 +173,12 @@ void computeSigmaGradients(const Model& model, const Parameters& parameters, con
                            AvoidanceWorkspace& ws, bool platform = true);
 
 // How much of a suggestion to compute. VerifiedPlan: all of it. ArmStep: Algorithm 1's decision
-// (status, action, reason, armOptimal) and the limited Eq. 36 arm step (ws.fullArmStep) only,
-// for the simulator, which checks the arm's rates itself (docs/theory.md, "The verified plan");
-// it falls back to VerifiedPlan when the action changes the platform's velocity, whose step the
-// plan's check shapes. σ's platform gradient is then computed only for scheme 3, and only in the
-// components Parameters::platformStepAxes lets the step change (the others are zero).
+// (status, action, reason, armOptimal) and the limited Eq. 36 arm step (ws.armStep) only, for
+// the simulator, which checks the arm's rates itself (docs/theory.md, "The verified plan");
+// when the action changes the platform's velocity, the plan's check shapes the platform's step
+// alone (ws.fullArmStep zero: the arm's is the simulator's to check). σ's platform gradient is
+// then computed only for scheme 3, and only in the components Parameters::platformStepAxes lets
+// the step change (the others are zero).
 enum class SuggestionExtent { VerifiedPlan, ArmStep };
 
 // Algorithm 1 for one state, as a verified plan: the status, the action, the limited Eq. 36
