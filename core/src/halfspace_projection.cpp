@@ -17,7 +17,8 @@ double HalfspaceProjection::multiplier(double right, double limit) {
   const auto level = [&](double t) {
     return row.dot((centre_ - t * row).cwiseMax(-limit).cwiseMin(limit));
   };
-  if (level(0.0) <= right) return 0.0;
+  const double levelAtZero = level(0.0);
+  if (levelAtZero <= right) return 0.0;
   // The level falls piecewise linearly in t; its pieces end where a component meets ±limit.
   int count = 0;
   for (Eigen::Index i = 0; i < row.size(); ++i) {
@@ -29,7 +30,7 @@ double HalfspaceProjection::multiplier(double right, double limit) {
   }
   std::sort(breakpoints_.data(), breakpoints_.data() + count);
   double before = 0.0;
-  double levelBefore = level(0.0);
+  double levelBefore = levelAtZero;
   for (int b = 0; b < count; ++b) {
     const double t = breakpoints_[b];
     const double levelAt = level(t);
@@ -46,8 +47,8 @@ void HalfspaceProjection::project(const Eigen::VectorXd& wanted, double limit,
                                   const Eigen::MatrixXd& rows, const Eigen::VectorXd& right,
                                   int sweeps, Eigen::VectorXd& x) {
   multipliers_.setZero();
-  // shift_ is rowsᵀ λ throughout, formed again only when a multiplier changes.
-  shift_.noalias() = rows.transpose() * multipliers_;
+  // shift_ is rowsᵀ λ throughout, updated by the change of a multiplier times its row.
+  shift_.setZero();
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     bool changed = false;
     for (Eigen::Index j = 0; j < rows.rows(); ++j) {
@@ -56,8 +57,8 @@ void HalfspaceProjection::project(const Eigen::VectorXd& wanted, double limit,
       const double updated = multiplier(right[j], limit);
       if (updated == multipliers_[j]) continue;
       changed = true;
+      shift_ += (updated - multipliers_[j]) * row_;
       multipliers_[j] = updated;
-      shift_.noalias() = rows.transpose() * multipliers_;
     }
     // A sweep that changes no multiplier is repeated exactly by every later one.
     if (!changed) break;
