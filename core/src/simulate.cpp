@@ -233,10 +233,13 @@ class Simulator {
                                                     avoidance_, SuggestionExtent::ArmStep);
     const AvoidanceAction action = suggestion.action;
     if (action == AvoidanceAction::AdjustArm || action == AvoidanceAction::AdjustArmAndPlatform)
-      avoidanceTarget_ = avoidance_.fullArmStep;
+      avoidanceTarget_ = avoidance_.armStep;
     if (action == AvoidanceAction::AdjustPlatform ||
-        action == AvoidanceAction::AdjustArmAndPlatform)
+        action == AvoidanceAction::AdjustArmAndPlatform) {
       velocityChange = suggestion.platformVelocityChange;
+      // The plan's line search starts next period one rung above this one's (a warm start).
+      avoidance_.searchStart = nextSearchStart(suggestion);
+    }
     return action;
   }
 
