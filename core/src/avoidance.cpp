@@ -114,8 +114,7 @@ void computePlatformGradient(const Model& model, const Parameters& parameters, c
 
 const Report& evaluateTipOverMoments(const Model& model, const Parameters& parameters,
                                      const State& state, Workspace& ws) {
-  computeArmKinematics(model, state, ws);
-  computeArmBaseWrench(model, state, ws);
+  computeArmLoadsReusing(model, state, ws);
   computePlatformLoads(model, state, ws);
   computeTipOverMoments(model, parameters, ws);
   return ws.report;

@@ -91,6 +91,172 @@ void setBodyLoads(const Model::SpatialInertia& body, const Vec3& omega, const Ve
   moment = ownMoment;
 }
 
+// computeArmKinematics; with `reuse`, a body whose motion is unchanged since the last such call
+// is skipped and flagged so in ws.bodyMoved (armBaseWrench<true> keeps its own loads).
+template <bool reuse>
+void armKinematics(const Model& model, const State& state, Workspace& ws) {
+  // Gravity in frame M (Eqs. 1, 14): g_W = [0, 0, −g] seen in M is −g times W_M R's last row.
+  if (state.slope != ws.gravitySlope || state.heading != ws.gravityHeading) {
+    ws.gravity = -kGravity * vehicleInWorld(state.slope, state.heading).rotation.row(2).transpose();
+    ws.gravitySlope = state.slope;
+    ws.gravityHeading = state.heading;
+  }
+
+  // The arm root (body 0) moves with the platform (Eqs. 15–18 at O_R).
+  const PlatformMotion& motion = state.platform;
+  const Mat3 toRoot = model.armRootRotation().transpose();
+  const Vec3 rootAcceleration =
+      platformPointAcceleration(platformOriginAcceleration(motion), motion.velocity.z(),
+                                motion.acceleration.z(), model.originR());
+  const Vec3 rootOmega = toRoot.col(2) * motion.velocity.z();
+  const Vec3 rootOmegaDot = toRoot.col(2) * motion.acceleration.z();
+  const Vec3 rootAccelMinusG = toRoot * (rootAcceleration - ws.gravity);
+  char* moved = ws.bodyMoved.data();
+  if constexpr (reuse) {
+    moved[0] = !ws.motionKept || rootOmega != ws.omega[0] || rootOmegaDot != ws.omegaDot[0] ||
+               rootAccelMinusG != ws.accelMinusG[0];
+  }
+  ws.omega[0] = rootOmega;
+  ws.omegaDot[0] = rootOmegaDot;
+  ws.accelMinusG[0] = rootAccelMinusG;
+
+  // Every joint's transform first, apart from the recursion (Eqs. 2–3); a mimic body takes its
+  // leader's q, q̇, q̈ scaled (URDF <mimic>). The workspace's arrays through local pointers:
+  // Eigen's packet stores may alias anything, so a vector's own storage pointer would be
+  // reloaded after every store otherwise.
+  const Model::AxisAlignedJoint* joints = model.axisAlignedJoints().data();
+  Mat3* rotations = ws.jointRotation.data();
+  Vec3* offsets = ws.jointOffset.data();
+  Vec3* omega = ws.omega.data();
+  Vec3* omegaDot = ws.omegaDot.data();
+  Vec3* accelMinusG = ws.accelMinusG.data();
+  const double* q = state.q.data();
+  const double* qd = state.qd.data();
+  const double* qdd = state.qdd.data();
+  const int tree = model.treeJointCount();
+  for (int k = 0; k < tree; ++k) {
+    const Model::AxisAlignedJoint& aligned = joints[k];
+    const double position = aligned.multiplier * q[aligned.stateJoint] + aligned.qOffset;
+    const bool changed = position != ws.transformQ[k];
+    if constexpr (reuse) moved[k + 1] = changed;
+    if (!changed) continue;  // unchanged since the last evaluation
+    jointTransform(aligned, aligned.type, position, rotations[k + 1], offsets[k + 1]);
+    ws.transformQ[k] = position;
+  }
+
+  // Outward recursion over the tree, parents first, each body in its axis-aligned frame
+  // (Eqs. 7–10). Reusing, a body whose parent, joint position, rate and acceleration are what
+  // they were keeps its motion (a probe that moves one joint recomputes only its subtree).
+  double* lastRate = ws.motionRate.data();
+  double* lastRateDot = ws.motionRateDot.data();
+  for (const int k : model.treeOrder()) {
+    const Model::AxisAlignedJoint& aligned = joints[k];
+    const int i = k + 1, p = aligned.parentBody;
+    const double rate = aligned.multiplier * qd[aligned.stateJoint];
+    const double rateDot = aligned.multiplier * qdd[aligned.stateJoint];
+    if constexpr (reuse) {
+      moved[i] = moved[i] || moved[p] || rate != lastRate[k] || rateDot != lastRateDot[k];
+      if (!moved[i]) continue;
+      lastRate[k] = rate;
+      lastRateDot[k] = rateDot;
+    }
+    const Mat3& rotation = rotations[i];
+    const Vec3& offset = offsets[i];
+
+    const Vec3 omegaParent = omega[p];
+    const Vec3 carriedOmega = rotation.transpose() * omegaParent;
+    const Vec3 carriedOmegaDot = rotation.transpose() * omegaDot[p];
+    const Vec3 carriedCrossZ(carriedOmega.y(), -carriedOmega.x(), 0.0);  // ω × z
+    // Eq. 10; a joint at its parent's origin (offset zero, common) carries the acceleration.
+    Vec3 parentOriginAccel = accelMinusG[p];
+    if (!offset.isZero(0.0)) {
+      parentOriginAccel += omegaDot[p].cross(offset) + omegaParent.cross(omegaParent.cross(offset));
+    }
+    const Vec3 originAccel = rotation.transpose() * parentOriginAccel;
+    if (aligned.type == JointType::Revolute) {
+      omega[i] = carriedOmega + Vec3(0.0, 0.0, rate);                                  // Eq. 7
+      omegaDot[i] = carriedOmegaDot + rate * carriedCrossZ + Vec3(0.0, 0.0, rateDot);  // Eq. 8
+      accelMinusG[i] = originAccel;
+    } else {
+      omega[i] = carriedOmega;
+      omegaDot[i] = carriedOmegaDot;
+      accelMinusG[i] = originAccel + 2.0 * rate * carriedCrossZ + Vec3(0.0, 0.0, rateDot);
+    }
+  }
+  ws.motionKept = reuse;  // only a reusing call keeps motionRate and bodyMoved current
+}
+
+// computeArmBaseWrench after armKinematics<reuse>: reusing, only moved bodies' own loads.
+template <bool reuse>
+void armBaseWrench(const Model& model, const State& state, Workspace& ws) {
+  assert(ws.joints == model.jointCount() && "computeArmKinematics checks the workspace first");
+  const Model::AxisAlignedJoint* joints = model.axisAlignedJoints().data();
+  const int tree = model.treeJointCount();
+  // Local pointers as in computeArmKinematics.
+  const Vec3* omega = ws.omega.data();
+  const Vec3* omegaDot = ws.omegaDot.data();
+  const Vec3* accelMinusG = ws.accelMinusG.data();
+  Vec3* force = ws.jointForce.data();
+  Vec3* moment = ws.jointMoment.data();
+  double* mass = ws.subtreeMass.data();
+  Vec3* massMoment = ws.subtreeMassMoment.data();
+  // Each body's own loads (reusing: recomputed only where its motion changed).
+  const char* moved = ws.bodyMoved.data();
+  Vec3* ownForce = ws.bodyForce.data();
+  Vec3* ownMoment = ws.bodyMoment.data();
+  for (int i = 0; i <= tree; ++i) {
+    const Model::SpatialInertia& body = i == 0 ? model.armRootSpatial() : joints[i - 1].spatial;
+    if constexpr (reuse) {
+      if (moved[i])
+        setBodyLoads(body, omega[i], omegaDot[i], accelMinusG[i], ownForce[i], ownMoment[i]);
+      force[i] = ownForce[i];
+      moment[i] = ownMoment[i];
+    } else {
+      setBodyLoads(body, omega[i], omegaDot[i], accelMinusG[i], force[i], moment[i]);
+    }
+    mass[i] = body.mass;
+    massMoment[i] = body.firstMoment;
+  }
+  addToolLoads(model, state, ws);
+  // Inward recursion (Eqs. 27–28), children before parents: each body's wrench and mass moment
+  // carried into its parent's frame, f_p += R f_i, n_p += R n_i + p_i × R f_i.
+  const Mat3* rotations = ws.jointRotation.data();
+  const Vec3* offsets = ws.jointOffset.data();
+  const std::vector<int>& order = model.treeOrder();
+  for (auto k = order.rbegin(); k != order.rend(); ++k) {
+    const int i = *k + 1, p = joints[*k].parentBody;
+    const Mat3& rotation = rotations[i];
+    const Vec3& offset = offsets[i];
+    const Vec3 carriedForce = rotation * force[i];
+    const Vec3 carriedMoment = rotation * moment[i];
+    const Vec3 carriedMassMoment = rotation * massMoment[i];
+    force[p] += carriedForce;
+    mass[p] += mass[i];
+    if (offset.isZero(0.0)) {  // at its parent's origin
+      moment[p] += carriedMoment;
+      massMoment[p] += carriedMassMoment;
+    } else {
+      moment[p] += carriedMoment + offset.cross(carriedForce);
+      massMoment[p] += carriedMassMoment + mass[i] * offset;
+    }
+  }
+
+  Report& r = ws.report;
+  // Joint torques: the wrench on body k along its axis, z of the axis-aligned frame (Eq. 28).
+  // A mimic joint's load is its leader's too, by virtual work: τ_leader += multiplier · τ_k.
+  std::fill(r.jointTorque.begin(), r.jointTorque.end(), 0.0);
+  double* torque = r.jointTorque.data();
+  for (int k = 0; k < tree; ++k) {
+    const Model::AxisAlignedJoint& aligned = joints[k];
+    const double alongAxis =
+        aligned.type == JointType::Revolute ? moment[k + 1].z() : force[k + 1].z();
+    torque[aligned.stateJoint] += aligned.multiplier * alongAxis;
+  }
+  // Eq. 29: the arm's wrench on the platform is −w, here about O_R in frame R (parallel to M).
+  r.baseForce = -(model.armRootRotation() * force[0]);
+  r.baseMoment = -(model.armRootRotation() * moment[0]);
+}
+
 }  // namespace
 
 const char* toString(TipOverStatus status) {
@@ -128,9 +294,16 @@ Workspace makeWorkspace(const Model& model) {
   ws.jointRotation.assign(bodies, Mat3::Identity());
   ws.jointOffset.assign(bodies, Vec3::Zero());
   ws.transformQ.assign(bodies - 1, std::numeric_limits<double>::quiet_NaN());
-  ws.omega.assign(bodies, Vec3::Zero());
-  ws.omegaDot.assign(bodies, Vec3::Zero());
-  ws.accelMinusG.assign(bodies, Vec3::Zero());
+  ws.motionRate.assign(bodies - 1, std::numeric_limits<double>::quiet_NaN());
+  ws.motionRateDot.assign(bodies - 1, std::numeric_limits<double>::quiet_NaN());
+  ws.bodyMoved.assign(bodies, 1);
+  ws.bodyForce.assign(bodies, Vec3::Zero());
+  ws.bodyMoment.assign(bodies, Vec3::Zero());
+  // NaN: not computed yet, so that the first evaluation finds every body moved.
+  const Vec3 notYet = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  ws.omega.assign(bodies, notYet);
+  ws.omegaDot.assign(bodies, notYet);
+  ws.accelMinusG.assign(bodies, notYet);
   ws.jointForce.assign(bodies, Vec3::Zero());
   ws.jointMoment.assign(bodies, Vec3::Zero());
   ws.subtreeMass.assign(bodies, 0.0);
@@ -179,75 +352,17 @@ void requireFits(const Model& model, const State& state, const Workspace& ws, co
 
 void computeArmKinematics(const Model& model, const State& state, Workspace& ws) {
   requireFits(model, state, ws, "computeArmKinematics");
-  // Gravity in frame M (Eqs. 1, 14): g_W = [0, 0, −g] seen in M is −g times W_M R's last row.
-  if (state.slope != ws.gravitySlope || state.heading != ws.gravityHeading) {
-    ws.gravity = -kGravity * vehicleInWorld(state.slope, state.heading).rotation.row(2).transpose();
-    ws.gravitySlope = state.slope;
-    ws.gravityHeading = state.heading;
-  }
+  armKinematics<false>(model, state, ws);
+}
 
-  // The arm root (body 0) moves with the platform (Eqs. 15–18 at O_R).
-  const PlatformMotion& motion = state.platform;
-  const Mat3 toRoot = model.armRootRotation().transpose();
-  const Vec3 rootAcceleration =
-      platformPointAcceleration(platformOriginAcceleration(motion), motion.velocity.z(),
-                                motion.acceleration.z(), model.originR());
-  ws.omega[0] = toRoot.col(2) * motion.velocity.z();
-  ws.omegaDot[0] = toRoot.col(2) * motion.acceleration.z();
-  ws.accelMinusG[0] = toRoot * (rootAcceleration - ws.gravity);
+void computeArmBaseWrench(const Model& model, const State& state, Workspace& ws) {
+  armBaseWrench<false>(model, state, ws);
+}
 
-  // Every joint's transform first, apart from the recursion (Eqs. 2–3); a mimic body takes its
-  // leader's q, q̇, q̈ scaled (URDF <mimic>). The workspace's arrays through local pointers:
-  // Eigen's packet stores may alias anything, so a vector's own storage pointer would be
-  // reloaded after every store otherwise.
-  const Model::AxisAlignedJoint* joints = model.axisAlignedJoints().data();
-  Mat3* rotations = ws.jointRotation.data();
-  Vec3* offsets = ws.jointOffset.data();
-  Vec3* omega = ws.omega.data();
-  Vec3* omegaDot = ws.omegaDot.data();
-  Vec3* accelMinusG = ws.accelMinusG.data();
-  const double* q = state.q.data();
-  const double* qd = state.qd.data();
-  const double* qdd = state.qdd.data();
-  const int tree = model.treeJointCount();
-  for (int k = 0; k < tree; ++k) {
-    const Model::AxisAlignedJoint& aligned = joints[k];
-    const double position = aligned.multiplier * q[aligned.stateJoint] + aligned.qOffset;
-    if (position == ws.transformQ[k]) continue;  // unchanged since the last evaluation
-    jointTransform(aligned, aligned.type, position, rotations[k + 1], offsets[k + 1]);
-    ws.transformQ[k] = position;
-  }
-
-  // Outward recursion over the tree, parents first, each body in its axis-aligned frame
-  // (Eqs. 7–10).
-  for (const int k : model.treeOrder()) {
-    const Model::AxisAlignedJoint& aligned = joints[k];
-    const int i = k + 1, p = aligned.parentBody;
-    const double rate = aligned.multiplier * qd[aligned.stateJoint];
-    const double rateDot = aligned.multiplier * qdd[aligned.stateJoint];
-    const Mat3& rotation = rotations[i];
-    const Vec3& offset = offsets[i];
-
-    const Vec3 omegaParent = omega[p];
-    const Vec3 carriedOmega = rotation.transpose() * omegaParent;
-    const Vec3 carriedOmegaDot = rotation.transpose() * omegaDot[p];
-    const Vec3 carriedCrossZ(carriedOmega.y(), -carriedOmega.x(), 0.0);  // ω × z
-    // Eq. 10; a joint at its parent's origin (offset zero, common) carries the acceleration.
-    Vec3 parentOriginAccel = accelMinusG[p];
-    if (!offset.isZero(0.0)) {
-      parentOriginAccel += omegaDot[p].cross(offset) + omegaParent.cross(omegaParent.cross(offset));
-    }
-    const Vec3 originAccel = rotation.transpose() * parentOriginAccel;
-    if (aligned.type == JointType::Revolute) {
-      omega[i] = carriedOmega + Vec3(0.0, 0.0, rate);                                  // Eq. 7
-      omegaDot[i] = carriedOmegaDot + rate * carriedCrossZ + Vec3(0.0, 0.0, rateDot);  // Eq. 8
-      accelMinusG[i] = originAccel;
-    } else {
-      omega[i] = carriedOmega;
-      omegaDot[i] = carriedOmegaDot;
-      accelMinusG[i] = originAccel + 2.0 * rate * carriedCrossZ + Vec3(0.0, 0.0, rateDot);
-    }
-  }
+void computeArmLoadsReusing(const Model& model, const State& state, Workspace& ws) {
+  requireFits(model, state, ws, "computeArmLoadsReusing");
+  armKinematics<true>(model, state, ws);
+  armBaseWrench<true>(model, state, ws);
 }
 
 void computeBodyPoses(const Model& model, const State& state, Workspace& ws) {
@@ -269,64 +384,6 @@ void computeBodyPoses(const Model& model, const State& state, Workspace& ws) {
     Pose& pose = ws.linkPose[static_cast<std::size_t>(k + 1)];
     pose.rotation = pose.rotation * model.axisAlignedJoints()[k].axisFrameInLink.transpose();
   }
-}
-
-void computeArmBaseWrench(const Model& model, const State& state, Workspace& ws) {
-  assert(ws.joints == model.jointCount() && "computeArmKinematics checks the workspace first");
-  const Model::AxisAlignedJoint* joints = model.axisAlignedJoints().data();
-  const int tree = model.treeJointCount();
-  // Local pointers as in computeArmKinematics.
-  const Vec3* omega = ws.omega.data();
-  const Vec3* omegaDot = ws.omegaDot.data();
-  const Vec3* accelMinusG = ws.accelMinusG.data();
-  Vec3* force = ws.jointForce.data();
-  Vec3* moment = ws.jointMoment.data();
-  double* mass = ws.subtreeMass.data();
-  Vec3* massMoment = ws.subtreeMassMoment.data();
-  for (int i = 0; i <= tree; ++i) {
-    const Model::SpatialInertia& body = i == 0 ? model.armRootSpatial() : joints[i - 1].spatial;
-    setBodyLoads(body, omega[i], omegaDot[i], accelMinusG[i], force[i], moment[i]);
-    mass[i] = body.mass;
-    massMoment[i] = body.firstMoment;
-  }
-  addToolLoads(model, state, ws);
-  // Inward recursion (Eqs. 27–28), children before parents: each body's wrench and mass moment
-  // carried into its parent's frame, f_p += R f_i, n_p += R n_i + p_i × R f_i.
-  const Mat3* rotations = ws.jointRotation.data();
-  const Vec3* offsets = ws.jointOffset.data();
-  const std::vector<int>& order = model.treeOrder();
-  for (auto k = order.rbegin(); k != order.rend(); ++k) {
-    const int i = *k + 1, p = joints[*k].parentBody;
-    const Mat3& rotation = rotations[i];
-    const Vec3& offset = offsets[i];
-    const Vec3 carriedForce = rotation * force[i];
-    const Vec3 carriedMoment = rotation * moment[i];
-    const Vec3 carriedMassMoment = rotation * massMoment[i];
-    force[p] += carriedForce;
-    mass[p] += mass[i];
-    if (offset.isZero(0.0)) {  // at its parent's origin
-      moment[p] += carriedMoment;
-      massMoment[p] += carriedMassMoment;
-    } else {
-      moment[p] += carriedMoment + offset.cross(carriedForce);
-      massMoment[p] += carriedMassMoment + mass[i] * offset;
-    }
-  }
-
-  Report& r = ws.report;
-  // Joint torques: the wrench on body k along its axis, z of the axis-aligned frame (Eq. 28).
-  // A mimic joint's load is its leader's too, by virtual work: τ_leader += multiplier · τ_k.
-  std::fill(r.jointTorque.begin(), r.jointTorque.end(), 0.0);
-  double* torque = r.jointTorque.data();
-  for (int k = 0; k < tree; ++k) {
-    const Model::AxisAlignedJoint& aligned = joints[k];
-    const double alongAxis =
-        aligned.type == JointType::Revolute ? moment[k + 1].z() : force[k + 1].z();
-    torque[aligned.stateJoint] += aligned.multiplier * alongAxis;
-  }
-  // Eq. 29: the arm's wrench on the platform is −w, here about O_R in frame R (parallel to M).
-  r.baseForce = -(model.armRootRotation() * force[0]);
-  r.baseMoment = -(model.armRootRotation() * moment[0]);
 }
 
 void computePlatformLoads(const Model& model, const State& state, Workspace& ws) {

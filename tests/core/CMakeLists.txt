@@ -19,6 +19,7 @@ tipover_add_test(test_recovery SOURCES test_recovery.cpp LIBS tipover_core)
 tipover_add_test(test_table3_ordering SOURCES test_table3_ordering.cpp LIBS tipover_core)
 tipover_add_test(test_halfspace_projection SOURCES test_halfspace_projection.cpp LIBS tipover_core)
 tipover_add_test(test_sweep SOURCES test_sweep.cpp LIBS tipover_core tipover_allocation_counter)
+tipover_add_test(test_reused_evaluation SOURCES test_reused_evaluation.cpp LIBS tipover_core)
 
 # Our Newton–Euler against orocos KDL's, where KDL is installed.
 if(TARGET tipover_kdl_arm)

@@ -118,11 +118,18 @@ struct Workspace {
   Vec3 gravity = Vec3::Zero();      // g in frame M (Eq. 14), m/s²
   // What the transforms and gravity above were computed at (NaN: not yet), so that a probe
   // that changes one joint or only the motion recomputes only what it changed.
-  std::vector<double> transformQ;  // per axis-aligned joint, its q
+  std::vector<double> transformQ;                 // per axis-aligned joint, its q
+  std::vector<double> motionRate, motionRateDot;  // and its q̇, q̈ (NaN: not yet)
+  // computeArmLoadsReusing's record: per body, whether its motion changed at the last call (its
+  // own loads are then recomputed, else kept); motionKept is false after any other kinematics.
+  std::vector<char> bodyMoved;
+  bool motionKept = false;
   double gravitySlope = std::numeric_limits<double>::quiet_NaN();
   double gravityHeading = std::numeric_limits<double>::quiet_NaN();
 
   // Filled by computeArmBaseWrench (Eqs. 24–28), in frame B_i.
+  std::vector<Vec3> bodyForce;          // body i's own inertial and gravity force (Eq. 11), N
+  std::vector<Vec3> bodyMoment;         // and moment about B_i's origin (Eqs. 24–25), N·m
   std::vector<Vec3> jointForce;         // force the parent exerts on body i (gravity folded in), N
   std::vector<Vec3> jointMoment;        // its moment about B_i's origin, N·m
   std::vector<double> subtreeMass;      // mass of body i's subtree (with the payload), kg
@@ -151,6 +158,10 @@ void computeBodyPoses(const Model& model, const State& state, Workspace& ws);
 // Recursive Newton–Euler from the payload to the arm root: the wrench the arm exerts on the
 // platform (Eqs. 24–29). Needs computeArmKinematics.
 void computeArmBaseWrench(const Model& model, const State& state, Workspace& ws);
+// computeArmKinematics and computeArmBaseWrench, recomputing only the bodies whose motion
+// changed since the last call of this function with `ws` (a probe that moves one joint, or only
+// the joint rates): the same numbers, bit for bit.
+void computeArmLoadsReusing(const Model& model, const State& state, Workspace& ws);
 // The platform's gravity and d'Alembert loads, and the whole robot's mass and COM (Eq. 33).
 void computePlatformLoads(const Model& model, const State& state, Workspace& ws);
 // TOM about every axis, TOM_max, ΔTOM, σ and Algorithm 1's status (Eqs. 30–35). Needs the
