@@ -91,58 +91,67 @@ void setBodyLoads(const Model::SpatialInertia& body, const Vec3& omega, const Ve
   moment = ownMoment;
 }
 
-// computeArmKinematics; with `reuse`, a body whose motion is unchanged since the last such call
-// is skipped and flagged so in ws.bodyMoved (armBaseWrench<true> keeps its own loads).
+// Gravity in frame M and the arm root's motion (body 0); reusing, whether it moved.
 template <bool reuse>
-void armKinematics(const Model& model, const State& state, Workspace& ws) {
+void rootMotion(const Model& model, const State& state, Workspace& ws) {
   // Gravity in frame M (Eqs. 1, 14): g_W = [0, 0, −g] seen in M is −g times W_M R's last row.
   if (state.slope != ws.gravitySlope || state.heading != ws.gravityHeading) {
     ws.gravity = -kGravity * vehicleInWorld(state.slope, state.heading).rotation.row(2).transpose();
     ws.gravitySlope = state.slope;
     ws.gravityHeading = state.heading;
   }
-
-  // The arm root (body 0) moves with the platform (Eqs. 15–18 at O_R).
+  // The arm root moves with the platform (Eqs. 15–18 at O_R).
   const PlatformMotion& motion = state.platform;
   const Mat3 toRoot = model.armRootRotation().transpose();
   const Vec3 rootAcceleration =
       platformPointAcceleration(platformOriginAcceleration(motion), motion.velocity.z(),
                                 motion.acceleration.z(), model.originR());
-  const Vec3 rootOmega = toRoot.col(2) * motion.velocity.z();
-  const Vec3 rootOmegaDot = toRoot.col(2) * motion.acceleration.z();
-  const Vec3 rootAccelMinusG = toRoot * (rootAcceleration - ws.gravity);
-  char* moved = ws.bodyMoved.data();
+  const Vec3 omega = toRoot.col(2) * motion.velocity.z();
+  const Vec3 omegaDot = toRoot.col(2) * motion.acceleration.z();
+  const Vec3 accelMinusG = toRoot * (rootAcceleration - ws.gravity);
   if constexpr (reuse) {
-    moved[0] = !ws.motionKept || rootOmega != ws.omega[0] || rootOmegaDot != ws.omegaDot[0] ||
-               rootAccelMinusG != ws.accelMinusG[0];
+    ws.bodyMoved[0] = !ws.motionKept || omega != ws.omega[0] || omegaDot != ws.omegaDot[0] ||
+                      accelMinusG != ws.accelMinusG[0];
   }
-  ws.omega[0] = rootOmega;
-  ws.omegaDot[0] = rootOmegaDot;
-  ws.accelMinusG[0] = rootAccelMinusG;
+  ws.omega[0] = omega;
+  ws.omegaDot[0] = omegaDot;
+  ws.accelMinusG[0] = accelMinusG;
+}
 
-  // Every joint's transform first, apart from the recursion (Eqs. 2–3); a mimic body takes its
-  // leader's q, q̇, q̈ scaled (URDF <mimic>). The workspace's arrays through local pointers:
-  // Eigen's packet stores may alias anything, so a vector's own storage pointer would be
-  // reloaded after every store otherwise.
+// Every joint's transform whose q changed since it was computed (Eqs. 2–3); a mimic body takes
+// its leader's q scaled (URDF <mimic>). Reusing, those bodies are flagged moved.
+template <bool reuse>
+void jointTransforms(const Model& model, const State& state, Workspace& ws) {
   const Model::AxisAlignedJoint* joints = model.axisAlignedJoints().data();
-  Mat3* rotations = ws.jointRotation.data();
-  Vec3* offsets = ws.jointOffset.data();
-  Vec3* omega = ws.omega.data();
-  Vec3* omegaDot = ws.omegaDot.data();
-  Vec3* accelMinusG = ws.accelMinusG.data();
   const double* q = state.q.data();
-  const double* qd = state.qd.data();
-  const double* qdd = state.qdd.data();
-  const int tree = model.treeJointCount();
-  for (int k = 0; k < tree; ++k) {
+  for (int k = 0; k < model.treeJointCount(); ++k) {
     const Model::AxisAlignedJoint& aligned = joints[k];
     const double position = aligned.multiplier * q[aligned.stateJoint] + aligned.qOffset;
     const bool changed = position != ws.transformQ[k];
-    if constexpr (reuse) moved[k + 1] = changed;
-    if (!changed) continue;  // unchanged since the last evaluation
-    jointTransform(aligned, aligned.type, position, rotations[k + 1], offsets[k + 1]);
+    if constexpr (reuse) ws.bodyMoved[k + 1] = changed;
+    if (!changed) continue;
+    jointTransform(aligned, aligned.type, position, ws.jointRotation[k + 1], ws.jointOffset[k + 1]);
     ws.transformQ[k] = position;
   }
+}
+
+// computeArmKinematics; with `reuse`, a body whose motion is unchanged since the last such call
+// is skipped and flagged so in ws.bodyMoved (armBaseWrench<true> keeps its own loads).
+template <bool reuse>
+void armKinematics(const Model& model, const State& state, Workspace& ws) {
+  rootMotion<reuse>(model, state, ws);
+  jointTransforms<reuse>(model, state, ws);
+  // The workspace's arrays through local pointers: Eigen's packet stores may alias anything,
+  // so a vector's own storage pointer would be reloaded after every store otherwise.
+  const Model::AxisAlignedJoint* joints = model.axisAlignedJoints().data();
+  const Mat3* rotations = ws.jointRotation.data();
+  const Vec3* offsets = ws.jointOffset.data();
+  Vec3* omega = ws.omega.data();
+  Vec3* omegaDot = ws.omegaDot.data();
+  Vec3* accelMinusG = ws.accelMinusG.data();
+  char* moved = ws.bodyMoved.data();
+  const double* qd = state.qd.data();
+  const double* qdd = state.qdd.data();
 
   // Outward recursion over the tree, parents first, each body in its axis-aligned frame
   // (Eqs. 7–10). Reusing, a body whose parent, joint position, rate and acceleration are what
