@@ -303,16 +303,15 @@ Workspace makeWorkspace(const Model& model) {
   ws.jointRotation.assign(bodies, Mat3::Identity());
   ws.jointOffset.assign(bodies, Vec3::Zero());
   ws.transformQ.assign(bodies - 1, std::numeric_limits<double>::quiet_NaN());
-  ws.motionRate.assign(bodies - 1, std::numeric_limits<double>::quiet_NaN());
-  ws.motionRateDot.assign(bodies - 1, std::numeric_limits<double>::quiet_NaN());
+  // Read only after a reusing call set them (motionKept starts false: every body moved).
+  ws.motionRate.assign(bodies - 1, 0.0);
+  ws.motionRateDot.assign(bodies - 1, 0.0);
   ws.bodyMoved.assign(bodies, 1);
   ws.bodyForce.assign(bodies, Vec3::Zero());
   ws.bodyMoment.assign(bodies, Vec3::Zero());
-  // NaN: not computed yet, so that the first evaluation finds every body moved.
-  const Vec3 notYet = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
-  ws.omega.assign(bodies, notYet);
-  ws.omegaDot.assign(bodies, notYet);
-  ws.accelMinusG.assign(bodies, notYet);
+  ws.omega.assign(bodies, Vec3::Zero());
+  ws.omegaDot.assign(bodies, Vec3::Zero());
+  ws.accelMinusG.assign(bodies, Vec3::Zero());
   ws.jointForce.assign(bodies, Vec3::Zero());
   ws.jointMoment.assign(bodies, Vec3::Zero());
   ws.subtreeMass.assign(bodies, 0.0);

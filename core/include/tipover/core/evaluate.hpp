@@ -119,7 +119,7 @@ struct Workspace {
   // What the transforms and gravity above were computed at (NaN: not yet), so that a probe
   // that changes one joint or only the motion recomputes only what it changed.
   std::vector<double> transformQ;                 // per axis-aligned joint, its q
-  std::vector<double> motionRate, motionRateDot;  // and its q̇, q̈ (NaN: not yet)
+  std::vector<double> motionRate, motionRateDot;  // and its q̇, q̈
   // computeArmLoadsReusing's record: per body, whether its motion changed at the last call (its
   // own loads are then recomputed, else kept); motionKept is false after any other kinematics.
   std::vector<char> bodyMoved;
